@@ -1,0 +1,73 @@
+cmake_minimum_required(VERSION 3.22)
+project(graspling VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Infant-like reach-to-grasp learning from touch, on swappable physics engines")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Shared by default: a backend plugin loaded at run time must see the same graspling_core
+# as the program that loads it (one World vtable, one registry).
+option(BUILD_SHARED_LIBS "Build graspling's libraries as shared libraries" ON)
+set(CMAKE_CXX_VISIBILITY_PRESET default)
+if(NOT CMAKE_INSTALL_RPATH)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN:$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  # Asserts stay on in RelWithDebInfo (programmer errors, see CONVENTIONS.md).
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+
+set(GRASPLING_TOP_LEVEL OFF)
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(GRASPLING_TOP_LEVEL ON)
+endif()
+
+option(GRASPLING_WITH_BULLET "Build the Bullet backend (double precision)" ON)
+option(GRASPLING_WITH_ODE "Build the ODE backend" ON)
+option(GRASPLING_BUILD_PYTHON "Build the Python extension module" OFF)
+option(GRASPLING_BUILD_TESTS "Build the tests" ${GRASPLING_TOP_LEVEL})
+option(GRASPLING_BUILD_BENCHMARKS "Build the benchmarks" ${GRASPLING_TOP_LEVEL})
+option(GRASPLING_BUILD_EXAMPLES "Build the examples" ${GRASPLING_TOP_LEVEL})
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+add_subdirectory(core)
+add_subdirectory(backends)
+
+if(GRASPLING_BUILD_PYTHON)
+  add_subdirectory(bindings/python)
+endif()
+
+if(GRASPLING_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GRASPLING_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(GRASPLING_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+# --- install and package config ------------------------------------------------------------
+if(NOT SKBUILD)
+  install(DIRECTORY core/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY backends/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT grasplingTargets NAMESPACE graspling::
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspling)
+  configure_package_config_file(cmake/grasplingConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/grasplingConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspling)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/grasplingConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/grasplingConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/grasplingConfigVersion.cmake
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspling)
+endif()

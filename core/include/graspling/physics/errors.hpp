@@ -1,0 +1,45 @@
+#pragma once
+/// Exceptions thrown at the API entry for user and configuration errors. The per-step hot path
+/// never throws: it reports engine trouble through StepStatus.
+
+#include <stdexcept>
+#include <string>
+
+namespace graspling {
+
+/// Base of every graspling exception.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A configuration or description value out of its allowed range; `field` names it.
+class ConfigError : public Error {
+ public:
+  ConfigError(std::string field, const std::string& message)
+      : Error(field + ": " + message), field_(std::move(field)) {}
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string field_;
+};
+
+/// A handle whose object was removed, or that belongs to no object in this world.
+class StaleIdError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// A backend name that this build does not have, or a plugin that does not load.
+class BackendError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// A feature the chosen backend does not support (see Capabilities).
+class UnsupportedError : public Error {
+ public:
+  using Error::Error;
+};
+
+}  // namespace graspling

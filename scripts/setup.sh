@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Installs everything graspling needs on a fresh Debian 12 machine. Idempotent: packages
+# already present are left alone. Uses sudo only when not root.
+set -euo pipefail
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+
+DEB_PACKAGES=(
+  build-essential cmake ninja-build pkg-config clang-format
+  libbullet-dev libbullet-extras-dev
+  libode-dev
+  libeigen3-dev
+  catch2
+  libassimp-dev
+  libbenchmark-dev
+  pybind11-dev
+)
+
+missing=()
+for p in "${DEB_PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  echo "setup: installing Debian packages: ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "setup: Debian packages present"
+fi
+
+PY=${PYTHON:-python3}
+PY_PACKAGES=(
+  "pybind11>=2.10" "scikit-build-core>=0.8" "numpy>=1.24" "matplotlib>=3.6"
+  "pytest>=7" "tqdm>=4.60"
+)
+if ! "$PY" -c 'import pybind11, scikit_build_core, numpy, matplotlib, pytest, tqdm' 2>/dev/null; then
+  echo "setup: installing Python packages"
+  "$PY" -m pip install -q --disable-pip-version-check "${PY_PACKAGES[@]}"
+else
+  echo "setup: Python packages present"
+fi

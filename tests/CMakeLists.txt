@@ -1,0 +1,50 @@
+# One Catch2 executable per folder of tests (tests/core/<area>, tests/backends), so each
+# area builds and runs on its own. Backend-parametrised tests run once per backend, as the
+# ctest entries backend.<name>, selected through GRASPLING_TEST_BACKENDS.
+find_package(Catch2 2 REQUIRED)
+
+add_library(graspling_test_main OBJECT support/catch_main.cpp)
+target_link_libraries(graspling_test_main PUBLIC Catch2::Catch2)
+
+set(GRASPLING_TEST_BACKEND_NAMES "")
+if(GRASPLING_WITH_BULLET_FOUND OR TARGET graspling_bullet)
+  list(APPEND GRASPLING_TEST_BACKEND_NAMES bullet)
+endif()
+if(TARGET graspling_ode)
+  list(APPEND GRASPLING_TEST_BACKEND_NAMES ode)
+endif()
+
+function(graspling_add_test_folder name dir)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(tests_${name} ${sources} $<TARGET_OBJECTS:graspling_test_main>)
+  target_include_directories(tests_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(tests_${name} PRIVATE graspling::graspling Catch2::Catch2)
+  target_compile_definitions(tests_${name} PRIVATE
+    GRASPLING_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"
+    GRASPLING_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
+  # Tests that do not depend on a backend run once; those tagged [backend] once per backend.
+  add_test(NAME ${name} COMMAND tests_${name} "~[backend]")
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 4)
+  foreach(b ${GRASPLING_TEST_BACKEND_NAMES})
+    add_test(NAME ${name}.${b} COMMAND tests_${name} "[backend]")
+    set_tests_properties(${name}.${b} PROPERTIES ENVIRONMENT "GRASPLING_TEST_BACKENDS=${b}")
+  endforeach()
+endfunction()
+
+file(GLOB areas LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/core
+     ${CMAKE_CURRENT_SOURCE_DIR}/core/*)
+foreach(area ${areas})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/core/${area})
+    graspling_add_test_folder(${area} ${CMAKE_CURRENT_SOURCE_DIR}/core/${area})
+  endif()
+endforeach()
+graspling_add_test_folder(backends ${CMAKE_CURRENT_SOURCE_DIR}/backends)
+
+# The consumer test: a tiny outside project finds the installed package with find_package.
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+          -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(install_consumer PROPERTIES LABELS slow)
