@@ -1,0 +1,46 @@
+#pragma once
+/// HandArm: an ArmModel built into a physics world — the body and joint ids of every link,
+/// and the readouts that turn the world's batched states into the arm's motor state.
+
+#include <memory>
+#include <vector>
+
+#include "graspling/body/arm_model.hpp"
+#include "graspling/physics/world.hpp"
+
+namespace graspling::body {
+
+class HandArm {
+ public:
+  /// Builds every link and joint of `model` in `world`, posed at the motor state `start`
+  /// (ConfigError if out of range). The arm's parts do not collide with each other.
+  static HandArm build(physics::World& world, std::shared_ptr<const ArmModel> model,
+                       const MotorState& start);
+  /// As above, at the spec's rest pose.
+  static HandArm build(physics::World& world, const ArmSpec& spec = {});
+
+  const ArmModel& model() const { return *model_; }
+  std::shared_ptr<const ArmModel> model_ptr() const { return model_; }
+  /// Body of each link (ArmModel::links() order; the base is a static body).
+  const std::vector<physics::BodyId>& bodies() const { return bodies_; }
+  /// Hinge of each jointed link (ArmModel::jointed_links() order).
+  const std::vector<physics::JointId>& joints() const { return joints_; }
+  physics::BodyId palm_body() const { return bodies_[model_->palm()]; }
+
+  /// This arm's joint angles (rad), in jointed-link order, from a world readout.
+  void joint_angles(const physics::JointStates& js, std::vector<double>& out) const;
+  /// The motor state: the four arm angles, and the closure as the mean over digit joints of
+  /// angle / max_flexion.
+  MotorState motor_state(const physics::JointStates& js) const;
+  /// Palm centre (m, world) from a world readout.
+  Vec3 hand_position(const physics::BodyStates& bs) const;
+  /// Moves every link to the pose of motor state `q` at rest (zero velocity); for resets.
+  void teleport(physics::World& world, const MotorState& q) const;
+
+ private:
+  std::shared_ptr<const ArmModel> model_;
+  std::vector<physics::BodyId> bodies_;
+  std::vector<physics::JointId> joints_;
+};
+
+}  // namespace graspling::body

@@ -1,0 +1,61 @@
+#pragma once
+/// The hardwired feedback controller of the hand/arm: one PID per hinge, driving the arm to
+/// a goal motor state. The four arm joints follow their goal angles; every digit joint
+/// follows closure × its max_flexion (the paper's single finger-closure parameter).
+
+#include <array>
+#include <span>
+#include <vector>
+
+#include "graspling/body/hand_arm.hpp"
+#include "graspling/control/pid.hpp"
+
+namespace graspling::control {
+
+/// Gains per motor DOF (digit joints share the closure's). docs/control.md gives the reasons.
+struct ArmControllerConfig {
+  std::array<PidGains, body::kDofs> gains = default_gains();
+  static std::array<PidGains, body::kDofs> default_gains();
+};
+
+/// Validates every gain; ConfigError names e.g. "ArmControllerConfig.gains[elbow].kp".
+void validate(const ArmControllerConfig& config);
+
+/// The controller's mutable state: one integrator per hinge of the arm.
+struct ArmControllerState {
+  std::vector<double> integral;  ///< rad s, jointed-link order
+};
+
+class ArmController {
+ public:
+  /// ConfigError for bad gains.
+  ArmController(const body::HandArm& arm, const ArmControllerConfig& config = {});
+
+  /// Sets the goal motor state; ConfigError naming the DOF when one is out of its range.
+  void set_goal(const body::MotorState& goal);
+  /// Sets the goal, clamping each DOF into its range (for noisy exploration goals).
+  void set_goal_clamped(const body::MotorState& goal);
+  const body::MotorState& goal() const { return goal_; }
+  /// Per-joint goal angles (rad), jointed-link order.
+  const std::vector<double>& joint_goals() const { return joint_goals_; }
+  /// Computes this arm's joint torques (N m) from the world's joint readout, writing them at
+  /// the arm's joint slots of `torques` (sized World::joint_slot_count()); other entries are
+  /// left as they are.
+  void update(const physics::JointStates& js, double dt, std::span<double> torques);
+  /// Zeroes the integrators.
+  void reset();
+
+  const ArmControllerConfig& config() const { return config_; }
+  const ArmControllerState& state() const { return state_; }
+  void set_state(const ArmControllerState& s) { state_ = s; }
+
+ private:
+  const body::HandArm* arm_;
+  ArmControllerConfig config_;
+  ArmControllerState state_;
+  body::MotorState goal_;
+  std::vector<double> joint_goals_;
+  std::vector<PidGains> joint_gains_;  // effective per joint, with the torque limit
+};
+
+}  // namespace graspling::control

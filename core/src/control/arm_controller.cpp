@@ -1,0 +1,70 @@
+#include "graspling/control/arm_controller.hpp"
+
+#include <algorithm>
+
+#include "graspling/physics/errors.hpp"
+
+namespace graspling::control {
+
+using body::Dof;
+using body::kDofs;
+
+std::array<PidGains, kDofs> ArmControllerConfig::default_gains() {
+  // Starting values from the joints' effective inertia at the rest pose (docs/control.md):
+  // about critical damping, natural frequency 8-60 rad/s, integral to cancel gravity.
+  std::array<PidGains, kDofs> g;
+  g[0] = {40.0, 40.0, 6.0, 0.5};  // shoulder yaw
+  g[1] = {60.0, 80.0, 8.0, 0.5};  // shoulder pitch
+  g[2] = {30.0, 40.0, 3.0, 0.5};  // elbow
+  g[3] = {1.0, 2.0, 0.03, 0.5};   // forearm twist
+  g[4] = {0.1, 0.5, 0.003, 0.5};  // every digit joint
+  return g;
+}
+
+void validate(const ArmControllerConfig& c) {
+  for (int k = 0; k < kDofs; ++k)
+    validate(c.gains[k], std::string("ArmControllerConfig.gains[") + body::dof_name(k) + "]");
+}
+
+ArmController::ArmController(const body::HandArm& arm, const ArmControllerConfig& config)
+    : arm_(&arm), config_(config) {
+  validate(config_);
+  const auto& links = arm.model().links();
+  const auto& jl = arm.model().jointed_links();
+  const auto& spec = arm.model().spec();
+  state_.integral.assign(jl.size(), 0.0);
+  joint_goals_.assign(jl.size(), 0.0);
+  for (int i : jl) {
+    PidGains g = config_.gains[links[i].dof];
+    g.max_output = std::min(g.max_output, spec.max_torque[links[i].dof]);
+    joint_gains_.push_back(g);
+  }
+  set_goal(spec.rest);
+}
+
+void ArmController::set_goal(const body::MotorState& goal) {
+  arm_->model().check_in_range(goal, "goal");
+  goal_ = goal;
+  joint_goals_ = arm_->model().joint_angles(goal_);
+}
+
+void ArmController::set_goal_clamped(const body::MotorState& goal) {
+  body::MotorState g = goal;
+  for (int k = 0; k < kDofs; ++k) g[k] = arm_->model().spec().ranges[k].clamp(g[k]);
+  set_goal(g);
+}
+
+void ArmController::update(const physics::JointStates& js, double dt, std::span<double> torques) {
+  const auto& joints = arm_->joints();
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const std::uint32_t s = joints[j].index;
+    const double err = joint_goals_[j] - js.angle[s];
+    torques[s] = pid_update(joint_gains_[j], state_.integral[j], err, js.velocity[s], dt);
+  }
+}
+
+void ArmController::reset() {
+  std::fill(state_.integral.begin(), state_.integral.end(), 0.0);
+}
+
+}  // namespace graspling::control

@@ -1,0 +1,64 @@
+#include <catch2/catch.hpp>
+
+#include "graspling/backends.hpp"
+#include "graspling/physics/errors.hpp"
+#include "graspling/physics/registry.hpp"
+
+using namespace graspling;
+using namespace graspling::physics;
+
+TEST_CASE("an unknown backend is refused, naming it and listing the available ones") {
+  BackendRegistry r;
+  register_builtin_backends(r);
+  try {
+    r.create("havok", {});
+    FAIL("expected BackendError");
+  } catch (const BackendError& e) {
+    std::string msg = e.what();
+    CHECK(msg.find("havok") != std::string::npos);
+    for (const auto& n : r.names()) CHECK(msg.find(n) != std::string::npos);
+  }
+}
+
+TEST_CASE("available_backends lists what this build has") {
+  auto names = available_backends();
+#ifdef GRASPLING_TEST_EXPECT_BULLET
+  CHECK(std::find(names.begin(), names.end(), "bullet") != names.end());
+#endif
+  CHECK(names == default_registry().names());
+  if (!names.empty())
+    CHECK(default_backend() == (std::find(names.begin(), names.end(), "bullet") != names.end()
+                                    ? "bullet"
+                                    : names.front()));
+}
+
+TEST_CASE("registration is explicit and a name can be taken once") {
+  BackendRegistry r;
+  CHECK(r.names().empty());
+  CHECK_THROWS_AS(r.add({"x", "desc", nullptr}), BackendError);
+  r.add({"x", "desc", [](const WorldConfig&) -> std::unique_ptr<World> { return nullptr; }});
+  CHECK(r.has("x"));
+  CHECK_THROWS_AS(
+      r.add({"x", "again", [](const WorldConfig&) -> std::unique_ptr<World> { return nullptr; }}),
+      BackendError);
+}
+
+TEST_CASE("a bad world config is refused before any backend runs") {
+  BackendRegistry r;
+  bool called = false;
+  r.add({"x", "desc", [&](const WorldConfig&) -> std::unique_ptr<World> {
+           called = true;
+           return nullptr;
+         }});
+  WorldConfig c;
+  c.time_step = -1;
+  CHECK_THROWS_WITH(r.create("x", c), Catch::Contains("WorldConfig.time_step"));
+  CHECK_FALSE(called);
+}
+
+TEST_CASE("plugins that do not exist or are not plugins are refused clearly") {
+  BackendRegistry r;
+  CHECK_THROWS_WITH(r.load_plugin("/nonexistent/libgraspling_x_plugin.so"),
+                    Catch::Contains("does not load"));
+  CHECK(r.load_plugins("/nonexistent:/also/not").empty());
+}
