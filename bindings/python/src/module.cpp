@@ -1,0 +1,29 @@
+// The graspling._graspling extension module: one expose_<area> function per core folder.
+#include "common.hpp"
+
+#include "graspling/backends.hpp"
+#include "graspling/physics/errors.hpp"
+
+PYBIND11_MODULE(_graspling, m) {
+  m.doc() = "graspling: infant-like reach-to-grasp learning from touch, on Bullet and ODE";
+  // Errors: user and config errors arrive as Python exceptions of these types.
+  auto base = py::register_exception<graspling::Error>(m, "Error", PyExc_RuntimeError);
+  py::register_exception<graspling::ConfigError>(m, "ConfigError", PyExc_ValueError);
+  py::register_exception<graspling::StaleIdError>(m, "StaleIdError", base.ptr());
+  py::register_exception<graspling::BackendError>(m, "BackendError", PyExc_LookupError);
+  py::register_exception<graspling::UnsupportedError>(m, "UnsupportedError", base.ptr());
+
+  graspling::python::expose_physics(m);
+  graspling::python::expose_body(m);
+  graspling::python::expose_control(m);
+
+  m.def("available_backends", &graspling::available_backends,
+        "Names of the physics backends this build has (built in, or plugins on "
+        "GRASPLING_PLUGIN_PATH).");
+  m.def("default_backend", &graspling::default_backend,
+        "The backend used when none is named ('bullet' when built).");
+  m.def(
+      "backend_description",
+      [](const std::string& name) { return graspling::default_registry().info(name).description; },
+      py::arg("name"), "Engine, version and precision of a backend.");
+}

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Sets everything up and runs every test: the C++ suites (ctest: core, the backend contract
+# suite on each backend, the hand/arm, the install consumer) and the Python package's tests.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+PY=${PYTHON:-python3}
+
+bash scripts/setup.sh
+
+jobs=$(nproc 2>/dev/null || echo 2)
+cmake -S . -B build/cmake -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+cmake --build build/cmake -j "$jobs"
+ctest --test-dir build/cmake --output-on-failure -j "$jobs"
+
+bash scripts/install-python.sh
+"$PY" -m pytest -q tests/python

@@ -1,0 +1,79 @@
+import numpy as np
+import pytest
+
+import graspling as g
+
+
+def test_available_backends_lists_both_engines():
+    names = g.available_backends()
+    assert "bullet" in names and "ode" in names
+    assert g.default_backend() == "bullet"
+    assert "double" in g.backend_description("bullet")
+
+
+def test_unknown_backend_is_a_python_exception_naming_it():
+    with pytest.raises(g.BackendError, match="havok.*available: bullet, ode"):
+        g.create_world("havok")
+
+
+def test_bad_world_config_names_the_field():
+    c = g.WorldConfig()
+    c.time_step = -1.0
+    with pytest.raises(g.ConfigError, match="WorldConfig.time_step"):
+        g.create_world("bullet", c)
+
+
+def test_free_fall_and_states_are_numpy_views(backend):
+    w = g.create_world(backend)
+    d = g.BodyDesc()
+    d.shape = g.Sphere(0.05)
+    d.mass = 1.0
+    d.pose = g.Pose([0.0, 0.0, 1.0])
+    b = w.add_body(d)
+    states = g.BodyStates()
+    w.read_body_states(states)
+    pos = states.position  # a view: refreshed in place by the next read
+    assert pos.shape == (1, 3)
+    assert w.step_n(100).ok
+    w.read_body_states(states)
+    t = 100 * w.config.time_step
+    assert pos[b.index, 2] == pytest.approx(1.0 - 0.5 * 9.81 * t * t, abs=9.81 * t * 1e-3)
+    assert not pos.flags.owndata
+
+
+def test_stale_body_id_raises(backend):
+    w = g.create_world(backend)
+    d = g.BodyDesc()
+    b = w.add_body(d)
+    w.remove_body(b)
+    assert not w.is_valid(b)
+    with pytest.raises(g.StaleIdError):
+        w.set_body_pose(b, g.Pose())
+
+
+def test_zero_mass_body_names_the_field(backend):
+    w = g.create_world(backend)
+    d = g.BodyDesc()
+    d.name = "target"
+    d.mass = 0.0
+    with pytest.raises(g.ConfigError, match=r"BodyDesc\(target\)\.mass"):
+        w.add_body(d)
+
+
+def test_contacts_of_a_resting_box(backend):
+    w = g.create_world(backend)
+    ground = g.BodyDesc()
+    ground.shape = g.Box([1.0, 1.0, 0.1])
+    ground.motion = g.MotionType.fixed
+    ground.pose = g.Pose([0, 0, -0.1])
+    w.add_body(ground)
+    box = g.BodyDesc()
+    box.shape = g.Box([0.05, 0.05, 0.05])
+    box.mass = 1.0
+    box.pose = g.Pose([0, 0, 0.05])
+    bid = w.add_body(box)
+    w.step_n(300)
+    contacts = w.read_contacts()
+    assert contacts
+    up = sum(c.normal_force * c.normal[2] * (1 if c.body_a == bid else -1) for c in contacts)
+    assert up == pytest.approx(9.81, rel=0.05)
