@@ -14,7 +14,6 @@ DEB_PACKAGES=(
   catch2
   libassimp-dev
   libbenchmark-dev
-  pybind11-dev
 )
 
 missing=()
@@ -31,7 +30,7 @@ fi
 
 PY=${PYTHON:-python3}
 PY_PACKAGES=(
-  "pybind11>=2.10" "scikit-build-core>=0.8" "numpy>=1.24" "matplotlib>=3.6"
+  "pybind11>=2.12" "scikit-build-core>=0.8" "numpy>=1.24" "matplotlib>=3.6"
   "pytest>=7" "tqdm>=4.60"
 )
 if ! "$PY" -c 'import pybind11, scikit_build_core, numpy, matplotlib, pytest, tqdm' 2>/dev/null; then
