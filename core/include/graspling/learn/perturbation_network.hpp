@@ -1,0 +1,121 @@
+#pragma once
+/// The arm perturbation network (paper §6, Fig. 3b): three subnetworks N1, N2, N3 run in series,
+/// one per perturbed motor dimension (shoulder 1, shoulder 2, elbow). Ni sees the goal arm state
+/// and the perturbation values already chosen by N1..N(i-1) (after their WTA), and outputs a
+/// population-coded bank of sigmoid units for its own dimension; WTA on that bank gives its value.
+/// The three values are the perturbation added to the goal arm state at the start of a reach.
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "graspling/learn/mlp.hpp"
+#include "graspling/learn/population_code.hpp"
+#include "graspling/learn/random.hpp"
+#include "graspling/learn/scaling.hpp"
+#include "graspling/learn/trainer.hpp"
+#include "graspling/learn/training_buffer.hpp"
+
+namespace graspling::learn {
+
+/// The perturbation network's description (angles in rad).
+struct PerturbationNetworkConfig {
+  /// Lower joint limits (shoulder 1, shoulder 2, elbow), rad, for normalising the goal input to
+  /// [-1, 1]; use the arm's limits (the defaults match ReachNetworkConfig's placeholders).
+  Eigen::Vector3d goal_min{-1.6, -1.6, 0.0};
+  /// Upper joint limits, rad.
+  Eigen::Vector3d goal_max{1.6, 1.6, 2.6};
+  /// Smallest perturbation per dimension, rad (the first bank unit's preferred value).
+  Eigen::Vector3d perturbation_min{-0.5, -0.5, -0.5};
+  /// Largest perturbation per dimension, rad (the last bank unit's preferred value).
+  Eigen::Vector3d perturbation_max{0.5, 0.5, 0.5};
+  /// Units per bank (>= 3). 21 over ±0.5 rad: a unit every 0.05 rad.
+  int bank_size = 21;
+  /// Tuning-curve sd in unit spacings (1.0: 0.05 rad with the defaults).
+  double tuning_width = 1.0;
+  /// Hidden layer sizes of each subnetwork (units).
+  std::vector<int> hidden_layers = {24};
+  /// Hidden unit transfer function (the bank units are always sigmoid).
+  Activation hidden_activation = Activation::Tanh;
+  /// Initial weight distribution.
+  WeightInit init = WeightInit::GlorotUniform;
+};
+
+/// One sampled perturbation, with the banks it came from (for inspection and plots).
+struct PerturbationSample {
+  Eigen::Vector3d perturbation = Eigen::Vector3d::Zero();  ///< The chosen values, rad.
+  std::array<Eigen::VectorXd, 3> activity;        ///< Each Ni's bank output (sigmoid, in (0, 1)).
+  std::array<Eigen::VectorXd, 3> noisy_activity;  ///< The bank after the exploration noise.
+  std::array<int, 3> winner{};                    ///< WTA winner unit of each bank.
+};
+
+/// Goal arm state -> perturbation (rad), by three population-coded subnetworks in series.
+class PerturbationNetwork {
+ public:
+  /// Builds N1..N3 with weights drawn from `rng` (N1 first); throws ConfigError naming the field.
+  static PerturbationNetwork create(const PerturbationNetworkConfig& config, Rng& rng);
+
+  /// The description this network was created with.
+  const PerturbationNetworkConfig& config() const { return config_; }
+
+  /// Samples a perturbation for `goal` (rad). For i = 1..3: Ni's bank activity, plus independent
+  /// Gaussian noise of sd `noise_level` (activity units) on every unit, is decoded by WTA
+  /// (PopulationCode::decode) and the value is fed to the later subnetworks. Noise this large
+  /// compared with the bank's peaks (~1) makes WTA pick almost uniformly over the range (early
+  /// exploration); smaller noise picks among the bank's modes in proportion to how close their
+  /// heights are, and among a mode's neighbouring units (exploration around a mode). Draws
+  /// 3 x bank_size normals from `rng`, none when noise_level is 0. Throws ConfigError when
+  /// noise_level is negative or not finite.
+  PerturbationSample sample(const Eigen::Vector3d& goal, double noise_level, Rng& rng) const;
+  /// The noise-free choice (plain WTA in every bank); draws nothing.
+  PerturbationSample best(const Eigen::Vector3d& goal) const;
+
+  /// Trains N1..N3 on every item of `buffer` (input: the goal arm state, rad; target: the
+  /// perturbation that was applied, rad; reward: the grasp reward). Ni's target is the Gaussian
+  /// bump of the applied value in dimension i and its input the goal plus the applied values of
+  /// the earlier dimensions, so each subnetwork learns the distribution of rewarded choices given
+  /// those made before it. Each step is scaled by the item's reward. N1, N2, N3 are trained in
+  /// turn, each with its own visiting order drawn from `rng`. Throws ConfigError when the
+  /// buffer's items are not 3 -> 3 or `config` is invalid.
+  std::array<TrainReport, 3> train(const TrainingBuffer& buffer, const TrainConfig& config,
+                                   Rng& rng);
+
+  /// Subnetwork Ni for i = 0, 1, 2 (input 3 + i normalised values, output bank_size units).
+  const Mlp& subnetwork(int i) const { return nets_.at(static_cast<std::size_t>(i)); }
+  /// Subnetwork Ni, mutable.
+  Mlp& subnetwork(int i) { return nets_.at(static_cast<std::size_t>(i)); }
+  /// The population code of dimension i (preferred values in rad).
+  const PopulationCode& bank(int i) const { return banks_.at(static_cast<std::size_t>(i)); }
+  /// Ni's normalised input for a goal (rad) and the perturbation values of dimensions < i (rad).
+  Eigen::VectorXd subnetwork_input(int i, const Eigen::Vector3d& goal,
+                                   const Eigen::Vector3d& perturbation) const;
+
+  /// Checkpoint bytes: magic "GRSPPRT1", version, ranges and bank shape, the three networks.
+  std::string to_bytes() const;
+  /// Replaces the weights; throws FormatError naming `source` when the data is malformed,
+  /// truncated, corrupted, of another shape, or saved with other ranges or banks.
+  void from_bytes(std::string_view bytes, const std::string& source = "<memory>");
+  /// Saves to `path` atomically (temporary file in the same directory, then rename).
+  void save(const std::filesystem::path& path) const;
+  /// Loads weights saved by save(); same errors as from_bytes, naming the file.
+  void load(const std::filesystem::path& path);
+
+  /// Format version written by to_bytes().
+  static constexpr unsigned format_version = 1;
+
+ private:
+  PerturbationNetwork(PerturbationNetworkConfig config, Scaling goal,
+                      std::array<PopulationCode, 3> banks, std::array<Mlp, 3> nets);
+  PerturbationSample run(const Eigen::Vector3d& goal, double noise_level, Rng* rng) const;
+
+  PerturbationNetworkConfig config_;
+  Scaling goal_scaling_;
+  std::array<PopulationCode, 3> banks_;
+  std::array<Mlp, 3> nets_;
+};
+
+}  // namespace graspling::learn

@@ -1,0 +1,213 @@
+#include "graspling/learn/perturbation_network.hpp"
+
+#include <bit>
+#include <cmath>
+#include <utility>
+
+#include "binary_io.hpp"
+#include "graspling/learn/format_error.hpp"
+#include "graspling/physics/errors.hpp"
+
+namespace graspling::learn {
+
+namespace {
+
+constexpr std::string_view kMagic = "GRSPPRT1";
+const char* const kDimension[3] = {"shoulder 1", "shoulder 2", "elbow"};
+
+MlpConfig subnetwork_config(const PerturbationNetworkConfig& c, int i) {
+  MlpConfig m;
+  m.layer_sizes = {3 + i};
+  for (int h : c.hidden_layers) m.layer_sizes.push_back(h);
+  m.layer_sizes.push_back(c.bank_size);
+  m.activations.assign(c.hidden_layers.size(), c.hidden_activation);
+  m.activations.push_back(Activation::Sigmoid);
+  m.init = c.init;
+  return m;
+}
+
+PopulationCode make_bank(const PerturbationNetworkConfig& c, int i) {
+  PopulationCodeConfig b;
+  b.size = c.bank_size;
+  b.min = c.perturbation_min[i];
+  b.max = c.perturbation_max[i];
+  b.tuning_width = c.tuning_width;
+  try {
+    return PopulationCode::create(b);
+  } catch (const ConfigError& e) {
+    // Name the perturbation network's own field, not the bank's.
+    const std::string& f = e.field();
+    const std::string field =
+        f == "PopulationCodeConfig.size"           ? "PerturbationNetworkConfig.bank_size"
+        : f == "PopulationCodeConfig.tuning_width" ? "PerturbationNetworkConfig.tuning_width"
+                                                   : "PerturbationNetworkConfig.perturbation_max";
+    throw ConfigError(field, std::string("dimension ") + kDimension[i] + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+PerturbationNetwork::PerturbationNetwork(PerturbationNetworkConfig config, Scaling goal,
+                                         std::array<PopulationCode, 3> banks,
+                                         std::array<Mlp, 3> nets)
+    : config_(std::move(config)),
+      goal_scaling_(std::move(goal)),
+      banks_(std::move(banks)),
+      nets_(std::move(nets)) {}
+
+PerturbationNetwork PerturbationNetwork::create(const PerturbationNetworkConfig& config, Rng& rng) {
+  Scaling goal =
+      Scaling::create(config.goal_min, config.goal_max, "PerturbationNetworkConfig.goal_max");
+  std::array<PopulationCode, 3> banks{make_bank(config, 0), make_bank(config, 1),
+                                      make_bank(config, 2)};
+  for (int h : config.hidden_layers)
+    if (h < 1)
+      throw ConfigError("PerturbationNetworkConfig.hidden_layers",
+                        "every hidden layer needs at least 1 unit, got " + std::to_string(h));
+  for (int i = 0; i < 3; ++i) {
+    try {
+      validate(subnetwork_config(config, i));
+    } catch (const ConfigError& e) {
+      throw ConfigError("PerturbationNetworkConfig.hidden_layers", e.what());
+    }
+  }
+  // N1, N2, N3 draw their initial weights in that order.
+  Mlp n1 = Mlp::create(subnetwork_config(config, 0), rng);
+  Mlp n2 = Mlp::create(subnetwork_config(config, 1), rng);
+  Mlp n3 = Mlp::create(subnetwork_config(config, 2), rng);
+  return PerturbationNetwork(config, std::move(goal), std::move(banks),
+                             {std::move(n1), std::move(n2), std::move(n3)});
+}
+
+Eigen::VectorXd PerturbationNetwork::subnetwork_input(int i, const Eigen::Vector3d& goal,
+                                                      const Eigen::Vector3d& perturbation) const {
+  Eigen::VectorXd x(3 + i);
+  x.head(3) = goal_scaling_.to_unit(goal);
+  for (int j = 0; j < i; ++j) x[3 + j] = banks_[j].normalise(perturbation[j]);
+  return x;
+}
+
+PerturbationSample PerturbationNetwork::run(const Eigen::Vector3d& goal, double noise_level,
+                                            Rng* rng) const {
+  PerturbationSample s;
+  MlpWorkspace ws;
+  for (int i = 0; i < 3; ++i) {
+    s.activity[i] = nets_[i].forward(subnetwork_input(i, goal, s.perturbation), ws);
+    s.noisy_activity[i] = s.activity[i];
+    if (noise_level > 0.0)
+      for (Eigen::Index k = 0; k < s.noisy_activity[i].size(); ++k)
+        s.noisy_activity[i][k] += noise_level * standard_normal(*rng);
+    const Decoded d = banks_[i].decode(s.noisy_activity[i]);
+    s.winner[i] = d.winner;
+    s.perturbation[i] = d.value;
+  }
+  return s;
+}
+
+PerturbationSample PerturbationNetwork::sample(const Eigen::Vector3d& goal, double noise_level,
+                                               Rng& rng) const {
+  if (!std::isfinite(noise_level) || noise_level < 0.0)
+    throw ConfigError("PerturbationNetwork::sample.noise_level",
+                      "must be finite and >= 0, got " + std::to_string(noise_level));
+  return run(goal, noise_level, &rng);
+}
+
+PerturbationSample PerturbationNetwork::best(const Eigen::Vector3d& goal) const {
+  return run(goal, 0.0, nullptr);
+}
+
+std::array<TrainReport, 3> PerturbationNetwork::train(const TrainingBuffer& buffer,
+                                                      const TrainConfig& config, Rng& rng) {
+  validate(config);
+  if (buffer.config().input_size != 3 || buffer.config().target_size != 3)
+    throw ConfigError("TrainingBufferConfig.input_size",
+                      "the perturbation network trains on 3 -> 3 items (goal arm state -> "
+                      "applied perturbation), the buffer holds " +
+                          std::to_string(buffer.config().input_size) + " -> " +
+                          std::to_string(buffer.config().target_size));
+  std::array<TrainReport, 3> reports;
+  std::vector<ScaledItem> items(buffer.size());
+  for (int i = 0; i < 3; ++i) {
+    for (std::size_t k = 0; k < buffer.size(); ++k) {
+      const TrainingItem& raw = buffer[k];
+      const Eigen::Vector3d goal = raw.input;
+      const Eigen::Vector3d applied = raw.target;
+      items[k].input = subnetwork_input(i, goal, applied);
+      items[k].target = banks_[i].encode(applied[i]);
+      items[k].reward = raw.reward;
+    }
+    reports[i] = train_items(nets_[i], items, config, rng);
+  }
+  return reports;
+}
+
+std::string PerturbationNetwork::to_bytes() const {
+  detail::ByteWriter w;
+  w.bytes(kMagic);
+  w.u32(format_version);
+  w.vector(goal_scaling_.min());
+  w.vector(goal_scaling_.max());
+  w.vector(config_.perturbation_min);
+  w.vector(config_.perturbation_max);
+  w.u32(static_cast<std::uint32_t>(config_.bank_size));
+  w.f64(config_.tuning_width);
+  for (const Mlp& net : nets_) {
+    const std::string b = net.to_bytes();
+    w.u64(b.size());
+    w.bytes(b);
+  }
+  return w.finish();
+}
+
+void PerturbationNetwork::from_bytes(std::string_view bytes, const std::string& source) {
+  detail::ByteReader r(bytes, source);
+  const std::uint32_t version = r.begin(kMagic, "graspling perturbation network");
+  if (version != format_version)
+    r.fail("unsupported perturbation network format version " + std::to_string(version) +
+           " (this build reads " + std::to_string(format_version) + ")");
+  const char* names[4] = {"goal_min", "goal_max", "perturbation_min", "perturbation_max"};
+  const Eigen::VectorXd mine[4] = {goal_scaling_.min(), goal_scaling_.max(),
+                                   config_.perturbation_min, config_.perturbation_max};
+  const auto same = [](double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+  };
+  for (int k = 0; k < 4; ++k) {
+    Eigen::VectorXd v(3);
+    r.vector(v, std::string("the range ") + names[k]);
+    for (int i = 0; i < 3; ++i)
+      if (!same(v[i], mine[k][i]))
+        r.fail(std::string("range mismatch: the file was saved with ") + names[k] + "[" +
+               std::to_string(i) + "] = " + std::to_string(v[i]) + ", this network has " +
+               std::to_string(mine[k][i]) + " (its weights would mean something else)");
+  }
+  const std::uint32_t bank_size = r.u32("the bank size");
+  if (bank_size != static_cast<std::uint32_t>(config_.bank_size))
+    r.fail("network shape mismatch: the file has banks of " + std::to_string(bank_size) +
+           " units, this network has " + std::to_string(config_.bank_size));
+  const double width = r.f64("the tuning width");
+  if (!same(width, config_.tuning_width))
+    r.fail("tuning width mismatch: the file was saved with " + std::to_string(width) +
+           " spacings, this network has " + std::to_string(config_.tuning_width));
+  std::array<std::string_view, 3> blobs;
+  for (int i = 0; i < 3; ++i) {
+    const std::string which = "subnetwork N" + std::to_string(i + 1);
+    const std::uint64_t n = r.u64("the size of " + which);
+    blobs[i] = r.bytes(n, which);
+  }
+  r.end();
+  // Load into copies so a failure in N3 leaves N1 and N2 as they were.
+  std::array<Mlp, 3> loaded = nets_;
+  for (int i = 0; i < 3; ++i)
+    loaded[i].from_bytes(blobs[i], source + " (subnetwork N" + std::to_string(i + 1) + ")");
+  nets_ = std::move(loaded);
+}
+
+void PerturbationNetwork::save(const std::filesystem::path& path) const {
+  detail::atomic_write_file(path, to_bytes());
+}
+
+void PerturbationNetwork::load(const std::filesystem::path& path) {
+  from_bytes(detail::read_whole_file(path), path.string());
+}
+
+}  // namespace graspling::learn

@@ -1,0 +1,229 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <iostream>
+
+#include "graspling/learn/format_error.hpp"
+#include "graspling/learn/perturbation_network.hpp"
+#include "graspling/physics/errors.hpp"
+#include "temp_dir.hpp"
+
+using namespace graspling::learn;
+
+namespace {
+
+bool bit_equal(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+}
+
+bool near(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double tol) {
+  return (a - b).cwiseAbs().maxCoeff() < tol;
+}
+
+const Eigen::Vector3d kGoal(0.2, -0.3, 1.2);
+// Two different perturbations, rewarded equally for the same goal state (e.g. approach from
+// the left or from the right).
+const Eigen::Vector3d kModeA(0.30, -0.20, 0.15);
+const Eigen::Vector3d kModeB(-0.30, 0.25, -0.10);
+
+// Items logged one at a time into the 175-item buffer, alternating A and B, training after each.
+PerturbationNetwork train_bimodal(Rng& rng) {
+  PerturbationNetwork net = PerturbationNetwork::create({}, rng);
+  auto buffer = TrainingBuffer::create({});
+  for (int trial = 0; trial < 300; ++trial) {
+    buffer.log(kGoal, trial % 2 ? kModeA : kModeB, 1.0);
+    net.train(buffer, TrainConfig{}, rng);
+  }
+  return net;
+}
+
+}  // namespace
+
+TEST_CASE("the subnetworks run in series on the goal and the earlier choices",
+          "[learn][perturbation]") {
+  Rng rng(1);
+  const PerturbationNetwork net = PerturbationNetwork::create({}, rng);
+  for (int i = 0; i < 3; ++i) {
+    CHECK(net.subnetwork(i).input_size() == 3 + i);
+    CHECK(net.subnetwork(i).output_size() == 21);
+    CHECK(net.subnetwork(i).config().activations.back() == Activation::Sigmoid);
+  }
+  const Eigen::Vector3d pert(0.25, -0.5, 0.0);
+  const Eigen::VectorXd x = net.subnetwork_input(2, kGoal, pert);
+  CHECK(x.size() == 5);
+  CHECK(x[3] == Approx(0.5));   // 0.25 rad of ±0.5 rad
+  CHECK(x[4] == Approx(-1.0));  // -0.5 rad
+  // Each Ni's bank output, and the value it passes on, is what sample() reports.
+  const PerturbationSample s = net.best(kGoal);
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::VectorXd out =
+        net.subnetwork(i).forward(net.subnetwork_input(i, kGoal, s.perturbation));
+    CHECK(bit_equal(out, s.activity[i]));
+    CHECK(s.perturbation[i] == net.bank(i).decode(s.activity[i]).value);
+  }
+}
+
+TEST_CASE("trained on a bimodal reward the perturbation network keeps both modes",
+          "[learn][perturbation]") {
+  Rng rng(1);
+  const PerturbationNetwork net = train_bimodal(rng);
+
+  // Without noise: plain WTA gives one of the two modes, not their mean.
+  const PerturbationSample best = net.best(kGoal);
+  const Eigen::Vector3d mean = 0.5 * (kModeA + kModeB);
+  const bool is_a = near(best.perturbation, kModeA, 0.03);
+  const bool is_b = near(best.perturbation, kModeB, 0.03);
+  std::cout << "bimodal: WTA without noise gives (" << best.perturbation.transpose() << ") = mode "
+            << (is_a   ? "A"
+                : is_b ? "B"
+                       : "none")
+            << "; N1 bank peaks " << best.activity[0][net.bank(0).decode(best.activity[0]).winner]
+            << "\n";
+  REQUIRE((is_a || is_b));
+  REQUIRE((best.perturbation - mean).norm() > 0.2);
+  // N1's bank holds both bumps, of nearly equal height.
+  const auto& n1 = best.activity[0];
+  const int ia = 16, ib = 4;  // units preferring +0.30 and -0.30 rad
+  CHECK(n1[ia] > 0.35);
+  CHECK(n1[ib] > 0.35);
+  CHECK(std::abs(n1[ia] - n1[ib]) < 0.1);
+  CHECK(n1[10] < 0.1);  // nothing at the mean
+
+  // With noise: both modes appear, and the later dimensions follow N1's choice (no A/B mixtures).
+  for (double noise : {0.05, 0.1, 0.2}) {
+    Rng sampler(7);
+    int a = 0, b = 0, other = 0;
+    const int n = 1000;
+    for (int k = 0; k < n; ++k) {
+      const Eigen::Vector3d p = net.sample(kGoal, noise, sampler).perturbation;
+      if (near(p, kModeA, 0.1))
+        ++a;
+      else if (near(p, kModeB, 0.1))
+        ++b;
+      else
+        ++other;
+    }
+    std::cout << "bimodal: noise " << noise << ": mode A " << a << ", mode B " << b
+              << ", elsewhere " << other << " of " << n << " samples\n";
+    REQUIRE(a > n / 4);
+    REQUIRE(b > n / 4);
+    REQUIRE(other < n / 10);
+  }
+}
+
+TEST_CASE("large exploration noise samples the whole perturbation range", "[learn][perturbation]") {
+  Rng rng(2);
+  const PerturbationNetwork net = PerturbationNetwork::create({}, rng);
+  Rng sampler(3);
+  std::array<std::array<int, 5>, 3> bins{};
+  for (int k = 0; k < 2000; ++k) {
+    const Eigen::Vector3d p = net.sample(kGoal, 0.5, sampler).perturbation;
+    for (int i = 0; i < 3; ++i) {
+      REQUIRE(std::abs(p[i]) <= 0.5);
+      ++bins[i][std::min(4, static_cast<int>((p[i] + 0.5) / 0.2))];
+    }
+  }
+  for (const auto& dim : bins)
+    for (int count : dim) CHECK(count > 200);  // every fifth of the range, ~400 expected
+}
+
+TEST_CASE("sampling and training are deterministic under the seed",
+          "[learn][perturbation][determinism]") {
+  Rng a(5), b(5);
+  const PerturbationNetwork na = train_bimodal(a);
+  const PerturbationNetwork nb = train_bimodal(b);
+  for (int i = 0; i < 3; ++i) REQUIRE(na.subnetwork(i).identical_to(nb.subnetwork(i)));
+  Rng sa(9), sb(9);
+  for (int k = 0; k < 20; ++k) {
+    const auto x = na.sample(kGoal, 0.1, sa);
+    const auto y = nb.sample(kGoal, 0.1, sb);
+    REQUIRE(std::memcmp(x.perturbation.data(), y.perturbation.data(), sizeof(double) * 3) == 0);
+  }
+  Rng none(4);
+  na.sample(kGoal, 0.0, none);
+  REQUIRE(none == Rng(4));  // no draws without noise
+}
+
+TEST_CASE("perturbation network save and load give bit-identical samples",
+          "[learn][perturbation][checkpoint]") {
+  test::TempDir dir;
+  Rng rng(6);
+  PerturbationNetwork net = PerturbationNetwork::create({}, rng);
+  auto buffer = TrainingBuffer::create({});
+  for (int k = 0; k < 40; ++k) buffer.log(kGoal, k % 2 ? kModeA : kModeB, 0.5 + 0.01 * k);
+  net.train(buffer, TrainConfig{}, rng);
+  net.save(dir / "pert.bin");
+  REQUIRE(test::count_entries(dir.path()) == 1);
+
+  Rng other(60);
+  PerturbationNetwork loaded = PerturbationNetwork::create({}, other);
+  loaded.load(dir / "pert.bin");
+  Rng s1(1), s2(1);
+  for (int k = 0; k < 20; ++k) {
+    const auto x = net.sample(kGoal, 0.2, s1);
+    const auto y = loaded.sample(kGoal, 0.2, s2);
+    for (int i = 0; i < 3; ++i) REQUIRE(bit_equal(x.activity[i], y.activity[i]));
+    REQUIRE(std::memcmp(x.perturbation.data(), y.perturbation.data(), sizeof(double) * 3) == 0);
+  }
+
+  SECTION("another bank size is refused") {
+    PerturbationNetworkConfig c;
+    c.bank_size = 15;
+    PerturbationNetwork small = PerturbationNetwork::create(c, other);
+    REQUIRE_THROWS_WITH(small.load(dir / "pert.bin"),
+                        Catch::Contains("pert.bin") && Catch::Contains("shape mismatch"));
+  }
+  SECTION("another hidden size is refused, naming the subnetwork") {
+    PerturbationNetworkConfig c;
+    c.hidden_layers = {10};
+    PerturbationNetwork small = PerturbationNetwork::create(c, other);
+    REQUIRE_THROWS_WITH(small.load(dir / "pert.bin"),
+                        Catch::Contains("N1") && Catch::Contains("shape mismatch"));
+  }
+  SECTION("a truncated file is refused and changes nothing") {
+    const std::string bytes = net.to_bytes();
+    std::ofstream(dir / "cut.bin", std::ios::binary) << bytes.substr(0, bytes.size() * 2 / 3);
+    PerturbationNetwork fresh = PerturbationNetwork::create({}, other);
+    const PerturbationNetwork before = fresh;
+    REQUIRE_THROWS_WITH(fresh.load(dir / "cut.bin"),
+                        Catch::Contains("cut.bin") && Catch::Contains("truncated"));
+    for (int i = 0; i < 3; ++i) REQUIRE(fresh.subnetwork(i).identical_to(before.subnetwork(i)));
+  }
+}
+
+TEST_CASE("bad perturbation network configs are refused naming the field",
+          "[learn][perturbation][config]") {
+  const auto field_of = [](const PerturbationNetworkConfig& c) -> std::string {
+    Rng rng(1);
+    try {
+      PerturbationNetwork::create(c, rng);
+    } catch (const graspling::ConfigError& e) {
+      return e.field();
+    }
+    return "<no ConfigError>";
+  };
+  PerturbationNetworkConfig c;
+  c.bank_size = 2;
+  CHECK(field_of(c) == "PerturbationNetworkConfig.bank_size");
+  c = {};
+  c.tuning_width = 0.0;
+  CHECK(field_of(c) == "PerturbationNetworkConfig.tuning_width");
+  c = {};
+  c.perturbation_min[2] = 0.5;
+  CHECK(field_of(c) == "PerturbationNetworkConfig.perturbation_max");
+  c = {};
+  c.goal_max[0] = c.goal_min[0];
+  CHECK(field_of(c) == "PerturbationNetworkConfig.goal_max");
+  c = {};
+  c.hidden_layers = {0};
+  CHECK(field_of(c) == "PerturbationNetworkConfig.hidden_layers");
+
+  Rng rng(1);
+  const PerturbationNetwork net = PerturbationNetwork::create({}, rng);
+  REQUIRE_THROWS_AS(net.sample(kGoal, -0.1, rng), graspling::ConfigError);
+  REQUIRE_THROWS_AS(net.sample(kGoal, NAN, rng), graspling::ConfigError);
+}
