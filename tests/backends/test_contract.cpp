@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <set>
 
 #include "graspling/backends.hpp"
@@ -466,8 +467,9 @@ TEST_CASE("a backend loads as a run-time plugin", "[backend][contract]") {
   BodyId b = w->add_body(d);
   step_n(*w, 100);
   CHECK(position(*w, b).z() < -0.04);  // it falls under gravity
-  // The search path finds the same plugins; already registered names are not added twice.
-  CHECK(fresh.load_plugins(GRASPLING_TEST_PLUGIN_DIR).size() + 1 >= 1);
-  CHECK(fresh.names().size() ==
-        std::set<std::string>(fresh.names().begin(), fresh.names().end()).size());
+  // The search path finds the plugins; a name already registered is not loaded twice.
+  auto more = fresh.load_plugins(GRASPLING_TEST_PLUGIN_DIR);
+  CHECK(std::find(more.begin(), more.end(), backend) == more.end());
+  const auto names = fresh.names();
+  CHECK(std::set<std::string>(names.begin(), names.end()).size() == names.size());
 }
