@@ -13,11 +13,11 @@ std::array<PidGains, kDofs> ArmControllerConfig::default_gains() {
   // Starting values from the joints' effective inertia at the rest pose (docs/control.md):
   // about critical damping, natural frequency 8-60 rad/s, integral to cancel gravity.
   std::array<PidGains, kDofs> g;
-  g[0] = {40.0, 40.0, 6.0, 0.5};  // shoulder yaw
-  g[1] = {60.0, 80.0, 8.0, 0.5};  // shoulder pitch
-  g[2] = {30.0, 40.0, 3.0, 0.5};  // elbow
-  g[3] = {1.0, 2.0, 0.03, 0.5};   // forearm twist
-  g[4] = {0.1, 0.5, 0.003, 0.5};  // every digit joint
+  g[0] = {40.0, 60.0, 2.0, 0.15};    // shoulder yaw
+  g[1] = {60.0, 80.0, 8.0, 0.15};    // shoulder pitch
+  g[2] = {30.0, 40.0, 3.0, 0.15};    // elbow
+  g[3] = {1.0, 2.0, 0.03, 0.15};     // forearm twist
+  g[4] = {0.05, 0.3, 0.0008, 0.15};  // every digit joint
   return g;
 }
 

@@ -32,6 +32,8 @@ ReachResult run_reach(World& world, const body::HandArm& arm, ArmController& con
   const body::MotorState start = arm.motor_state(js);
   const auto& goals = controller.joint_goals();
   const auto& joints = arm.joints();
+  const auto& links = arm.model().links();
+  const auto& jl = arm.model().jointed_links();
   const std::uint64_t max_steps = std::uint64_t(std::ceil(options.timeout / dt));
   const std::uint64_t hold_steps = std::uint64_t(std::ceil(options.hold_time / dt));
   std::uint64_t inside_since = 0;
@@ -53,12 +55,25 @@ ReachResult run_reach(World& world, const body::HandArm& arm, ArmController& con
       if (std::abs(dir) > 1e-9)
         r.overshoot[k] = std::max(r.overshoot[k], (q[k] - goal[k]) * (dir > 0 ? 1 : -1));
     }
+    // Settled: every arm joint, and the closure (the mean over the digit joints, which
+    // jitter individually against each other), within tolerance and nearly at rest.
     bool ok = true;
+    double closure_err = 0, closure_rate = 0;
+    int digit_joints = 0;
     for (std::size_t j = 0; j < joints.size() && ok; ++j) {
       const auto slot = joints[j].index;
-      ok = std::abs(goals[j] - js.angle[slot]) < options.tolerance &&
-           std::abs(js.velocity[slot]) < options.velocity_tolerance;
+      const double e = goals[j] - js.angle[slot], v = js.velocity[slot];
+      if (links[jl[j]].dof == int(body::Dof::closure)) {
+        closure_err += e;
+        closure_rate += v;
+        ++digit_joints;
+      } else {
+        ok = std::abs(e) < options.tolerance && std::abs(v) < options.velocity_tolerance;
+      }
     }
+    if (ok && digit_joints)
+      ok = std::abs(closure_err / digit_joints) < options.tolerance &&
+           std::abs(closure_rate / digit_joints) < options.velocity_tolerance;
     if (ok && !inside) inside_since = step + 1;
     inside = ok;
     if (inside && step + 1 - inside_since >= hold_steps) {
