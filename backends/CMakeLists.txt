@@ -44,7 +44,7 @@ if(GRASPLING_WITH_BULLET)
   if(PkgConfig_FOUND)
     # Double precision, deliberately: the pad cubes are millimetre-sized and a resting
     # cylinder rolls off its support in single precision (ENGINE_NOTES.md #3).
-    pkg_check_modules(GRASPLING_BULLET IMPORTED_TARGET bullet-float64)
+    pkg_check_modules(GRASPLING_BULLET IMPORTED_TARGET GLOBAL bullet-float64)
   endif()
   if(GRASPLING_BULLET_FOUND)
     graspling_add_backend(bullet bullet-float64)
@@ -61,7 +61,7 @@ endif()
 
 if(GRASPLING_WITH_ODE)
   if(PkgConfig_FOUND)
-    pkg_check_modules(GRASPLING_ODE IMPORTED_TARGET ode)
+    pkg_check_modules(GRASPLING_ODE IMPORTED_TARGET GLOBAL ode)
   endif()
   if(GRASPLING_ODE_FOUND)
     graspling_add_backend(ode ode)
