@@ -14,7 +14,7 @@ if(TARGET graspling_ode)
   list(APPEND GRASPLING_TEST_BACKEND_NAMES ode)
 endif()
 
-function(graspling_add_test_folder name dir)
+function(graspling_add_test_folder name dir per_backend)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*.cpp)
   if(NOT sources)
     return()
@@ -25,9 +25,13 @@ function(graspling_add_test_folder name dir)
   target_compile_definitions(tests_${name} PRIVATE
     GRASPLING_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"
     GRASPLING_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
-  # Tests that do not depend on a backend run once; those tagged [backend] once per backend.
+  # Tests that do not depend on a backend run once; in tests/backends, those tagged
+  # [backend] run once per backend.
   add_test(NAME ${name} COMMAND tests_${name} "~[backend]")
   set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 4)
+  if(NOT per_backend)
+    return()
+  endif()
   foreach(b ${GRASPLING_TEST_BACKEND_NAMES})
     add_test(NAME ${name}.${b} COMMAND tests_${name} "[backend]")
     set_tests_properties(${name}.${b} PROPERTIES ENVIRONMENT "GRASPLING_TEST_BACKENDS=${b}")
@@ -38,10 +42,10 @@ file(GLOB areas LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/core
      ${CMAKE_CURRENT_SOURCE_DIR}/core/*)
 foreach(area ${areas})
   if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/core/${area})
-    graspling_add_test_folder(${area} ${CMAKE_CURRENT_SOURCE_DIR}/core/${area})
+    graspling_add_test_folder(${area} ${CMAKE_CURRENT_SOURCE_DIR}/core/${area} OFF)
   endif()
 endforeach()
-graspling_add_test_folder(backends ${CMAKE_CURRENT_SOURCE_DIR}/backends)
+graspling_add_test_folder(backends ${CMAKE_CURRENT_SOURCE_DIR}/backends ON)
 
 # The consumer test: a tiny outside project finds the installed package with find_package.
 add_test(NAME install_consumer
