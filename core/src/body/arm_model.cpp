@@ -1,6 +1,7 @@
 #include "graspling/body/arm_model.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "graspling/physics/errors.hpp"
 
@@ -17,6 +18,15 @@ const Quat kZtoX = axis_angle(Vec3::UnitY(), M_PI / 2);
 
 Pose frame(const Vec3& p, const Quat& q) {
   return {p, q};
+}
+
+// rad beyond each end of a digit joint's driven range before its hard stop.
+constexpr double kDigitStopMargin = 0.1;
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
 }
 }  // namespace
 
@@ -100,7 +110,9 @@ ArmModel ArmModel::create(const ArmSpec& spec) {
       ph_link.joint_in_child = frame({-pl / 2, 0, 0}, curl);
       ph_link.dof = int(Dof::closure);
       ph_link.coupling = g.max_flexion;
-      ph_link.limits = {0.0, g.max_flexion};
+      // The stops sit a little outside the closure's range, so that an open (0) or fully
+      // closed (1) goal is reached without pressing a digit into its stop.
+      ph_link.limits = {-kDigitStopMargin, g.max_flexion + kDigitStopMargin};
       ph_link.digit = int(d);
       ph_link.phalanx = k;
       L.push_back(ph_link);
@@ -141,8 +153,8 @@ void ArmModel::check_in_range(const MotorState& q, const char* what) const {
     const Range& r = spec_.ranges[k];
     if (!std::isfinite(q[k]) || !r.contains(q[k]))
       throw ConfigError(std::string(what) + "[" + std::to_string(k) + "] (" + dof_name(k) + ")",
-                        "must be in [" + std::to_string(r.lower) + ", " + std::to_string(r.upper) +
-                            "]" + (k < 4 ? " rad" : "") + ", got " + std::to_string(q[k]));
+                        "must be in [" + num(r.lower) + ", " + num(r.upper) + "]" +
+                            (k < 4 ? " rad" : "") + ", got " + num(q[k]));
   }
 }
 
