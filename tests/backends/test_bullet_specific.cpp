@@ -12,60 +12,17 @@
 #include "graspling/backends.hpp"
 #include "graspling/physics/convex_hull.hpp"
 #include "graspling/physics/errors.hpp"
+#include "support/scenes.hpp"
 
 using namespace graspling;
 using namespace graspling::physics;
+using namespace graspling::test;
 
 namespace {
-
-constexpr double kG = 9.81;
 
 std::unique_ptr<World> bullet_world(const WorldConfig& cfg = {}) {
   if (!default_registry().has("bullet")) return nullptr;
   return default_registry().create("bullet", cfg);
-}
-
-BodyId add_ground(World& w, double friction = 0.5, double restitution = 0.0) {
-  BodyDesc d;
-  d.name = "ground";
-  d.shape = Box{{2.0, 2.0, 0.1}};
-  d.motion = MotionType::fixed;
-  d.pose.position = {0, 0, -0.1};
-  d.friction = friction;
-  d.restitution = restitution;
-  return w.add_body(d);
-}
-
-BodyStates states(const World& w) {
-  BodyStates s;
-  w.read_body_states(s);
-  return s;
-}
-
-void step_n(World& w, int n) {
-  for (int i = 0; i < n; ++i) REQUIRE(w.step().ok());
-}
-
-/// Displacement (m) after 1 s of a box on a static slope of `angle` rad.
-double slide_on_slope(double angle, double slope_friction, double box_friction) {
-  auto w = bullet_world();
-  const Quat tilt = axis_angle(Vec3::UnitY(), -angle);
-  BodyDesc slope;
-  slope.shape = Box{{1.0, 0.5, 0.05}};
-  slope.motion = MotionType::fixed;
-  slope.pose.orientation = tilt;
-  slope.pose.position = tilt * Vec3(0, 0, -0.05);
-  slope.friction = slope_friction;
-  w->add_body(slope);
-  BodyDesc box;
-  box.shape = Box{{0.05, 0.05, 0.05}};
-  box.mass = 1.0;
-  box.pose.orientation = tilt;
-  box.pose.position = tilt * Vec3(0, 0, 0.05);
-  box.friction = box_friction;
-  BodyId id = w->add_body(box);
-  step_n(*w, 1000);
-  return (states(*w).position_of(id.index) - box.pose.position).norm();
 }
 
 }  // namespace
@@ -137,8 +94,8 @@ TEST_CASE("bullet: pair friction is sqrt(fa fb), restitution max(ra, rb)", "[bul
   // sqrt(0.25 * 1.0) = 0.5: the onset is atan(0.5) = 26.57 deg (with the product, 0.25, it
   // would be 14 deg).
   const double onset = std::atan(0.5);
-  CHECK(slide_on_slope(onset - 2 * M_PI / 180, 0.25, 1.0) < 0.001);
-  CHECK(slide_on_slope(onset + 2 * M_PI / 180, 0.25, 1.0) > 0.05);
+  CHECK(slide_on_slope("bullet", onset - 2 * M_PI / 180, 0.25, 1.0) < 0.001);
+  CHECK(slide_on_slope("bullet", onset + 2 * M_PI / 180, 0.25, 1.0) > 0.05);
 
   auto w = bullet_world();
   add_ground(*w, 0.5, 0.0);

@@ -3,71 +3,20 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
 #include <set>
 
 #include "graspling/backends.hpp"
 #include "graspling/physics/errors.hpp"
 #include "graspling/physics/plugin.hpp"
 #include "support/backends.hpp"
+#include "support/scenes.hpp"
 
 using namespace graspling;
 using namespace graspling::physics;
-
-namespace {
-
-constexpr double kG = 9.81;
-
-BodyId add_ground(World& w, double friction = 0.5) {
-  BodyDesc d;
-  d.name = "ground";
-  d.shape = Box{{2.0, 2.0, 0.1}};
-  d.motion = MotionType::fixed;
-  d.pose.position = {0, 0, -0.1};  // top face at z = 0
-  d.friction = friction;
-  return w.add_body(d);
-}
-
-BodyId add_box(World& w, const Vec3& half, double mass, const Pose& pose, double friction = 0.5) {
-  BodyDesc d;
-  d.name = "box";
-  d.shape = Box{half};
-  d.mass = mass;
-  d.pose = pose;
-  d.friction = friction;
-  return w.add_body(d);
-}
-
-Vec3 position(const World& w, BodyId id) {
-  BodyStates s;
-  w.read_body_states(s);
-  return s.position_of(id.index);
-}
-
-Vec3 velocity(const World& w, BodyId id) {
-  BodyStates s;
-  w.read_body_states(s);
-  return s.linear_velocity_of(id.index);
-}
-
-/// Net contact force (N, world frame) that every other body exerts on `body`.
-Vec3 contact_force_on(const std::vector<Contact>& contacts, BodyId body) {
-  Vec3 f = Vec3::Zero();
-  for (const auto& c : contacts) {
-    Vec3 on_a = c.normal * c.normal_force + c.friction_force;
-    if (c.body_a == body) f += on_a;
-    if (c.body_b == body) f -= on_a;
-  }
-  return f;
-}
-
-void step_n(World& w, int n) {
-  for (int i = 0; i < n; ++i) REQUIRE(w.step().ok());
-}
-
-}  // namespace
+using namespace graspling::test;
 
 TEST_CASE("free fall follows the analytic parabola", "[backend][contract]") {
   const std::string backend = GENERATE(from_range(test::backends_under_test()));
@@ -207,17 +156,6 @@ TEST_CASE("a hinge driven into its limit is held there", "[backend][contract]") 
   }
 }
 
-namespace {
-/// Period (s) of x(t) from its upward zero crossings, linearly interpolated.
-double period_of(const std::vector<double>& x, double dt) {
-  std::vector<double> crossings;
-  for (std::size_t i = 1; i < x.size(); ++i)
-    if (x[i - 1] < 0 && x[i] >= 0) crossings.push_back((i - 1 + x[i - 1] / (x[i - 1] - x[i])) * dt);
-  if (crossings.size() < 2) return 0;
-  return (crossings.back() - crossings.front()) / double(crossings.size() - 1);
-}
-}  // namespace
-
 TEST_CASE("a mass on a spring oscillates with period 2 pi sqrt(m/k)", "[backend][contract]") {
   const std::string backend = GENERATE(from_range(test::backends_under_test()));
   INFO("backend " << backend);
@@ -300,41 +238,18 @@ TEST_CASE("spring damping acts per axis", "[backend][contract]") {
   CHECK(peak > 0.008);
 }
 
-namespace {
-/// Displacement (m) of a box on a static slope of `angle` rad after `seconds`; mu = 0.5.
-double slide_on_slope(const std::string& backend, double angle, double seconds) {
-  auto w = default_registry().create(backend, {});
-  const Quat tilt = axis_angle(Vec3::UnitY(), -angle);  // the surface rises towards +x
-  BodyDesc slope;
-  slope.shape = Box{{1.0, 0.5, 0.05}};
-  slope.motion = MotionType::fixed;
-  slope.pose.orientation = tilt;
-  slope.pose.position = tilt * Vec3(0, 0, -0.05);  // top face through the origin
-  slope.friction = 0.5;
-  w->add_body(slope);
-  Pose p;
-  p.orientation = tilt;
-  p.position = tilt * Vec3(0, 0, 0.05);
-  BodyId box = add_box(*w, {0.05, 0.05, 0.05}, 1.0, p, 0.5);
-  const Vec3 start = p.position;
-  const int n = int(seconds / w->config().time_step);
-  step_n(*w, n);
-  return (position(*w, box) - start).norm();
-}
-}  // namespace
-
 TEST_CASE("a box on a slope sticks below atan(mu) and slides above", "[backend][contract]") {
   const std::string backend = GENERATE(from_range(test::backends_under_test()));
   INFO("backend " << backend);
   const double mu = 0.5;               // sqrt(0.5 * 0.5): the pair's coefficient
   const double onset = std::atan(mu);  // 26.6 degrees
   // Tolerance: 5 degrees below onset, the box creeps less than 2 mm in 1 s.
-  CHECK(slide_on_slope(backend, onset - 5 * M_PI / 180, 1.0) < 0.002);
+  CHECK(slide_on_slope(backend, onset - 5 * M_PI / 180, 0.5, 0.5) < 0.002);
   // 5 degrees above onset it slides with a = g (sin - mu cos); after 1 s the distance is
   // within 15% of a/2 (friction-pyramid and solver effects).
   const double angle = onset + 5 * M_PI / 180;
   const double a = kG * (std::sin(angle) - mu * std::cos(angle));
-  CHECK(slide_on_slope(backend, angle, 1.0) == Approx(0.5 * a).epsilon(0.15));
+  CHECK(slide_on_slope(backend, angle, 0.5, 0.5) == Approx(0.5 * a).epsilon(0.15));
 }
 
 TEST_CASE("the tangential velocity of a sliding box is its actual velocity",

@@ -11,45 +11,17 @@
 #include "graspling/backends.hpp"
 #include "graspling/physics/convex_hull.hpp"
 #include "graspling/physics/errors.hpp"
+#include "support/scenes.hpp"
 
 using namespace graspling;
 using namespace graspling::physics;
+using namespace graspling::test;
 
 namespace {
-
-constexpr double kG = 9.81;
 
 std::unique_ptr<World> ode_world(const WorldConfig& cfg = {}) {
   if (!default_registry().has("ode")) return nullptr;
   return default_registry().create("ode", cfg);
-}
-
-BodyId add_ground(World& w, double friction = 0.5) {
-  BodyDesc d;
-  d.name = "ground";
-  d.shape = Box{{2.0, 2.0, 0.1}};
-  d.motion = MotionType::fixed;
-  d.pose.position = {0, 0, -0.1};
-  d.friction = friction;
-  return w.add_body(d);
-}
-
-BodyStates states(const World& w) {
-  BodyStates s;
-  w.read_body_states(s);
-  return s;
-}
-
-void step_n(World& w, int n) {
-  for (int i = 0; i < n; ++i) REQUIRE(w.step().ok());
-}
-
-double period_of(const std::vector<double>& x, double dt) {
-  std::vector<double> crossings;
-  for (std::size_t i = 1; i < x.size(); ++i)
-    if (x[i - 1] < 0 && x[i] >= 0) crossings.push_back((i - 1 + x[i - 1] / (x[i - 1] - x[i])) * dt);
-  if (crossings.size() < 2) return 0;
-  return (crossings.back() - crossings.front()) / double(crossings.size() - 1);
 }
 
 }  // namespace
