@@ -388,3 +388,25 @@ TEST_CASE("a backend loads as a run-time plugin", "[backend][contract]") {
   const auto names = fresh.names();
   CHECK(std::set<std::string>(names.begin(), names.end()).size() == names.size());
 }
+
+TEST_CASE("velocity damping is a rate per second: v = v0 exp(-rate t)", "[backend][contract]") {
+  const std::string backend = GENERATE(from_range(test::backends_under_test()));
+  INFO("backend " << backend);
+  WorldConfig cfg;
+  cfg.gravity = Vec3::Zero();
+  auto w = default_registry().create(backend, cfg);
+  BodyDesc d;
+  d.shape = Sphere{0.05};
+  d.mass = 1.0;
+  d.linear_velocity = {1.0, 0, 0};
+  d.angular_velocity = {0, 0, 2.0};
+  d.linear_damping = 2.0;
+  d.angular_damping = 1.0;
+  BodyId b = w->add_body(d);
+  step_n(*w, 500);
+  BodyStates s;
+  w->read_body_states(s);
+  // Tolerance: 1% of the analytic value after 0.5 s.
+  CHECK(s.linear_velocity_of(b.index).x() == Approx(std::exp(-2.0 * 0.5)).epsilon(0.01));
+  CHECK(s.angular_velocity_of(b.index).z() == Approx(2.0 * std::exp(-1.0 * 0.5)).epsilon(0.01));
+}

@@ -33,7 +33,8 @@ struct BodyDesc {
   /// Collision filtering: two bodies collide when (a.group & b.mask) and (b.group & a.mask).
   std::uint32_t collision_group = 1;
   std::uint32_t collision_mask = 0xffffffffu;
-  /// Linear and angular velocity damping per second (0 = none), applied by the engine.
+  /// Velocity damping rates (1/s, 0 = none), applied by the engine: free velocity decays
+  /// as exp(-rate t).
   double linear_damping = 0.0;
   double angular_damping = 0.0;
 };
@@ -48,10 +49,8 @@ struct HingeDesc {
   Pose frame_in_parent;
   Pose frame_in_child;
   bool limited = false;
-  double lower = 0.0;  ///< rad
-  double upper = 0.0;  ///< rad
-  /// Viscous friction in the joint (N m s/rad), applied by the core with the torques.
-  double damping = 0.0;
+  double lower = 0.0;              ///< rad
+  double upper = 0.0;              ///< rad
   bool collide_connected = false;  ///< whether parent and child may collide with each other
 };
 
