@@ -1,0 +1,85 @@
+#pragma once
+/// Targets: the objects presented to the hand. The default is the paper's horizontally
+/// oriented cylinder (its axis along the body's x, which the presenter keeps horizontal);
+/// any closed mesh file can be a target too. Units: metres, kilograms.
+
+#include <filesystem>
+#include <string>
+
+#include "graspling/physics/convex_hull.hpp"
+#include "graspling/physics/descriptions.hpp"
+
+namespace graspling::scene {
+
+/// The default target: a solid cylinder along the body's local x axis.
+struct CylinderTargetSpec {
+  double radius = 0.03;  ///< m
+  double length = 0.12;  ///< m, end to end
+  double mass = 0.1;     ///< kg
+};
+
+/// A target read from a mesh file; it collides as the convex hull of its vertices.
+struct MeshTargetSpec {
+  std::filesystem::path path;  ///< any format assimp reads (OBJ, STL, PLY, glTF, ...)
+  double scale = 1.0;          ///< m per file unit (0.001 for a file in millimetres)
+  double density = 500.0;      ///< kg/m^3; mass = density x the mesh's enclosed volume
+};
+
+enum class TargetKind { cylinder, mesh };
+
+/// The immutable description of a target. `TargetSpec{}` is the paper's cylinder.
+struct TargetSpec {
+  TargetKind kind = TargetKind::cylinder;
+  CylinderTargetSpec cylinder;
+  MeshTargetSpec mesh;
+  double friction = 1.0;       ///< Coulomb coefficient (the hand's is 1.0 too)
+  double restitution = 0.0;    ///< 0 = plastic
+  int cylinder_segments = 48;  ///< facets around the cylinder in the surface the retina sees
+  std::string name = "target";
+};
+
+/// Checks every field; throws ConfigError naming it (e.g. "TargetSpec.cylinder.radius").
+void validate(const TargetSpec& spec);
+
+/// A created target: its collision shape and mass, and its surface for the retina, all in
+/// the body frame (origin at the centre of mass of the collision shape).
+class Target {
+ public:
+  /// Validates the spec and builds the shape; a bad mesh file throws MeshError.
+  static Target create(const TargetSpec& spec = {});
+  /// The paper's cylinder with the given dimensions (m, kg).
+  static Target cylinder(double radius, double length, double mass);
+  /// A mesh target read from `path` (scale m per unit, density kg/m^3).
+  static Target from_mesh(const std::filesystem::path& path, double scale = 1.0,
+                          double density = 500.0);
+
+  const TargetSpec& spec() const { return spec_; }
+  const physics::Shape& shape() const { return shape_; }
+  double mass() const { return mass_; }      ///< kg
+  double volume() const { return volume_; }  ///< m^3 of the solid the mass came from
+  /// Inertia about the centre of mass, body frame (kg m^2), as the world computes it.
+  const physics::Mat3& inertia() const { return inertia_; }
+  /// The closed surface in the body frame (m): the tessellated cylinder, or the mesh as loaded.
+  const physics::TriangleMesh& surface() const { return surface_; }
+  /// Where the file's origin lies in the body frame (m); zero for the cylinder.
+  const physics::Vec3& file_origin() const { return file_origin_; }
+  /// Largest distance (m) of a surface point from the body origin.
+  double bounding_radius() const { return bounding_radius_; }
+  /// A dynamic body of this target at `pose` (the body origin at the centre of mass).
+  physics::BodyDesc body_desc(const physics::Pose& pose) const;
+
+ private:
+  TargetSpec spec_;
+  physics::Shape shape_;
+  double mass_ = 0;
+  double volume_ = 0;
+  physics::Mat3 inertia_ = physics::Mat3::Zero();
+  physics::TriangleMesh surface_;
+  physics::Vec3 file_origin_ = physics::Vec3::Zero();
+  double bounding_radius_ = 0;
+};
+
+/// A closed triangulated cylinder along x (m), `segments` facets around, outward wound.
+physics::TriangleMesh tessellate_cylinder(double radius, double length, int segments);
+
+}  // namespace graspling::scene

@@ -1,0 +1,121 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "graspling/scene/mesh.hpp"
+#include "graspling/scene/target.hpp"
+
+using namespace graspling;
+using namespace graspling::scene;
+
+namespace {
+std::filesystem::path meshes() {
+  // GRASPLING_TEST_DATA_DIR is <repo>/tests/data; the meshes ship in <repo>/data/meshes.
+  return std::filesystem::path(GRASPLING_TEST_DATA_DIR).parent_path().parent_path() / "data" /
+         "meshes";
+}
+std::filesystem::path temp_file(const std::string& name, const std::string& text) {
+  auto p = std::filesystem::temp_directory_path() / ("graspling_test_" + name);
+  std::ofstream(p) << text;
+  return p;
+}
+// The message of the MeshError that `f` throws.
+template <class F>
+std::string mesh_error(F&& f) {
+  try {
+    f();
+  } catch (const MeshError& e) {
+    return e.what();
+  }
+  return "no MeshError";
+}
+}  // namespace
+
+TEST_CASE("each shipped mesh loads closed, in metres, with its analytic volume", "[scene][mesh]") {
+  struct Case {
+    const char* file;
+    double scale;
+    double volume;  // m^3
+  };
+  const double hex = 3 * std::sqrt(3.0) / 2 * 0.025 * 0.025 * 0.05;
+  const Case cases[] = {{"box.obj", 1.0, 0.06 * 0.04 * 0.03},
+                        {"hex_prism.stl", 0.001, hex},
+                        {"wedge.gltf", 1.0, 0.5 * 0.06 * 0.04 * 0.03},
+                        {"icosphere.ply", 1.0, 0}};
+  for (const auto& c : cases) {
+    INFO(c.file);
+    const physics::TriangleMesh m = load_mesh(meshes() / c.file, c.scale);
+    CHECK(closed_mesh_problem(m).empty());
+    const double v = signed_volume(m);
+    if (c.volume > 0) CHECK(v == Approx(c.volume).epsilon(1e-5));
+    // The icosphere (one subdivision, radius 3 cm) lies between its inscribed and
+    // circumscribed spheres' volumes.
+    if (c.volume == 0) {
+      CHECK(v < 4.0 / 3.0 * M_PI * std::pow(0.03, 3));
+      CHECK(v > 4.0 / 3.0 * M_PI * std::pow(0.03 * 0.93, 3));
+      CHECK(m.vertices.size() == 42);
+      CHECK(m.triangles.size() == 80);
+    }
+  }
+  // STL stores every triangle's corners separately; welding must share them (8 box corners
+  // of a hexagonal prism: 12 vertices).
+  CHECK(load_mesh(meshes() / "hex_prism.stl", 0.001).vertices.size() == 12);
+}
+
+TEST_CASE("a mesh target: hull shape centred, mass from density x volume", "[scene][mesh]") {
+  const Target t = Target::from_mesh(meshes() / "box.obj", 1.0, 500.0);
+  CHECK(t.mass() == Approx(500.0 * 7.2e-5));
+  const auto& hull = std::get<physics::ConvexHull>(t.shape());
+  physics::Vec3 mean = physics::Vec3::Zero();
+  for (const auto& p : hull.points) mean += p;
+  CHECK((mean / double(hull.points.size())).norm() < 1e-12);
+  CHECK(t.bounding_radius() == Approx(std::sqrt(0.03 * 0.03 + 0.02 * 0.02 + 0.015 * 0.015)));
+  // The wedge's centroid is not its file origin: its triangle's centroid is at y = -0.02/3,
+  // so the file origin sits at +0.02/3 in the body frame (glTF stores floats).
+  const Target w = Target::from_mesh(meshes() / "wedge.gltf");
+  CHECK(w.file_origin().y() == Approx(0.02 / 3).margin(1e-7));
+}
+
+TEST_CASE("bad mesh files give a MeshError naming the file and the problem", "[scene][mesh]") {
+  const auto open = meshes() / "open_box.obj";
+  std::string msg = mesh_error([&] { load_mesh(open); });
+  CHECK_THAT(msg, Catch::Contains("open_box.obj") && Catch::Contains("not closed") &&
+                      Catch::Contains("MeshSpec.path"));
+  msg = mesh_error([&] { load_mesh(meshes() / "no_such_mesh.obj"); });
+  CHECK_THAT(msg, Catch::Contains("no_such_mesh.obj") && Catch::Contains("no such file"));
+  const auto empty = temp_file("empty.obj", "# nothing here\n");
+  msg = mesh_error([&] { load_mesh(empty); });
+  CHECK_THAT(msg, Catch::Contains("empty.obj"));
+  CHECK((msg.find("no triangles") != std::string::npos ||
+         msg.find("does not load") != std::string::npos));
+  const auto junk = temp_file("junk.stl", "solid junk\n this is not an stl file\n");
+  msg = mesh_error([&] { load_mesh(junk); });
+  CHECK_THAT(msg, Catch::Contains("junk.stl"));
+  // MeshError is a ConfigError, so callers catching config errors catch it too.
+  CHECK_THROWS_AS(Target::from_mesh(open), ConfigError);
+  CHECK_THROWS_WITH(Target::from_mesh(meshes() / "box.obj", -1.0),
+                    Catch::Contains("TargetSpec.mesh.scale"));
+}
+
+TEST_CASE("the closed check counts edges not shared by exactly two triangles", "[scene][mesh]") {
+  physics::TriangleMesh tet;
+  tet.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  tet.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  CHECK(closed_mesh_problem(tet).empty());
+  CHECK(signed_volume(tet) == Approx(1.0 / 6));
+  tet.triangles.pop_back();
+  CHECK_THAT(closed_mesh_problem(tet), Catch::Contains("3 of 6 edges"));
+  // Duplicate corners are merged by welding before the check.
+  physics::TriangleMesh split;
+  for (const auto& t :
+       std::vector<std::array<int, 3>>{{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}) {
+    const int b = int(split.vertices.size());
+    for (int k : t) split.vertices.push_back(tet.vertices[k]);
+    split.triangles.push_back({b, b + 1, b + 2});
+  }
+  CHECK_FALSE(closed_mesh_problem(split).empty());
+  CHECK(closed_mesh_problem(weld_vertices(split, 1e-9)).empty());
+}
