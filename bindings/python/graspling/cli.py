@@ -7,6 +7,7 @@ import json
 import sys
 
 from . import _graspling as g
+from . import tune_pid_cmd
 from .reach import reach
 
 DEFAULT_GOAL = [0.4, 0.6, 1.2, 0.3, 0.5]
@@ -55,6 +56,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--timeout", type=float, default=4.0, help="simulated seconds before giving up")
     r.add_argument("--json", action="store_true", help="print the result as JSON")
     r.set_defaults(func=_cmd_reach)
+
+    tune_pid_cmd.add_parser(sub)
     return p
 
 

@@ -1,6 +1,8 @@
 // graspling.control in Python: PID gains, the arm controller, one reach.
 #include "common.hpp"
 
+#include "graspling/backends.hpp"
+#include "graspling/control/pid_tuning.hpp"
 #include "graspling/control/reach.hpp"
 
 namespace graspling::python {
@@ -67,6 +69,62 @@ void expose_control(py::module_& m) {
         py::arg("goal"), py::arg("options") = ReachOptions{},
         py::call_guard<py::gil_scoped_release>(),
         "Drives the arm to `goal` with the PID until it settles or times out.");
+
+  py::class_<NelderMeadOptions>(m, "NelderMeadOptions")
+      .def(py::init<>())
+      .def_readwrite("max_evaluations", &NelderMeadOptions::max_evaluations)
+      .def_readwrite("initial_step", &NelderMeadOptions::initial_step)
+      .def_readwrite("tolerance", &NelderMeadOptions::tolerance);
+
+  py::class_<PidTuningConfig>(m, "PidTuningConfig", "How tune_pid scores and searches gains.")
+      .def(py::init<>())
+      .def_readwrite("goals", &PidTuningConfig::goals)
+      .def_readwrite("seed", &PidTuningConfig::seed)
+      .def_readwrite("goal_margin", &PidTuningConfig::goal_margin)
+      .def_readwrite("error_weight", &PidTuningConfig::error_weight)
+      .def_readwrite("reach", &PidTuningConfig::reach)
+      .def_readwrite("search", &PidTuningConfig::search)
+      .def_readwrite("world", &PidTuningConfig::world);
+
+  py::class_<ReachMeasure>(m, "ReachMeasure",
+                           "Mean of settle time + error_weight x final joint error over the goals (s).")
+      .def_readonly("value", &ReachMeasure::value)
+      .def_readonly("mean_settle_time", &ReachMeasure::mean_settle_time)
+      .def_readonly("mean_max_joint_error", &ReachMeasure::mean_max_joint_error)
+      .def_readonly("mean_overshoot", &ReachMeasure::mean_overshoot)
+      .def_readonly("settled", &ReachMeasure::settled)
+      .def_readonly("failed", &ReachMeasure::failed)
+      .def_readonly("goals", &ReachMeasure::goals);
+
+  py::class_<PidTuningResult>(m, "PidTuningResult")
+      .def_readonly("before", &PidTuningResult::before)
+      .def_readonly("after", &PidTuningResult::after)
+      .def_readonly("measure_before", &PidTuningResult::measure_before)
+      .def_readonly("measure_after", &PidTuningResult::measure_after)
+      .def_readonly("evaluations", &PidTuningResult::evaluations)
+      .def_readonly("best_by_evaluation", &PidTuningResult::best_by_evaluation);
+
+  m.def(
+      "reach_measure",
+      [](const std::string& backend, const body::ArmSpec& spec, const ArmControllerConfig& gains,
+         const PidTuningConfig& config) {
+        return reach_measure(default_registry(), backend, spec, gains, config);
+      },
+      py::arg("backend"), py::arg("spec") = body::ArmSpec{},
+      py::arg("gains") = ArmControllerConfig{}, py::arg("config") = PidTuningConfig{},
+      py::call_guard<py::gil_scoped_release>(), "Scores a set of PID gains on a backend.");
+  m.def(
+      "tune_pid",
+      [](const std::string& backend, const body::ArmSpec& spec, const ArmControllerConfig& start,
+         const PidTuningConfig& config) {
+        return tune_pid(default_registry(), backend, spec, start, config);
+      },
+      py::arg("backend"), py::arg("spec") = body::ArmSpec{},
+      py::arg("start") = ArmControllerConfig{}, py::arg("config") = PidTuningConfig{},
+      py::call_guard<py::gil_scoped_release>(),
+      "Nelder-Mead search of the PID gains for reach speed and accuracy (paper 4.4).");
+  m.def("tuned_gains", &ArmControllerConfig::for_backend, py::arg("backend"),
+        "The gains tuned for a backend (the defaults when none were tuned).");
 }
 
 }  // namespace graspling::python

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "graspling/body/hand_arm.hpp"
@@ -16,6 +17,9 @@ namespace graspling::control {
 struct ArmControllerConfig {
   std::array<PidGains, body::kDofs> gains = default_gains();
   static std::array<PidGains, body::kDofs> default_gains();
+  /// The gains `graspling tune-pid` found for a backend (config/pid/<backend>.json, also
+  /// compiled in); the defaults for a backend that has none.
+  static ArmControllerConfig for_backend(const std::string& backend);
 };
 
 /// Validates every gain; ConfigError names e.g. "ArmControllerConfig.gains[elbow].kp".
