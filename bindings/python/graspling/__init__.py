@@ -49,6 +49,15 @@ from ._graspling import (  # noqa: F401
     default_backend,
     run_reach,
 )
+from ._graspling import (  # noqa: F401
+    NelderMeadOptions,
+    PidTuningConfig,
+    PidTuningResult,
+    ReachMeasure,
+    reach_measure,
+    tune_pid,
+    tuned_gains,
+)
 from .reach import reach  # noqa: F401
 
 __version__ = "0.1.0"
