@@ -1,0 +1,52 @@
+#pragma once
+/// PadSpec: the immutable description of one soft finger pad (paper §4.2): a lattice of
+/// small rigid cubes on the inner (palmar) face of a distal phalanx, each cube sprung to the
+/// phalanx and to its lattice neighbours by 6-DOF springs. Units: metres, kilograms,
+/// newtons per metre, newton-seconds per metre, seconds. docs/touch.md gives every reason.
+
+#include "graspling/physics/math.hpp"
+
+namespace graspling::body {
+
+using physics::Vec3;
+
+/// Stiffness and damping of one family of springs, per axis of the phalanx frame
+/// (x along the digit, y across it, z palmar-dorsal).
+struct PadSpringSpec {
+  Vec3 stiffness = Vec3::Constant(50.0);  ///< N/m per axis
+  Vec3 damping = Vec3::Constant(0.05);    ///< N s/m per axis
+};
+
+/// One pad. The lattice has `rows` links along the phalanx, `columns` across it and `layers`
+/// deep; layer 0 is the skin surface (the links that touch), the last layer lies on the
+/// phalanx. `PadSpec{}` is the documented default pad, the same on every backend.
+struct PadSpec {
+  int rows = 3;               ///< surface links along the phalanx (>= 3)
+  int columns = 3;            ///< surface links across the phalanx (>= 3)
+  int layers = 2;             ///< layers deep (>= 1); layer 0 is the surface
+  double cube_size = 0.006;   ///< m, edge of each cube
+  double pitch = 0.007;       ///< m, centre-to-centre spacing (>= cube_size)
+  double cube_mass = 0.0005;  ///< kg per cube
+  /// Springs from every cube to the phalanx (rotation of the cube relative to the phalanx
+  /// locked, so cubes translate only), and between lattice neighbours (6-connected).
+  PadSpringSpec anchor{};
+  PadSpringSpec neighbour{};
+  /// Offset (m) of the lattice centre along the phalanx's +x (towards the tip) from the
+  /// phalanx centre; the lattice's distal edge is flush with the tip by default.
+  double offset_along = 0.005;
+  double friction = 1.0;  ///< Coulomb coefficient of the pad surface (ENGINE_NOTES' mu = 1)
+
+  int surface_links() const { return rows * columns; }
+  int cubes() const { return rows * columns * layers; }
+};
+
+/// Checks every field; throws graspling::ConfigError naming the first bad one
+/// (e.g. "PadSpec.cube_size: must be > 0 m, got 0").
+void validate(const PadSpec& spec);
+
+/// The largest time step (s) at which explicit springs (Bullet) integrate this lattice
+/// stably: 1 / omega_max, omega_max^2 bounded by Gershgorin over the lattice's stiffness
+/// matrix, (k_anchor + 2 sum of the neighbours' k) / m on the worst axis and cube.
+double max_explicit_time_step(const PadSpec& spec);
+
+}  // namespace graspling::body

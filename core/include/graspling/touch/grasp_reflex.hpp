@@ -1,0 +1,49 @@
+#pragma once
+/// The grasp reflex (paper §6: "the fingers of the hand are hardwired to close when contact
+/// is felt on the fingerpads"): once any pad's touch exceeds a threshold, the closure goal
+/// of the arm controller rises at a fixed rate to its closed value. It lives in touch/
+/// because it is driven by touch; control/ stays unaware of sensors.
+
+#include "graspling/control/arm_controller.hpp"
+#include "graspling/touch/touch_system.hpp"
+
+namespace graspling::touch {
+
+/// docs/touch.md gives the reasons for each default.
+struct GraspReflexConfig {
+  /// N on one pad (the sum of its links' Meissner force) that triggers the reflex: 0.02 N,
+  /// four times TouchConfig::contact_threshold, so a graze that the pad barely feels does
+  /// not close the hand.
+  double threshold = 0.02;
+  /// Closure units per second at which the goal closes: 2 /s, fully closed in 0.5 s from
+  /// open, about an infant's palmar grasp reflex and slow enough for the digit PID to follow.
+  double closing_rate = 2.0;
+  /// Closure goal at the end of the reflex (0..1): 1, fully curled; the object stops the
+  /// digits before that, and the PID's integral clamp bounds the squeeze.
+  double closed = 1.0;
+  /// Whether pads on the thumb alone trigger it (true: any pad counts).
+  bool thumb_triggers = true;
+};
+
+/// ConfigError naming e.g. "GraspReflexConfig.closing_rate".
+void validate(const GraspReflexConfig& config);
+
+class GraspReflex {
+ public:
+  explicit GraspReflex(const GraspReflexConfig& config = {});
+  const GraspReflexConfig& config() const { return config_; }
+  /// Per step, after the touch readout: triggers on pad touch, then moves the controller's
+  /// closure goal towards `closed`. Never throws.
+  void update(const TouchSystem& touch, double dt, control::ArmController& controller);
+  bool triggered() const { return triggered_; }
+  /// Simulated time (s) since the reflex triggered.
+  double time_since_trigger() const { return since_; }
+  void reset();
+
+ private:
+  GraspReflexConfig config_;
+  bool triggered_ = false;
+  double since_ = 0;
+};
+
+}  // namespace graspling::touch

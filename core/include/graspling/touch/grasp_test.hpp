@@ -1,0 +1,71 @@
+#pragma once
+/// The stable-grasp test (paper §4.3: "a stable grasp is one where no slippage is detected at
+/// the points the hand is contacting the object, even when the arm is moved"). The target is
+/// let go by the caller's `release` (its support removed), the hand holds it for a moment,
+/// then the arm makes a LIFT — the shoulder pitch goal ramps up so the hand rises — and
+/// holds. The grasp is stable when, through the lift and the hold, the thumb pad and a
+/// finger pad stay in contact, no contacting pad link slips faster than
+/// TouchConfig::slip_threshold, and the target stays in the hand. Everything comes from the
+/// engine's contacts and friction; nothing holds the target but them.
+
+#include <functional>
+#include <string>
+
+#include "graspling/control/arm_controller.hpp"
+#include "graspling/touch/grasp_reflex.hpp"
+#include "graspling/touch/touch_system.hpp"
+
+namespace graspling::touch {
+
+/// docs/touch.md gives the reasons for each default.
+struct GraspTestConfig {
+  /// s held after the release before the lift: 0.3 s, for the target to settle into the
+  /// hand (its sag into the pads); slip is not judged here.
+  double settle_time = 0.3;
+  /// rad by which the shoulder pitch goal rises (pitch decreases) during the lift: 0.25 rad,
+  /// about 7 cm of hand travel at the arm's reach.
+  double lift_angle = 0.25;
+  /// s over which the lift goal ramps: 0.5 s, a hand speed near 0.15 m/s.
+  double lift_time = 0.5;
+  /// s held at the top: 0.5 s.
+  double hold_time = 0.5;
+  /// m: the target's centre may move by at most this relative to the palm (palm frame)
+  /// between the start of the lift and the end: 1 cm, a third of the cylinder's radius.
+  double max_drift = 0.01;
+  /// Steps at the start of the lift whose slip is not judged: the pads' response to the
+  /// arm's jerk into motion lasts a few milliseconds. 0 judges every step.
+  int grace_steps = 20;
+  /// s: slip is judged after a first-order low-pass of this time constant per link, as the
+  /// skin's slip receptors integrate motion over time: 20 ms lets a sustained 1 cm/s slip
+  /// (0.2 mm of travel) through and filters the pad cubes' millisecond jitter.
+  double slip_time_constant = 0.02;
+};
+
+/// ConfigError naming e.g. "GraspTestConfig.lift_time".
+void validate(const GraspTestConfig& config);
+
+struct GraspTestResult {
+  bool stable = false;
+  bool contact_kept = false;    ///< thumb pad and a finger pad in contact at every judged step
+  bool no_slip = false;         ///< max_slip <= slip threshold
+  bool stayed = false;          ///< drift <= max_drift and the target rose with the hand
+  double max_slip = 0;          ///< m/s, largest low-passed link slip over the judged steps
+  double max_raw_slip = 0;      ///< m/s, largest unfiltered link slip, for reference
+  double drift = 0;             ///< m, target displacement relative to the palm
+  double target_rise = 0;       ///< m, how far the target rose during lift + hold
+  double hand_rise = 0;         ///< m, how far the palm rose
+  double min_thumb_touch = 0;   ///< N, weakest thumb-pad touch over the judged steps
+  double min_finger_touch = 0;  ///< N, weakest best-finger-pad touch
+  double max_deviation = 0;     ///< m, largest cube deviation from rest
+  physics::StepStatus status;   ///< first non-ok step, if any
+  std::string reason;           ///< "stable", or why not
+};
+
+/// Runs the test: release(), settle, lift, hold. `reflex`, when given, keeps being updated.
+GraspTestResult run_grasp_test(physics::World& world, const body::HandArm& arm,
+                               control::ArmController& controller, body::FingerPads& pads,
+                               TouchSystem& touch, physics::BodyId target,
+                               const std::function<void()>& release,
+                               const GraspTestConfig& config = {}, GraspReflex* reflex = nullptr);
+
+}  // namespace graspling::touch

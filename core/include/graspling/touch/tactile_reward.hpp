@@ -1,0 +1,49 @@
+#pragma once
+/// Tactile rewards (paper §5, §6), graded so that any touch < any opposition touch < a
+/// stable grasp, and continuous within the first two grades:
+///   touch       r = 1 - exp(-T / touch_scale)              in (0, 1),  T = whole-hand touch (N)
+///   opposition  r = 1 + (1 - exp(-min(Tthumb, Tfinger) / opposition_scale))   in (1, 2)
+///   stable      r = stable_reward (> 2), from the stable-grasp test (grasp_test.hpp)
+/// Opposition: the thumb pad and at least one finger pad each above opposition_threshold at
+/// the same time (Tfinger = the strongest finger pad).
+
+#include "graspling/touch/touch_system.hpp"
+
+namespace graspling::touch {
+
+/// docs/touch.md gives the reasons for each default.
+struct TactileRewardConfig {
+  /// N of whole-hand touch at which the touch reward is 1 - 1/e: 0.5 N, a firm touch
+  /// (a 50 g weight) against the 5 mN contact threshold, so rewards grow over that range.
+  double touch_scale = 0.5;
+  /// N on the thumb pad and on a finger pad for an opposition touch: 0.02 N, the grasp
+  /// reflex's trigger, so opposition means both sides feel the object.
+  double opposition_threshold = 0.02;
+  /// N of the weaker side at which the opposition bonus is 1 - 1/e: 0.3 N.
+  double opposition_scale = 0.3;
+  /// The reward of a stable grasp: 3, one grade above the best opposition touch.
+  double stable_reward = 3.0;
+};
+
+/// ConfigError naming e.g. "TactileRewardConfig.touch_scale".
+void validate(const TactileRewardConfig& config);
+
+enum class TouchGrade { none = 0, touch = 1, opposition = 2, stable = 3 };
+const char* to_string(TouchGrade grade);
+
+struct TactileReward {
+  TouchGrade grade = TouchGrade::none;
+  double value = 0;  ///< dimensionless, 0 for no touch
+};
+
+/// The reward of one frame's readings; `stable_grasp` from a grasp test lifts it to the top
+/// grade. Never throws.
+TactileReward tactile_reward(const TouchSystem& touch, const TactileRewardConfig& config = {},
+                             bool stable_grasp = false);
+/// The same from raw numbers: whole-hand touch, thumb-pad touch and strongest finger-pad
+/// touch (N), above the contact threshold `contact` (N).
+TactileReward tactile_reward(double total_touch, double thumb_touch, double finger_touch,
+                             double contact, const TactileRewardConfig& config,
+                             bool stable_grasp = false);
+
+}  // namespace graspling::touch
