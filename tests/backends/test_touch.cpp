@@ -1,0 +1,258 @@
+// The soft finger pads and the touch system on every backend: presses (Meissner, Pacinian),
+// drag vs hold (slip), a cylinder closed on and lifted (stable grasp), lattice integrity
+// under full closure, the time-step bound, and the pads' sleep optimisation against
+// always-live pads. Numbers are printed for docs/touch.md (ctest -R backends -V).
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+#include "graspling/body/pad_spec.hpp"
+#include "graspling/touch/grasp_scenario.hpp"
+#include "graspling/touch/press_scenario.hpp"
+#include "graspling/touch/tactile_reward.hpp"
+#include "support/backends.hpp"
+#include "support/scenes.hpp"
+
+using namespace graspling;
+using namespace graspling::touch;
+
+namespace {
+struct GraspRun {
+  TouchReadings closed;  // readings at the end of the closure
+  GraspTestResult test;
+  int awake_after_reach = -1;
+  int awake_after_close = -1;
+  TactileReward reward;
+};
+
+GraspRun run_grasp(const std::string& backend, const GraspScenarioConfig& cfg,
+                   const physics::WorldConfig& wc = {}) {
+  GraspScenario s = GraspScenario::create(test::world_on(backend, wc), cfg);
+  GraspRun r;
+  REQUIRE(s.reach());
+  r.awake_after_reach = s.pads->awake_count();
+  REQUIRE(s.present());
+  REQUIRE(s.close());
+  r.awake_after_close = s.pads->awake_count();
+  r.closed = s.touch->readings();
+  r.reward = tactile_reward(*s.touch);
+  r.test = s.test();
+  return r;
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0 : s / double(v.size());
+}
+}  // namespace
+
+TEST_CASE("a light press registers force with small deformation; a firm press deforms the pad",
+          "[backend][touch]") {
+  const std::string backend = GENERATE(from_range(test::backends_under_test()));
+  INFO("backend " << backend);
+  PressScenario s = PressScenario::create(test::world_on(backend));
+  const double contact = s.touch->config().contact_threshold;
+  std::vector<PressResult> rs;
+  for (double depth : {0.0002, 0.0005, 0.001, 0.002, 0.003, 0.004}) {
+    rs.push_back(s.press(depth));
+    const PressResult& r = rs.back();
+    std::printf(
+        "[%s] press %.1f mm: force %.4f N, mean Meissner %.4f N, mean Pacinian %.4f mm "
+        "(max %.4f), links in contact %d, max cube deviation %.4f mm\n",
+        backend.c_str(), depth * 1e3, r.force, r.mean_meissner, r.mean_pacinian * 1e3,
+        r.max_pacinian * 1e3, r.links_in_contact, r.max_deviation * 1e3);
+    REQUIRE(r.ok);
+  }
+  const PressResult& light = rs.front();
+  const PressResult& firm = rs[4];
+  // Light: felt (some link above the contact threshold), hardly deformed (< 0.25 mm mean).
+  CHECK(*std::max_element(light.meissner.begin(), light.meissner.end()) > contact);
+  CHECK(light.mean_pacinian < 0.00025);
+  // Firm (1-2 N): the links deform by millimetres.
+  CHECK(firm.force > 1.0);
+  CHECK(firm.mean_pacinian > 0.001);
+  CHECK(firm.links_in_contact == 9);
+  // The mean Pacinian deviation rises monotonically with the applied force.
+  for (std::size_t i = 1; i < rs.size(); ++i) {
+    CHECK(rs[i].force > rs[i - 1].force);
+    CHECK(rs[i].mean_pacinian > rs[i - 1].mean_pacinian);
+  }
+  // The Meissner array accounts for the force the presser feels (within 1 %).
+  CHECK(firm.mean_meissner * 9 == Approx(firm.force).epsilon(0.01));
+}
+
+TEST_CASE("an object dragged across a pad slips; held still it does not", "[backend][touch]") {
+  const std::string backend = GENERATE(from_range(test::backends_under_test()));
+  INFO("backend " << backend);
+  PressScenarioConfig cfg;
+  cfg.presser = physics::Box{{0.015, 0.015, 0.005}};  // a flat block covering the pad
+  PressScenario s = PressScenario::create(test::world_on(backend), cfg);
+  const double threshold = s.touch->config().slip_threshold;
+  REQUIRE(s.press(0.001).ok);
+  const PressResult hold = s.drag(0.0, 0.4);
+  const PressResult drag = s.drag(0.02, 0.4);
+  std::printf(
+      "[%s] slip: held %.3f N, max slip %.6f m/s; dragged at 0.02 m/s %.3f N, slip "
+      "mean %.5f max %.5f m/s on %d links (threshold %.3f m/s)\n",
+      backend.c_str(), hold.force, hold.max_slip, drag.force, drag.mean_slip, drag.max_slip,
+      drag.links_in_contact, threshold);
+  REQUIRE(hold.ok);
+  REQUIRE(drag.ok);
+  CHECK(hold.links_in_contact == 9);
+  CHECK(hold.max_slip < threshold);
+  CHECK(drag.links_in_contact == 9);
+  CHECK(drag.mean_slip > threshold);
+  // Once sliding, the links slip at the drag speed (within 10 %).
+  CHECK(drag.mean_slip == Approx(0.02).epsilon(0.1));
+}
+
+TEST_CASE("a cylinder closed on by thumb and finger pads and lifted is held stably",
+          "[backend][touch]") {
+  const std::string backend = GENERATE(from_range(test::backends_under_test()));
+  INFO("backend " << backend);
+  const GraspScenarioConfig cfg;
+  const GraspRun r = run_grasp(backend, cfg);
+  const GraspTestResult& g = r.test;
+  std::printf(
+      "[%s] grasp of a cylinder r %.3f m, %.3f m long, %.3f kg, mu %.1f, at (%.3f, %.3f, "
+      "%.3f) in the palm; lift %.2f rad of shoulder pitch over %.2f s, hold %.2f s: %s "
+      "(contact kept %d, max slip %.4f m/s low-passed, %.4f raw, threshold %.3f; drift "
+      "%.4f m; target rose %.4f m with the hand's %.4f m; weakest thumb %.3f N, finger "
+      "%.3f N; max cube deviation %.2f mm; reward at closure %s %.3f)\n",
+      backend.c_str(), cfg.radius, cfg.length, cfg.mass, cfg.friction, cfg.centre_in_palm.x(),
+      cfg.centre_in_palm.y(), cfg.centre_in_palm.z(), cfg.test.lift_angle, cfg.test.lift_time,
+      cfg.test.hold_time, g.reason.c_str(), g.contact_kept, g.max_slip, g.max_raw_slip,
+      cfg.touch.slip_threshold, g.drift, g.target_rise, g.hand_rise, g.min_thumb_touch,
+      g.min_finger_touch, g.max_deviation * 1e3, to_string(r.reward.grade), r.reward.value);
+  REQUIRE(g.status.ok());
+  CHECK(r.reward.grade == TouchGrade::opposition);
+  CHECK(g.contact_kept);
+  CHECK(g.stayed);
+  CHECK(g.target_rise > 0.05);
+  CHECK(g.stable);
+}
+
+TEST_CASE("a light cylinder dropped from an open hand is no stable grasp", "[backend][touch]") {
+  // The same scenario without closing: the test must fail (it is no special-purpose rule).
+  const std::string backend = GENERATE(from_range(test::backends_under_test()));
+  GraspScenario s = GraspScenario::create(test::world_on(backend), {});
+  REQUIRE(s.reach());
+  REQUIRE(s.present());
+  const GraspTestResult g = s.test();
+  CHECK_FALSE(g.stable);
+  CHECK_FALSE(g.stayed);
+}
+
+TEST_CASE("pad links stay in their lattice under full closure on a rigid object",
+          "[backend][touch]") {
+  const std::string backend = GENERATE(from_range(test::backends_under_test()));
+  INFO("backend " << backend);
+  GraspScenario s = GraspScenario::create(test::world_on(backend), {});
+  REQUIRE(s.reach());
+  REQUIRE(s.present());
+  // The cylinder stays kinematic (rigid and immovable); the closure goal goes to 1 and is
+  // held for 1.5 s with the digit PID's full authority.
+  double worst = 0;
+  const double dt = s.world->config().time_step;
+  for (int i = 0; i < int(3.0 / dt); ++i) {
+    body::MotorState g = s.controller->goal();
+    g[4] = std::min(1.0, g[4] + 2.0 * dt);
+    s.controller->set_goal(g);
+    REQUIRE(s.step().ok());
+    const TouchReadings& t = s.touch->readings();
+    REQUIRE(std::isfinite(t.max_deviation));
+    for (double m : t.meissner) REQUIRE(std::isfinite(m));
+    worst = std::max(worst, t.max_deviation);
+  }
+  std::printf(
+      "[%s] full closure on a rigid cylinder for 3 s: largest cube deviation %.3f mm "
+      "(bound %.1f mm), pad touch %.3f / %.3f / %.3f N\n",
+      backend.c_str(), worst * 1e3, 1e3 * s.pads->spec().pitch, s.touch->pad_touch(0),
+      s.touch->pad_touch(1), s.touch->pad_touch(2));
+  // Bound: one lattice pitch (7 mm): no link is pushed past its neighbour's rest place.
+  CHECK(worst < s.pads->spec().pitch);
+}
+
+TEST_CASE("sleeping pads report what always-live pads report", "[backend][touch]") {
+  const std::string backend = GENERATE(from_range(test::backends_under_test()));
+  INFO("backend " << backend);
+  GraspScenarioConfig live_cfg;
+  live_cfg.sleep.enabled = false;
+  GraspScenarioConfig sleep_cfg;  // sleeping on, the cylinder watched
+  const GraspRun live = run_grasp(backend, live_cfg);
+  const GraspRun opt = run_grasp(backend, sleep_cfg);
+  // The optimisation happened: every pad slept through the reach and woke for the contact.
+  CHECK(live.awake_after_reach == 3);
+  CHECK(opt.awake_after_reach == 0);
+  CHECK(opt.awake_after_close == 3);
+  double worst_m = 0, worst_p = 0;
+  for (std::size_t k = 0; k < live.closed.meissner.size(); ++k) {
+    worst_m = std::max(worst_m, std::abs(live.closed.meissner[k] - opt.closed.meissner[k]));
+    worst_p = std::max(worst_p, std::abs(live.closed.pacinian[k] - opt.closed.pacinian[k]));
+  }
+  std::printf(
+      "[%s] live vs sleeping pads at closure: total touch %.4f vs %.4f N, mean Pacinian "
+      "%.4f vs %.4f mm; largest per-link difference %.4f N, %.4f mm; grasp %s vs %s, "
+      "max slip %.4f vs %.4f m/s, target rise %.4f vs %.4f m\n",
+      backend.c_str(), live.closed.total_touch, opt.closed.total_touch,
+      mean(live.closed.pacinian) * 1e3, mean(opt.closed.pacinian) * 1e3, worst_m, worst_p * 1e3,
+      live.test.reason.c_str(), opt.test.reason.c_str(), live.test.max_slip, opt.test.max_slip,
+      live.test.target_rise, opt.test.target_rise);
+  // Tolerances: the sleeping lattice rides rigidly on its phalanx, so before contact the
+  // digits move with the pads' weight but not their springs' wobble; readings at closure
+  // agree within 5 % of the total touch per link and 0.2 mm per link, and the outcome is equal.
+  CHECK(std::abs(live.closed.total_touch - opt.closed.total_touch) <
+        0.02 * live.closed.total_touch);
+  CHECK(worst_m < 0.05 * live.closed.total_touch);
+  CHECK(worst_p < 0.0002);
+  CHECK(live.test.stable == opt.test.stable);
+  CHECK(live.test.contact_kept == opt.test.contact_kept);
+  CHECK(std::abs(live.test.target_rise - opt.test.target_rise) < 0.002);
+}
+
+TEST_CASE("the pads are stable at the default step; above the explicit bound Bullet warns",
+          "[backend][touch]") {
+  const std::string backend = GENERATE(from_range(test::backends_under_test()));
+  INFO("backend " << backend);
+  const body::PadSpec spec;
+  const double bound = body::max_explicit_time_step(spec);
+  CHECK(bound == Approx(1.0 / std::sqrt(450.0 / 0.0005)).epsilon(1e-9));  // 1.054 ms
+  {
+    PressScenario s = PressScenario::create(test::world_on(backend));
+    CHECK(s.pads->warnings().empty());
+    const PressResult r = s.press(0.003);
+    CHECK(r.ok);
+    CHECK(r.max_deviation < 0.004);
+  }
+  physics::WorldConfig wc;
+  wc.time_step = 0.002;
+  PressScenario s = PressScenario::create(test::world_on(backend, wc));
+  if (s.world->capabilities().implicit_springs) {
+    CHECK(s.pads->warnings().empty());
+  } else {
+    REQUIRE(s.pads->warnings().size() == 1);
+    CHECK_THAT(s.pads->warnings()[0], Catch::Contains("stable bound 0.00105"));
+  }
+}
+
+TEST_CASE("scan of the pads' largest stable time step", "[.][touch-scan]") {
+  for (const std::string& backend : test::backends_under_test()) {
+    for (double dt :
+         {0.001, 0.00125, 0.0015, 0.00175, 0.002, 0.0025, 0.003, 1.0 / 240, 0.005, 0.0075, 0.01}) {
+      physics::WorldConfig wc;
+      wc.time_step = dt;
+      PressScenario s = PressScenario::create(test::world_on(backend, wc));
+      const PressResult r = s.press(0.003);
+      const PressResult d = s.drag(0.02, 0.3);
+      const bool ok = r.ok && d.ok && r.max_deviation < 0.004 && d.max_deviation < 0.006;
+      std::printf(
+          "[%s] dt %.5f s: %s, firm press max deviation %.3f mm, force %.3f N; drag "
+          "max deviation %.3f mm\n",
+          backend.c_str(), dt, ok ? "stable" : "UNSTABLE", r.max_deviation * 1e3, r.force,
+          d.max_deviation * 1e3);
+    }
+  }
+}
