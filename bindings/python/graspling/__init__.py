@@ -58,6 +58,25 @@ from ._graspling import (  # noqa: F401
     tune_pid,
     tuned_gains,
 )
+from ._graspling import (  # noqa: F401
+    AnnealingConfig,
+    AnnealingSchedule,
+    AnnealingShape,
+    BatchOrder,
+    FormatError,
+    PerturbationNetwork,
+    PerturbationNetworkConfig,
+    PopulationCode,
+    PopulationCodeConfig,
+    ReachNetwork,
+    ReachNetworkConfig,
+    Rng,
+    TrainConfig,
+    TrainingBuffer,
+    TrainingBufferConfig,
+    stage1_reach_noise,
+    stage2_perturbation_noise,
+)
 from .reach import reach  # noqa: F401
 
 __version__ = "0.1.0"

@@ -33,5 +33,6 @@ inline py::array_t<double> view(std::vector<double>& v, py::handle owner, std::s
 void expose_physics(py::module_& m);
 void expose_body(py::module_& m);
 void expose_control(py::module_& m);
+void expose_learn(py::module_& m);
 
 }  // namespace graspling::python

@@ -2,6 +2,7 @@
 #include "common.hpp"
 
 #include "graspling/backends.hpp"
+#include "graspling/learn/format_error.hpp"
 #include "graspling/physics/errors.hpp"
 
 PYBIND11_MODULE(_graspling, m) {
@@ -12,10 +13,12 @@ PYBIND11_MODULE(_graspling, m) {
   py::register_exception<graspling::StaleIdError>(m, "StaleIdError", base.ptr());
   py::register_exception<graspling::BackendError>(m, "BackendError", PyExc_LookupError);
   py::register_exception<graspling::UnsupportedError>(m, "UnsupportedError", base.ptr());
+  py::register_exception<graspling::learn::FormatError>(m, "FormatError", PyExc_ValueError);
 
   graspling::python::expose_physics(m);
   graspling::python::expose_body(m);
   graspling::python::expose_control(m);
+  graspling::python::expose_learn(m);
 
   m.def("available_backends", &graspling::available_backends,
         "Names of the physics backends this build has (built in, or plugins on "
