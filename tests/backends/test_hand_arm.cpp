@@ -64,14 +64,19 @@ TEST_CASE("the hand/arm builds with five DOFs and the simulated hand matches the
 
 TEST_CASE("the PID drives the arm from rest to 20 random goals", "[backend][arm][pid]") {
   const std::string backend = GENERATE(from_range(test::backends_under_test()));
-  INFO("backend " << backend);
+  // The default gains, and the gains tune-pid found for this backend (tuned on other goals:
+  // the tuning stream's seed is 4, these goals' 20261213).
+  const bool tuned = GENERATE(false, true);
+  INFO("backend " << backend << (tuned ? ", tuned gains" : ", default gains"));
+  const ArmControllerConfig gains =
+      tuned ? ArmControllerConfig::for_backend(backend) : ArmControllerConfig{};
   std::mt19937_64 rng(20261213);
   double worst = 0, settle_sum = 0, settle_max = 0;
   std::array<double, kDofs> overshoot_max{};
   for (int i = 0; i < 20; ++i) {
     auto world = default_registry().create(backend, {});
     HandArm arm = HandArm::build(*world);
-    ArmController ctl(arm);
+    ArmController ctl(arm, gains);
     const MotorState goal = random_goal(arm.model().spec(), rng);
     ReachResult r = run_reach(*world, arm, ctl, goal);
     INFO("goal " << i << ": " << goal.transpose());
@@ -84,10 +89,10 @@ TEST_CASE("the PID drives the arm from rest to 20 random goals", "[backend][arm]
     for (int k = 0; k < kDofs; ++k) overshoot_max[k] = std::max(overshoot_max[k], r.overshoot[k]);
   }
   std::printf(
-      "[%s] 20 reaches: worst final joint error %.5f rad, settle time mean %.3f s max "
+      "[%s, %s gains] 20 reaches: worst final joint error %.5f rad, settle time mean %.3f s max "
       "%.3f s, overshoot max (rad) yaw %.4f pitch %.4f elbow %.4f twist %.4f closure %.4f\n",
-      backend.c_str(), worst, settle_sum / 20, settle_max, overshoot_max[0], overshoot_max[1],
-      overshoot_max[2], overshoot_max[3], overshoot_max[4]);
+      backend.c_str(), tuned ? "tuned" : "default", worst, settle_sum / 20, settle_max,
+      overshoot_max[0], overshoot_max[1], overshoot_max[2], overshoot_max[3], overshoot_max[4]);
 }
 
 TEST_CASE("a reach is reproducible to the last bit", "[backend][arm]") {
