@@ -219,7 +219,7 @@ TEST_CASE("the pads are stable at the default step; above the explicit bound Bul
   INFO("backend " << backend);
   const body::PadSpec spec;
   const double bound = body::max_explicit_time_step(spec);
-  CHECK(bound == Approx(1.0 / std::sqrt(450.0 / 0.0005)).epsilon(1e-9));  // 1.054 ms
+  CHECK(bound == Approx(2.0 / std::sqrt(450.0 / 0.0005)).epsilon(1e-9));  // 2.108 ms
   {
     PressScenario s = PressScenario::create(test::world_on(backend));
     CHECK(s.pads->warnings().empty());
@@ -228,13 +228,13 @@ TEST_CASE("the pads are stable at the default step; above the explicit bound Bul
     CHECK(r.max_deviation < 0.004);
   }
   physics::WorldConfig wc;
-  wc.time_step = 0.002;
+  wc.time_step = 0.0025;
   PressScenario s = PressScenario::create(test::world_on(backend, wc));
   if (s.world->capabilities().implicit_springs) {
     CHECK(s.pads->warnings().empty());
   } else {
     REQUIRE(s.pads->warnings().size() == 1);
-    CHECK_THAT(s.pads->warnings()[0], Catch::Contains("stable bound 0.00105"));
+    CHECK_THAT(s.pads->warnings()[0], Catch::Contains("stable bound 0.00210819"));
   }
 }
 

@@ -77,6 +77,26 @@ from ._graspling import (  # noqa: F401
     stage1_reach_noise,
     stage2_perturbation_noise,
 )
+from ._graspling import (  # noqa: F401  (touch: issue 3)
+    FingerPads,
+    GraspReflex,
+    GraspReflexConfig,
+    GraspScenario,
+    GraspScenarioConfig,
+    GraspTestConfig,
+    GraspTestResult,
+    PadSleepConfig,
+    PadSpec,
+    PadSpringSpec,
+    PressScenario,
+    PressScenarioConfig,
+    TactileReward,
+    TactileRewardConfig,
+    TouchConfig,
+    TouchGrade,
+    TouchSystem,
+    tactile_reward,
+)
 from .reach import reach  # noqa: F401
 
 __version__ = "0.1.0"

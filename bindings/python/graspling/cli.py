@@ -8,6 +8,7 @@ import sys
 
 from . import _graspling as g
 from . import tune_pid_cmd
+from . import touch_demo
 from .reach import reach
 
 DEFAULT_GOAL = [0.4, 0.6, 1.2, 0.3, 0.5]
@@ -58,6 +59,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.set_defaults(func=_cmd_reach)
 
     tune_pid_cmd.add_parser(sub)
+    touch_demo.add_parser(sub)
     return p
 
 

@@ -34,5 +34,6 @@ void expose_physics(py::module_& m);
 void expose_body(py::module_& m);
 void expose_control(py::module_& m);
 void expose_learn(py::module_& m);
+void expose_touch(py::module_& m);
 
 }  // namespace graspling::python

@@ -19,6 +19,7 @@ PYBIND11_MODULE(_graspling, m) {
   graspling::python::expose_body(m);
   graspling::python::expose_control(m);
   graspling::python::expose_learn(m);
+  graspling::python::expose_touch(m);
 
   m.def("available_backends", &graspling::available_backends,
         "Names of the physics backends this build has (built in, or plugins on "

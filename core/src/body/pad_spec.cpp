@@ -67,7 +67,7 @@ double max_explicit_time_step(const PadSpec& s) {
   for (int axis = 0; axis < 3; ++axis)
     lambda_max =
         std::max(lambda_max, s.anchor.stiffness[axis] + laplacian * s.neighbour.stiffness[axis]);
-  return 1.0 / std::sqrt(lambda_max / s.cube_mass);
+  return 2.0 / std::sqrt(lambda_max / s.cube_mass);
 }
 
 }  // namespace graspling::body

@@ -39,8 +39,8 @@ TactileReward tactile_reward(double total, double thumb, double finger, double c
   if (stable) return {TouchGrade::stable, c.stable_reward};
   if (thumb > c.opposition_threshold && finger > c.opposition_threshold)
     return {TouchGrade::opposition,
-            1.0 + (1.0 - std::exp(-std::min(thumb, finger) / c.opposition_scale))};
-  if (total > contact) return {TouchGrade::touch, 1.0 - std::exp(-total / c.touch_scale)};
+            1.0 + std::min(thumb, finger) / (std::min(thumb, finger) + c.opposition_scale)};
+  if (total > contact) return {TouchGrade::touch, total / (total + c.touch_scale)};
   return {};
 }
 

@@ -45,8 +45,9 @@ struct PadSpec {
 void validate(const PadSpec& spec);
 
 /// The largest time step (s) at which explicit springs (Bullet) integrate this lattice
-/// stably: 1 / omega_max, omega_max^2 bounded by Gershgorin over the lattice's stiffness
-/// matrix, (k_anchor + 2 sum of the neighbours' k) / m on the worst axis and cube.
+/// stably: 2 / omega_max, the symplectic-Euler limit of the lattice's fastest mode,
+/// omega_max^2 = (k_anchor + k_neighbour * lambda_max(lattice Laplacian)) / m on the worst
+/// axis (2.1 ms for the default pad; measured on Bullet: stable to 3 ms, docs/touch.md).
 double max_explicit_time_step(const PadSpec& spec);
 
 }  // namespace graspling::body

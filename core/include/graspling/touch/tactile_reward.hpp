@@ -1,8 +1,8 @@
 #pragma once
 /// Tactile rewards (paper §5, §6), graded so that any touch < any opposition touch < a
 /// stable grasp, and continuous within the first two grades:
-///   touch       r = 1 - exp(-T / touch_scale)              in (0, 1),  T = whole-hand touch (N)
-///   opposition  r = 1 + (1 - exp(-min(Tthumb, Tfinger) / opposition_scale))   in (1, 2)
+///   touch       r = T / (T + touch_scale)                  in (0, 1),  T = whole-hand touch (N)
+///   opposition  r = 1 + m / (m + opposition_scale), m = min(Tthumb, Tfinger)  in (1, 2)
 ///   stable      r = stable_reward (> 2), from the stable-grasp test (grasp_test.hpp)
 /// Opposition: the thumb pad and at least one finger pad each above opposition_threshold at
 /// the same time (Tfinger = the strongest finger pad).
@@ -13,13 +13,13 @@ namespace graspling::touch {
 
 /// docs/touch.md gives the reasons for each default.
 struct TactileRewardConfig {
-  /// N of whole-hand touch at which the touch reward is 1 - 1/e: 0.5 N, a firm touch
+  /// N of whole-hand touch at which the touch reward is 0.5: 0.5 N, a firm touch
   /// (a 50 g weight) against the 5 mN contact threshold, so rewards grow over that range.
   double touch_scale = 0.5;
   /// N on the thumb pad and on a finger pad for an opposition touch: 0.02 N, the grasp
   /// reflex's trigger, so opposition means both sides feel the object.
   double opposition_threshold = 0.02;
-  /// N of the weaker side at which the opposition bonus is 1 - 1/e: 0.3 N.
+  /// N of the weaker side at which the opposition bonus is 0.5: 0.3 N.
   double opposition_scale = 0.3;
   /// The reward of a stable grasp: 3, one grade above the best opposition touch.
   double stable_reward = 3.0;
