@@ -77,6 +77,28 @@ from ._graspling import (  # noqa: F401
     stage1_reach_noise,
     stage2_perturbation_noise,
 )
+from ._graspling import (  # noqa: F401  (scene and vision: issue 4)
+    CylinderTargetSpec,
+    MeshError,
+    MeshTargetSpec,
+    Presenter,
+    PresenterConfig,
+    Retina,
+    RetinaFrame,
+    RetinaSpec,
+    Target,
+    TargetKind,
+    TargetSample,
+    TargetSampler,
+    TargetSamplerConfig,
+    TargetSet,
+    TargetSpec,
+    TargetStream,
+    TouchIkResult,
+    Visibility,
+    load_mesh,
+    solve_touch_ik,
+)
 from ._graspling import (  # noqa: F401  (touch: issue 3)
     FingerPads,
     GraspReflex,

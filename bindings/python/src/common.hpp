@@ -33,6 +33,8 @@ inline py::array_t<double> view(std::vector<double>& v, py::handle owner, std::s
 void expose_physics(py::module_& m);
 void expose_body(py::module_& m);
 void expose_control(py::module_& m);
+void expose_scene(py::module_& m);
+void expose_vision(py::module_& m);
 void expose_learn(py::module_& m);
 void expose_touch(py::module_& m);
 

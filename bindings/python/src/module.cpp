@@ -18,6 +18,8 @@ PYBIND11_MODULE(_graspling, m) {
   graspling::python::expose_physics(m);
   graspling::python::expose_body(m);
   graspling::python::expose_control(m);
+  graspling::python::expose_scene(m);
+  graspling::python::expose_vision(m);
   graspling::python::expose_learn(m);
   graspling::python::expose_touch(m);
 

@@ -52,8 +52,8 @@ TEST_CASE("the centroid is the analytic projection within a pixel; the depth is 
     CHECK(f.depth == Approx(zc).margin(1e-12));
     const auto loc = f.location();
     REQUIRE(loc);
-    CHECK((*loc)[0] == Approx((u - 64) / 64).margin(1.0 / 64));
-    CHECK((*loc)[1] == Approx((v - 64) / 64).margin(1.0 / 64));
+    CHECK((*loc)[0] == Approx((u - 128) / 128).margin(1.0 / 128));
+    CHECK((*loc)[1] == Approx((v - 128) / 128).margin(1.0 / 128));
     CHECK((*loc)[2] == f.depth);
   }
   WARN("largest centroid error of the plate: " << worst << " px");
@@ -66,8 +66,8 @@ TEST_CASE("the default cylinder: centred on the axis, and within a pixel off it"
   RetinaFrame f;
   r.look(t.surface(), at({0.25, 0.0, -0.05}), f);
   REQUIRE(f.seen());
-  CHECK(f.centroid_pixels.x() == Approx(64).margin(1e-9));
-  CHECK(f.centroid_pixels.y() == Approx(64).margin(1e-9));
+  CHECK(f.centroid_pixels.x() == Approx(128).margin(1e-9));
+  CHECK(f.centroid_pixels.y() == Approx(128).margin(1e-9));
   CHECK(f.centroid.norm() < 1e-9);
   // Off axis, a solid's silhouette is not a scaled copy of one face, but its centroid stays
   // within a pixel of the projected centre over the sampled space.
@@ -111,8 +111,8 @@ TEST_CASE("looking_at builds the same camera as the default", "[vision][retina]"
   CHECK(a.orientation.angularDistance(RetinaSpec::looking_down()) < 1e-12);
   const Retina r = Retina::create(RetinaSpec::looking_at({1, 0, 0}, {0, 0, 0}, Vec3::UnitZ()));
   // Looking along -x with z up: a point above the axis is in the upper half of the image.
-  CHECK(r.project({0, 0, 0.1})->y() < 64);
-  CHECK(r.project({0, 0.1, 0})->x() > 64);  // facing -x with z up, +y is on the right
+  CHECK(r.project({0, 0, 0.1})->y() < 128);
+  CHECK(r.project({0, 0.1, 0})->x() > 128);  // facing -x with z up, +y is on the right
 }
 
 TEST_CASE("bad retina specs name the field", "[vision][retina]") {

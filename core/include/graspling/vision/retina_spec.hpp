@@ -19,8 +19,8 @@ struct RetinaSpec {
   /// arm's right (-y).
   Quat orientation = looking_down();
   double horizontal_fov = 1.9;  ///< rad (about 109 degrees), across the image width
-  int width = 128;              ///< pixels
-  int height = 128;             ///< pixels; square pixels, so the vertical fov follows
+  int width = 256;              ///< pixels
+  int height = 256;             ///< pixels; square pixels, so the vertical fov follows
   double near = 0.02;           ///< m; any part of the target closer (or behind) is "not seen"
 
   /// The default orientation: optical axis down, image top towards +x.
