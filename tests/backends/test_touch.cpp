@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "graspling/body/pad_spec.hpp"
+#include "graspling/touch/grasp_reflex.hpp"
 #include "graspling/touch/grasp_scenario.hpp"
 #include "graspling/touch/press_scenario.hpp"
 #include "graspling/touch/tactile_reward.hpp"
@@ -240,8 +241,7 @@ TEST_CASE("the pads are stable at the default step; above the explicit bound Bul
 
 TEST_CASE("scan of the pads' largest stable time step", "[.][touch-scan]") {
   for (const std::string& backend : test::backends_under_test()) {
-    for (double dt :
-         {0.001, 0.00125, 0.0015, 0.00175, 0.002, 0.0025, 0.003, 1.0 / 240, 0.005, 0.0075, 0.01}) {
+    for (double dt : {0.003, 0.00325, 0.0035, 0.00375, 0.004, 1.0 / 240, 0.005, 0.0075, 0.01}) {
       physics::WorldConfig wc;
       wc.time_step = dt;
       PressScenario s = PressScenario::create(test::world_on(backend, wc));
@@ -255,4 +255,38 @@ TEST_CASE("scan of the pads' largest stable time step", "[.][touch-scan]") {
           d.max_deviation * 1e3);
     }
   }
+}
+
+TEST_CASE("the grasp reflex closes the fingers when the pads feel contact", "[backend][touch]") {
+  const std::string backend = GENERATE(from_range(test::backends_under_test()));
+  INFO("backend " << backend);
+  GraspScenarioConfig cfg;
+  // Presented under the open fingers' distal pads, so it touches them and nothing else.
+  cfg.centre_in_palm = {0.09, 0.0, -0.043};
+  GraspScenario s = GraspScenario::create(test::world_on(backend), cfg);
+  GraspReflex reflex;
+  REQUIRE(s.reach());
+  CHECK(s.touch->readings().total_touch == 0);
+  // Presentation with the reflex listening every step.
+  const double dt = s.world->config().time_step;
+  for (int i = 0; i < int(2.0 / dt); ++i) {
+    const physics::Vec3 p = s.touch->body_states().position_of(s.target.index);
+    const double dz = s.target_place.position.z() - p.z();
+    s.world->set_body_velocity(s.target, {0, 0, dz > 0.0005 ? 0.25 : 0.0}, physics::Vec3::Zero());
+    REQUIRE(s.step().ok());
+    const bool before = reflex.triggered();
+    reflex.update(*s.touch, dt, *s.controller);
+    if (!before && reflex.triggered()) {
+      double pads = 0;
+      for (int p = 0; p < s.touch->pad_count(); ++p) pads = std::max(pads, s.touch->pad_touch(p));
+      CHECK(pads > reflex.config().threshold);
+      std::printf("[%s] reflex triggered at t = %.3f s by %.4f N on a pad\n", backend.c_str(),
+                  s.world->time(), pads);
+    }
+  }
+  REQUIRE(reflex.triggered());
+  CHECK(s.controller->goal()[4] == Approx(1.0));  // ramped at 2 /s: closed 0.5 s after the trigger
+  const double closure = s.arm->motor_state(s.js)[4];
+  std::printf("[%s] closure after the reflex: %.3f\n", backend.c_str(), closure);
+  CHECK(closure > 0.2);
 }
