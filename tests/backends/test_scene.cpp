@@ -8,8 +8,11 @@
 #include "support/backends.hpp"
 #include "support/scenes.hpp"
 
+#include "graspling/body/hand_arm.hpp"
+#include "graspling/control/arm_controller.hpp"
 #include "graspling/scene/presenter.hpp"
 #include "graspling/scene/target.hpp"
+#include "graspling/scene/target_sampler.hpp"
 #include "graspling/vision/retina.hpp"
 
 using namespace graspling;
@@ -119,6 +122,50 @@ TEST_CASE("a presented target is held within 1 mm for 2 s, and falls freely when
   const double fall = z0 - position(*w, b).z();
   CHECK(fall == Approx(0.5 * kG * tt * tt).margin(kG * tt * w->config().time_step));
   CHECK(velocity(*w, b).z() == Approx(-kG * tt).epsilon(0.01));
+}
+
+TEST_CASE("with the arm held at rest nearby, sampled targets are held within 1 mm",
+          "[backend][scene]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  auto w = world_on(backend);
+  const body::HandArm arm = body::HandArm::build(*w);
+  control::ArmController ctl(arm);
+  ctl.set_goal(arm.model().spec().rest);
+  const auto sampler = scene::TargetSampler::create(arm.model_ptr());
+  auto stream = scene::TargetStream::training(2);
+  const Target t = Target::create();
+  Presenter presenter = Presenter::create();
+  // The nearest of a few sampled targets to the resting hand: the arm is "away" but close.
+  scene::TargetSample near = sampler.draw(stream);
+  for (int i = 0; i < 20; ++i) {
+    const auto c = sampler.draw(stream);
+    if (c.distance < near.distance) near = c;
+  }
+  Pose hold;
+  hold.position = near.position;
+  const BodyId b = presenter.present(*w, t, hold);
+  BodyStates s;
+  JointStates js;
+  std::vector<double> torques(w->joint_slot_count(), 0.0);
+  std::vector<Contact> contacts;
+  double drift = 0;
+  int touching = 0;
+  for (int i = 0; i < 2000; ++i) {
+    w->read_body_states(s);
+    w->read_joint_states(js);
+    ctl.update(js, w->config().time_step, torques);
+    w->set_joint_torques(torques);
+    presenter.apply(*w, s);
+    REQUIRE(w->step().ok());
+    w->read_body_states(s);
+    w->read_contacts(contacts);
+    touching += !contacts.empty();
+    drift = std::max(drift, (s.position_of(b.index) - hold.position).norm());
+  }
+  WARN(backend << ": target " << near.distance * 100 << " cm from the hand's start, drift "
+               << drift * 1000 << " mm over 2 s with the arm at rest");
+  CHECK(touching == 0);
+  CHECK(drift < 0.001);
 }
 
 TEST_CASE("a push: below the cap the target gives a little, above it gives way and returns",
