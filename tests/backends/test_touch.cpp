@@ -165,6 +165,7 @@ TEST_CASE("pad links stay in their lattice under full closure on a rigid object"
     REQUIRE(s.step().ok());
     const TouchReadings& t = s.touch->readings();
     REQUIRE(std::isfinite(t.max_deviation));
+    REQUIRE(t.intact);
     for (double m : t.meissner) REQUIRE(std::isfinite(m));
     worst = std::max(worst, t.max_deviation);
   }
@@ -236,6 +237,14 @@ TEST_CASE("the pads are stable at the default step; above the explicit bound Bul
   } else {
     REQUIRE(s.pads->warnings().size() == 1);
     CHECK_THAT(s.pads->warnings()[0], Catch::Contains("stable bound 0.00210819"));
+  }
+  if (!s.world->capabilities().implicit_springs) {
+    // Far beyond the bound the lattice blows up, and the touch system says so.
+    physics::WorldConfig bad;
+    bad.time_step = 1.0 / 240;
+    PressScenario b = PressScenario::create(test::world_on(backend, bad));
+    b.press(0.003);
+    CHECK_FALSE(b.touch->readings().intact);
   }
 }
 

@@ -116,7 +116,8 @@ void expose_touch(py::module_& m) {
   py::class_<TouchConfig>(m, "TouchConfig", "Touch thresholds: contact (N), slip (m/s).")
       .def(py::init<>())
       .def_readwrite("contact_threshold", &TouchConfig::contact_threshold)
-      .def_readwrite("slip_threshold", &TouchConfig::slip_threshold);
+      .def_readwrite("slip_threshold", &TouchConfig::slip_threshold)
+      .def_readwrite("tear_deviation", &TouchConfig::tear_deviation);
 
   py::class_<TouchSystem>(m, "TouchSystem",
                           "Meissner (N), Pacinian (m), slip (m/s) per pad link, and touch per hand "
@@ -155,6 +156,7 @@ void expose_touch(py::module_& m) {
       .def_property_readonly("max_deviation",
                              [](const TouchSystem& t) { return t.readings().max_deviation; })
       .def_property_readonly("max_slip", [](const TouchSystem& t) { return t.readings().max_slip; })
+      .def_property_readonly("intact", [](const TouchSystem& t) { return t.readings().intact; })
       .def_property_readonly("total_touch",
                              [](const TouchSystem& t) { return t.readings().total_touch; })
       .def_property_readonly("config", &TouchSystem::config)

@@ -82,6 +82,13 @@ FingerPads FingerPads::build(World& world, const std::vector<PadMount>& mounts, 
                            "may explode");
     std::fprintf(stderr, "graspling: warning: %s\n", fp.warnings_.back().c_str());
   }
+  const Capabilities caps = world.capabilities();
+  if (fp.sleep_.enabled && !(caps.kinematic_bodies && caps.motion_type_switch)) {
+    fp.sleep_.enabled = false;
+    fp.warnings_.push_back("PadSleepConfig.enabled: backend '" + std::string(world.backend_name()) +
+                           "' cannot switch bodies to kinematic; the pads stay live");
+    std::fprintf(stderr, "graspling: warning: %s\n", fp.warnings_.back().c_str());
+  }
   BodyStates states;
   world.read_body_states(states);
   const auto& s = spec;

@@ -52,9 +52,12 @@ PressScenario PressScenario::create(std::unique_ptr<World> world, const PressSce
 bool PressScenario::move_to(double z) {
   const double dt = world->config().time_step;
   bool ok = true;
-  for (;;) {
+  const double start = touch->body_states().position_of(presser.index).z();
+  const long limit = long(std::abs(z - start) / (config.speed * dt)) + 10;
+  for (long n = 0;; ++n) {
     const Vec3 p = touch->body_states().position_of(presser.index);
     const double dz = z - p.z();
+    if (!std::isfinite(dz) || n > limit) return false;
     const double step = config.speed * dt;
     if (std::abs(dz) <= step) {
       world->set_body_pose(presser, {{p.x(), p.y(), z}, Quat::Identity()});

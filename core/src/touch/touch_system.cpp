@@ -14,6 +14,8 @@ void validate(const TouchConfig& c) {
     throw ConfigError("TouchConfig.contact_threshold", "must be >= 0 N");
   if (!(c.slip_threshold > 0 && std::isfinite(c.slip_threshold)))
     throw ConfigError("TouchConfig.slip_threshold", "must be > 0 m/s");
+  if (!(c.tear_deviation > 0 && std::isfinite(c.tear_deviation)))
+    throw ConfigError("TouchConfig.tear_deviation", "must be > 0 m");
 }
 
 TouchSystem::TouchSystem(const body::HandArm* arm, const body::FingerPads& pads,
@@ -114,6 +116,8 @@ void TouchSystem::read(const World& world) {
       if (int(i) < nl) r.pacinian[std::size_t(p) * nl + i] = dev;
     }
   }
+  r.intact = r.max_deviation <= config_.tear_deviation && std::isfinite(r.total_touch) &&
+             std::isfinite(r.max_slip);
 }
 
 StepStatus TouchSystem::step(World& world, body::FingerPads& pads) {

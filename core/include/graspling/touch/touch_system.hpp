@@ -23,6 +23,10 @@ struct TouchConfig {
   /// m/s: slip above this at a contacting link counts as slipping (stable-grasp test):
   /// 1 cm/s, a tenth of the hand's speed in the lift test, well above the pads' jitter.
   double slip_threshold = 0.01;
+  /// m: a cube further than this from its rest position means the lattice is torn (a blown-up
+  /// simulation, never fed to learning): two pitches of the default pad, twice the worst
+  /// deviation measured under full closure.
+  double tear_deviation = 0.014;
 };
 
 /// ConfigError naming e.g. "TouchConfig.slip_threshold".
@@ -45,6 +49,8 @@ struct TouchReadings {
   std::vector<double> part_touch;
   /// m: the largest deviation of any cube (every layer) from its rest position.
   double max_deviation = 0;
+  /// false when max_deviation > TouchConfig::tear_deviation or a reading is not finite.
+  bool intact = true;
   /// m/s: the largest slip over all links in contact.
   double max_slip = 0;
   /// N: the sum of part_touch (the Stage 1 touch of the whole hand).
