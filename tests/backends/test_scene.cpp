@@ -141,8 +141,7 @@ TEST_CASE("with the arm held at rest nearby, sampled targets are held within 1 m
     const auto c = sampler.draw(stream);
     if (c.distance < near.distance) near = c;
   }
-  Pose hold;
-  hold.position = near.position;
+  const Pose hold{near.position, near.orientation};  // across the open hand
   const BodyId b = presenter.present(*w, t, hold);
   BodyStates s;
   JointStates js;

@@ -136,7 +136,13 @@ void expose_scene(py::module_& m) {
   py::class_<TargetSample>(m, "TargetSample")
       .def_readonly("position", &TargetSample::position)
       .def_readonly("motor_state", &TargetSample::motor_state)
-      .def_readonly("distance", &TargetSample::distance);
+      .def_readonly("distance", &TargetSample::distance)
+      .def_property_readonly(
+          "orientation", [](const TargetSample& t) { return quat_to_array(t.orientation); },
+          "(w, x, y, z): present the target so, across the open hand")
+      .def_property_readonly("pose", [](const TargetSample& t) {
+        return physics::Pose{t.position, t.orientation};
+      });
 
   py::class_<TargetStream>(m, "TargetStream", "A seeded stream of training or test targets.")
       .def_static("training", &TargetStream::training, py::arg("seed"))

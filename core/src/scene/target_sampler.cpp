@@ -95,6 +95,17 @@ MotorState TargetSampler::motor(double yaw, double pitch, double elbow, double t
   return q;
 }
 
+TargetSample TargetSampler::make_sample(const MotorState& q) const {
+  const physics::Pose palm = arm_->link_poses(q)[arm_->palm()];
+  TargetSample t;
+  t.motor_state = q;
+  t.position = palm.transform_point(config_.touch_point);
+  t.distance = (t.position - hand_start_).norm();
+  const Vec3 across = palm.orientation * Vec3::UnitY();
+  t.orientation = physics::axis_angle(Vec3::UnitZ(), std::atan2(across.y(), across.x()));
+  return t;
+}
+
 Vec3 TargetSampler::touch_point(const MotorState& q) const {
   return arm_->link_poses(q)[arm_->palm()].transform_point(config_.touch_point);
 }
@@ -185,7 +196,7 @@ TargetSample TargetSampler::draw(TargetStream& stream) const {
     if (!admissible(p) || !in_set(p, stream.set)) continue;
     const double dist = (p - hand_start_).norm();
     if (u >= std::exp(tilt_ * (dist - ref_distance_))) continue;
-    return {p, q, dist};
+    return make_sample(q);
   }
   throw Error("TargetSampler::draw: no admissible location in 10^6 attempts");
 }
@@ -211,9 +222,7 @@ std::vector<TargetSample> TargetSampler::grid(std::array<int, 3> counts) const {
   for (int a = 0; a < counts[0]; ++a)
     for (int b = 0; b < counts[1]; ++b)
       for (int c = 0; c < counts[2]; ++c) {
-        const MotorState q = motor(at(0, a), at(1, b), at(2, c), twist);
-        const Vec3 p = touch_point(q);
-        out.push_back({p, q, (p - hand_start_).norm()});
+        out.push_back(make_sample(motor(at(0, a), at(1, b), at(2, c), twist)));
       }
   return out;
 }

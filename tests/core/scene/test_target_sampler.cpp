@@ -117,3 +117,15 @@ TEST_CASE("bad sampler configs name the field", "[scene][sampler]") {
   CHECK_THROWS_WITH(TargetSampler::create(default_arm(), c),
                     Catch::StartsWith("TargetSamplerConfig.split_margin"));
 }
+
+TEST_CASE("samples are presented horizontal and across the open hand", "[scene][sampler]") {
+  const auto s = TargetSampler::create(default_arm());
+  auto st = TargetStream::training(9);
+  for (const auto& t : s.draw(st, 100)) {
+    const physics::Vec3 axis = t.orientation * physics::Vec3::UnitX();
+    CHECK(std::abs(axis.z()) < 1e-12);  // horizontal
+    const physics::Vec3 across =
+        s.arm().link_poses(t.motor_state)[s.arm().palm()].orientation * physics::Vec3::UnitY();
+    CHECK(std::abs(axis.dot(across)) == Approx(1.0).margin(1e-9));  // twist 0: palm y is level
+  }
+}

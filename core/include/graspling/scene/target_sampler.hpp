@@ -21,9 +21,11 @@ struct TargetSamplerConfig {
   /// Motor sub-ranges sampled uniformly (shoulder yaw, pitch, elbow, forearm twist; rad): the
   /// comfortable middle of ArmSpec::ranges, with the palm kept facing down (twist 0).
   std::array<body::Range, 4> motor_ranges{{{-0.9, 0.9}, {0.0, 1.4}, {0.3, 2.3}, {0.0, 0.0}}};
-  /// The point the hand touches, in the palm frame (m): 4 cm below the palm centre on its
-  /// palmar side, where the axis of the default 3 cm cylinder lies when it rests in the hand.
-  Vec3 touch_point{0.0, 0.0, -0.04};
+  /// The point the hand touches, in the palm frame (m): 4 cm below the palm on its palmar
+  /// side and 1 cm towards the fingers, where the axis of the default 3 cm cylinder lies when
+  /// it rests in the open hand, across it, clear of the thumb (palm half-thickness 1 cm +
+  /// radius 3 cm below the centre; the thumb's inner face is at x = -2.25 cm).
+  Vec3 touch_point{0.01, 0.0, -0.04};
   double mean_distance = 0.40;  ///< m, mean distance of a target from the hand's start
   double min_distance = 0.10;   ///< m, no target closer than this to the hand's start
   /// m, no target closer than this to the axis of the upper arm or forearm at rest, so a
@@ -50,6 +52,9 @@ struct TargetSample {
   Vec3 position = Vec3::Zero();                             ///< m, world frame
   body::MotorState motor_state = body::MotorState::Zero();  ///< rad (closure 0)
   double distance = 0;                                      ///< m, from the hand's start position
+  /// How to present the target: its body x axis horizontal and along the palm's y axis at
+  /// `motor_state`, i.e. a horizontal cylinder lying across the open hand.
+  physics::Quat orientation = physics::Quat::Identity();
 };
 
 /// A stream of targets of one set: the random state, owned by the caller.
@@ -93,6 +98,7 @@ class TargetSampler {
  private:
   bool admissible(const Vec3& p) const;
   body::MotorState motor(double yaw, double pitch, double elbow, double twist) const;
+  TargetSample make_sample(const body::MotorState& q) const;
 
   std::shared_ptr<const body::ArmModel> arm_;
   TargetSamplerConfig config_;
