@@ -37,6 +37,7 @@ def test_pads_on_the_hand_and_touch_arrays_are_views(backend):
     p = touch.pacinian
     assert np.all(p < 0.0005)  # at rest: only the pads' own sag
     assert touch.total_touch == pytest.approx(float(touch.part_touch.sum()))
+    assert touch.intact
 
 
 def test_press_light_then_firm(backend):
