@@ -258,7 +258,7 @@ void FingerPads::update(World& world, const BodyStates& states, std::span<const 
     const Vec3 centre = ph.transform_point(pad.centre);
     double gap = 1e300;
     for (const Watched& w : watched_) {
-      if (w.body.index >= states.size()) continue;
+      if (w.body.index >= states.size() || !world.is_valid(w.body)) continue;  // removed
       const double d = (states.position_of(w.body.index) - centre).norm() - w.radius - pad.radius;
       gap = std::min(gap, d);
     }
