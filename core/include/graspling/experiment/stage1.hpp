@@ -1,0 +1,144 @@
+#pragma once
+/// Stage 1, reaching to touch (paper §5): the reach network learns to map the retina's
+/// target location to a goal arm state from touch alone. Each trial reaches to the network's
+/// goal plus annealed noise; the best touched frame logs (retina location -> joint angles,
+/// reward) to the buffer, and after every rewarded trial the network trains on the buffer.
+/// Held-out targets measure it: the RMSE of the hand's closest approach during training (the
+/// paper's Fig. 4b) and, at the end, the touch success rate and the miss distances.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "graspling/experiment/trial.hpp"
+#include "graspling/learn/annealing.hpp"
+#include "graspling/learn/random.hpp"
+#include "graspling/learn/reach_network.hpp"
+#include "graspling/learn/trainer.hpp"
+#include "graspling/learn/training_buffer.hpp"
+
+namespace graspling::experiment {
+
+/// Every number of Stage 1. docs/experiment.md gives each default's reason.
+struct Stage1Config {
+  int trials = 300;        ///< training trials (paper §5: 300)
+  std::uint64_t seed = 1;  ///< the run's seed: targets, initial weights, noise, training order
+  TrialConfig trial;       ///< how each trial runs
+  body::ArmSpec arm;       ///< the hand/arm
+  scene::TargetSamplerConfig sampler;  ///< where targets appear (mean 0.40 m from the hand)
+  scene::TargetSpec target;            ///< the paper's horizontal cylinder
+  vision::RetinaSpec retina;           ///< the camera
+  /// The reach network; its input ranges cover what the default retina reports for sampled
+  /// targets (x ±0.50, y -0.35..0.26, depth 0.45-1.31 m) with a margin, and its output
+  /// ranges are replaced by the arm's joint ranges (ArmSpec::ranges) less goal_margin.
+  learn::ReachNetworkConfig network = default_network();
+  /// rad: the network's goals are kept this far inside each joint's range, so no goal drives
+  /// a joint into its hard stop (at full PID speed that jerk tore ODE's pads).
+  double goal_margin = 0.1;
+  learn::AnnealingConfig noise = learn::stage1_reach_noise();  ///< rad sd per joint, per trial
+  learn::TrainingBufferConfig buffer;                          ///< 175 items of 3 -> 3 (paper §5)
+  learn::TrainConfig train = default_train();                  ///< after every rewarded trial
+  /// Trials between learning-curve points (a point before the first trial and after the
+  /// last too); 0 turns the curve off.
+  int curve_interval = 50;
+  int curve_targets = 20;  ///< held-out targets per curve point (the first of the test set)
+  int eval_targets = 100;  ///< held-out targets of the final evaluation
+  int threads = 2;         ///< threads for held-out evaluation (the machine's 2 cores)
+
+  static learn::ReachNetworkConfig default_network();
+  static learn::TrainConfig default_train();
+};
+
+/// Checks every field; throws ConfigError naming it ("Stage1Config.trials", ...).
+void validate(const Stage1Config& config);
+
+/// A held-out evaluation: noise-free reaches to unseen targets, nothing learnt.
+struct Evaluation {
+  int targets = 0;
+  int touched = 0;
+  double success_rate = 0;           ///< touched / targets
+  double rmse_cm = 0;                ///< RMS closest approach over all targets (cm; Fig. 4b)
+  double miss_mean_cm = 0;           ///< mean closest approach of the misses (cm)
+  double miss_sd_cm = 0;             ///< its sample SD (cm; 0 with fewer than 2 misses)
+  int failed = 0;                    ///< trials whose simulation blew up (counted as misses)
+  double wall_time = 0;              ///< s
+  std::vector<TrialResult> results;  ///< one per target, in target order
+};
+
+/// One learning-curve point: after `trials` training trials.
+struct CurvePoint {
+  int trials = 0;
+  double rmse_cm = 0;
+  double success_rate = 0;
+};
+
+/// A whole Stage 1 run's numbers.
+struct Stage1Report {
+  std::string backend;
+  int trials = 0;
+  int rewarded_trials = 0;  ///< training trials that touched (and trained)
+  int failed_trials = 0;
+  std::vector<CurvePoint> curve;
+  Evaluation final_evaluation;
+  double training_wall_time = 0;  ///< s, training trials only
+  double wall_time = 0;           ///< s, everything
+};
+
+/// The mutable state of a Stage 1 run: network, buffer, random streams, trial counter.
+class Stage1 {
+ public:
+  /// Validates the config and builds the setup; `backend` must be in `registry`.
+  static Stage1 create(const Stage1Config& config, const physics::BackendRegistry& registry,
+                       const std::string& backend);
+
+  const Stage1Config& config() const { return config_; }
+  const TrialSetup& setup() const { return *setup_; }
+  const scene::TargetSampler& sampler() const { return *sampler_; }
+  const learn::ReachNetwork& network() const { return network_; }
+  const learn::TrainingBuffer& buffer() const { return buffer_; }
+  int trials_done() const { return trials_done_; }
+  int rewarded_trials() const { return rewarded_; }
+  int failed_trials() const { return failed_; }
+  /// The exploration noise (rad sd) of training trial `i`.
+  double noise_at(int i) const { return noise_.value(i); }
+
+  /// The target of training trial `i` (the i-th draw of the sampler's training stream).
+  const scene::TargetSample& training_target(int i);
+  /// The first `n` targets of the held-out test stream (disjoint from every training target).
+  std::vector<scene::TargetSample> held_out_targets(int n) const;
+
+  /// Runs the next training trial (number trials_done()): network goal + noise, reach, log
+  /// the best frame, train after a touch. Never throws for engine trouble.
+  TrialResult run_trial();
+  /// Noise-free reaches to `targets` with the current network, each trial independent, on
+  /// `threads` threads (1 = in the caller's thread). Changes nothing.
+  Evaluation evaluate(const std::vector<scene::TargetSample>& targets, int threads) const;
+  /// Runs the remaining training trials with the learning curve, then the final
+  /// evaluation; `progress` (may be empty) is called after each training trial.
+  Stage1Report run(const std::function<void(int trial, const TrialResult&)>& progress = {});
+
+ private:
+  Stage1(Stage1Config config, std::shared_ptr<const TrialSetup> setup,
+         std::shared_ptr<const scene::TargetSampler> sampler, learn::ReachNetwork network,
+         learn::TrainingBuffer buffer, learn::AnnealingSchedule noise,
+         scene::TargetStream train_targets, learn::Rng train_rng);
+  Stage1Config config_;
+  std::shared_ptr<const TrialSetup> setup_;
+  std::shared_ptr<const scene::TargetSampler> sampler_;
+  learn::ReachNetwork network_;
+  learn::TrainingBuffer buffer_;
+  learn::AnnealingSchedule noise_;
+  scene::TargetStream train_targets_;
+  std::vector<scene::TargetSample> drawn_;  // training targets drawn so far
+  learn::Rng train_rng_;                    // training order (shuffles)
+  int trials_done_ = 0;
+  int rewarded_ = 0;
+  int failed_ = 0;
+};
+
+/// The summary numbers of a set of held-out trial results (success, RMSE, misses).
+Evaluation summarise(std::vector<TrialResult> results);
+
+}  // namespace graspling::experiment

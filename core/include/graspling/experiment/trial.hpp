@@ -1,0 +1,132 @@
+#pragma once
+/// One trial of the experiment (paper §5): a target is presented at a sampled location, the
+/// retina reads its location, a goal provider (the reach network plus annealed noise, or a
+/// fixed goal in tests) turns that into a goal arm state, the PID reaches for it, and touch is
+/// read every frame until the arm settles, the trial times out, or a short window after the
+/// first touch has passed. The frame with the highest non-zero reward is kept: its joint
+/// angles become the training item. Each trial builds a fresh world, so a trial is a pure
+/// function of (setup, target, goal) on one build and backend.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "graspling/body/arm_model.hpp"
+#include "graspling/body/finger_pads.hpp"
+#include "graspling/body/pad_spec.hpp"
+#include "graspling/control/arm_controller.hpp"
+#include "graspling/physics/registry.hpp"
+#include "graspling/scene/presenter.hpp"
+#include "graspling/scene/target.hpp"
+#include "graspling/scene/target_sampler.hpp"
+#include "graspling/touch/tactile_reward.hpp"
+#include "graspling/touch/touch_system.hpp"
+#include "graspling/vision/retina.hpp"
+
+namespace graspling::experiment {
+
+/// How one trial runs. Units: s, rad, rad/s. docs/experiment.md gives the reasons.
+struct TrialConfig {
+  physics::WorldConfig world;  ///< the engine's step (1 ms: the pads' stable step, 3x margin)
+  /// s of simulated time before the reach is given up: the tuned PID settles a reach in
+  /// 2.2 s on average (docs/control.md), so 3 s lets nearly every reach finish.
+  double timeout = 3.0;
+  /// rad and rad/s: the reach has settled when the three arm joints that the goal sets are
+  /// this close to it and this slow...
+  double settle_tolerance = 0.01;
+  double settle_velocity = 0.05;
+  /// s: ...for this long. Looser than ReachOptions' 0.005 rad / 0.2 s: Stage 1 needs where
+  /// the hand ended, not the last millirad.
+  double settle_hold = 0.1;
+  /// s of frames still read after the first touch, for the best frame (the hand usually
+  /// presses on for a few tens of ms after first contact); then the trial ends.
+  double touch_window = 0.1;
+  /// m: the closest-approach point, in the palm frame: the sampler's touch point (where a
+  /// held cylinder's axis lies in the open hand), so 0 means the target is exactly in hand.
+  physics::Vec3 hand_point{0.01, 0.0, -0.04};
+  scene::PresenterConfig presenter;   ///< the caregiver's hold
+  body::PadSpec pads;                 ///< the finger pads
+  body::PadSleepConfig pad_sleep;     ///< pads sleep while the target is far
+  touch::TouchConfig touch;           ///< sensor thresholds
+  touch::TactileRewardConfig reward;  ///< the touch reward's scale
+};
+
+/// Checks every field; throws ConfigError naming it ("TrialConfig.timeout", ...).
+void validate(const TrialConfig& config);
+
+/// What every trial of a run shares: immutable after creation, so trials may run on several
+/// threads at once.
+struct TrialSetup {
+  const physics::BackendRegistry* registry = nullptr;  ///< where worlds come from
+  std::string backend;                                 ///< registry key ("bullet", "ode")
+  std::shared_ptr<const body::ArmModel> arm;           ///< the hand/arm (ArmSpec)
+  scene::Target target;                                ///< the presented object
+  vision::Retina retina;                               ///< the camera
+  control::ArmControllerConfig pid;                    ///< PID gains (tuned for the backend)
+  TrialConfig config;
+
+  /// Validates everything; `pid` defaults to ArmControllerConfig::for_backend(backend).
+  /// BackendError for an unknown backend, ConfigError for a bad field.
+  static TrialSetup create(const physics::BackendRegistry& registry, const std::string& backend,
+                           std::shared_ptr<const body::ArmModel> arm,
+                           const scene::TargetSpec& target = {},
+                           const vision::RetinaSpec& retina = {}, const TrialConfig& config = {});
+  static TrialSetup create(const physics::BackendRegistry& registry, const std::string& backend,
+                           std::shared_ptr<const body::ArmModel> arm,
+                           const control::ArmControllerConfig& pid,
+                           const scene::TargetSpec& target = {},
+                           const vision::RetinaSpec& retina = {}, const TrialConfig& config = {});
+};
+
+/// Turns the retina-centred location (x, y normalised, z in m) into a goal arm state
+/// (shoulder yaw, shoulder pitch, elbow; rad). Must not throw.
+using GoalProvider = std::function<Eigen::Vector3d(const Eigen::Vector3d& retina_location)>;
+
+/// How a trial ended.
+enum class TrialEnd {
+  settled,  ///< the arm came to rest at its goal without a touch
+  timeout,  ///< neither settled nor touched within TrialConfig::timeout
+  touched,  ///< touch_window after the first touch
+  unseen,   ///< the retina did not see the target: no reach was made
+  failed,   ///< the simulation blew up (non-finite, runaway, torn pads): never learnt from
+};
+const char* to_string(TrialEnd end);
+
+/// One trial's outcome. Joint triples are (shoulder yaw, shoulder pitch, elbow), rad.
+struct TrialResult {
+  physics::Vec3 target_position = physics::Vec3::Zero();      ///< m, where it was presented
+  Eigen::Vector3d retina_location = Eigen::Vector3d::Zero();  ///< the network's input
+  bool seen = false;
+  Eigen::Vector3d goal = Eigen::Vector3d::Zero();  ///< the goal given to the PID (clamped)
+  TrialEnd end = TrialEnd::timeout;
+  bool touched = false;    ///< some frame had a non-zero reward
+  double best_reward = 0;  ///< the highest reward of any frame (0: no touch)
+  Eigen::Vector3d best_joints = Eigen::Vector3d::Zero();  ///< joint angles in that frame
+  double best_time = 0;                                   ///< s, when that frame was
+  double best_total_touch = 0;                            ///< N, whole-hand touch in that frame
+  /// m: the smallest distance over the trial between the hand point (TrialConfig::hand_point,
+  /// read from the simulated palm) and the presented target position.
+  double closest_distance = 0;
+  Eigen::Vector3d closest_joints = Eigen::Vector3d::Zero();  ///< joint angles there
+  physics::Vec3 final_hand = physics::Vec3::Zero();          ///< m, hand point at the end
+  std::uint64_t steps = 0;
+  double duration = 0;         ///< s simulated
+  physics::StepStatus status;  ///< the first failed step, when end == failed
+  int failed_step = -1;        ///< its index, or -1
+  bool pads_intact = true;     ///< false when the pad lattice tore
+  double wall_time = 0;        ///< s of wall clock, world building included
+  double build_time = 0;       ///< s of wall clock spent building the world
+};
+
+/// Runs one trial on a fresh world: presents the target at `where` (position and the
+/// sampler's presentation orientation), reads the retina, asks `goal_of` for the arm goal
+/// (twist and closure stay at the rest pose: fingers are not moved in Stage 1), reaches,
+/// reads touch every frame, and keeps the best frame. Never throws for engine trouble (it is
+/// reported in `end`/`status`); `goal_of` must not throw.
+TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
+                      const GoalProvider& goal_of);
+
+}  // namespace graspling::experiment

@@ -1,0 +1,228 @@
+#include "graspling/experiment/stage1.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "graspling/physics/errors.hpp"
+
+namespace graspling::experiment {
+
+using namespace physics;
+
+namespace {
+
+std::uint64_t splitmix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+// One generator per purpose, seeded apart: changing how many draws one purpose makes never
+// shifts another's.
+enum class Stream : std::uint64_t { weights = 1, noise = 2, training = 3 };
+std::uint64_t stream_seed(std::uint64_t seed, Stream s, std::uint64_t index = 0) {
+  return splitmix(splitmix(splitmix(seed) ^ std::uint64_t(s)) + index);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void require_count(int v, int min, const char* field) {
+  if (v < min)
+    throw ConfigError(field, "must be >= " + std::to_string(min) + ", got " + std::to_string(v));
+}
+
+}  // namespace
+
+learn::ReachNetworkConfig Stage1Config::default_network() {
+  learn::ReachNetworkConfig c;
+  // The default retina reports x in ±0.50, y in -0.35..0.26 and depth 0.45-1.31 m for sampled
+  // targets; a margin keeps the inputs inside [-1, 1] for a moved camera or mesh target.
+  c.input_min = {-0.7, -0.5, 0.35};
+  c.input_max = {0.7, 0.45, 1.45};
+  return c;
+}
+
+learn::TrainConfig Stage1Config::default_train() {
+  return learn::TrainConfig{};
+}
+
+void validate(const Stage1Config& c) {
+  require_count(c.trials, 0, "Stage1Config.trials");
+  require_count(c.curve_interval, 0, "Stage1Config.curve_interval");
+  require_count(c.curve_targets, 1, "Stage1Config.curve_targets");
+  require_count(c.eval_targets, 1, "Stage1Config.eval_targets");
+  require_count(c.threads, 1, "Stage1Config.threads");
+  for (int k = 0; k < 3; ++k)
+    if (!(c.goal_margin >= 0) ||
+        !(2 * c.goal_margin < c.arm.ranges[k].upper - c.arm.ranges[k].lower))
+      throw ConfigError("Stage1Config.goal_margin",
+                        "must be >= 0 rad and leave each arm joint's range non-empty, got " +
+                            std::to_string(c.goal_margin));
+  if (c.threads > 64)
+    throw ConfigError("Stage1Config.threads", "must be <= 64, got " + std::to_string(c.threads));
+  if (c.buffer.input_size != 3 || c.buffer.target_size != 3)
+    throw ConfigError("Stage1Config.buffer", "items must be 3 -> 3 (retina location -> joints)");
+  validate(c.trial);
+}
+
+Stage1::Stage1(Stage1Config config, std::shared_ptr<const TrialSetup> setup,
+               std::shared_ptr<const scene::TargetSampler> sampler, learn::ReachNetwork network,
+               learn::TrainingBuffer buffer, learn::AnnealingSchedule noise,
+               scene::TargetStream train_targets, learn::Rng train_rng)
+    : config_(std::move(config)),
+      setup_(std::move(setup)),
+      sampler_(std::move(sampler)),
+      network_(std::move(network)),
+      buffer_(std::move(buffer)),
+      noise_(std::move(noise)),
+      train_targets_(std::move(train_targets)),
+      train_rng_(std::move(train_rng)) {}
+
+Stage1 Stage1::create(const Stage1Config& config, const BackendRegistry& registry,
+                      const std::string& backend) {
+  validate(config);
+  Stage1Config cfg = config;
+  auto arm = std::make_shared<const body::ArmModel>(body::ArmModel::create(cfg.arm));
+  for (int k = 0; k < 3; ++k) {
+    cfg.network.output_min[k] = cfg.arm.ranges[k].lower + cfg.goal_margin;
+    cfg.network.output_max[k] = cfg.arm.ranges[k].upper - cfg.goal_margin;
+  }
+  auto setup = std::make_shared<const TrialSetup>(
+      TrialSetup::create(registry, backend, arm, cfg.target, cfg.retina, cfg.trial));
+  auto sampler =
+      std::make_shared<const scene::TargetSampler>(scene::TargetSampler::create(arm, cfg.sampler));
+  learn::Rng weights(stream_seed(cfg.seed, Stream::weights));
+  learn::ReachNetwork net = learn::ReachNetwork::create(cfg.network, weights);
+  return Stage1(
+      cfg, std::move(setup), std::move(sampler), std::move(net),
+      learn::TrainingBuffer::create(cfg.buffer), learn::AnnealingSchedule::create(cfg.noise),
+      scene::TargetStream::training(cfg.seed), learn::Rng(stream_seed(cfg.seed, Stream::training)));
+}
+
+const scene::TargetSample& Stage1::training_target(int i) {
+  if (i < 0) throw ConfigError("Stage1::training_target.i", "must be >= 0");
+  while (int(drawn_.size()) <= i) drawn_.push_back(sampler_->draw(train_targets_));
+  return drawn_[std::size_t(i)];
+}
+
+std::vector<scene::TargetSample> Stage1::held_out_targets(int n) const {
+  scene::TargetStream test = scene::TargetStream::test(config_.seed);
+  return sampler_->draw(test, n);
+}
+
+TrialResult Stage1::run_trial() {
+  const int i = trials_done_;
+  const scene::TargetSample where = training_target(i);
+  // The noise of trial i comes from its own generator, so trial i is reproducible from
+  // (config, backend, seed, i) and the network's state.
+  learn::Rng noise_rng(stream_seed(config_.seed, Stream::noise, std::uint64_t(i)));
+  const double sd = noise_.value(i);
+  const learn::ReachNetwork& net = network_;
+  TrialResult r = experiment::run_trial(*setup_, where, [&](const Eigen::Vector3d& loc) {
+    return net.noisy_goal(loc, sd, noise_rng);
+  });
+  ++trials_done_;
+  if (r.end == TrialEnd::failed) ++failed_;
+  if (r.touched && r.best_reward > 0) {
+    // Paper §5: the best frame pairs the seen location with the joint angles of that frame,
+    // tagged with its reward; the network trains on the whole buffer after the trial.
+    buffer_.log(r.retina_location, r.best_joints, r.best_reward);
+    network_.train(buffer_, config_.train, train_rng_);
+    ++rewarded_;
+  }
+  return r;
+}
+
+Evaluation summarise(std::vector<TrialResult> results) {
+  Evaluation e;
+  e.targets = int(results.size());
+  double sq = 0, miss_sum = 0, miss_sq = 0;
+  int misses = 0;
+  for (const TrialResult& r : results) {
+    const double cm = 100.0 * r.closest_distance;
+    sq += cm * cm;
+    if (r.end == TrialEnd::failed) ++e.failed;
+    if (r.touched) {
+      ++e.touched;
+    } else {
+      ++misses;
+      miss_sum += cm;
+      miss_sq += cm * cm;
+    }
+  }
+  if (e.targets > 0) {
+    e.success_rate = double(e.touched) / e.targets;
+    e.rmse_cm = std::sqrt(sq / e.targets);
+  }
+  if (misses > 0) e.miss_mean_cm = miss_sum / misses;
+  if (misses > 1)
+    e.miss_sd_cm = std::sqrt(
+        std::max(0.0, (miss_sq - misses * e.miss_mean_cm * e.miss_mean_cm) / (misses - 1)));
+  e.results = std::move(results);
+  return e;
+}
+
+Evaluation Stage1::evaluate(const std::vector<scene::TargetSample>& targets, int threads) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<TrialResult> results(targets.size());
+  const learn::ReachNetwork& net = network_;
+  const TrialSetup& setup = *setup_;
+  // Every held-out trial is independent (its own world, no noise, nothing learnt), so they
+  // can run in any order on any thread and give the same numbers.
+  auto one = [&](std::size_t i) {
+    results[i] = experiment::run_trial(setup, targets[i],
+                                       [&](const Eigen::Vector3d& loc) { return net.goal(loc); });
+  };
+  const int n_threads = std::max(1, std::min<int>(threads, int(targets.size())));
+  if (n_threads == 1) {
+    for (std::size_t i = 0; i < targets.size(); ++i) one(i);
+  } else {
+    std::atomic<std::size_t> next{0};
+    std::vector<std::thread> pool;
+    for (int t = 0; t < n_threads; ++t)
+      pool.emplace_back([&] {
+        for (std::size_t i = next++; i < targets.size(); i = next++) one(i);
+      });
+    for (auto& th : pool) th.join();
+  }
+  Evaluation e = summarise(std::move(results));
+  e.wall_time = seconds_since(t0);
+  return e;
+}
+
+Stage1Report Stage1::run(const std::function<void(int, const TrialResult&)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Stage1Report rep;
+  rep.backend = setup_->backend;
+  const auto curve_set = held_out_targets(config_.curve_targets);
+  auto curve_point = [&] {
+    const Evaluation e = evaluate(curve_set, config_.threads);
+    rep.curve.push_back({trials_done_, e.rmse_cm, e.success_rate});
+  };
+  double training = 0;
+  if (config_.curve_interval > 0) curve_point();
+  while (trials_done_ < config_.trials) {
+    const auto t1 = std::chrono::steady_clock::now();
+    const TrialResult r = run_trial();
+    training += seconds_since(t1);
+    if (progress) progress(trials_done_ - 1, r);
+    if (config_.curve_interval > 0 &&
+        (trials_done_ % config_.curve_interval == 0 || trials_done_ == config_.trials))
+      curve_point();
+  }
+  rep.final_evaluation = evaluate(held_out_targets(config_.eval_targets), config_.threads);
+  rep.trials = trials_done_;
+  rep.rewarded_trials = rewarded_;
+  rep.failed_trials = failed_;
+  rep.training_wall_time = training;
+  rep.wall_time = seconds_since(t0);
+  return rep;
+}
+
+}  // namespace graspling::experiment

@@ -1,0 +1,212 @@
+// The trial and Stage 1 (reach-to-touch) on every backend: a reach to the target's own
+// motor state touches it, a reach elsewhere does not, and a short Stage 1 learns and is
+// bit-for-bit reproducible.
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+
+#include "support/backends.hpp"
+
+#include "graspling/backends.hpp"
+#include "graspling/experiment/stage1.hpp"
+#include "graspling/experiment/trial.hpp"
+
+using namespace graspling;
+using namespace graspling::experiment;
+using graspling::test::backends_under_test;
+
+namespace {
+
+std::shared_ptr<const body::ArmModel> default_arm() {
+  return std::make_shared<const body::ArmModel>(body::ArmModel::create({}));
+}
+
+// A short Stage 1 that still learns in a few trials: targets from a small region of motor
+// space around the untrained network's goals (shoulder yaw ±0.15, pitch 0.55-0.85, elbow
+// 1.15-1.45 rad), so early noisy reaches touch now and then; short reaches.
+Stage1Config short_stage1() {
+  Stage1Config c;
+  c.trials = 16;
+  c.seed = 3;
+  c.trial.timeout = 1.5;
+  c.noise.initial = 0.25;
+  c.curve_interval = 8;
+  c.curve_targets = 3;
+  c.eval_targets = 4;
+  c.sampler.motor_ranges = {{{-0.15, 0.15}, {0.55, 0.85}, {1.15, 1.45}, {0.0, 0.0}}};
+  c.sampler.min_distance = 0.05;
+  c.sampler.arm_clearance = 0.05;
+  // The region's own mean distance from the hand's start (no tilt needed).
+  const auto arm = default_arm();
+  const auto probe = scene::TargetSampler::create(arm);
+  double sum = 0;
+  int n = 0;
+  for (double a : {-0.1, 0.0, 0.1})
+    for (double b : {0.6, 0.7, 0.8})
+      for (double e : {1.2, 1.3, 1.4}) {
+        body::MotorState q = arm->spec().rest;
+        q.head<3>() = Eigen::Vector3d(a, b, e);
+        sum += (probe.touch_point(q) - probe.hand_start()).norm();
+        ++n;
+      }
+  c.sampler.mean_distance = sum / n;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("a trial reaching to the target's own motor state touches it", "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  auto arm = default_arm();
+  const auto setup = TrialSetup::create(default_registry(), backend, arm);
+  const auto sampler = scene::TargetSampler::create(arm);
+  auto stream = scene::TargetStream::training(11);
+  const scene::TargetSample where = sampler.draw(stream);
+  const Eigen::Vector3d own = where.motor_state.head<3>();
+  const TrialResult r = run_trial(setup, where, [&](const Eigen::Vector3d&) { return own; });
+  INFO(backend << ": end " << to_string(r.end) << ", best reward " << r.best_reward << " at "
+               << r.best_time << " s, closest " << r.closest_distance * 100 << " cm");
+  REQUIRE(r.seen);
+  CHECK(r.end == TrialEnd::touched);
+  CHECK(r.touched);
+  CHECK(r.best_reward > 0);
+  CHECK(r.best_reward < 1);  // a touch grade: no opposition bonus in Stage 1
+  CHECK(r.goal.isApprox(own));
+  // The logged joint angles are those of the touching frame: there the hand point lies
+  // within the target's reach (its bounding radius plus the hand's half-size).
+  body::MotorState q = arm->spec().rest;
+  q.head<3>() = r.best_joints;
+  const physics::Vec3 hand =
+      arm->link_poses(q)[arm->palm()].transform_point(setup.config.hand_point);
+  CHECK((hand - where.position).norm() < setup.target.bounding_radius() + 0.1);
+  CHECK(r.best_time > 0);
+  CHECK(r.best_time <= r.duration);
+  CHECK(r.closest_distance < 0.08);
+  WARN(backend << ": own-motor-state reach touched at " << r.best_time << " s, reward "
+               << r.best_reward << " (" << r.best_total_touch << " N), hand point "
+               << (hand - where.position).norm() * 100 << " cm from the target, " << r.wall_time
+               << " s wall (" << r.build_time << " s building the world)");
+}
+
+TEST_CASE("a trial reaching away from the target does not touch and gives no training item",
+          "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  auto arm = default_arm();
+  TrialConfig tc;
+  tc.timeout = 1.5;
+  const auto setup = TrialSetup::create(default_registry(), backend, arm, scene::TargetSpec{},
+                                        vision::RetinaSpec{}, tc);
+  const auto sampler = scene::TargetSampler::create(arm);
+  auto stream = scene::TargetStream::training(12);
+  scene::TargetSample where = sampler.draw(stream);
+  while (where.motor_state[0] < 0.4) where = sampler.draw(stream);  // a target on the left
+  // A goal on the far right, at the target's own height and reach.
+  const Eigen::Vector3d far(-1.0, where.motor_state[1], where.motor_state[2]);
+  const TrialResult r = run_trial(setup, where, [&](const Eigen::Vector3d&) { return far; });
+  INFO(backend << ": end " << to_string(r.end) << ", closest " << r.closest_distance * 100
+               << " cm");
+  CHECK_FALSE(r.touched);
+  CHECK(r.best_reward == 0);
+  CHECK(r.end != TrialEnd::touched);
+  CHECK(r.end != TrialEnd::failed);
+  CHECK(r.closest_distance > 0.1);
+
+  // In Stage 1 no touch means no item: a trial is logged only when it touched.
+  Stage1Config c = short_stage1();
+  c.trials = 1;
+  c.noise = learn::AnnealingConfig{learn::AnnealingShape::Constant, 0.0, 0.0, 60, 300};
+  Stage1 s = Stage1::create(c, default_registry(), backend);
+  const TrialResult t = s.run_trial();
+  CHECK(s.buffer().size() == (t.touched ? 1u : 0u));
+  CHECK(s.rewarded_trials() == (t.touched ? 1 : 0));
+}
+
+TEST_CASE("a short Stage 1 learns from touches and is bit-for-bit reproducible",
+          "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  const auto t0 = std::chrono::steady_clock::now();
+  const Stage1Config c = short_stage1();
+  Stage1 a = Stage1::create(c, default_registry(), backend);
+  const std::string before = a.network().to_bytes();
+  const Stage1Report ra = a.run();
+  Stage1 b = Stage1::create(c, default_registry(), backend);
+  const Stage1Report rb = b.run();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  INFO(backend << ": " << ra.rewarded_trials << " of " << ra.trials << " trials touched");
+  CHECK(ra.trials == c.trials);
+  CHECK(ra.failed_trials <= ra.trials / 2);  // torn pads on impact: counted, never learnt
+  REQUIRE(ra.rewarded_trials > 0);           // the seed's early, noisy reaches touch now and then
+  CHECK(a.buffer().size() == std::size_t(ra.rewarded_trials));
+  CHECK(a.network().to_bytes() != before);  // learning changed the network
+  // Twice from the same (config, backend, seed): the same numbers to the last bit.
+  CHECK(a.network().to_bytes() == b.network().to_bytes());
+  CHECK(ra.rewarded_trials == rb.rewarded_trials);
+  REQUIRE(ra.curve.size() == rb.curve.size());
+  CHECK(ra.curve.size() == 3);  // before, at 8 and at 16 trials
+  for (std::size_t i = 0; i < ra.curve.size(); ++i)
+    CHECK(ra.curve[i].rmse_cm == rb.curve[i].rmse_cm);
+  const auto& ea = ra.final_evaluation;
+  const auto& eb = rb.final_evaluation;
+  REQUIRE(ea.results.size() == 4);
+  CHECK(ea.touched == eb.touched);
+  for (std::size_t i = 0; i < ea.results.size(); ++i) {
+    CHECK(ea.results[i].closest_distance == eb.results[i].closest_distance);
+    CHECK(ea.results[i].goal == eb.results[i].goal);
+  }
+  // Evaluation on one thread gives what two threads gave.
+  const Evaluation one = a.evaluate(a.held_out_targets(4), 1);
+  for (std::size_t i = 0; i < ea.results.size(); ++i)
+    CHECK(one.results[i].closest_distance == ea.results[i].closest_distance);
+  WARN(backend << ": short Stage 1 (" << c.trials << " trials, " << ra.rewarded_trials
+               << " touched) twice + a re-evaluation in " << wall << " s; final rmse " << ea.rmse_cm
+               << " cm");
+}
+
+// The full Stage 1 with the defaults, printed (a few minutes per backend):
+//   tests_backends "[stage1-full]"
+TEST_CASE("full Stage 1 with the defaults", "[.][stage1-full]") {
+  for (const std::string& backend : backends_under_test()) {
+    Stage1Config c;
+    if (const char* n = std::getenv("PROBE_SEED")) c.seed = std::atoi(n);
+    if (const char* n = std::getenv("PROBE_TAU")) c.noise.time_constant = std::atof(n);
+    if (const char* n = std::getenv("PROBE_NOISE")) c.noise.initial = std::atof(n);
+    if (const char* n = std::getenv("PROBE_EPOCHS")) c.train.epochs = std::atoi(n);
+    if (const char* n = std::getenv("PROBE_THREADS")) c.threads = std::atoi(n);
+    Stage1 s = Stage1::create(c, default_registry(), backend);
+    const Stage1Report r = s.run([](int i, const TrialResult& t) {
+      if (i % 25 == 0)
+        std::cout << "trial " << i << " " << to_string(t.end) << " " << t.wall_time << " s\n";
+    });
+    std::cout << backend << ": " << r.trials << " trials, " << r.rewarded_trials
+              << " touched; success " << r.final_evaluation.success_rate * 100 << " %, miss "
+              << r.final_evaluation.miss_mean_cm << " +- " << r.final_evaluation.miss_sd_cm
+              << " cm, rmse " << r.final_evaluation.rmse_cm << " cm; training "
+              << r.training_wall_time << " s, total " << r.wall_time << " s\n  curve:";
+    for (const auto& p : r.curve) std::cout << " " << p.trials << ":" << p.rmse_cm;
+    std::cout << "\n";
+  }
+}
+
+// Per-trial printout of the first trials (exploration): tests_backends "[stage1-probe]"
+TEST_CASE("Stage 1 probe", "[.][stage1-probe]") {
+  for (const std::string& backend : backends_under_test()) {
+    Stage1Config c;
+    if (const char* n = std::getenv("PROBE_TRIALS")) c.trials = std::atoi(n);
+    if (const char* n = std::getenv("PROBE_SEED")) c.seed = std::atoi(n);
+    if (const char* n = std::getenv("PROBE_TIMEOUT")) c.trial.timeout = std::atof(n);
+    Stage1 s = Stage1::create(c, default_registry(), backend);
+    for (int i = 0; i < c.trials; ++i) {
+      const TrialResult t = s.run_trial();
+      std::cout << backend << " " << i << " " << to_string(t.end) << " sd " << s.noise_at(i)
+                << " closest " << t.closest_distance * 100 << " cm, dur " << t.duration << " wall "
+                << t.wall_time << " goal " << t.goal.transpose() << " target q "
+                << s.training_target(i).motor_state.head<3>().transpose()
+                << (t.end == TrialEnd::failed ? (t.pads_intact ? " step-fail" : " torn") : "")
+                << " step " << t.failed_step << "\n";
+    }
+  }
+}

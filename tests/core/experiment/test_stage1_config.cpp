@@ -1,0 +1,101 @@
+// Engine-free parts of the experiment: config validation names the field, and the held-out
+// summary (success rate, RMSE, miss mean and SD in cm) is computed as documented.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+#include "graspling/experiment/stage1.hpp"
+#include "graspling/experiment/trial.hpp"
+#include "graspling/physics/errors.hpp"
+
+using namespace graspling;
+using namespace graspling::experiment;
+
+namespace {
+
+template <class F>
+std::string field_of(F&& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.field();
+  }
+  return "(no error)";
+}
+
+TrialResult result(double closest_m, bool touched, TrialEnd end = TrialEnd::settled) {
+  TrialResult r;
+  r.closest_distance = closest_m;
+  r.touched = touched;
+  r.end = touched ? TrialEnd::touched : end;
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("trial config errors name the field", "[experiment]") {
+  TrialConfig c;
+  CHECK_NOTHROW(validate(c));
+  c.timeout = 0;
+  CHECK(field_of([&] { validate(c); }) == "TrialConfig.timeout");
+  c = {};
+  c.settle_tolerance = -1;
+  CHECK(field_of([&] { validate(c); }) == "TrialConfig.settle_tolerance");
+  c = {};
+  c.touch_window = std::nan("");
+  CHECK(field_of([&] { validate(c); }) == "TrialConfig.touch_window");
+  c = {};
+  c.world.time_step = 0;
+  CHECK(field_of([&] { validate(c); }) == "TrialConfig.world.time_step");
+  c = {};
+  c.reward.touch_scale = 0;
+  CHECK(field_of([&] { validate(c); }) == "TactileRewardConfig.touch_scale");
+}
+
+TEST_CASE("Stage 1 config errors name the field", "[experiment]") {
+  Stage1Config c;
+  CHECK_NOTHROW(validate(c));
+  CHECK(c.trials == 300);           // paper §5
+  CHECK(c.buffer.capacity == 175);  // paper §5
+  CHECK(c.eval_targets >= 100);
+  c.trials = -1;
+  CHECK(field_of([&] { validate(c); }) == "Stage1Config.trials");
+  c = {};
+  c.eval_targets = 0;
+  CHECK(field_of([&] { validate(c); }) == "Stage1Config.eval_targets");
+  c = {};
+  c.threads = 0;
+  CHECK(field_of([&] { validate(c); }) == "Stage1Config.threads");
+  c = {};
+  c.goal_margin = 2.0;
+  CHECK(field_of([&] { validate(c); }) == "Stage1Config.goal_margin");
+  c = {};
+  c.buffer.target_size = 5;
+  CHECK(field_of([&] { validate(c); }) == "Stage1Config.buffer");
+  c = {};
+  c.trial.timeout = -2;
+  CHECK(field_of([&] { validate(c); }) == "TrialConfig.timeout");
+}
+
+TEST_CASE("the held-out summary: success rate, RMSE and the misses' mean and SD in cm",
+          "[experiment]") {
+  // Two touches (closest 1 and 3 cm), three misses at 2, 4 and 6 cm.
+  const Evaluation e = summarise({result(0.01, true), result(0.02, false), result(0.03, true),
+                                  result(0.04, false), result(0.06, false, TrialEnd::failed)});
+  CHECK(e.targets == 5);
+  CHECK(e.touched == 2);
+  CHECK(e.failed == 1);
+  CHECK(e.success_rate == Approx(0.4));
+  CHECK(e.miss_mean_cm == Approx(4.0));
+  CHECK(e.miss_sd_cm == Approx(2.0));  // sample SD of 2, 4, 6
+  CHECK(e.rmse_cm == Approx(std::sqrt((1 + 4 + 9 + 16 + 36) / 5.0)));
+  CHECK(e.results.size() == 5);
+
+  const Evaluation all = summarise({result(0.01, true)});
+  CHECK(all.success_rate == 1.0);
+  CHECK(all.miss_mean_cm == 0.0);
+  CHECK(all.miss_sd_cm == 0.0);
+  CHECK(to_string(TrialEnd::failed) == std::string("failed"));
+}
