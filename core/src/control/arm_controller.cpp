@@ -45,7 +45,11 @@ ArmController::ArmController(const body::HandArm& arm, const ArmControllerConfig
 void ArmController::set_goal(const body::MotorState& goal) {
   arm_->model().check_in_range(goal, "goal");
   goal_ = goal;
-  joint_goals_ = arm_->model().joint_angles(goal_);
+  // In place, without allocating: the grasp reflex moves the goal every step.
+  const auto& links = arm_->model().links();
+  const auto& jl = arm_->model().jointed_links();
+  for (std::size_t j = 0; j < jl.size(); ++j)
+    joint_goals_[j] = links[jl[j]].coupling * goal_[links[jl[j]].dof];
 }
 
 void ArmController::set_goal_clamped(const body::MotorState& goal) {
