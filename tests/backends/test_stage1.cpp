@@ -176,6 +176,8 @@ TEST_CASE("full Stage 1 with the defaults", "[.][stage1-full]") {
     if (const char* n = std::getenv("PROBE_NOISE")) c.noise.initial = std::atof(n);
     if (const char* n = std::getenv("PROBE_EPOCHS")) c.train.epochs = std::atoi(n);
     if (const char* n = std::getenv("PROBE_THREADS")) c.threads = std::atoi(n);
+    if (const char* n = std::getenv("PROBE_WIDEN")) c.goal_widening = std::atof(n);
+    if (const char* n = std::getenv("PROBE_LR")) c.train.learning_rate = std::atof(n);
     Stage1 s = Stage1::create(c, default_registry(), backend);
     const Stage1Report r = s.run([](int i, const TrialResult& t) {
       if (i % 25 == 0)
@@ -207,6 +209,24 @@ TEST_CASE("Stage 1 probe", "[.][stage1-probe]") {
                 << s.training_target(i).motor_state.head<3>().transpose()
                 << (t.end == TrialEnd::failed ? (t.pads_intact ? " step-fail" : " torn") : "")
                 << " step " << t.failed_step << "\n";
+    }
+  }
+}
+
+// The untrained network's held-out reaches, printed: tests_backends "[stage1-eval-probe]"
+TEST_CASE("Stage 1 evaluation probe", "[.][stage1-eval-probe]") {
+  for (const std::string& backend : backends_under_test()) {
+    Stage1Config c;
+    if (const char* n = std::getenv("PROBE_WIDEN")) c.goal_widening = std::atof(n);
+    Stage1 s = Stage1::create(c, default_registry(), backend);
+    const auto targets = s.held_out_targets(8);
+    const Evaluation e = s.evaluate(targets, 1);
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+      const auto& t = e.results[i];
+      std::cout << backend << " " << to_string(t.end) << " goal " << t.goal.transpose()
+                << " target q " << targets[i].motor_state.head<3>().transpose() << " closest "
+                << t.closest_distance * 100 << " cm, start "
+                << (s.sampler().hand_start() - targets[i].position).norm() * 100 << " cm\n";
     }
   }
 }

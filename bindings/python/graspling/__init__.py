@@ -119,6 +119,16 @@ from ._graspling import (  # noqa: F401  (touch: issue 3)
     TouchSystem,
     tactile_reward,
 )
+from ._graspling import (  # noqa: F401  (experiment: issue 6)
+    CurvePoint,
+    Evaluation,
+    Stage1,
+    Stage1Config,
+    Stage1Report,
+    TrialConfig,
+    TrialEnd,
+    TrialResult,
+)
 from .reach import reach  # noqa: F401
 
 __version__ = "0.1.0"

@@ -7,7 +7,7 @@ import json
 import sys
 
 from . import _graspling as g
-from . import retina_cmd, tune_pid_cmd
+from . import retina_cmd, stage1_cmd, tune_pid_cmd
 from . import touch_demo
 from .reach import reach
 
@@ -61,6 +61,7 @@ def build_parser() -> argparse.ArgumentParser:
     tune_pid_cmd.add_parser(sub)
     touch_demo.add_parser(sub)
     retina_cmd.add_parser(sub)
+    stage1_cmd.add_parser(sub)
     return p
 
 

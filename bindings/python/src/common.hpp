@@ -37,5 +37,6 @@ void expose_scene(py::module_& m);
 void expose_vision(py::module_& m);
 void expose_learn(py::module_& m);
 void expose_touch(py::module_& m);
+void expose_experiment(py::module_& m);
 
 }  // namespace graspling::python

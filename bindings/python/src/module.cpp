@@ -22,6 +22,7 @@ PYBIND11_MODULE(_graspling, m) {
   graspling::python::expose_vision(m);
   graspling::python::expose_learn(m);
   graspling::python::expose_touch(m);
+  graspling::python::expose_experiment(m);
 
   m.def("available_backends", &graspling::available_backends,
         "Names of the physics backends this build has (built in, or plugins on "

@@ -49,7 +49,18 @@ learn::ReachNetworkConfig Stage1Config::default_network() {
 }
 
 learn::TrainConfig Stage1Config::default_train() {
-  return learn::TrainConfig{};
+  learn::TrainConfig t;
+  t.epochs = 5;
+  return t;
+}
+
+learn::AnnealingConfig Stage1Config::default_noise() {
+  learn::AnnealingConfig a;
+  a.shape = learn::AnnealingShape::Exponential;
+  a.initial = 1.2;
+  a.final_value = 0.01;
+  a.time_constant = 1000;
+  return a;
 }
 
 void validate(const Stage1Config& c) {
@@ -58,6 +69,9 @@ void validate(const Stage1Config& c) {
   require_count(c.curve_targets, 1, "Stage1Config.curve_targets");
   require_count(c.eval_targets, 1, "Stage1Config.eval_targets");
   require_count(c.threads, 1, "Stage1Config.threads");
+  if (!(c.goal_widening > 0) || !std::isfinite(c.goal_widening))
+    throw ConfigError("Stage1Config.goal_widening",
+                      "must be > 0 rad, got " + std::to_string(c.goal_widening));
   for (int k = 0; k < 3; ++k)
     if (!(c.goal_margin >= 0) ||
         !(2 * c.goal_margin < c.arm.ranges[k].upper - c.arm.ranges[k].lower))
@@ -90,8 +104,12 @@ Stage1 Stage1::create(const Stage1Config& config, const BackendRegistry& registr
   Stage1Config cfg = config;
   auto arm = std::make_shared<const body::ArmModel>(body::ArmModel::create(cfg.arm));
   for (int k = 0; k < 3; ++k) {
-    cfg.network.output_min[k] = cfg.arm.ranges[k].lower + cfg.goal_margin;
-    cfg.network.output_max[k] = cfg.arm.ranges[k].upper - cfg.goal_margin;
+    const auto& joint = cfg.arm.ranges[k];
+    const auto& space = cfg.sampler.motor_ranges[k];
+    cfg.network.output_min[k] =
+        std::max(joint.lower + cfg.goal_margin, space.lower - cfg.goal_widening);
+    cfg.network.output_max[k] =
+        std::min(joint.upper - cfg.goal_margin, space.upper + cfg.goal_widening);
   }
   auto setup = std::make_shared<const TrialSetup>(
       TrialSetup::create(registry, backend, arm, cfg.target, cfg.retina, cfg.trial));

@@ -31,15 +31,24 @@ struct Stage1Config {
   scene::TargetSpec target;            ///< the paper's horizontal cylinder
   vision::RetinaSpec retina;           ///< the camera
   /// The reach network; its input ranges cover what the default retina reports for sampled
-  /// targets (x ±0.50, y -0.35..0.26, depth 0.45-1.31 m) with a margin, and its output
-  /// ranges are replaced by the arm's joint ranges (ArmSpec::ranges) less goal_margin.
+  /// targets (x ±0.50, y -0.35..0.26, depth 0.45-1.31 m) with a margin; its output
+  /// ranges are set at creation from goal_widening and goal_margin.
   learn::ReachNetworkConfig network = default_network();
+  /// rad: the network's goals span the sampler's motor ranges (the reachable space where
+  /// targets are presented) widened by this on each side, so an untrained network reaches
+  /// around the middle of that space rather than anywhere the joints allow; a large value
+  /// gives the arm's whole joint ranges (less goal_margin).
+  double goal_widening = 10.0;
   /// rad: the network's goals are kept this far inside each joint's range, so no goal drives
   /// a joint into its hard stop (at full PID speed that jerk tore ODE's pads).
   double goal_margin = 0.1;
-  learn::AnnealingConfig noise = learn::stage1_reach_noise();  ///< rad sd per joint, per trial
-  learn::TrainingBufferConfig buffer;                          ///< 175 items of 3 -> 3 (paper §5)
-  learn::TrainConfig train = default_train();                  ///< after every rewarded trial
+  /// rad sd per joint, per trial: exponential from 1.2 rad, time constant 1000 trials (0.89
+  /// rad at trial 300). Touches are rare (a reach must come within ~0.1 rad per joint), so
+  /// exploration must stay wide for all of Stage 1; learn::stage1_reach_noise() (0.6 rad,
+  /// 60 trials) touched 0 times in 300 trials.
+  learn::AnnealingConfig noise = default_noise();
+  learn::TrainingBufferConfig buffer;          ///< 175 items of 3 -> 3 (paper §5)
+  learn::TrainConfig train = default_train();  ///< after every rewarded trial
   /// Trials between learning-curve points (a point before the first trial and after the
   /// last too); 0 turns the curve off.
   int curve_interval = 50;
@@ -49,6 +58,7 @@ struct Stage1Config {
 
   static learn::ReachNetworkConfig default_network();
   static learn::TrainConfig default_train();
+  static learn::AnnealingConfig default_noise();
 };
 
 /// Checks every field; throws ConfigError naming it ("Stage1Config.trials", ...).

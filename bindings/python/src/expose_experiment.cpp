@@ -1,0 +1,137 @@
+// graspling.experiment in Python: the trial and Stage 1 (reach-to-touch). Trials and
+// evaluations release the GIL; a progress callback takes it back for each call.
+#include "common.hpp"
+
+#include "graspling/backends.hpp"
+#include "graspling/experiment/stage1.hpp"
+#include "graspling/experiment/trial.hpp"
+
+namespace graspling::python {
+
+using namespace experiment;
+
+void expose_experiment(py::module_& m) {
+  py::class_<TrialConfig>(m, "TrialConfig", "How one trial runs (s, rad, rad/s).")
+      .def(py::init<>())
+      .def_readwrite("world", &TrialConfig::world)
+      .def_readwrite("timeout", &TrialConfig::timeout)
+      .def_readwrite("settle_tolerance", &TrialConfig::settle_tolerance)
+      .def_readwrite("settle_velocity", &TrialConfig::settle_velocity)
+      .def_readwrite("settle_hold", &TrialConfig::settle_hold)
+      .def_readwrite("touch_window", &TrialConfig::touch_window)
+      .def_readwrite("hand_point", &TrialConfig::hand_point)
+      .def_readwrite("presenter", &TrialConfig::presenter)
+      .def_readwrite("pads", &TrialConfig::pads)
+      .def_readwrite("pad_sleep", &TrialConfig::pad_sleep)
+      .def_readwrite("touch", &TrialConfig::touch)
+      .def_readwrite("reward", &TrialConfig::reward);
+
+  py::enum_<TrialEnd>(m, "TrialEnd")
+      .value("settled", TrialEnd::settled)
+      .value("timeout", TrialEnd::timeout)
+      .value("touched", TrialEnd::touched)
+      .value("unseen", TrialEnd::unseen)
+      .value("failed", TrialEnd::failed);
+
+  py::class_<TrialResult>(m, "TrialResult", "One trial's outcome; joint triples in rad.")
+      .def_readonly("target_position", &TrialResult::target_position)
+      .def_readonly("retina_location", &TrialResult::retina_location)
+      .def_readonly("seen", &TrialResult::seen)
+      .def_readonly("goal", &TrialResult::goal)
+      .def_readonly("end", &TrialResult::end)
+      .def_readonly("touched", &TrialResult::touched)
+      .def_readonly("best_reward", &TrialResult::best_reward)
+      .def_readonly("best_joints", &TrialResult::best_joints)
+      .def_readonly("best_time", &TrialResult::best_time)
+      .def_readonly("best_total_touch", &TrialResult::best_total_touch)
+      .def_readonly("closest_distance", &TrialResult::closest_distance)
+      .def_readonly("closest_joints", &TrialResult::closest_joints)
+      .def_readonly("final_hand", &TrialResult::final_hand)
+      .def_readonly("steps", &TrialResult::steps)
+      .def_readonly("duration", &TrialResult::duration)
+      .def_readonly("status", &TrialResult::status)
+      .def_readonly("failed_step", &TrialResult::failed_step)
+      .def_readonly("pads_intact", &TrialResult::pads_intact)
+      .def_readonly("wall_time", &TrialResult::wall_time)
+      .def_readonly("build_time", &TrialResult::build_time);
+
+  py::class_<Stage1Config>(m, "Stage1Config", "Every number of Stage 1 (docs/experiment.md).")
+      .def(py::init<>())
+      .def_readwrite("trials", &Stage1Config::trials)
+      .def_readwrite("seed", &Stage1Config::seed)
+      .def_readwrite("trial", &Stage1Config::trial)
+      .def_readwrite("arm", &Stage1Config::arm)
+      .def_readwrite("sampler", &Stage1Config::sampler)
+      .def_readwrite("target", &Stage1Config::target)
+      .def_readwrite("retina", &Stage1Config::retina)
+      .def_readwrite("network", &Stage1Config::network)
+      .def_readwrite("goal_margin", &Stage1Config::goal_margin)
+      .def_readwrite("noise", &Stage1Config::noise)
+      .def_readwrite("buffer", &Stage1Config::buffer)
+      .def_readwrite("train", &Stage1Config::train)
+      .def_readwrite("curve_interval", &Stage1Config::curve_interval)
+      .def_readwrite("curve_targets", &Stage1Config::curve_targets)
+      .def_readwrite("eval_targets", &Stage1Config::eval_targets)
+      .def_readwrite("threads", &Stage1Config::threads)
+      .def("validate", [](const Stage1Config& c) { validate(c); });
+
+  py::class_<Evaluation>(m, "Evaluation", "Noise-free reaches to held-out targets (cm).")
+      .def_readonly("targets", &Evaluation::targets)
+      .def_readonly("touched", &Evaluation::touched)
+      .def_readonly("success_rate", &Evaluation::success_rate)
+      .def_readonly("rmse_cm", &Evaluation::rmse_cm)
+      .def_readonly("miss_mean_cm", &Evaluation::miss_mean_cm)
+      .def_readonly("miss_sd_cm", &Evaluation::miss_sd_cm)
+      .def_readonly("failed", &Evaluation::failed)
+      .def_readonly("wall_time", &Evaluation::wall_time)
+      .def_readonly("results", &Evaluation::results);
+
+  py::class_<CurvePoint>(m, "CurvePoint")
+      .def_readonly("trials", &CurvePoint::trials)
+      .def_readonly("rmse_cm", &CurvePoint::rmse_cm)
+      .def_readonly("success_rate", &CurvePoint::success_rate);
+
+  py::class_<Stage1Report>(m, "Stage1Report")
+      .def_readonly("backend", &Stage1Report::backend)
+      .def_readonly("trials", &Stage1Report::trials)
+      .def_readonly("rewarded_trials", &Stage1Report::rewarded_trials)
+      .def_readonly("failed_trials", &Stage1Report::failed_trials)
+      .def_readonly("curve", &Stage1Report::curve)
+      .def_readonly("final_evaluation", &Stage1Report::final_evaluation)
+      .def_readonly("training_wall_time", &Stage1Report::training_wall_time)
+      .def_readonly("wall_time", &Stage1Report::wall_time);
+
+  py::class_<Stage1>(m, "Stage1", "Stage 1, reaching to touch (paper §5): its mutable state.")
+      .def(py::init([](const Stage1Config& c, const std::string& backend) {
+             return Stage1::create(c, default_registry(), backend);
+           }),
+           py::arg("config") = Stage1Config{}, py::arg("backend") = std::string("bullet"))
+      .def_property_readonly("config", &Stage1::config)
+      .def_property_readonly("network", &Stage1::network, py::return_value_policy::copy)
+      .def_property_readonly("buffer", &Stage1::buffer, py::return_value_policy::copy)
+      .def_property_readonly("trials_done", &Stage1::trials_done)
+      .def_property_readonly("rewarded_trials", &Stage1::rewarded_trials)
+      .def_property_readonly("failed_trials", &Stage1::failed_trials)
+      .def("noise_at", &Stage1::noise_at, py::arg("trial"))
+      .def("training_target", &Stage1::training_target, py::arg("trial"),
+           py::return_value_policy::copy)
+      .def("held_out_targets", &Stage1::held_out_targets, py::arg("n"))
+      .def("run_trial", &Stage1::run_trial, py::call_guard<py::gil_scoped_release>())
+      .def("evaluate", &Stage1::evaluate, py::arg("targets"), py::arg("threads") = 2,
+           py::call_guard<py::gil_scoped_release>())
+      .def(
+          "run",
+          [](Stage1& s, py::object progress) {
+            std::function<void(int, const TrialResult&)> cb;
+            if (!progress.is_none())
+              cb = [progress](int i, const TrialResult& r) {
+                py::gil_scoped_acquire gil;
+                progress(i, r);
+              };
+            py::gil_scoped_release release;
+            return s.run(cb);
+          },
+          py::arg("progress") = py::none());
+}
+
+}  // namespace graspling::python

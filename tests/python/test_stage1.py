@@ -1,0 +1,60 @@
+import json
+
+import pytest
+
+import graspling as g
+from graspling.cli import main
+
+
+def _small_config():
+    c = g.Stage1Config()
+    c.trials = 3
+    c.eval_targets = 2
+    c.curve_interval = 0
+    c.trial.timeout = 0.5
+    return c
+
+
+def test_stage1_runs_trials_and_evaluates(backend):
+    stage = g.Stage1(_small_config(), backend)
+    assert stage.trials_done == 0
+    r = stage.run_trial()
+    assert stage.trials_done == 1
+    assert r.seen and r.closest_distance > 0
+    assert r.end in (g.TrialEnd.settled, g.TrialEnd.timeout, g.TrialEnd.touched, g.TrialEnd.failed)
+    assert len(stage.buffer) == (1 if r.touched else 0)
+    e = stage.evaluate(stage.held_out_targets(2), 2)
+    assert e.targets == 2 and len(e.results) == 2
+    assert 0.0 <= e.success_rate <= 1.0
+    assert e.rmse_cm == pytest.approx(
+        (sum((100 * t.closest_distance) ** 2 for t in e.results) / 2) ** 0.5)
+
+
+def test_stage1_config_errors_name_the_field():
+    c = g.Stage1Config()
+    c.eval_targets = 0
+    with pytest.raises(g.ConfigError, match="Stage1Config.eval_targets"):
+        c.validate()
+    c = g.Stage1Config()
+    c.trial.timeout = -1
+    with pytest.raises(g.ConfigError, match="TrialConfig.timeout"):
+        g.Stage1(c, g.default_backend())
+
+
+def test_stage1_command_prints_the_numbers(backend, capsys):
+    argv = ["stage1", "--backend", backend, "--trials", "3", "--eval-targets", "2",
+            "--curve-interval", "2", "--curve-targets", "1", "--timeout", "0.5"]
+    assert main(argv + ["--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["backend"] == backend and d["trials"] == 3 and d["held_out_targets"] == 2
+    assert 0.0 <= d["touch_success_rate"] <= 1.0
+    assert [p["trials"] for p in d["learning_curve"]] == [0, 2, 3]
+    assert d["miss_mean_cm"] >= 0 and d["wall_s"] > 0
+    assert main(argv + ["--quiet"]) == 0
+    text = capsys.readouterr().out
+    assert "touch success" in text and "learning curve" in text
+
+
+def test_stage1_command_rejects_a_bad_count(capsys):
+    assert main(["stage1", "--eval-targets", "0"]) == 2
+    assert "eval_targets" in capsys.readouterr().err
