@@ -177,6 +177,11 @@ TEST_CASE("full Stage 1 with the defaults", "[.][stage1-full]") {
     if (const char* n = std::getenv("PROBE_EPOCHS")) c.train.epochs = std::atoi(n);
     if (const char* n = std::getenv("PROBE_THREADS")) c.threads = std::atoi(n);
     if (const char* n = std::getenv("PROBE_WIDEN")) c.goal_widening = std::atof(n);
+    if (const char* n = std::getenv("PROBE_LINEAR_FINAL")) {
+      c.noise.shape = learn::AnnealingShape::Linear;
+      c.noise.final_value = std::atof(n);
+      c.noise.end_trial = c.trials;
+    }
     if (const char* n = std::getenv("PROBE_LR")) c.train.learning_rate = std::atof(n);
     Stage1 s = Stage1::create(c, default_registry(), backend);
     const Stage1Report r = s.run([](int i, const TrialResult& t) {
@@ -190,43 +195,8 @@ TEST_CASE("full Stage 1 with the defaults", "[.][stage1-full]") {
               << r.training_wall_time << " s, total " << r.wall_time << " s\n  curve:";
     for (const auto& p : r.curve) std::cout << " " << p.trials << ":" << p.rmse_cm;
     std::cout << "\n";
-  }
-}
-
-// Per-trial printout of the first trials (exploration): tests_backends "[stage1-probe]"
-TEST_CASE("Stage 1 probe", "[.][stage1-probe]") {
-  for (const std::string& backend : backends_under_test()) {
-    Stage1Config c;
-    if (const char* n = std::getenv("PROBE_TRIALS")) c.trials = std::atoi(n);
-    if (const char* n = std::getenv("PROBE_SEED")) c.seed = std::atoi(n);
-    if (const char* n = std::getenv("PROBE_TIMEOUT")) c.trial.timeout = std::atof(n);
-    Stage1 s = Stage1::create(c, default_registry(), backend);
-    for (int i = 0; i < c.trials; ++i) {
-      const TrialResult t = s.run_trial();
-      std::cout << backend << " " << i << " " << to_string(t.end) << " sd " << s.noise_at(i)
-                << " closest " << t.closest_distance * 100 << " cm, dur " << t.duration << " wall "
-                << t.wall_time << " goal " << t.goal.transpose() << " target q "
-                << s.training_target(i).motor_state.head<3>().transpose()
-                << (t.end == TrialEnd::failed ? (t.pads_intact ? " step-fail" : " torn") : "")
-                << " step " << t.failed_step << "\n";
-    }
-  }
-}
-
-// The untrained network's held-out reaches, printed: tests_backends "[stage1-eval-probe]"
-TEST_CASE("Stage 1 evaluation probe", "[.][stage1-eval-probe]") {
-  for (const std::string& backend : backends_under_test()) {
-    Stage1Config c;
-    if (const char* n = std::getenv("PROBE_WIDEN")) c.goal_widening = std::atof(n);
-    Stage1 s = Stage1::create(c, default_registry(), backend);
-    const auto targets = s.held_out_targets(8);
-    const Evaluation e = s.evaluate(targets, 1);
-    for (std::size_t i = 0; i < targets.size(); ++i) {
-      const auto& t = e.results[i];
-      std::cout << backend << " " << to_string(t.end) << " goal " << t.goal.transpose()
-                << " target q " << targets[i].motor_state.head<3>().transpose() << " closest "
-                << t.closest_distance * 100 << " cm, start "
-                << (s.sampler().hand_start() - targets[i].position).norm() * 100 << " cm\n";
-    }
+    CHECK(r.trials == c.trials);
+    CHECK(r.final_evaluation.targets == c.eval_targets);
+    CHECK(r.curve.size() == std::size_t(c.trials / c.curve_interval + 1));
   }
 }

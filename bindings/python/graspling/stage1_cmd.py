@@ -31,6 +31,7 @@ def report_to_dict(rep: "g.Stage1Report", config: "g.Stage1Config", wall_s: floa
         "miss_sd_cm": e.miss_sd_cm,
         "rmse_cm": e.rmse_cm,
         "evaluation_failed": e.failed,
+        "evaluation_touched_then_failed": e.touched_then_failed,
         "learning_curve": [
             {"trials": p.trials, "rmse_cm": p.rmse_cm, "success_rate": p.success_rate} for p in rep.curve
         ],
@@ -67,6 +68,9 @@ def run(args: argparse.Namespace) -> int:
     print(f"Stage 1 (reach-to-touch) on {d['backend']}, seed {d['seed']}: {d['trials']} trials, "
           f"{d['rewarded_trials']} touched and trained, {d['failed_trials']} failed")
     print(f"  held-out targets: {d['held_out_targets']}; touch success {100 * d['touch_success_rate']:.1f} %")
+    if d["evaluation_failed"]:
+        print(f"  {d['evaluation_failed']} held-out trials failed (torn pads), "
+              f"{d['evaluation_touched_then_failed']} of them after touching (counted as misses)")
     print(f"  misses: closest distance mean {d['miss_mean_cm']:.2f} cm, SD {d['miss_sd_cm']:.2f} cm; "
           f"RMSE over all {d['rmse_cm']:.2f} cm")
     if d["learning_curve"]:

@@ -52,6 +52,7 @@ void expose_experiment(py::module_& m) {
       .def_readonly("status", &TrialResult::status)
       .def_readonly("failed_step", &TrialResult::failed_step)
       .def_readonly("pads_intact", &TrialResult::pads_intact)
+      .def_readonly("touched_before_failure", &TrialResult::touched_before_failure)
       .def_readonly("wall_time", &TrialResult::wall_time)
       .def_readonly("build_time", &TrialResult::build_time);
 
@@ -83,6 +84,7 @@ void expose_experiment(py::module_& m) {
       .def_readonly("miss_mean_cm", &Evaluation::miss_mean_cm)
       .def_readonly("miss_sd_cm", &Evaluation::miss_sd_cm)
       .def_readonly("failed", &Evaluation::failed)
+      .def_readonly("touched_then_failed", &Evaluation::touched_then_failed)
       .def_readonly("wall_time", &Evaluation::wall_time)
       .def_readonly("results", &Evaluation::results);
 

@@ -166,6 +166,7 @@ Evaluation summarise(std::vector<TrialResult> results) {
     const double cm = 100.0 * r.closest_distance;
     sq += cm * cm;
     if (r.end == TrialEnd::failed) ++e.failed;
+    if (r.end == TrialEnd::failed && r.touched_before_failure) ++e.touched_then_failed;
     if (r.touched) {
       ++e.touched;
     } else {

@@ -171,6 +171,7 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
       r.status = st;
       r.failed_step = int(step);
       r.pads_intact = rd.intact;
+      r.touched_before_failure = touched;
       break;
     }
     const body::MotorState q = arm.motor_state(js);

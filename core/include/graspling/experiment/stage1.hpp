@@ -68,11 +68,13 @@ void validate(const Stage1Config& config);
 struct Evaluation {
   int targets = 0;
   int touched = 0;
-  double success_rate = 0;           ///< touched / targets
-  double rmse_cm = 0;                ///< RMS closest approach over all targets (cm; Fig. 4b)
-  double miss_mean_cm = 0;           ///< mean closest approach of the misses (cm)
-  double miss_sd_cm = 0;             ///< its sample SD (cm; 0 with fewer than 2 misses)
-  int failed = 0;                    ///< trials whose simulation blew up (counted as misses)
+  double success_rate = 0;  ///< touched / targets
+  double rmse_cm = 0;       ///< RMS closest approach over all targets (cm; Fig. 4b)
+  double miss_mean_cm = 0;  ///< mean closest approach of the misses (cm)
+  double miss_sd_cm = 0;    ///< its sample SD (cm; 0 with fewer than 2 misses)
+  int failed = 0;           ///< trials whose simulation blew up (counted as misses)
+  /// Of those, the ones that touched before the blow-up (the success rate if they counted).
+  int touched_then_failed = 0;
   double wall_time = 0;              ///< s
   std::vector<TrialResult> results;  ///< one per target, in target order
 };

@@ -117,8 +117,11 @@ struct TrialResult {
   physics::StepStatus status;  ///< the first failed step, when end == failed
   int failed_step = -1;        ///< its index, or -1
   bool pads_intact = true;     ///< false when the pad lattice tore
-  double wall_time = 0;        ///< s of wall clock, world building included
-  double build_time = 0;       ///< s of wall clock spent building the world
+  /// A failed trial that had touched before it failed (a fast hand's impact that then tore
+  /// the pads): reported, still never learnt from, and not counted as a touch.
+  bool touched_before_failure = false;
+  double wall_time = 0;   ///< s of wall clock, world building included
+  double build_time = 0;  ///< s of wall clock spent building the world
 };
 
 /// Runs one trial on a fresh world: presents the target at `where` (position and the
