@@ -109,7 +109,8 @@ void bm_arm(benchmark::State& state, std::string backend) {
   Arm arm(backend);
   for (auto _ : state) arm.step();
   state.SetItemsProcessed(state.iterations());
-  state.counters["steps/s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["steps/s"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 template <class Arm>
@@ -123,8 +124,10 @@ double seconds_for(const std::string& backend, int steps) {
 /// Alternating rounds of the two, so drift in machine load hits both; median ratio.
 void paired_overhead() {
   const int steps = 3000, rounds = 7;
-  std::printf("\nhand/arm steps per second, graspling vs the raw engine, %d alternating rounds "
-              "of %d steps (1 ms step, PID on every hinge):\n", rounds, steps);
+  std::printf(
+      "\nhand/arm steps per second, graspling vs the raw engine, %d alternating rounds "
+      "of %d steps (1 ms step, PID on every hinge):\n",
+      rounds, steps);
   std::printf("| backend | graspling steps/s | raw steps/s | graspling / raw time | overhead |\n");
   std::printf("|---|---|---|---|---|\n");
   for (const auto& backend : available_backends()) {

@@ -52,28 +52,34 @@ void expose_body(py::module_& m) {
       .def_readwrite("friction", &ArmSpec::friction)
       .def("validate", [](const ArmSpec& s) { validate(s); });
 
-  m.attr("DOF_NAMES") = py::make_tuple("shoulder_yaw", "shoulder_pitch", "elbow", "forearm_twist", "closure");
+  m.attr("DOF_NAMES") =
+      py::make_tuple("shoulder_yaw", "shoulder_pitch", "elbow", "forearm_twist", "closure");
 
-  py::class_<ArmModel, std::shared_ptr<ArmModel>>(m, "ArmModel",
-                                                  "The kinematic tree of an ArmSpec, with forward kinematics.")
-      .def(py::init([](const ArmSpec& s) { return std::make_shared<ArmModel>(ArmModel::create(s)); }),
+  py::class_<ArmModel, std::shared_ptr<ArmModel>>(
+      m, "ArmModel", "The kinematic tree of an ArmSpec, with forward kinematics.")
+      .def(py::init(
+               [](const ArmSpec& s) { return std::make_shared<ArmModel>(ArmModel::create(s)); }),
            py::arg("spec") = ArmSpec{})
       .def_property_readonly("spec", &ArmModel::spec)
-      .def_property_readonly("link_names", [](const ArmModel& a) {
-        std::vector<std::string> n;
-        for (const auto& l : a.links()) n.push_back(l.name);
-        return n;
-      })
+      .def_property_readonly("link_names",
+                             [](const ArmModel& a) {
+                               std::vector<std::string> n;
+                               for (const auto& l : a.links()) n.push_back(l.name);
+                               return n;
+                             })
       .def_property_readonly("palm", &ArmModel::palm)
       .def("joint_angles", &ArmModel::joint_angles, py::arg("motor_state"))
       .def("hand_position", &ArmModel::hand_position, py::arg("motor_state"),
            "Palm centre (m, world) for a motor state.")
-      .def("link_positions", [](const ArmModel& a, const MotorState& q) {
-        auto poses = a.link_poses(q);
-        Eigen::MatrixXd out(poses.size(), 3);
-        for (std::size_t i = 0; i < poses.size(); ++i) out.row(i) = poses[i].position;
-        return out;
-      }, py::arg("motor_state"), "World position (m) of every link's centre, one row per link.")
+      .def(
+          "link_positions",
+          [](const ArmModel& a, const MotorState& q) {
+            auto poses = a.link_poses(q);
+            Eigen::MatrixXd out(poses.size(), 3);
+            for (std::size_t i = 0; i < poses.size(); ++i) out.row(i) = poses[i].position;
+            return out;
+          },
+          py::arg("motor_state"), "World position (m) of every link's centre, one row per link.")
       .def("check_in_range", [](const ArmModel& a, const MotorState& q) { a.check_in_range(q); });
 
   py::class_<HandArm>(m, "HandArm", "An ArmModel built into a world.")
@@ -91,7 +97,8 @@ void expose_body(py::module_& m) {
       .def_property_readonly("spec", [](const HandArm& a) { return a.model().spec(); })
       .def("motor_state", &HandArm::motor_state, py::arg("joint_states"))
       .def("hand_position", &HandArm::hand_position, py::arg("body_states"))
-      .def("fk_hand_position", [](const HandArm& a, const MotorState& q) { return a.model().hand_position(q); })
+      .def("fk_hand_position",
+           [](const HandArm& a, const MotorState& q) { return a.model().hand_position(q); })
       .def("teleport", &HandArm::teleport, py::arg("world"), py::arg("motor_state"));
 }
 

@@ -10,7 +10,8 @@ namespace graspling::python {
 using namespace control;
 
 void expose_control(py::module_& m) {
-  py::class_<PidGains>(m, "PidGains", "Gains of one joint: kp (N m/rad), ki (N m/(rad s)), kd (N m s/rad).")
+  py::class_<PidGains>(m, "PidGains",
+                       "Gains of one joint: kp (N m/rad), ki (N m/(rad s)), kd (N m s/rad).")
       .def(py::init<>())
       .def(py::init([](double kp, double ki, double kd, double integral_limit, double max_output) {
              return PidGains{kp, ki, kd, integral_limit, max_output};
@@ -28,7 +29,8 @@ void expose_control(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("gains", &ArmControllerConfig::gains);
 
-  py::class_<ArmController>(m, "ArmController", "One PID per hinge, driving the arm to a goal motor state.")
+  py::class_<ArmController>(m, "ArmController",
+                            "One PID per hinge, driving the arm to a goal motor state.")
       .def(py::init<const body::HandArm&, const ArmControllerConfig&>(), py::arg("arm"),
            py::arg("config") = ArmControllerConfig{}, py::keep_alive<1, 2>())
       .def("set_goal", &ArmController::set_goal, py::arg("goal"))
@@ -37,7 +39,8 @@ void expose_control(py::module_& m) {
       .def("reset", &ArmController::reset)
       .def(
           "update",
-          [](ArmController& c, const physics::JointStates& js, double dt, py::array_t<double> torques) {
+          [](ArmController& c, const physics::JointStates& js, double dt,
+             py::array_t<double> torques) {
             auto t = torques.mutable_unchecked<1>();
             c.update(js, dt, std::span<double>(t.mutable_data(0), std::size_t(t.shape(0))));
           },
@@ -86,8 +89,9 @@ void expose_control(py::module_& m) {
       .def_readwrite("search", &PidTuningConfig::search)
       .def_readwrite("world", &PidTuningConfig::world);
 
-  py::class_<ReachMeasure>(m, "ReachMeasure",
-                           "Mean of settle time + error_weight x final joint error over the goals (s).")
+  py::class_<ReachMeasure>(
+      m, "ReachMeasure",
+      "Mean of settle time + error_weight x final joint error over the goals (s).")
       .def_readonly("value", &ReachMeasure::value)
       .def_readonly("mean_settle_time", &ReachMeasure::mean_settle_time)
       .def_readonly("mean_max_joint_error", &ReachMeasure::mean_max_joint_error)

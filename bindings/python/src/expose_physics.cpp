@@ -30,7 +30,9 @@ void expose_physics(py::module_& m) {
 
   py::class_<Pose>(m, "Pose", "A rigid transform: position (m) and orientation (w, x, y, z).")
       .def(py::init<>())
-      .def(py::init([](const Vec3& p, const Eigen::Vector4d& q) { return Pose{p, quat_from_array(q)}; }),
+      .def(py::init([](const Vec3& p, const Eigen::Vector4d& q) {
+             return Pose{p, quat_from_array(q)};
+           }),
            py::arg("position"), py::arg("orientation") = Eigen::Vector4d(1, 0, 0, 0))
       .def_readwrite("position", &Pose::position)
       .def_property(
@@ -40,8 +42,12 @@ void expose_physics(py::module_& m) {
       .def("__mul__", [](const Pose& a, const Pose& b) { return a * b; })
       .def("inverse", &Pose::inverse);
 
-  py::class_<Box>(m, "Box").def(py::init<Vec3>(), py::arg("half_extents")).def_readwrite("half_extents", &Box::half_extents);
-  py::class_<Sphere>(m, "Sphere").def(py::init<double>(), py::arg("radius")).def_readwrite("radius", &Sphere::radius);
+  py::class_<Box>(m, "Box")
+      .def(py::init<Vec3>(), py::arg("half_extents"))
+      .def_readwrite("half_extents", &Box::half_extents);
+  py::class_<Sphere>(m, "Sphere")
+      .def(py::init<double>(), py::arg("radius"))
+      .def_readwrite("radius", &Sphere::radius);
   py::class_<Capsule>(m, "Capsule", "Along the body's x axis.")
       .def(py::init<double, double>(), py::arg("radius"), py::arg("length"))
       .def_readwrite("radius", &Capsule::radius)
@@ -96,7 +102,8 @@ void expose_physics(py::module_& m) {
       .def_readwrite("frame_in_parent", &FixedJointDesc::frame_in_parent)
       .def_readwrite("frame_in_child", &FixedJointDesc::frame_in_child);
 
-  py::class_<SpringDesc>(m, "SpringDesc", "A 6-DOF spring-damper, at rest when the frames coincide.")
+  py::class_<SpringDesc>(m, "SpringDesc",
+                         "A 6-DOF spring-damper, at rest when the frames coincide.")
       .def(py::init<>())
       .def_readwrite("name", &SpringDesc::name)
       .def_readwrite("a", &SpringDesc::a)
@@ -133,20 +140,32 @@ void expose_physics(py::module_& m) {
                           "Joint angles (rad) and rates (rad/s) per joint slot; the arrays are "
                           "views onto C++ memory, refreshed in place by World.read_joint_states.")
       .def(py::init<>())
-      .def_property_readonly("angle", [](py::object self) { return view(self.cast<JointStates&>().angle, self); })
-      .def_property_readonly("velocity", [](py::object self) { return view(self.cast<JointStates&>().velocity, self); });
+      .def_property_readonly(
+          "angle", [](py::object self) { return view(self.cast<JointStates&>().angle, self); })
+      .def_property_readonly("velocity", [](py::object self) {
+        return view(self.cast<JointStates&>().velocity, self);
+      });
 
   py::class_<BodyStates>(m, "BodyStates",
                          "Body poses and velocities per body slot, as NumPy views (n x 3, n x 4).")
       .def(py::init<>())
       .def("__len__", &BodyStates::size)
-      .def_property_readonly("position", [](py::object self) { return view(self.cast<BodyStates&>().position, self, 3); })
-      .def_property_readonly("orientation", [](py::object self) { return view(self.cast<BodyStates&>().orientation, self, 4); })
-      .def_property_readonly("linear_velocity", [](py::object self) { return view(self.cast<BodyStates&>().linear_velocity, self, 3); })
-      .def_property_readonly("angular_velocity", [](py::object self) { return view(self.cast<BodyStates&>().angular_velocity, self, 3); });
+      .def_property_readonly(
+          "position",
+          [](py::object self) { return view(self.cast<BodyStates&>().position, self, 3); })
+      .def_property_readonly(
+          "orientation",
+          [](py::object self) { return view(self.cast<BodyStates&>().orientation, self, 4); })
+      .def_property_readonly(
+          "linear_velocity",
+          [](py::object self) { return view(self.cast<BodyStates&>().linear_velocity, self, 3); })
+      .def_property_readonly("angular_velocity", [](py::object self) {
+        return view(self.cast<BodyStates&>().angular_velocity, self, 3);
+      });
 
-  py::class_<Contact>(m, "Contact",
-                      "One contact point. normal points from body_b to body_a (the force b exerts on a).")
+  py::class_<Contact>(
+      m, "Contact",
+      "One contact point. normal points from body_b to body_a (the force b exerts on a).")
       .def_readonly("body_a", &Contact::body_a)
       .def_readonly("body_b", &Contact::body_b)
       .def_readonly("position", &Contact::position)
@@ -158,12 +177,15 @@ void expose_physics(py::module_& m) {
 
   py::class_<StepStatus>(m, "StepStatus")
       .def_property_readonly("ok", &StepStatus::ok)
-      .def_property_readonly("code", [](const StepStatus& s) { return std::string(to_string(s.code)); })
+      .def_property_readonly("code",
+                             [](const StepStatus& s) { return std::string(to_string(s.code)); })
       .def_readonly("body", &StepStatus::body)
       .def("__bool__", &StepStatus::ok);
 
-  py::class_<World>(m, "World", "A physics world on one backend; create with graspling.create_world.")
-      .def_property_readonly("backend", [](const World& w) { return std::string(w.backend_name()); })
+  py::class_<World>(m, "World",
+                    "A physics world on one backend; create with graspling.create_world.")
+      .def_property_readonly("backend",
+                             [](const World& w) { return std::string(w.backend_name()); })
       .def_property_readonly("capabilities", &World::capabilities)
       .def_property_readonly("config", &World::config)
       .def("add_body", &World::add_body, py::arg("desc"))
@@ -199,30 +221,34 @@ void expose_physics(py::module_& m) {
           py::arg("n"), py::call_guard<py::gil_scoped_release>(),
           "Advances n steps (stopping at the first failing one).")
       .def("read_joint_states", [](const World& w, JointStates& out) { w.read_joint_states(out); })
-      .def("read_joint_states", [](const World& w) {
-        JointStates s;
-        w.read_joint_states(s);
-        return s;
-      })
+      .def("read_joint_states",
+           [](const World& w) {
+             JointStates s;
+             w.read_joint_states(s);
+             return s;
+           })
       .def("read_body_states", [](const World& w, BodyStates& out) { w.read_body_states(out); })
-      .def("read_body_states", [](const World& w) {
-        BodyStates s;
-        w.read_body_states(s);
-        return s;
-      })
-      .def("read_contacts", [](const World& w) {
-        std::vector<Contact> c;
-        w.read_contacts(c);
-        return c;
-      })
+      .def("read_body_states",
+           [](const World& w) {
+             BodyStates s;
+             w.read_body_states(s);
+             return s;
+           })
+      .def("read_contacts",
+           [](const World& w) {
+             std::vector<Contact> c;
+             w.read_contacts(c);
+             return c;
+           })
       .def_property_readonly("body_count", &World::body_count)
       .def_property_readonly("body_slot_count", &World::body_slot_count)
       .def_property_readonly("joint_slot_count", &World::joint_slot_count)
       .def_property_readonly("step_count", &World::step_count)
       .def_property_readonly("time", &World::time)
       .def("body_name", &World::body_name)
-      .def("state_hash", [](const World& w) { return state_hash(w); },
-           "64-bit hash of every body's and joint's state, to the last bit.");
+      .def(
+          "state_hash", [](const World& w) { return state_hash(w); },
+          "64-bit hash of every body's and joint's state, to the last bit.");
 
   m.def(
       "create_world",
