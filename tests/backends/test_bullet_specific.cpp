@@ -18,17 +18,8 @@ using namespace graspling;
 using namespace graspling::physics;
 using namespace graspling::test;
 
-namespace {
-
-std::unique_ptr<World> bullet_world(const WorldConfig& cfg = {}) {
-  if (!default_registry().has("bullet")) return nullptr;
-  return default_registry().create("bullet", cfg);
-}
-
-}  // namespace
-
 TEST_CASE("bullet: the backend describes itself", "[bullet]") {
-  auto w = bullet_world();
+  auto w = world_on("bullet");
   if (!w) return;
   const std::string desc = default_registry().info("bullet").description;
   CHECK(desc.find("Bullet 3.24") != std::string::npos);
@@ -46,7 +37,7 @@ TEST_CASE("bullet: the backend describes itself", "[bullet]") {
 }
 
 TEST_CASE("bullet: shapes rest at their true size, margins do not inflate them", "[bullet]") {
-  if (!bullet_world()) return;
+  if (!world_on("bullet")) return;
   // Each shape rests on the floor with its centre at `height` (capsule and cylinder lie
   // along their local x axis, on their side).
   std::vector<Vec3> hull_points;
@@ -64,7 +55,7 @@ TEST_CASE("bullet: shapes rest at their true size, margins do not inflate them",
                                    {Cylinder{0.03, 0.12}, 0.03},
                                    {ConvexHull{hull_points}, 0.01}};
   for (const Case& c : cases) {
-    auto w = bullet_world();
+    auto w = world_on("bullet");
     add_ground(*w);
     BodyDesc d;
     d.shape = c.shape;
@@ -90,14 +81,14 @@ TEST_CASE("bullet: shapes rest at their true size, margins do not inflate them",
 }
 
 TEST_CASE("bullet: pair friction is sqrt(fa fb), restitution max(ra, rb)", "[bullet]") {
-  if (!bullet_world()) return;
+  if (!world_on("bullet")) return;
   // sqrt(0.25 * 1.0) = 0.5: the onset is atan(0.5) = 26.57 deg (with the product, 0.25, it
   // would be 14 deg).
   const double onset = std::atan(0.5);
   CHECK(slide_on_slope("bullet", onset - 2 * M_PI / 180, 0.25, 1.0) < 0.001);
   CHECK(slide_on_slope("bullet", onset + 2 * M_PI / 180, 0.25, 1.0) > 0.05);
 
-  auto w = bullet_world();
+  auto w = world_on("bullet");
   add_ground(*w, 0.5, 0.0);
   BodyDesc ball;
   ball.shape = Sphere{0.02};
@@ -118,7 +109,7 @@ TEST_CASE("bullet: pair friction is sqrt(fa fb), restitution max(ra, rb)", "[bul
 }
 
 TEST_CASE("bullet: kinematic bodies move by their velocity and switch motion", "[bullet]") {
-  auto w = bullet_world();
+  auto w = world_on("bullet");
   if (!w) return;
   add_ground(*w);
   BodyDesc k;
@@ -157,7 +148,7 @@ TEST_CASE("bullet: kinematic bodies move by their velocity and switch motion", "
 }
 
 TEST_CASE("bullet: pair filtering drops contacts, groups and masks filter", "[bullet]") {
-  auto w = bullet_world();
+  auto w = world_on("bullet");
   if (!w) return;
   BodyId ground = add_ground(*w);
   BodyDesc d;
@@ -192,7 +183,7 @@ TEST_CASE("bullet: pair filtering drops contacts, groups and masks filter", "[bu
 TEST_CASE("bullet: a non-diagonal inertia is used through its principal axes", "[bullet]") {
   WorldConfig cfg;
   cfg.gravity = Vec3::Zero();
-  auto w = bullet_world(cfg);
+  auto w = world_on("bullet", cfg);
   if (!w) return;
   // An irregular tetrahedron: its inertia about the centroid has off-diagonal terms.
   const std::vector<Vec3> pts = {{0, 0, 0}, {0.1, 0, 0}, {0, 0.05, 0}, {0.02, 0.01, 0.07}};
@@ -222,7 +213,7 @@ TEST_CASE("bullet: a non-diagonal inertia is used through its principal axes", "
 }
 
 TEST_CASE("bullet: a sliding box keeps four contacts and a steady normal force", "[bullet]") {
-  auto w = bullet_world();
+  auto w = world_on("bullet");
   if (!w) return;
   add_ground(*w, 0.3);
   BodyDesc d;
@@ -268,7 +259,7 @@ TEST_CASE("bullet: a sliding box keeps four contacts and a steady normal force",
 TEST_CASE("bullet: angular springs have the period of their stiffness", "[bullet]") {
   WorldConfig cfg;
   cfg.gravity = Vec3::Zero();
-  auto w = bullet_world(cfg);
+  auto w = world_on("bullet", cfg);
   if (!w) return;
   BodyDesc anchor;
   anchor.shape = Sphere{0.01};

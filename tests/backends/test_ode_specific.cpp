@@ -17,17 +17,8 @@ using namespace graspling;
 using namespace graspling::physics;
 using namespace graspling::test;
 
-namespace {
-
-std::unique_ptr<World> ode_world(const WorldConfig& cfg = {}) {
-  if (!default_registry().has("ode")) return nullptr;
-  return default_registry().create("ode", cfg);
-}
-
-}  // namespace
-
 TEST_CASE("ode: the backend describes itself", "[ode]") {
-  auto w = ode_world();
+  auto w = world_on("ode");
   if (!w) return;
   const std::string desc = default_registry().info("ode").description;
   CHECK(desc.find("0.16") != std::string::npos);
@@ -44,7 +35,7 @@ TEST_CASE("ode: the backend describes itself", "[ode]") {
 }
 
 TEST_CASE("ode: contract numbers (resting normal force, spring periods)", "[ode]") {
-  auto w = ode_world();
+  auto w = world_on("ode");
   if (!w) return;
   add_ground(*w);
   BodyDesc d;
@@ -72,7 +63,7 @@ TEST_CASE("ode: contract numbers (resting normal force, spring periods)", "[ode]
   // The contract's spring: k = 40, 160, 100 N/m on 0.1 kg, undamped, rotation locked.
   WorldConfig cfg;
   cfg.gravity = Vec3::Zero();
-  auto ws = ode_world(cfg);
+  auto ws = world_on("ode", cfg);
   BodyDesc anchor;
   anchor.shape = Sphere{0.005};
   anchor.motion = MotionType::fixed;
@@ -115,9 +106,9 @@ TEST_CASE("ode: contract numbers (resting normal force, spring periods)", "[ode]
 }
 
 TEST_CASE("ode: friction onset angle on a slope", "[ode]") {
-  if (!ode_world()) return;
+  if (!world_on("ode")) return;
   auto slide = [](double angle) {
-    auto w = ode_world();
+    auto w = world_on("ode");
     const Quat tilt = axis_angle(Vec3(1, 1, 0), -angle);  // diagonal to the world axes
     BodyDesc slope;
     slope.shape = Box{{1.0, 1.0, 0.05}};
@@ -152,7 +143,7 @@ TEST_CASE("ode: friction onset angle on a slope", "[ode]") {
 }
 
 TEST_CASE("ode: capsules and cylinders lie along the body x axis", "[ode]") {
-  auto w = ode_world();
+  auto w = world_on("ode");
   if (!w) return;
   add_ground(*w);
   BodyDesc cyl;
@@ -184,7 +175,7 @@ TEST_CASE("ode: capsules and cylinders lie along the body x axis", "[ode]") {
 }
 
 TEST_CASE("ode: a convex hull collides as a hull", "[ode]") {
-  auto w = ode_world();
+  auto w = world_on("ode");
   if (!w) return;
   add_ground(*w);
   // A tetrahedron-ish wedge: it must rest on its broad face, at the hull's height.
@@ -206,7 +197,7 @@ TEST_CASE("ode: a convex hull collides as a hull", "[ode]") {
 }
 
 TEST_CASE("ode: collision filtering uses the AND rule and pair switches", "[ode]") {
-  auto w = ode_world();
+  auto w = world_on("ode");
   if (!w) return;
   BodyId ground = add_ground(*w);
   auto drop = [&](std::uint32_t group, std::uint32_t mask, double x) {
@@ -240,7 +231,7 @@ TEST_CASE("ode: collision filtering uses the AND rule and pair switches", "[ode]
 }
 
 TEST_CASE("ode: kinematic bodies move by their velocity and push dynamic ones", "[ode]") {
-  auto w = ode_world();
+  auto w = world_on("ode");
   if (!w) return;
   add_ground(*w);
   BodyDesc k;
@@ -283,7 +274,7 @@ TEST_CASE("ode: kinematic bodies move by their velocity and push dynamic ones", 
 TEST_CASE("ode: a hinge on a static child keeps the contract's signs and limits", "[ode]") {
   WorldConfig cfg;
   cfg.gravity = Vec3::Zero();
-  auto w = ode_world(cfg);
+  auto w = world_on("ode", cfg);
   if (!w) return;
   // The movable bar is the parent, the static base the child (the reverse of the contract
   // test): the angle is the child (base) frame's rotation relative to the bar's.
@@ -327,7 +318,7 @@ TEST_CASE("ode: a hinge on a static child keeps the contract's signs and limits"
 TEST_CASE("ode: teleporting a static body carries its joints along", "[ode]") {
   WorldConfig cfg;
   cfg.gravity = Vec3::Zero();
-  auto w = ode_world(cfg);
+  auto w = world_on("ode", cfg);
   if (!w) return;
   BodyDesc base;
   base.shape = Sphere{0.01};
@@ -359,7 +350,7 @@ TEST_CASE("ode: teleporting a static body carries its joints along", "[ode]") {
 TEST_CASE("ode: angular springs oscillate with period 2 pi sqrt(I/k)", "[ode]") {
   WorldConfig cfg;
   cfg.gravity = Vec3::Zero();
-  auto w = ode_world(cfg);
+  auto w = world_on("ode", cfg);
   if (!w) return;
   BodyDesc anchor;
   anchor.shape = Sphere{0.005};
@@ -399,7 +390,7 @@ TEST_CASE("ode: stiff springs stay stable far beyond the explicit bound", "[ode]
   WorldConfig cfg;
   cfg.gravity = Vec3::Zero();
   cfg.time_step = 1.0 / 240;
-  auto w = ode_world(cfg);
+  auto w = world_on("ode", cfg);
   if (!w) return;
   BodyDesc anchor;
   anchor.shape = Sphere{0.005};
@@ -429,7 +420,7 @@ TEST_CASE("ode: stiff springs stay stable far beyond the explicit bound", "[ode]
 }
 
 TEST_CASE("ode: static friction holds a pushed box; a force lasts one step", "[ode]") {
-  auto w = ode_world();
+  auto w = world_on("ode");
   if (!w) return;
   BodyId ground = add_ground(*w, 0.4);
   BodyDesc d;
@@ -458,7 +449,7 @@ TEST_CASE("ode: static friction holds a pushed box; a force lasts one step", "[o
   // In free space a force acts for exactly the next step: dv = F h / m, then nothing.
   WorldConfig cfg;
   cfg.gravity = Vec3::Zero();
-  auto free = ode_world(cfg);
+  auto free = world_on("ode", cfg);
   BodyDesc s;
   s.shape = Sphere{0.05};
   s.mass = 2.0;
@@ -474,7 +465,7 @@ TEST_CASE("ode: static friction holds a pushed box; a force lasts one step", "[o
 }
 
 TEST_CASE("ode: removing bodies with live contacts and reusing slots", "[ode]") {
-  auto w = ode_world();
+  auto w = world_on("ode");
   if (!w) return;
   add_ground(*w);
   std::vector<BodyId> boxes;
@@ -507,7 +498,7 @@ TEST_CASE("ode: removing bodies with live contacts and reusing slots", "[ode]") 
 }
 
 TEST_CASE("ode: worlds are deterministic when interleaved", "[ode]") {
-  if (!ode_world()) return;
+  if (!world_on("ode")) return;
   auto build = [](World& w) {
     add_ground(w);
     for (int i = 0; i < 6; ++i) {
@@ -519,12 +510,12 @@ TEST_CASE("ode: worlds are deterministic when interleaved", "[ode]") {
       w.add_body(d);
     }
   };
-  auto w1 = ode_world(), w2 = ode_world();
+  auto w1 = world_on("ode"), w2 = world_on("ode");
   build(*w1);
   build(*w2);
   for (int i = 0; i < 800; ++i) {
     w1->step();
-    auto other = ode_world();  // a third world stepping in between
+    auto other = world_on("ode");  // a third world stepping in between
     build(*other);
     other->step();
     w2->step();
@@ -533,7 +524,7 @@ TEST_CASE("ode: worlds are deterministic when interleaved", "[ode]") {
 }
 
 TEST_CASE("ode: the plugin registers the backend", "[ode]") {
-  if (!ode_world()) return;
+  if (!world_on("ode")) return;
   BackendRegistry fresh;
   auto added =
       fresh.load_plugin(std::string(GRASPLING_TEST_PLUGIN_DIR) + "/libgraspling_ode_plugin.so");
