@@ -14,6 +14,7 @@ DEB_PACKAGES=(
   catch2
   libassimp-dev
   libbenchmark-dev
+  nlohmann-json3-dev
 )
 
 missing=()
