@@ -8,6 +8,7 @@ import sys
 
 from . import _graspling as g
 from . import retina_cmd, stage1_cmd, tune_pid_cmd
+from . import experiment_cmd
 from . import touch_demo
 from .reach import reach
 
@@ -62,6 +63,8 @@ def build_parser() -> argparse.ArgumentParser:
     touch_demo.add_parser(sub)
     retina_cmd.add_parser(sub)
     stage1_cmd.add_parser(sub)
+    experiment_cmd.add_parser(sub)
+    experiment_cmd.add_compare_parser(sub)
     return p
 
 

@@ -1,0 +1,183 @@
+"""``graspling experiment`` and ``graspling compare``: the paper's whole experiment (§5–§6).
+
+``experiment`` runs Stage 1 (reach-to-touch) and Stage 2 (reach-to-grasp) with the C++ runner
+(``_graspling.run_experiment``), which writes report.json, trials.csv, config.json and
+checkpoint.bin into the output folder; then this command draws the paper's figures (Fig. 4a,
+4b, 5a, 5b) and writes report.md from report.json (``graspling.report``), and prints the
+headline numbers. The config is loaded and validated before any trial, so a bad file costs
+nothing and writes nothing. An interrupted run continues with ``--resume``.
+
+``compare`` prints a markdown table of the headline numbers over several run folders, mean ±
+SD per backend (e.g. ``graspling compare runs/*``). docs/experiment_report.md describes every
+file and key.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from . import _graspling as g
+from . import report as rep
+
+# The errors a user can cause (a bad config, an output folder holding another run, a missing
+# checkpoint, an unknown backend): reported in one line, exit code 2. OutputError is looked up
+# by name so this module also loads against a build that predates it.
+USER_ERRORS = tuple(getattr(g, n) for n in ("ConfigError", "OutputError", "BackendError", "UnsupportedError")
+                    if hasattr(g, n))
+
+
+def _error(message: str) -> int:
+    print(f"graspling: error: {message}", file=sys.stderr)
+    return 2
+
+
+def load_config(args: argparse.Namespace) -> "g.ExperimentConfig":
+    """The experiment config: ``--config`` (validated strictly) or the defaults, with ``--seed``."""
+    cfg = g.ExperimentConfig.load(str(args.config)) if args.config else g.ExperimentConfig()
+    if args.seed is not None:
+        try:
+            cfg.seed = args.seed
+        except (TypeError, ValueError) as e:  # e.g. a negative seed for an unsigned field
+            raise g.ConfigError(f"--seed {args.seed}: not a valid seed ({e})") from None
+    return cfg
+
+
+class Progress:
+    """The runner's progress events as one tqdm bar per phase ("stage1", "stage1-eval", ...).
+
+    Without a terminal (or without tqdm) it prints one line as each phase ends instead;
+    ``quiet`` shows nothing."""
+
+    def __init__(self, quiet: bool):
+        self.quiet = quiet
+        self.phase = None
+        self.bar = None
+        self.tqdm = None
+        if not quiet and sys.stderr.isatty():
+            try:
+                from tqdm import tqdm
+
+                self.tqdm = tqdm
+            except ImportError:
+                pass
+
+    def __call__(self, event) -> None:
+        if self.quiet:
+            return
+        if event.phase != self.phase:
+            self.close()
+            self.phase = event.phase
+            if self.tqdm is not None:
+                self.bar = self.tqdm(total=event.total, desc=f"{event.phase:12s}", unit="trial",
+                                     initial=event.done, file=sys.stderr, leave=True, dynamic_ncols=True)
+        if self.bar is not None:
+            self.bar.n = event.done
+            self.bar.refresh()
+        elif event.done == event.total:
+            print(f"  {event.phase}: {event.done}/{event.total} trials", file=sys.stderr)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+            self.bar = None
+
+
+def write_outputs(report: dict, out_dir: Path) -> tuple[list[Path], Path]:
+    """Figures (when matplotlib is there) and report.md for ``report`` into ``out_dir``."""
+    try:
+        figures = rep.write_figures(report, out_dir)
+    except ImportError:
+        print("graspling: matplotlib is not installed (pip install graspling[plots]); no figures",
+              file=sys.stderr)
+        figures = []
+    return figures, rep.write_markdown(report, out_dir, figures)
+
+
+def print_summary(report: dict, out_dir: Path, figures: list[Path], markdown: Path) -> None:
+    """The headline numbers beside the paper's, and where the files are."""
+    print(f"experiment: {rep.identity(report)}")
+    width = max((len(label) for label, _, _ in rep.headline(report)), default=0)
+    for label, ours, paper in rep.headline(report):
+        print(f"  {label:{width}s}  {ours:>18s}" + (f"   (paper: {paper})" if paper[:1].isdigit() else ""))
+    for name, why in rep.skipped_figures(report).items():
+        print(f"  {name} not drawn: {why}")
+    print(f"  report: {markdown}" + (f" (figures {', '.join(p.name for p in figures)})" if figures else ""))
+    print(f"  data: {out_dir}/report.json, trials.csv, config.json, checkpoint.bin")
+    if report.get("status") != "complete":
+        print(f"  the run is not complete: continue it with --resume --out {out_dir}")
+
+
+def run(args: argparse.Namespace) -> int:
+    backend = args.backend or g.default_backend()
+    if backend not in g.available_backends():
+        return _error(f"unknown backend '{backend}' (this build has: {', '.join(g.available_backends())})")
+    if args.resume and args.force:
+        return _error("--resume and --force exclude each other (continue the run, or start it afresh)")
+    try:
+        cfg = load_config(args)  # before any trial and before anything is written
+    except USER_ERRORS as e:
+        return _error(str(e))
+    except OSError as e:
+        return _error(f"{args.config}: {e.strerror or e}")
+    out_dir = Path(args.out) if args.out else Path("runs") / f"{backend}-seed{cfg.seed}"
+
+    opts = g.RunOptions()
+    opts.out_dir = str(out_dir)
+    opts.resume = args.resume
+    opts.force = args.force
+    opts.stop_after = args.stop_after
+    progress = Progress(args.quiet)
+    try:
+        text = g.run_experiment(cfg, backend, opts, progress)
+    except USER_ERRORS as e:
+        message = str(e)
+        if isinstance(e, getattr(g, "OutputError", ())) and not (args.resume or args.force):
+            message += " (--resume continues that run, --force replaces it)"
+        return _error(message)
+    except KeyboardInterrupt:
+        print(f"\ngraspling: interrupted; continue with --resume --out {out_dir}", file=sys.stderr)
+        return 130
+    finally:
+        progress.close()
+
+    report = json.loads(text)
+    figures, markdown = write_outputs(report, out_dir)
+    print_summary(report, out_dir, figures, markdown)
+    return 0
+
+
+def run_compare(args: argparse.Namespace) -> int:
+    try:
+        reports = [rep.load(p) for p in rep.find_reports(args.dirs)]
+    except (OSError, json.JSONDecodeError) as e:
+        return _error(str(e))
+    print(rep.compare(reports), end="")
+    return 0
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("experiment", help="the paper's experiment: Stage 1 and Stage 2, figures and report.md",
+                       description="Run Stage 1 (reach-to-touch) and Stage 2 (reach-to-grasp), then draw the "
+                       "paper's Fig. 4a, 4b, 5a, 5b and write report.md into the output folder. The config is "
+                       "validated before any trial; an interrupted run continues with --resume.")
+    p.add_argument("--backend", default=None, help="physics backend (default: %s)" % g.default_backend())
+    p.add_argument("--config", type=Path, default=None,
+                   help="experiment config (JSON; e.g. a run's config.json); default: the paper's experiment")
+    p.add_argument("--seed", type=int, default=None, help="the run's seed, overriding the config's")
+    p.add_argument("--out", default=None, help="output folder (default: runs/<backend>-seed<N>)")
+    p.add_argument("--resume", action="store_true", help="continue the interrupted run in --out from its checkpoint")
+    p.add_argument("--force", action="store_true", help="replace the results already in --out")
+    p.add_argument("--quiet", action="store_true", help="no progress bars")
+    # Tests only: stop after this many trials in total, as if interrupted (-1: run to the end).
+    p.add_argument("--stop-after", type=int, default=-1, help=argparse.SUPPRESS)
+    p.set_defaults(func=run)
+
+
+def add_compare_parser(sub) -> None:
+    p = sub.add_parser("compare", help="a markdown table of several runs' numbers, mean ± SD per backend")
+    p.add_argument("dirs", nargs="+", metavar="DIR",
+                   help="run folders (with report.json), report.json files, or folders of run folders")
+    p.set_defaults(func=run_compare)

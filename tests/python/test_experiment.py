@@ -1,0 +1,198 @@
+"""End-to-end tests of ``graspling experiment`` and ``graspling compare`` on a tiny experiment.
+
+They need the C++ runner (``_graspling.run_experiment``) and skip until the bindings have it.
+"""
+
+import json
+import struct
+from pathlib import Path
+
+import pytest
+
+import graspling._graspling as g
+from graspling.cli import main
+
+pytestmark = pytest.mark.skipif(not hasattr(g, "run_experiment"), reason="the C++ experiment runner is not bound yet")
+
+FIGURES = ("fig4a.png", "fig4b.png", "fig5a.png", "fig5b.png")
+RUNNER_FILES = ("report.json", "trials.csv", "config.json", "checkpoint.bin")
+
+# The keys report.json must have (docs/experiment_report.md).
+REPORT_KEYS = (
+    "backend", "seed", "config", "status",
+    "stage1.trials", "stage1.eval.n", "stage1.eval.touch_success_rate",
+    "stage1.eval.miss_distance_cm.mean", "stage1.eval.miss_distance_cm.sd", "stage1.learning_curve",
+    "stage2.trials", "stage2.eval.n", "stage2.eval.grasp_success_rate", "stage2.eval.opposition_touch_rate",
+    "stage2.eval.without_perturbation.grasp_success_rate",
+    "timing.wall_s", "timing.sim_steps",
+)
+
+# The counts of the tiny experiment. ASSUMED config keys (cfg.to_json() is searched for them
+# by name, at any depth under "stage1" and "stage2"): "trials", "eval_targets",
+# "curve_targets", "curve_interval", "grid" (a [yaw, pitch, elbow] list or an object of three
+# counts), and "timeout" (simulated seconds per reach, shortened to keep the tests fast). The
+# test fails, rather than running the paper's 600 trials, if "trials" is not found in both.
+STAGE1 = {"trials": 4, "eval_targets": 4, "curve_targets": 2, "curve_interval": 2}
+STAGE2 = {"trials": 3, "eval_targets": 4, "curve_targets": 2, "curve_interval": 2}
+GRID = (2, 1, 2)
+TIMEOUT_S = 1.5
+
+
+def _shrink(node, counts: dict, found: set) -> None:
+    """Set every key of ``counts`` (and grid, timeout) found in ``node``, recursively."""
+    if not isinstance(node, dict):
+        return
+    for key, value in node.items():
+        if key in counts and isinstance(value, int) and not isinstance(value, bool):
+            node[key] = counts[key]
+            found.add(key)
+        elif key == "grid" and isinstance(value, list) and len(value) == 3:
+            node[key] = list(GRID)
+            found.add(key)
+        elif key == "grid" and isinstance(value, dict) and len(value) == 3:
+            node[key] = dict(zip(value, GRID))  # keys in yaw, pitch, elbow order
+            found.add(key)
+        elif key == "timeout" and isinstance(value, (int, float)):
+            node[key] = TIMEOUT_S
+        else:
+            _shrink(value, counts, found)
+
+
+def tiny_config() -> dict:
+    cfg = json.loads(g.ExperimentConfig().to_json())
+    for stage, counts in (("stage1", STAGE1), ("stage2", STAGE2)):
+        found = set()
+        _shrink(cfg[stage], counts, found)
+        assert "trials" in found, f"no {stage}.trials in ExperimentConfig().to_json(): update the test's key names"
+    return cfg
+
+
+def write_config(tmp_path: Path, cfg: dict, name: str = "tiny.json") -> Path:
+    path = tmp_path / name
+    path.write_text(json.dumps(cfg, indent=2))
+    return path
+
+
+@pytest.fixture
+def tiny(tmp_path) -> Path:
+    return write_config(tmp_path, tiny_config())
+
+
+def experiment(backend, config: Path, out: Path, *extra) -> int:
+    return main(["experiment", "--backend", backend, "--config", str(config), "--out", str(out), "--quiet", *extra])
+
+
+def get(d, path):
+    for key in path.split("."):
+        assert isinstance(d, dict) and key in d, f"report.json has no {path}"
+        d = d[key]
+    return d
+
+
+def snapshot(folder: Path) -> dict:
+    return {p.name: (p.stat().st_mtime_ns, p.read_bytes()) for p in sorted(folder.iterdir())}
+
+
+def without_timing(node):
+    """The report without what may differ between two equal runs: wall times."""
+    if isinstance(node, dict):
+        return {k: without_timing(v) for k, v in node.items() if k != "timing" and not k.endswith("wall_s")}
+    if isinstance(node, list):
+        return [without_timing(v) for v in node]
+    return node
+
+
+def trials_rows(folder: Path) -> list:
+    """trials.csv without its wall_s column."""
+    lines = (folder / "trials.csv").read_text().splitlines()
+    header = lines[0].split(",")
+    keep = [i for i, c in enumerate(header) if c != "wall_s"]
+    return [[row.split(",")[i] for i in keep] for row in lines]
+
+
+def test_experiment_writes_every_file_and_key(backend, tiny, tmp_path, capsys):
+    out = tmp_path / "run"
+    assert main(["experiment", "--backend", backend, "--config", str(tiny), "--seed", "3", "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "touch success" in text and str(out) in text  # the summary
+    for name in RUNNER_FILES + FIGURES + ("report.md",):
+        assert (out / name).is_file(), name
+    for name in FIGURES:
+        data = (out / name).read_bytes()
+        assert data[:8] == b"\x89PNG\r\n\x1a\n" and min(struct.unpack(">II", data[16:24])) >= 300
+    r = json.loads((out / "report.json").read_text())
+    for key in REPORT_KEYS:
+        get(r, key)
+    assert r["backend"] == backend and r["seed"] == 3 and r["status"] == "complete"
+    assert r["stage1"]["trials"] == STAGE1["trials"] and r["stage2"]["trials"] == STAGE2["trials"]
+    assert r["stage1"]["eval"]["n"] == STAGE1["eval_targets"] == len(r["stage1"]["eval"]["points"])
+    assert r["stage2"]["eval"]["n"] == GRID[0] * GRID[1] * GRID[2] == len(r["stage2"]["eval"]["points"])
+    curve = r["stage1"]["learning_curve"]
+    assert curve and all(set(p) >= {"trial", "rmse_cm"} for p in curve)
+    assert curve[0]["trial"] == 0 and curve[-1]["trial"] == STAGE1["trials"]
+    assert 0 <= r["stage1"]["eval"]["touch_success_rate"] <= 1 and r["timing"]["sim_steps"] > 0
+    assert json.loads((out / "config.json").read_text())["seed"] == 3
+    md = (out / "report.md").read_text()
+    assert "76.0 %" in md and f"--backend {backend} --seed 3" in md
+
+
+def test_resumed_run_matches_an_uninterrupted_one(backend, tiny, tmp_path, capsys):
+    whole, parts = tmp_path / "whole", tmp_path / "parts"
+    assert experiment(backend, tiny, whole) == 0
+    # Interrupted twice: within Stage 1's training, then past it.
+    assert experiment(backend, tiny, parts, "--stop-after", "2") == 0
+    assert json.loads((parts / "report.json").read_text())["status"] == "partial"
+    assert (parts / "checkpoint.bin").is_file() and (parts / "report.md").is_file()
+    assert experiment(backend, tiny, parts, "--resume", "--stop-after", str(STAGE1["trials"] + 2)) == 0
+    assert experiment(backend, tiny, parts, "--resume") == 0
+    a, b = (json.loads((d / "report.json").read_text()) for d in (whole, parts))
+    assert b["status"] == "complete"
+    assert without_timing(b) == without_timing(a)
+    assert trials_rows(parts) == trials_rows(whole)
+    # compare over both: one backend, two runs, equal numbers so SD 0
+    capsys.readouterr()
+    assert main(["compare", str(whole), str(parts)]) == 0
+    table = capsys.readouterr().out
+    assert f"{backend} (n=2" in table and "touch success" in table
+
+
+def test_rerun_into_the_same_folder_refuses_and_leaves_it_untouched(backend, tiny, tmp_path, capsys):
+    out = tmp_path / "run"
+    assert experiment(backend, tiny, out) == 0
+    before = snapshot(out)
+    capsys.readouterr()
+    assert experiment(backend, tiny, out) == 2
+    err = capsys.readouterr().err
+    assert "--resume" in err and "--force" in err
+    assert snapshot(out) == before
+    assert experiment(backend, tiny, out, "--force") == 0
+    assert (out / "report.json").stat().st_mtime_ns > before["report.json"][0]
+
+
+def test_resume_without_a_checkpoint_is_refused(backend, tiny, tmp_path):
+    assert experiment(backend, tiny, tmp_path / "empty", "--resume") == 2
+
+
+@pytest.mark.parametrize("edit, key", [
+    (lambda c: c.update(no_such_key=1), "no_such_key"),                        # unknown key
+    (lambda c: c["stage1"].update(no_such_field=1), "no_such_field"),          # unknown nested key
+    (lambda c: c["stage1"].update(trials="many"), "stage1.trials"),            # wrong type
+    (lambda c: c["stage1"].update(trials=-3), "stage1.trials"),                # out of range
+])
+def test_bad_config_exits_2_naming_the_key_and_writes_nothing(edit, key, tmp_path, capsys):
+    cfg = tiny_config()
+    edit(cfg)
+    out = tmp_path / "run"
+    assert experiment(g.default_backend(), write_config(tmp_path, cfg), out) == 2
+    assert key in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_unknown_backend_exits_2(tiny, tmp_path, capsys):
+    assert experiment("havok", tiny, tmp_path / "run") == 2
+    assert "havok" in capsys.readouterr().err and not (tmp_path / "run").exists()
+
+
+def test_compare_refuses_a_folder_without_runs(tmp_path, capsys):
+    assert main(["compare", str(tmp_path)]) == 2
+    assert "report.json" in capsys.readouterr().err
