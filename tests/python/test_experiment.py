@@ -49,8 +49,9 @@ def _shrink(node, counts: dict, found: set) -> None:
         elif key == "grid" and isinstance(value, list) and len(value) == 3:
             node[key] = list(GRID)
             found.add(key)
-        elif key == "grid" and isinstance(value, dict) and len(value) == 3:
-            node[key] = dict(zip(value, GRID))  # keys in yaw, pitch, elbow order
+        elif key == "grid" and isinstance(value, dict) and len(value) == 3 and all(
+                isinstance(v, int) for v in value.values()):
+            node[key] = dict(zip(value, GRID))  # GRID is symmetric, so the keys' order does not matter
             found.add(key)
         elif key == "timeout" and isinstance(value, (int, float)):
             node[key] = TIMEOUT_S

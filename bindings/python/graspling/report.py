@@ -213,8 +213,11 @@ def _motor(points: Iterable[dict], key: str = "motor") -> list[list[float]]:
     return [list(p.get(key) or p.get("goal") or [math.nan] * 3) for p in points]
 
 
-def _limits(values: Sequence[float]) -> tuple[float, float]:
-    lo, hi = min(values), max(values)
+def _limits(values: Iterable[float]) -> tuple[float, float]:
+    finite = [v for v in values if math.isfinite(v)]
+    if not finite:
+        return -1.0, 1.0
+    lo, hi = min(finite), max(finite)
     pad = 0.08 * (hi - lo) if hi > lo else 0.1
     return lo - pad, hi + pad
 
