@@ -3,13 +3,16 @@ file(GLOB_RECURSE GRASPLING_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURC
 add_library(graspling_core ${GRASPLING_CORE_SOURCES})
 # assimp reads target meshes (scene/mesh.cpp); private: no assimp type in a public header.
 find_package(assimp REQUIRED)
+# nlohmann/json reads config files and writes reports (experiment/); header-only and private.
+find_package(nlohmann_json 3.10 REQUIRED)
 add_library(graspling::core ALIAS graspling_core)
 set_target_properties(graspling_core PROPERTIES EXPORT_NAME core OUTPUT_NAME graspling_core)
 target_include_directories(graspling_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(graspling_core PUBLIC Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS} assimp::assimp)
+target_link_libraries(graspling_core PUBLIC Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS} assimp::assimp
+                                                             $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_compile_features(graspling_core PUBLIC cxx_std_20)
 if(NOT SKBUILD)
   install(TARGETS graspling_core EXPORT grasplingTargets

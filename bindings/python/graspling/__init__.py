@@ -122,12 +122,19 @@ from ._graspling import (  # noqa: F401  (touch: issue 3)
 from ._graspling import (  # noqa: F401  (experiment: issue 6)
     CurvePoint,
     Evaluation,
+    ExperimentConfig,
+    GraspTrialConfig,
+    OutputError,
+    Progress,
+    RunOptions,
     Stage1,
     Stage1Config,
     Stage1Report,
+    Stage2Config,
     TrialConfig,
     TrialEnd,
     TrialResult,
+    run_experiment,
 )
 from .reach import reach  # noqa: F401
 

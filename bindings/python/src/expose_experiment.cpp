@@ -3,7 +3,9 @@
 #include "common.hpp"
 
 #include "graspling/backends.hpp"
+#include "graspling/experiment/experiment.hpp"
 #include "graspling/experiment/stage1.hpp"
+#include "graspling/experiment/stage2.hpp"
 #include "graspling/experiment/trial.hpp"
 
 namespace graspling::python {
@@ -134,6 +136,79 @@ void expose_experiment(py::module_& m) {
             return s.run(cb);
           },
           py::arg("progress") = py::none());
+
+  // ---- Stage 2 and the whole experiment ----
+  py::class_<GraspTrialConfig>(m, "GraspTrialConfig",
+                               "What a Stage 2 trial adds: perturbation removal, reflex, test.")
+      .def(py::init<>())
+      .def_readwrite("removal_distance", &GraspTrialConfig::removal_distance)
+      .def_readwrite("removal_timeout", &GraspTrialConfig::removal_timeout)
+      .def_readwrite("close_time", &GraspTrialConfig::close_time)
+      .def_readwrite("reflex", &GraspTrialConfig::reflex)
+      .def_readwrite("test", &GraspTrialConfig::test);
+
+  py::class_<Stage2Config>(m, "Stage2Config", "Every number of Stage 2 (docs/experiment.md).")
+      .def(py::init<>())
+      .def_readwrite("trials", &Stage2Config::trials)
+      .def_readwrite("trial", &Stage2Config::trial)
+      .def_readwrite("network", &Stage2Config::network)
+      .def_readwrite("perturbation_noise", &Stage2Config::perturbation_noise)
+      .def_readwrite("reach_noise", &Stage2Config::reach_noise)
+      .def_readwrite("min_reward", &Stage2Config::min_reward)
+      .def_readwrite("buffer", &Stage2Config::buffer)
+      .def_readwrite("train", &Stage2Config::train)
+      .def_readwrite("grid", &Stage2Config::grid)
+      .def_readwrite("threads", &Stage2Config::threads)
+      .def("validate", [](const Stage2Config& c) { validate(c); });
+
+  py::class_<ExperimentConfig>(m, "ExperimentConfig",
+                               "The whole experiment's config; its JSON form is the config file.")
+      .def(py::init<>())
+      .def_readwrite("seed", &ExperimentConfig::seed)
+      .def_readwrite("threads", &ExperimentConfig::threads)
+      .def_readwrite("stage1", &ExperimentConfig::stage1)
+      .def_readwrite("stage2", &ExperimentConfig::stage2)
+      .def_static("from_json", &config_from_json, py::arg("text"),
+                  py::arg("source") = std::string("<string>"),
+                  "Parses a config file's text; ConfigError naming the key for an unknown key, "
+                  "a wrong type or a value out of range.")
+      .def_static(
+          "load", [](const std::filesystem::path& p) { return load_config(p); }, py::arg("path"))
+      .def("to_json", [](const ExperimentConfig& c) { return to_json(c); })
+      .def("validate", [](const ExperimentConfig& c) { validate(c); });
+
+  py::class_<Progress>(m, "Progress", "One progress event of run_experiment.")
+      .def_readonly("phase", &Progress::phase)
+      .def_readonly("done", &Progress::done)
+      .def_readonly("total", &Progress::total)
+      .def("__repr__", [](const Progress& p) {
+        return "<Progress " + p.phase + " " + std::to_string(p.done) + "/" +
+               std::to_string(p.total) + ">";
+      });
+
+  py::class_<RunOptions>(m, "RunOptions", "Where and how run_experiment writes its run.")
+      .def(py::init<>())
+      .def_readwrite("out_dir", &RunOptions::out_dir)
+      .def_readwrite("resume", &RunOptions::resume)
+      .def_readwrite("force", &RunOptions::force)
+      .def_readwrite("stop_after", &RunOptions::stop_after);
+
+  m.def(
+      "run_experiment",
+      [](const ExperimentConfig& c, const std::string& backend, RunOptions o, py::object progress) {
+        // Always called back, so Ctrl-C interrupts between trials (the checkpoint of the
+        // last finished trial stays) even without a progress function.
+        o.progress = [progress](const Progress& p) {
+          py::gil_scoped_acquire gil;
+          if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+          if (!progress.is_none()) progress(p);
+        };
+        py::gil_scoped_release release;
+        return run_experiment(c, default_registry(), backend, o);
+      },
+      py::arg("config"), py::arg("backend"), py::arg("options"), py::arg("progress") = py::none(),
+      "Runs (or resumes) both stages into options.out_dir; returns report.json's text.");
+  m.attr("VERSION") = version();
 }
 
 }  // namespace graspling::python

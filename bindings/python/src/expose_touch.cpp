@@ -117,7 +117,8 @@ void expose_touch(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("contact_threshold", &TouchConfig::contact_threshold)
       .def_readwrite("slip_threshold", &TouchConfig::slip_threshold)
-      .def_readwrite("tear_deviation", &TouchConfig::tear_deviation);
+      .def_readwrite("tear_deviation", &TouchConfig::tear_deviation)
+      .def_readwrite("sense_self_contact", &TouchConfig::sense_self_contact);
 
   py::class_<TouchSystem>(m, "TouchSystem",
                           "Meissner (N), Pacinian (m), slip (m/s) per pad link, and touch per hand "
@@ -168,7 +169,8 @@ void expose_touch(py::module_& m) {
       .def_readwrite("threshold", &GraspReflexConfig::threshold)
       .def_readwrite("closing_rate", &GraspReflexConfig::closing_rate)
       .def_readwrite("closed", &GraspReflexConfig::closed)
-      .def_readwrite("thumb_triggers", &GraspReflexConfig::thumb_triggers);
+      .def_readwrite("thumb_triggers", &GraspReflexConfig::thumb_triggers)
+      .def_readwrite("palm_triggers", &GraspReflexConfig::palm_triggers);
 
   py::class_<GraspReflex>(m, "GraspReflex", "Closes the fingers when the pads feel contact.")
       .def(py::init<const GraspReflexConfig&>(), py::arg("config") = GraspReflexConfig{})

@@ -2,6 +2,7 @@
 #include "common.hpp"
 
 #include "graspling/backends.hpp"
+#include "graspling/experiment/experiment.hpp"
 #include "graspling/learn/format_error.hpp"
 #include "graspling/physics/errors.hpp"
 
@@ -14,6 +15,7 @@ PYBIND11_MODULE(_graspling, m) {
   py::register_exception<graspling::BackendError>(m, "BackendError", PyExc_LookupError);
   py::register_exception<graspling::UnsupportedError>(m, "UnsupportedError", base.ptr());
   py::register_exception<graspling::learn::FormatError>(m, "FormatError", PyExc_ValueError);
+  py::register_exception<graspling::experiment::OutputError>(m, "OutputError", base.ptr());
 
   graspling::python::expose_physics(m);
   graspling::python::expose_body(m);

@@ -4,33 +4,21 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <thread>
 
+#include "../learn/binary_io.hpp"
+#include "detail.hpp"
 #include "graspling/physics/errors.hpp"
 
 namespace graspling::experiment {
 
 using namespace physics;
+using detail::seconds_since;
+using detail::Stream;
+using detail::stream_seed;
 
 namespace {
-
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-// One generator per purpose, seeded apart: changing how many draws one purpose makes never
-// shifts another's.
-enum class Stream : std::uint64_t { weights = 1, noise = 2, training = 3 };
-std::uint64_t stream_seed(std::uint64_t seed, Stream s, std::uint64_t index = 0) {
-  return splitmix(splitmix(splitmix(seed) ^ std::uint64_t(s)) + index);
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 void require_count(int v, int min, const char* field) {
   if (v < min)
@@ -198,18 +186,7 @@ Evaluation Stage1::evaluate(const std::vector<scene::TargetSample>& targets, int
     results[i] = experiment::run_trial(setup, targets[i],
                                        [&](const Eigen::Vector3d& loc) { return net.goal(loc); });
   };
-  const int n_threads = std::max(1, std::min<int>(threads, int(targets.size())));
-  if (n_threads == 1) {
-    for (std::size_t i = 0; i < targets.size(); ++i) one(i);
-  } else {
-    std::atomic<std::size_t> next{0};
-    std::vector<std::thread> pool;
-    for (int t = 0; t < n_threads; ++t)
-      pool.emplace_back([&] {
-        for (std::size_t i = next++; i < targets.size(); i = next++) one(i);
-      });
-    for (auto& th : pool) th.join();
-  }
+  detail::parallel_for(targets.size(), threads, one);
   Evaluation e = summarise(std::move(results));
   e.wall_time = seconds_since(t0);
   return e;
@@ -242,6 +219,50 @@ Stage1Report Stage1::run(const std::function<void(int, const TrialResult&)>& pro
   rep.training_wall_time = training;
   rep.wall_time = seconds_since(t0);
   return rep;
+}
+
+std::string Stage1::state_bytes() const {
+  learn::detail::ByteWriter w;
+  w.bytes("GRSPST1S");
+  w.u32(1);
+  auto blob = [&](const std::string& b) {
+    w.u64(b.size());
+    w.bytes(b);
+  };
+  blob(network_.to_bytes());
+  blob(buffer_.to_bytes());
+  std::ostringstream rng;
+  rng << train_rng_;
+  blob(rng.str());
+  w.u64(std::uint64_t(trials_done_));
+  w.u64(std::uint64_t(rewarded_));
+  w.u64(std::uint64_t(failed_));
+  return w.finish();
+}
+
+void Stage1::restore(std::string_view bytes, const std::string& source) {
+  learn::detail::ByteReader r(bytes, source);
+  r.begin("GRSPST1S", "Stage 1 state");
+  auto blob = [&](std::string_view what) { return r.bytes(r.u64(what), what); };
+  learn::ReachNetwork net = network_;
+  net.from_bytes(blob("reach network"), source);
+  learn::TrainingBuffer buf = buffer_;
+  buf.from_bytes(blob("reach buffer"), source);
+  learn::Rng rng;
+  std::istringstream in{std::string(blob("training-order stream"))};
+  in >> rng;
+  if (!in) r.fail("the training-order stream does not parse");
+  const auto done = r.u64("trials done"), rewarded = r.u64("rewarded"), failed = r.u64("failed");
+  r.end();
+  if (done > std::uint64_t(config_.trials)) r.fail("more trials done than the config's trials");
+  network_ = std::move(net);
+  buffer_ = std::move(buf);
+  train_rng_ = rng;
+  trials_done_ = int(done);
+  rewarded_ = int(rewarded);
+  failed_ = int(failed);
+  drawn_.clear();  // targets are redrawn from the start of the stream on demand
+  train_targets_ = scene::TargetStream::training(config_.seed);
 }
 
 }  // namespace graspling::experiment

@@ -26,6 +26,16 @@ void GraspReflex::update(const TouchSystem& touch, double dt, control::ArmContro
       if ((config_.thumb_triggers || !touch.is_thumb_pad(p)) &&
           touch.pad_touch(p) > config_.threshold)
         triggered_ = true;
+    if (config_.palm_triggers) {
+      if (palm_part_ == -2) {
+        const auto& names = touch.part_names();
+        const auto it = std::find(names.begin(), names.end(), "palm");
+        palm_part_ = it == names.end() ? -1 : int(it - names.begin());
+      }
+      if (palm_part_ >= 0 &&
+          touch.readings().part_touch[std::size_t(palm_part_)] > config_.threshold)
+        triggered_ = true;
+    }
     if (!triggered_) return;
   } else {
     since_ += dt;

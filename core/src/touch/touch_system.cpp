@@ -86,7 +86,14 @@ void TouchSystem::read(const World& world) {
     if (id.index < part_of_slot_.size() && part_of_slot_[id.index] >= 0)
       r.part_touch[part_of_slot_[id.index]] += c.normal_force;
   };
+  auto on_hand = [&](BodyId id) {
+    return pads_->pad_of_slot(id.index) >= 0 ||
+           (id.index < part_of_slot_.size() && part_of_slot_[id.index] >= 0);
+  };
   for (const Contact& c : contacts_) {
+    // The hand touching itself (a fingertip pad on the thumb's) is not touch of the object:
+    // it would reward closing an empty hand and count the digits' relative motion as slip.
+    if (!config_.sense_self_contact && on_hand(c.body_a) && on_hand(c.body_b)) continue;
     on_body(c.body_a, c);
     on_body(c.body_b, c);
   }

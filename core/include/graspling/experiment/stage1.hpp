@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "graspling/experiment/trial.hpp"
@@ -130,6 +131,13 @@ class Stage1 {
   /// Runs the remaining training trials with the learning curve, then the final
   /// evaluation; `progress` (may be empty) is called after each training trial.
   Stage1Report run(const std::function<void(int trial, const TrialResult&)>& progress = {});
+
+  /// The learning state (network, buffer, training-order stream, counters) as checksummed
+  /// bytes, for checkpoints; restore() puts it back (FormatError naming `source` for bytes
+  /// that are damaged or of another shape). Restoring then running trial i gives what an
+  /// uninterrupted run gives, to the bit.
+  std::string state_bytes() const;
+  void restore(std::string_view bytes, const std::string& source);
 
  private:
   Stage1(Stage1Config config, std::shared_ptr<const TrialSetup> setup,

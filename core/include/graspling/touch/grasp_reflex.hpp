@@ -23,6 +23,10 @@ struct GraspReflexConfig {
   double closed = 1.0;
   /// Whether pads on the thumb alone trigger it (true: any pad counts).
   bool thumb_triggers = true;
+  /// Whether touch on the palm (over `threshold`) triggers it too: true, as the infant's
+  /// palmar grasp reflex is elicited by touching the palm; an object that lands in the open
+  /// hand touches the palm before any fingertip pad.
+  bool palm_triggers = true;
 };
 
 /// ConfigError naming e.g. "GraspReflexConfig.closing_rate".
@@ -44,6 +48,7 @@ class GraspReflex {
   GraspReflexConfig config_;
   bool triggered_ = false;
   double since_ = 0;
+  int palm_part_ = -2;  // index of "palm" in TouchSystem::part_names(), -1 if none, -2 unknown
 };
 
 }  // namespace graspling::touch

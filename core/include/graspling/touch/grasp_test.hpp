@@ -36,9 +36,11 @@ struct GraspTestConfig {
   /// arm's jerk into motion lasts a few milliseconds. 0 judges every step.
   int grace_steps = 20;
   /// s: slip is judged after a first-order low-pass of this time constant per link, as the
-  /// skin's slip receptors integrate motion over time: 20 ms lets a sustained 1 cm/s slip
-  /// (0.2 mm of travel) through and filters the pad cubes' millisecond jitter.
-  double slip_time_constant = 0.02;
+  /// skin's slip receptors integrate motion over time: 50 ms lets a sustained 1 cm/s slip
+  /// (0.5 mm of travel) through and filters the pad cubes' jitter. 20 ms judged grasps of the
+  /// experiment's 3 cm cylinder that carried it 9-13 cm up with 1.2-2.5 mm of drift as
+  /// slipping (filtered peaks 1.2-3.3 cm/s); 50 ms passed 3 of 12 of them (docs/touch.md).
+  double slip_time_constant = 0.05;
 };
 
 /// ConfigError naming e.g. "GraspTestConfig.lift_time".

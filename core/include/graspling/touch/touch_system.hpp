@@ -27,6 +27,10 @@ struct TouchConfig {
   /// simulation, never fed to learning): two pitches of the default pad, twice the worst
   /// deviation measured under full closure.
   double tear_deviation = 0.014;
+  /// Whether contacts of the hand with itself (a finger pad on the thumb's, a fingertip on
+  /// the palm) are sensed: false, so touch, opposition and slip are about what the hand
+  /// holds; closing an empty hand then earns nothing.
+  bool sense_self_contact = false;
 };
 
 /// ConfigError naming e.g. "TouchConfig.slip_threshold".

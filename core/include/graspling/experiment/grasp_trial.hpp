@@ -1,0 +1,79 @@
+#pragma once
+/// One Stage 2 trial (paper §6): like a Stage 1 trial (trial.hpp), a target is presented, the
+/// retina reads it and the reach network gives a goal arm state; but the PID is first given
+/// the goal PLUS a perturbation (from the arm perturbation network), which is removed when the
+/// hand comes within a threshold distance of the target, so the hand's path bends while it
+/// still ends at the goal. The grasp reflex closes the fingers when a pad feels the target;
+/// once they have closed, the stable-grasp test (touch/grasp_test.hpp) lets the target go and
+/// lifts the arm. Rewards are graded touch < opposition touch < stable grasp
+/// (touch/tactile_reward.hpp). A fresh world per trial, as in Stage 1.
+
+#include <cstdint>
+#include <functional>
+
+#include <Eigen/Core>
+
+#include "graspling/experiment/trial.hpp"
+#include "graspling/touch/grasp_reflex.hpp"
+#include "graspling/touch/grasp_test.hpp"
+
+namespace graspling::experiment {
+
+/// What a Stage 2 trial adds to a TrialConfig. Units: m, s. docs/experiment.md gives reasons.
+struct GraspTrialConfig {
+  /// m: the perturbation is removed when the hand point (TrialConfig::hand_point) comes this
+  /// close to the target's centre (paper §6: "removed when the hand reaches a certain
+  /// threshold distance from the target").
+  double removal_distance = 0.12;
+  /// s: ...or at this time into the reach at the latest, so a perturbation that takes the
+  /// hand away from the target still ends in a reach to the goal.
+  double removal_timeout = 1.5;
+  /// s after the reflex triggered at which the grasp is tested: the reflex closes fully in
+  /// 1 / closing_rate = 0.5 s, plus 0.2 s for the digits to settle on the object.
+  double close_time = 0.7;
+  touch::GraspReflexConfig reflex;  ///< the hard-wired closing (paper §6)
+  touch::GraspTestConfig test;      ///< release, lift, hold: stable when nothing slips
+};
+
+/// ConfigError naming e.g. "GraspTrialConfig.removal_distance".
+void validate(const GraspTrialConfig& config);
+
+/// How a Stage 2 trial went (on top of the Stage 1 fields in `reach`).
+struct GraspTrialResult {
+  /// The reach part: target, retina, goal (the unperturbed goal, clamped), end, the best
+  /// frame (highest graded reward: its joints are the reach network's training item), the
+  /// closest approach, steps (all of the trial, grasp test included), failure.
+  TrialResult reach;
+  Eigen::Vector3d perturbation = Eigen::Vector3d::Zero();  ///< rad, as applied
+  double removal_time = -1;  ///< s, when the perturbation was removed (-1: never applied)
+  bool reflex_triggered = false;
+  double reflex_time = -1;      ///< s, when the reflex triggered (-1: never)
+  bool opposition = false;      ///< some frame had an opposition touch
+  bool tested = false;          ///< the stable-grasp test ran (opposition held after closing)
+  bool grasped = false;         ///< the test found a stable grasp
+  touch::GraspTestResult test;  ///< its details, when tested
+  /// The trial's reward: the best frame's graded reward, or TactileRewardConfig::
+  /// stable_reward for a stable grasp.
+  double reward = 0;
+  touch::TouchGrade grade = touch::TouchGrade::none;
+};
+
+/// One word for how it ended: "grasped", "dropped" (tested, not stable), "no_opposition"
+/// (the reflex closed without thumb and finger on the target), "touched", "settled",
+/// "timeout", "failed", "unseen".
+const char* outcome(const GraspTrialResult& result);
+
+/// Turns the (clamped) goal arm state into the perturbation to apply (rad). Must not throw.
+using PerturbationProvider = std::function<Eigen::Vector3d(const Eigen::Vector3d& goal)>;
+
+/// Runs one Stage 2 trial on a fresh world: present at `where`, retina, `goal_of` for the
+/// arm goal, `perturb_of` for its perturbation, the PID at goal + perturbation until the hand comes
+/// within removal_distance (or removal_timeout), then at the goal; the grasp reflex; after
+/// close_time from its trigger, the stable-grasp test if the thumb and a finger pad both touch
+/// (opposition). Without a trigger the trial ends as in Stage 1 (settled or timeout). Never throws
+/// for engine trouble; `goal_of` must not throw.
+GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig& config,
+                                 const scene::TargetSample& where, const GoalProvider& goal_of,
+                                 const PerturbationProvider& perturb_of);
+
+}  // namespace graspling::experiment

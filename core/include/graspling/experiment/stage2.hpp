@@ -1,0 +1,140 @@
+#pragma once
+/// Stage 2, reaching to grasp (paper §6): the arm perturbation network learns which
+/// perturbation of the reach network's goal, applied at the start of the reach and removed
+/// near the target, brings the target into the open hand so the grasp reflex can close on
+/// it. Each trial: the reach network's goal (plus a little noise), the perturbation network's
+/// sample with annealed noise, a grasp trial (grasp_trial.hpp). A trial whose best reward is
+/// grasp-like (an opposition touch or a stable grasp, reward >= min_reward) logs (goal ->
+/// perturbation, reward) to the perturbation buffer and (retina location -> the best frame's
+/// joints, reward) to the reach buffer, and both networks train: the reach network keeps
+/// learning during Stage 2. A grid of unseen locations measures it, with and without the
+/// perturbation.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "graspling/experiment/grasp_trial.hpp"
+#include "graspling/experiment/stage1.hpp"
+#include "graspling/learn/perturbation_network.hpp"
+
+namespace graspling::experiment {
+
+/// Every number of Stage 2. docs/experiment.md gives each default's reason.
+struct Stage2Config {
+  int trials = 300;        ///< training trials (the paper gives no number; chosen, measured)
+  GraspTrialConfig trial;  ///< perturbation removal, reflex, grasp test
+  /// The perturbation network; its goal input ranges are set at creation from the arm's
+  /// joint ranges. Perturbations span ±0.6 rad per joint in 25 units (0.05 rad apart).
+  learn::PerturbationNetworkConfig network = default_network();
+  /// Activity-units sd of the noise on the banks (PerturbationNetwork::sample): exponential
+  /// 1.0 -> 0.05, time constant 100 trials; 1.0 picks nearly uniformly at first.
+  learn::AnnealingConfig perturbation_noise = default_perturbation_noise();
+  /// rad sd per joint on the reach network's goal during training trials (0.03: the reach
+  /// network keeps learning from the grasps' arm states, near what it already knows).
+  double reach_noise = 0.03;
+  /// Smallest trial reward that logs training items: 1, the opposition grade (paper §6: only
+  /// grasp-like touches — opposition or a stable grasp — are learnt from in Stage 2).
+  double min_reward = 1.0;
+  learn::TrainingBufferConfig buffer;          ///< perturbation items, 175 of 3 -> 3
+  learn::TrainConfig train = default_train();  ///< the perturbation network, per rewarded trial
+  /// Evaluation grid in motor space (TargetSampler::grid): 7 yaw x 1 pitch x 7 elbow = 49
+  /// locations over the reachable space (paper §6: "a grid of locations unseen in training").
+  std::array<int, 3> grid{{7, 1, 7}};
+  int threads = 2;  ///< threads for the grid evaluation
+
+  static learn::PerturbationNetworkConfig default_network();
+  static learn::AnnealingConfig default_perturbation_noise();
+  static learn::TrainConfig default_train();
+};
+
+/// Checks every field; throws ConfigError naming it ("Stage2Config.trials", ...).
+void validate(const Stage2Config& config);
+
+/// A grid evaluation: noise-free reaches with (or without) the network's perturbation.
+struct GraspEvaluation {
+  bool perturbed = true;
+  int targets = 0;
+  int grasped = 0;
+  int opposition = 0;
+  int touched = 0;
+  int failed = 0;
+  double grasp_success_rate = 0;     ///< grasped / targets
+  double opposition_touch_rate = 0;  ///< trials with an opposition touch / targets
+  double touch_rate = 0;             ///< trials with any touch / targets
+  double wall_time = 0;              ///< s
+  std::uint64_t sim_steps = 0;
+  std::vector<scene::TargetSample> locations;  ///< the grid, in order
+  std::vector<GraspTrialResult> results;       ///< one per location
+};
+
+/// The mutable state of Stage 2: both networks, both buffers, the random streams.
+class Stage2 {
+ public:
+  /// Continues from a finished (or any) Stage 1: takes copies of its setup, sampler, reach
+  /// network and reach buffer. Validates the config.
+  static Stage2 create(const Stage2Config& config, const Stage1& stage1);
+
+  const Stage2Config& config() const { return config_; }
+  const TrialSetup& setup() const { return *setup_; }
+  const learn::ReachNetwork& reach_network() const { return reach_; }
+  const learn::PerturbationNetwork& perturbation_network() const { return perturb_; }
+  const learn::TrainingBuffer& reach_buffer() const { return reach_buffer_; }
+  const learn::TrainingBuffer& perturbation_buffer() const { return perturb_buffer_; }
+  int trials_done() const { return trials_done_; }
+  int rewarded_trials() const { return rewarded_; }
+  int opposition_trials() const { return opposition_; }
+  int stable_trials() const { return stable_; }
+  int failed_trials() const { return failed_; }
+  double noise_at(int i) const { return noise_.value(i); }
+
+  /// The target of training trial `i` (Stage 2's own training stream).
+  const scene::TargetSample& training_target(int i);
+  /// The evaluation grid (TargetSampler::grid(config.grid)).
+  std::vector<scene::TargetSample> grid() const;
+
+  /// Runs the next training trial; never throws for engine trouble.
+  GraspTrialResult run_trial();
+  /// Noise-free grasp trials at `targets` on `threads` threads, with the network's
+  /// perturbation or none. Changes nothing.
+  GraspEvaluation evaluate(const std::vector<scene::TargetSample>& targets, bool perturbed,
+                           int threads) const;
+
+  /// The learning state (networks, buffers, training-order stream, counters) as checksummed
+  /// bytes, and back; restore() refuses bytes of another shape (FormatError naming `source`).
+  std::string state_bytes() const;
+  void restore(std::string_view bytes, const std::string& source);
+
+ private:
+  Stage2(Stage2Config config, std::uint64_t seed, std::shared_ptr<const TrialSetup> setup,
+         std::shared_ptr<const scene::TargetSampler> sampler, learn::ReachNetwork reach,
+         learn::TrainingBuffer reach_buffer, learn::TrainConfig reach_train,
+         learn::PerturbationNetwork perturb, learn::TrainingBuffer perturb_buffer,
+         learn::AnnealingSchedule noise);
+  Stage2Config config_;
+  std::uint64_t seed_;
+  std::shared_ptr<const TrialSetup> setup_;
+  std::shared_ptr<const scene::TargetSampler> sampler_;
+  learn::ReachNetwork reach_;
+  learn::TrainingBuffer reach_buffer_;
+  learn::TrainConfig reach_train_;
+  learn::PerturbationNetwork perturb_;
+  learn::TrainingBuffer perturb_buffer_;
+  learn::AnnealingSchedule noise_;
+  scene::TargetStream train_targets_;
+  std::vector<scene::TargetSample> drawn_;
+  learn::Rng train_rng_;
+  int trials_done_ = 0;
+  int rewarded_ = 0;
+  int opposition_ = 0;
+  int stable_ = 0;
+  int failed_ = 0;
+};
+
+/// The summary numbers of a set of grasp-trial results.
+GraspEvaluation summarise(std::vector<GraspTrialResult> results, bool perturbed);
+
+}  // namespace graspling::experiment

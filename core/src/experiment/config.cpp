@@ -1,0 +1,473 @@
+#include "graspling/experiment/config.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "graspling/physics/errors.hpp"
+
+namespace graspling::experiment {
+
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A value's allowed interval, with the unit for messages.
+struct Range {
+  double lo = -kInf, hi = kInf;
+  bool lo_open = false, hi_open = false;
+  const char* unit = "";
+  bool contains(double v) const {
+    return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+  std::string describe() const {
+    std::ostringstream o;
+    auto num = [&](double x) {
+      std::ostringstream s;
+      s << x;
+      return s.str();
+    };
+    if (lo == -kInf && hi == kInf) return "must be a finite number";
+    if (hi == kInf)
+      o << "must be " << (lo_open ? "> " : ">= ") << num(lo);
+    else if (lo == -kInf)
+      o << "must be " << (hi_open ? "< " : "<= ") << num(hi);
+    else
+      o << "must be in " << (lo_open ? "(" : "[") << num(lo) << ", " << num(hi)
+        << (hi_open ? ")" : "]");
+    if (*unit) o << " " << unit;
+    return o.str();
+  }
+};
+Range any(const char* unit = "") {
+  return {-kInf, kInf, false, false, unit};
+}
+Range above(double lo, const char* unit = "") {
+  return {lo, kInf, true, false, unit};
+}
+Range at_least(double lo, const char* unit = "") {
+  return {lo, kInf, false, false, unit};
+}
+Range between(double lo, double hi, const char* unit = "") {
+  return {lo, hi, false, false, unit};
+}
+
+// Walks the config tree once per use: writing every field to JSON, or reading the fields a
+// JSON object has (type and range checked, unknown keys refused), with full key paths.
+class Binder {
+ public:
+  enum class Mode { write, read };
+  Binder(Mode mode, Json* root, std::string source) : mode_(mode), source_(std::move(source)) {
+    stack_.push_back({root, "", {}});
+  }
+
+  void section(const char* key, const std::function<void()>& body) {
+    Json* parent = top().node;
+    Json* child = nullptr;
+    if (mode_ == Mode::write) {
+      (*parent)[key] = Json::object();
+      child = &(*parent)[key];
+    } else {
+      top().seen.insert(key);
+      auto it = parent->find(key);
+      if (it == parent->end()) return;  // the whole section keeps its defaults
+      if (!it->is_object()) fail(path(key), "must be an object of keys, got " + kind(*it));
+      child = &*it;
+    }
+    stack_.push_back({child, path(key), {}});
+    body();
+    if (mode_ == Mode::read)
+      for (auto it = child->begin(); it != child->end(); ++it)
+        if (!top().seen.count(it.key()))
+          fail(path(it.key().c_str()), "unknown key" + suggestion(it.key()));
+    stack_.pop_back();
+  }
+
+  /// After the walk: refuses keys of the top level that nothing read.
+  void finish() {
+    if (mode_ != Mode::read) return;
+    for (auto it = top().node->begin(); it != top().node->end(); ++it)
+      if (!top().seen.count(it.key())) fail(it.key(), "unknown key" + suggestion(it.key()));
+  }
+
+  template <class T>
+  void number(const char* key, T& value, const Range& range) {
+    if (mode_ == Mode::write) {
+      (*top().node)[key] = value;
+      return;
+    }
+    const Json* j = find(key);
+    if (!j) return;
+    if (!j->is_number()) fail(path(key), "must be a number, got " + kind(*j));
+    const double v = j->get<double>();
+    if constexpr (std::is_integral_v<T>) {
+      if (!j->is_number_integer() && !j->is_number_unsigned())
+        fail(path(key), "must be a whole number, got " + j->dump());
+      if constexpr (std::is_unsigned_v<T>) {
+        if (j->is_number_integer() && j->get<std::int64_t>() < 0)
+          fail(path(key), "must be >= 0, got " + j->dump());
+        const auto u = j->get<std::uint64_t>();
+        if (!range.contains(double(u))) fail(path(key), range.describe() + ", got " + j->dump());
+        value = T(u);
+        return;
+      } else {
+        const auto i = j->get<std::int64_t>();
+        if (i < std::numeric_limits<T>::min() || i > std::numeric_limits<T>::max() ||
+            !range.contains(double(i)))
+          fail(path(key), range.describe() + ", got " + j->dump());
+        value = T(i);
+        return;
+      }
+    }
+    if (!range.contains(v)) fail(path(key), range.describe() + ", got " + j->dump());
+    value = T(v);
+  }
+
+  void flag(const char* key, bool& value) {
+    if (mode_ == Mode::write) {
+      (*top().node)[key] = value;
+      return;
+    }
+    const Json* j = find(key);
+    if (!j) return;
+    if (!j->is_boolean()) fail(path(key), "must be true or false, got " + kind(*j));
+    value = j->get<bool>();
+  }
+
+  template <class V>  // Eigen 3-vectors
+  void vec3(const char* key, V& value, const Range& range) {
+    if (mode_ == Mode::write) {
+      (*top().node)[key] = {value[0], value[1], value[2]};
+      return;
+    }
+    const Json* j = find(key);
+    if (!j) return;
+    if (!j->is_array() || j->size() != 3)
+      fail(path(key), "must be a list of 3 numbers, got " + j->dump());
+    for (int k = 0; k < 3; ++k) {
+      const Json& e = (*j)[std::size_t(k)];
+      if (!e.is_number()) fail(path(key), "must be a list of 3 numbers, got " + j->dump());
+      if (!range.contains(e.get<double>()))
+        fail(path(key) + "[" + std::to_string(k) + "]", range.describe() + ", got " + e.dump());
+      value[k] = e.get<double>();
+    }
+  }
+
+  template <class Seq>  // std::array<int, N> or std::vector<int>
+  void ints(const char* key, Seq& value, const Range& range, std::size_t min_size,
+            std::size_t max_size) {
+    if (mode_ == Mode::write) {
+      Json a = Json::array();
+      for (int v : value) a.push_back(v);
+      (*top().node)[key] = a;
+      return;
+    }
+    const Json* j = find(key);
+    if (!j) return;
+    const std::string expect = min_size == max_size
+                                   ? "a list of " + std::to_string(min_size) + " whole numbers"
+                                   : "a list of " + std::to_string(min_size) + " to " +
+                                         std::to_string(max_size) + " whole numbers";
+    if (!j->is_array() || j->size() < min_size || j->size() > max_size)
+      fail(path(key), "must be " + expect + ", got " + j->dump());
+    std::vector<int> got;
+    for (std::size_t k = 0; k < j->size(); ++k) {
+      const Json& e = (*j)[k];
+      if (!e.is_number_integer()) fail(path(key), "must be " + expect + ", got " + j->dump());
+      if (!range.contains(double(e.get<std::int64_t>())))
+        fail(path(key) + "[" + std::to_string(k) + "]", range.describe() + ", got " + e.dump());
+      got.push_back(int(e.get<std::int64_t>()));
+    }
+    if constexpr (std::is_same_v<Seq, std::vector<int>>)
+      value = got;
+    else
+      for (std::size_t k = 0; k < got.size(); ++k) value[k] = got[k];
+  }
+
+  template <class E>
+  void choice(const char* key, E& value, const std::vector<std::pair<const char*, E>>& names) {
+    if (mode_ == Mode::write) {
+      for (const auto& [n, e] : names)
+        if (e == value) (*top().node)[key] = n;
+      return;
+    }
+    const Json* j = find(key);
+    if (!j) return;
+    std::string all;
+    for (const auto& [n, e] : names) all += std::string(all.empty() ? "" : ", ") + "\"" + n + "\"";
+    if (!j->is_string()) fail(path(key), "must be one of " + all + ", got " + j->dump());
+    for (const auto& [n, e] : names)
+      if (j->get<std::string>() == n) {
+        value = e;
+        return;
+      }
+    fail(path(key), "must be one of " + all + ", got " + j->dump());
+  }
+
+ private:
+  struct Frame {
+    Json* node;
+    std::string path;
+    std::set<std::string> seen;
+  };
+  Frame& top() { return stack_.back(); }
+  std::string path(const char* key) const {
+    return stack_.back().path.empty() ? key : stack_.back().path + "." + key;
+  }
+  const Json* find(const char* key) {
+    top().seen.insert(key);
+    auto it = top().node->find(key);
+    return it == top().node->end() ? nullptr : &*it;
+  }
+  static std::string kind(const Json& j) {
+    if (j.is_null()) return "null";
+    if (j.is_boolean()) return "a boolean (" + j.dump() + ")";
+    if (j.is_number()) return "a number (" + j.dump() + ")";
+    if (j.is_string()) return "a string (" + j.dump() + ")";
+    if (j.is_array()) return "a list";
+    return "an object";
+  }
+  // The known keys of the current section, when the unknown one looks like a typo of one.
+  std::string suggestion(const std::string& key) const {
+    std::string best;
+    std::size_t best_d = 3;
+    for (const auto& k : stack_.back().seen) {
+      // Levenshtein distance, small strings.
+      std::vector<std::size_t> prev(k.size() + 1), cur(k.size() + 1);
+      for (std::size_t b = 0; b <= k.size(); ++b) prev[b] = b;
+      for (std::size_t a = 1; a <= key.size(); ++a) {
+        cur[0] = a;
+        for (std::size_t b = 1; b <= k.size(); ++b)
+          cur[b] = std::min(
+              {prev[b] + 1, cur[b - 1] + 1, prev[b - 1] + (key[a - 1] == k[b - 1] ? 0 : 1)});
+        std::swap(prev, cur);
+      }
+      if (prev[k.size()] < best_d) {
+        best_d = prev[k.size()];
+        best = k;
+      }
+    }
+    return best.empty() ? "" : " (did you mean \"" + best + "\"?)";
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw ConfigError(key, what + " (in " + source_ + ")");
+  }
+  Mode mode_;
+  std::string source_;
+  std::vector<Frame> stack_;
+};
+
+// ---- the tree: one function per config struct, used for reading and writing alike ----
+
+void bind(Binder& b, learn::AnnealingConfig& a, const char* unit) {
+  b.choice<learn::AnnealingShape>("shape", a.shape,
+                                  {{"exponential", learn::AnnealingShape::Exponential},
+                                   {"linear", learn::AnnealingShape::Linear},
+                                   {"constant", learn::AnnealingShape::Constant}});
+  b.number("initial", a.initial, at_least(0, unit));
+  b.number("final_value", a.final_value, at_least(0, unit));
+  b.number("time_constant", a.time_constant, above(0, "trials"));
+  b.number("end_trial", a.end_trial, above(0, "trials"));
+}
+
+void bind(Binder& b, learn::TrainConfig& t) {
+  b.number("epochs", t.epochs, between(1, 1000, "passes"));
+  b.number("learning_rate", t.learning_rate, above(0));
+  b.choice<learn::BatchOrder>(
+      "order", t.order,
+      {{"shuffled", learn::BatchOrder::Shuffled}, {"in_order", learn::BatchOrder::InOrder}});
+}
+
+void bind(Binder& b, learn::TrainingBufferConfig& c) {
+  b.number("capacity", c.capacity, between(1, 1e6, "items"));
+}
+
+void bind(Binder& b, TrialConfig& t) {
+  b.section("world", [&] {
+    b.number("time_step", t.world.time_step, between(1e-5, 0.01, "s"));
+    b.number("solver_iterations", t.world.solver_iterations, between(1, 1000));
+  });
+  b.number("timeout", t.timeout, above(0, "s"));
+  b.number("settle_tolerance", t.settle_tolerance, above(0, "rad"));
+  b.number("settle_velocity", t.settle_velocity, above(0, "rad/s"));
+  b.number("settle_hold", t.settle_hold, at_least(0, "s"));
+  b.number("touch_window", t.touch_window, at_least(0, "s"));
+  b.vec3("hand_point", t.hand_point, between(-0.5, 0.5, "m"));
+  b.section("presenter", [&] {
+    b.number("frequency", t.presenter.frequency, above(0, "Hz"));
+    b.number("damping_ratio", t.presenter.damping_ratio, above(0));
+    b.number("max_force", t.presenter.max_force, above(0, "N"));
+    b.number("max_torque", t.presenter.max_torque, above(0, "N m"));
+  });
+  b.section("pads", [&] {
+    b.number("cube_mass", t.pads.cube_mass, above(0, "kg"));
+    b.number("friction", t.pads.friction, at_least(0));
+    b.section("anchor", [&] {
+      b.vec3("stiffness", t.pads.anchor.stiffness, above(0, "N/m"));
+      b.vec3("damping", t.pads.anchor.damping, at_least(0, "N s/m"));
+    });
+    b.section("neighbour", [&] {
+      b.vec3("stiffness", t.pads.neighbour.stiffness, above(0, "N/m"));
+      b.vec3("damping", t.pads.neighbour.damping, at_least(0, "N s/m"));
+    });
+  });
+  b.section("pad_sleep", [&] {
+    b.flag("enabled", t.pad_sleep.enabled);
+    b.number("wake_distance", t.pad_sleep.wake_distance, at_least(0, "m"));
+    b.number("sleep_distance", t.pad_sleep.sleep_distance, at_least(0, "m"));
+  });
+  b.section("touch", [&] {
+    b.number("contact_threshold", t.touch.contact_threshold, above(0, "N"));
+    b.number("slip_threshold", t.touch.slip_threshold, above(0, "m/s"));
+    b.number("tear_deviation", t.touch.tear_deviation, above(0, "m"));
+    b.flag("sense_self_contact", t.touch.sense_self_contact);
+  });
+  b.section("reward", [&] {
+    b.number("touch_scale", t.reward.touch_scale, above(0, "N"));
+    b.number("opposition_threshold", t.reward.opposition_threshold, at_least(0, "N"));
+    b.number("opposition_scale", t.reward.opposition_scale, above(0, "N"));
+    b.number("stable_reward", t.reward.stable_reward, above(2));
+  });
+}
+
+void bind(Binder& b, Stage1Config& s) {
+  b.number("trials", s.trials, between(0, 1e6, "trials"));
+  b.number("goal_widening", s.goal_widening, above(0, "rad"));
+  b.number("goal_margin", s.goal_margin, at_least(0, "rad"));
+  b.section("noise", [&] { bind(b, s.noise, "rad"); });
+  b.section("train", [&] { bind(b, s.train); });
+  b.section("buffer", [&] { bind(b, s.buffer); });
+  b.section("network", [&] {
+    b.ints("hidden_layers", s.network.hidden_layers, between(1, 4096, "units"), 1, 8);
+    b.vec3("input_min", s.network.input_min, any());
+    b.vec3("input_max", s.network.input_max, any());
+  });
+  b.number("curve_interval", s.curve_interval, between(0, 1e6, "trials"));
+  b.number("curve_targets", s.curve_targets, between(1, 1e5, "targets"));
+  b.number("eval_targets", s.eval_targets, between(1, 1e5, "targets"));
+  b.section("trial", [&] { bind(b, s.trial); });
+  b.section("sampler", [&] {
+    b.number("mean_distance", s.sampler.mean_distance, above(0, "m"));
+    b.number("min_distance", s.sampler.min_distance, at_least(0, "m"));
+    b.number("split_cell", s.sampler.split_cell, above(0, "m"));
+    b.number("split_margin", s.sampler.split_margin, at_least(0, "m"));
+  });
+  b.section("target", [&] {
+    b.number("radius", s.target.cylinder.radius, between(0.005, 0.2, "m"));
+    b.number("length", s.target.cylinder.length, between(0.01, 1.0, "m"));
+    b.number("mass", s.target.cylinder.mass, above(0, "kg"));
+    b.number("friction", s.target.friction, at_least(0));
+  });
+}
+
+void bind(Binder& b, Stage2Config& s) {
+  b.number("trials", s.trials, between(0, 1e6, "trials"));
+  b.number("reach_noise", s.reach_noise, at_least(0, "rad"));
+  b.number("min_reward", s.min_reward, above(0));
+  b.ints("grid", s.grid, between(1, 100, "points"), 3, 3);
+  b.section("perturbation_noise", [&] { bind(b, s.perturbation_noise, "activity"); });
+  b.section("train", [&] { bind(b, s.train); });
+  b.section("buffer", [&] { bind(b, s.buffer); });
+  b.section("network", [&] {
+    b.number("bank_size", s.network.bank_size, between(3, 1000, "units"));
+    b.number("tuning_width", s.network.tuning_width, above(0, "unit spacings"));
+    b.vec3("perturbation_min", s.network.perturbation_min, between(-3.2, 3.2, "rad"));
+    b.vec3("perturbation_max", s.network.perturbation_max, between(-3.2, 3.2, "rad"));
+    b.ints("hidden_layers", s.network.hidden_layers, between(1, 4096, "units"), 1, 8);
+  });
+  b.section("trial", [&] {
+    GraspTrialConfig& t = s.trial;
+    b.number("removal_distance", t.removal_distance, above(0, "m"));
+    b.number("removal_timeout", t.removal_timeout, above(0, "s"));
+    b.number("close_time", t.close_time, above(0, "s"));
+    b.section("reflex", [&] {
+      b.number("threshold", t.reflex.threshold, at_least(0, "N"));
+      b.number("closing_rate", t.reflex.closing_rate, above(0, "1/s"));
+      b.number("closed", t.reflex.closed, between(0, 1));
+      b.flag("thumb_triggers", t.reflex.thumb_triggers);
+      b.flag("palm_triggers", t.reflex.palm_triggers);
+    });
+    b.section("test", [&] {
+      b.number("settle_time", t.test.settle_time, at_least(0, "s"));
+      b.number("lift_angle", t.test.lift_angle, above(0, "rad"));
+      b.number("lift_time", t.test.lift_time, above(0, "s"));
+      b.number("hold_time", t.test.hold_time, at_least(0, "s"));
+      b.number("max_drift", t.test.max_drift, above(0, "m"));
+      b.number("grace_steps", t.test.grace_steps, between(0, 1e6, "steps"));
+      b.number("slip_time_constant", t.test.slip_time_constant, at_least(0, "s"));
+    });
+  });
+}
+
+void bind(Binder& b, ExperimentConfig& c) {
+  b.number("seed", c.seed, any());
+  b.number("threads", c.threads, between(1, 64, "threads"));
+  b.section("stage1", [&] { bind(b, c.stage1); });
+  b.section("stage2", [&] { bind(b, c.stage2); });
+}
+
+}  // namespace
+
+Stage1Config ExperimentConfig::resolved_stage1() const {
+  Stage1Config s = stage1;
+  s.seed = seed;
+  s.threads = threads;
+  return s;
+}
+
+Stage2Config ExperimentConfig::resolved_stage2() const {
+  Stage2Config s = stage2;
+  s.threads = threads;
+  return s;
+}
+
+void validate(const ExperimentConfig& c) {
+  if (c.threads < 1 || c.threads > 64)
+    throw ConfigError("threads", "must be in [1, 64], got " + std::to_string(c.threads));
+  validate(c.resolved_stage1());
+  validate(c.resolved_stage2());
+}
+
+ExperimentConfig config_from_json(std::string_view text, const std::string& source) {
+  Json root;
+  try {
+    root = Json::parse(text.begin(), text.end());
+  } catch (const Json::parse_error& e) {
+    throw ConfigError("config", std::string("is not valid JSON (in ") + source + "): " + e.what());
+  }
+  if (!root.is_object())
+    throw ConfigError("config", "must be a JSON object of keys (in " + source + ")");
+  ExperimentConfig c;
+  Binder b(Binder::Mode::read, &root, source);
+  bind(b, c);
+  b.finish();
+  validate(c);
+  return c;
+}
+
+ExperimentConfig load_config(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError("config", "cannot read the file " + path.string());
+  std::ostringstream s;
+  s << in.rdbuf();
+  return config_from_json(s.str(), path.string());
+}
+
+std::string to_json(const ExperimentConfig& config) {
+  ExperimentConfig c = config;
+  Json root = Json::object();
+  Binder b(Binder::Mode::write, &root, "");
+  bind(b, c);
+  return root.dump(2) + "\n";
+}
+
+}  // namespace graspling::experiment

@@ -1,0 +1,446 @@
+#include "graspling/experiment/experiment.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <sstream>
+#include <system_error>
+
+#include <nlohmann/json.hpp>
+
+#include "../learn/binary_io.hpp"
+#include "detail.hpp"
+
+namespace graspling::experiment {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+using detail::seconds_since;
+
+const char* version() {
+  return "0.1.0";
+}
+
+namespace {
+
+// The run's phases, in order; a checkpoint records the one under way.
+enum Phase : std::uint32_t {
+  stage1_training = 0,
+  stage1_eval = 1,
+  stage2_training = 2,
+  stage2_eval = 3,
+  stage2_eval_unperturbed = 4,
+  done = 5,
+};
+
+constexpr const char* kCsvHeader =
+    "stage,phase,index,target_x,target_y,target_z,motor_yaw,motor_pitch,motor_elbow,goal_yaw,"
+    "goal_pitch,goal_elbow,pert_yaw,pert_pitch,pert_elbow,end,touched,opposition,grasped,"
+    "best_reward,closest_cm,steps,wall_s\n";
+
+// The files a run owns in its folder.
+const char* const kRunFiles[] = {"report.json", "trials.csv", "config.json", "checkpoint.bin"};
+
+Json vec(const Eigen::Vector3d& v) {
+  return Json::array({v[0], v[1], v[2]});
+}
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+// Everything a run has done so far, apart from the stages' learning state.
+struct Record {
+  std::uint32_t phase = stage1_training;
+  Json curve = Json::array();       // Stage 1's learning curve points
+  Json stage1_eval;                 // null until done
+  Json stage2_eval, stage2_eval_u;  // null until done
+  std::string csv;                  // rows, header excluded
+  std::uint64_t sim_steps = 0;
+  double stage1_wall = 0, stage2_wall = 0, total_wall = 0;  // s, summed over resumes
+};
+
+void add_row(Record& rec, int stage, const char* phase, int index, const scene::TargetSample& where,
+             const TrialResult& r, const Eigen::Vector3d& perturbation, const std::string& end,
+             bool opposition, bool grasped) {
+  std::ostringstream o;
+  o << stage << ',' << phase << ',' << index;
+  for (int k = 0; k < 3; ++k) o << ',' << num(where.position[k]);
+  for (int k = 0; k < 3; ++k) o << ',' << num(where.motor_state[k]);
+  for (int k = 0; k < 3; ++k) o << ',' << num(r.goal[k]);
+  for (int k = 0; k < 3; ++k) o << ',' << num(perturbation[k]);
+  o << ',' << end << ',' << int(r.touched) << ',' << int(opposition) << ',' << int(grasped) << ','
+    << num(r.best_reward) << ',' << num(100 * r.closest_distance) << ',' << r.steps << ','
+    << num(r.wall_time) << '\n';
+  rec.csv += o.str();
+  rec.sim_steps += r.steps;
+}
+
+void add_stage1_rows(Record& rec, const char* phase, const std::vector<scene::TargetSample>& at,
+                     const Evaluation& e) {
+  for (std::size_t i = 0; i < e.results.size(); ++i)
+    add_row(rec, 1, phase, int(i), at[i], e.results[i], Eigen::Vector3d::Zero(),
+            to_string(e.results[i].end), false, false);
+}
+
+void add_stage2_rows(Record& rec, const char* phase, const GraspEvaluation& e) {
+  for (std::size_t i = 0; i < e.results.size(); ++i) {
+    const auto& r = e.results[i];
+    add_row(rec, 2, phase, int(i), e.locations[i], r.reach, r.perturbation, outcome(r),
+            r.opposition, r.grasped);
+  }
+}
+
+Json stage1_eval_json(const std::vector<scene::TargetSample>& at, const Evaluation& e) {
+  Json points = Json::array();
+  for (std::size_t i = 0; i < e.results.size(); ++i) {
+    const TrialResult& r = e.results[i];
+    points.push_back({{"target", vec(at[i].position)},
+                      {"motor", vec(at[i].motor_state.head<3>())},
+                      {"goal", vec(r.goal)},
+                      {"touched", r.touched},
+                      {"closest_cm", 100 * r.closest_distance},
+                      {"end", to_string(r.end)}});
+  }
+  const int misses = e.targets - e.touched;
+  return {{"n", e.targets},
+          {"touched", e.touched},
+          {"touch_success_rate", e.success_rate},
+          {"failed", e.failed},
+          {"touched_then_failed", e.touched_then_failed},
+          {"rmse_cm", e.rmse_cm},
+          {"miss_distance_cm", {{"mean", e.miss_mean_cm}, {"sd", e.miss_sd_cm}, {"n", misses}}},
+          {"points", points},
+          {"wall_s", e.wall_time}};
+}
+
+Json stage2_eval_json(const GraspEvaluation& e) {
+  Json points = Json::array();
+  for (std::size_t i = 0; i < e.results.size(); ++i) {
+    const auto& r = e.results[i];
+    points.push_back({{"target", vec(e.locations[i].position)},
+                      {"motor", vec(e.locations[i].motor_state.head<3>())},
+                      {"goal", vec(r.reach.goal)},
+                      {"perturbation", vec(r.perturbation)},
+                      {"grasped", r.grasped},
+                      {"opposition", r.opposition},
+                      {"touched", r.reach.touched},
+                      {"end", outcome(r)}});
+  }
+  return {{"n", e.targets},
+          {"grasped", e.grasped},
+          {"grasp_success_rate", e.grasp_success_rate},
+          {"opposition_touch_rate", e.opposition_touch_rate},
+          {"touch_rate", e.touch_rate},
+          {"failed", e.failed},
+          {"points", points},
+          {"wall_s", e.wall_time}};
+}
+
+// ---- the checkpoint file ----
+
+struct Checkpoint {
+  std::string config_json;
+  std::string backend;
+  Record record;
+  std::string stage1_state, stage2_state;  // stage2_state empty before Stage 2
+};
+
+std::string to_bytes(const Checkpoint& c) {
+  learn::detail::ByteWriter w;
+  w.bytes("GRSPEXP1");
+  w.u32(1);
+  auto blob = [&](const std::string& b) {
+    w.u64(b.size());
+    w.bytes(b);
+  };
+  blob(c.config_json);
+  blob(c.backend);
+  w.u32(c.record.phase);
+  blob(c.record.curve.dump());
+  blob(c.record.stage1_eval.dump());
+  blob(c.record.stage2_eval.dump());
+  blob(c.record.stage2_eval_u.dump());
+  blob(c.record.csv);
+  w.u64(c.record.sim_steps);
+  w.f64(c.record.stage1_wall);
+  w.f64(c.record.stage2_wall);
+  w.f64(c.record.total_wall);
+  blob(c.stage1_state);
+  blob(c.stage2_state);
+  return w.finish();
+}
+
+Checkpoint checkpoint_from_bytes(std::string_view bytes, const std::string& source) {
+  learn::detail::ByteReader r(bytes, source);
+  r.begin("GRSPEXP1", "experiment checkpoint");
+  auto blob = [&](std::string_view what) { return std::string(r.bytes(r.u64(what), what)); };
+  Checkpoint c;
+  c.config_json = blob("config");
+  c.backend = blob("backend");
+  c.record.phase = r.u32("phase");
+  if (c.record.phase > done) r.fail("unknown phase " + std::to_string(c.record.phase));
+  try {
+    c.record.curve = Json::parse(blob("learning curve"));
+    c.record.stage1_eval = Json::parse(blob("stage 1 evaluation"));
+    c.record.stage2_eval = Json::parse(blob("stage 2 evaluation"));
+    c.record.stage2_eval_u = Json::parse(blob("stage 2 evaluation without perturbation"));
+  } catch (const Json::exception& e) {
+    r.fail(std::string("a stored evaluation does not parse: ") + e.what());
+  }
+  c.record.csv = blob("trial rows");
+  c.record.sim_steps = r.u64("sim steps");
+  c.record.stage1_wall = r.f64("stage 1 wall time");
+  c.record.stage2_wall = r.f64("stage 2 wall time");
+  c.record.total_wall = r.f64("wall time");
+  c.stage1_state = blob("stage 1 state");
+  c.stage2_state = blob("stage 2 state");
+  r.end();
+  return c;
+}
+
+// ---- the output folder ----
+
+void prepare_folder(const fs::path& dir, const RunOptions& o) {
+  std::error_code ec;
+  if (o.resume && o.force)
+    throw OutputError("resume and force both given: resume continues the run in " + dir.string() +
+                      ", force discards it; choose one");
+  if (o.resume) return;  // checked against the checkpoint by the caller
+  std::vector<fs::path> present;
+  for (const char* f : kRunFiles)
+    if (fs::exists(dir / f, ec)) present.push_back(dir / f);
+  if (!present.empty() && !o.force)
+    throw OutputError(dir.string() + " holds another run's results (" +
+                      present.front().filename().string() +
+                      "); use --resume to continue that run or --force to overwrite it");
+  for (const auto& p : present) fs::remove(p, ec);
+  fs::create_directories(dir, ec);
+  if (ec)
+    throw OutputError("cannot create the output folder " + dir.string() + ": " + ec.message());
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  try {
+    learn::detail::atomic_write_file(p, text);
+  } catch (const Error& e) {
+    throw OutputError(std::string("cannot write ") + p.string() + ": " + e.what());
+  }
+}
+
+Json paper_numbers() {
+  return {{"stage1",
+           {{"touch_success_rate", 0.76}, {"miss_distance_cm", {{"mean", 3.5}, {"sd", 1.3}}}}},
+          {"stage2",
+           {{"grasp_success_rate", nullptr},
+            {"note", "the paper reports Stage 2 only as figures 5a and 5b"}}}};
+}
+
+}  // namespace
+
+std::string run_experiment(const ExperimentConfig& config, const physics::BackendRegistry& registry,
+                           const std::string& backend, const RunOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  validate(config);
+  (void)registry.info(backend);  // BackendError naming the backends there are
+  const fs::path dir = options.out_dir;
+  const std::string config_json = to_json(config);
+  prepare_folder(dir, options);
+
+  const Stage1Config c1 = config.resolved_stage1();
+  const Stage2Config c2 = config.resolved_stage2();
+  Stage1 s1 = Stage1::create(c1, registry, backend);
+  std::optional<Stage2> s2;
+  Record rec;
+
+  if (options.resume) {
+    const fs::path cp = dir / "checkpoint.bin";
+    std::error_code ec;
+    if (!fs::exists(cp, ec))
+      throw OutputError("nothing to resume in " + dir.string() + ": no checkpoint.bin");
+    Checkpoint c;
+    try {
+      c = checkpoint_from_bytes(learn::detail::read_whole_file(cp), cp.string());
+    } catch (const Error& e) {
+      throw OutputError(std::string("cannot resume: ") + e.what());
+    }
+    if (c.backend != backend)
+      throw OutputError("cannot resume " + dir.string() + ": its run is on backend '" + c.backend +
+                        "', not '" + backend + "'");
+    if (c.config_json != config_json)
+      throw OutputError("cannot resume " + dir.string() +
+                        ": its run has another config (see its config.json); resume with that "
+                        "config, or start afresh with --force");
+    try {
+      s1.restore(c.stage1_state, cp.string());
+      if (!c.stage2_state.empty()) {
+        s2.emplace(Stage2::create(c2, s1));
+        s2->restore(c.stage2_state, cp.string());
+      }
+    } catch (const Error& e) {
+      throw OutputError(std::string("cannot resume: ") + e.what());
+    }
+    rec = std::move(c.record);
+  } else {
+    write_text(dir / "config.json", config_json);
+  }
+
+  const double wall_before = rec.total_wall;
+  auto elapsed = [&] { return wall_before + seconds_since(t0); };
+  auto notify = [&](const char* phase, int d, int total) {
+    if (options.progress) options.progress(Progress{phase, d, total});
+  };
+  auto report = [&](bool complete) {
+    Json j;
+    j["format"] = "graspling-experiment-report";
+    j["format_version"] = 1;
+    j["graspling_version"] = version();
+    j["backend"] = backend;
+    j["seed"] = config.seed;
+    j["status"] = complete ? "complete" : "partial";
+    j["config"] = Json::parse(config_json);
+    Json st1;
+    st1["trials"] = s1.trials_done();
+    st1["rewarded_trials"] = s1.rewarded_trials();
+    st1["failed_trials"] = s1.failed_trials();
+    st1["learning_curve"] = rec.curve;
+    if (!rec.stage1_eval.is_null()) st1["eval"] = rec.stage1_eval;
+    st1["wall_s"] = rec.stage1_wall;
+    j["stage1"] = st1;
+    if (s2) {
+      Json st2;
+      st2["trials"] = s2->trials_done();
+      st2["rewarded_trials"] = s2->rewarded_trials();
+      st2["opposition_trials"] = s2->opposition_trials();
+      st2["stable_trials"] = s2->stable_trials();
+      st2["failed_trials"] = s2->failed_trials();
+      st2["learning_curve"] = Json::array();
+      if (!rec.stage2_eval.is_null()) {
+        Json e = rec.stage2_eval;
+        if (!rec.stage2_eval_u.is_null()) e["without_perturbation"] = rec.stage2_eval_u;
+        st2["eval"] = e;
+      }
+      st2["wall_s"] = rec.stage2_wall;
+      j["stage2"] = st2;
+    }
+    j["paper"] = paper_numbers();
+    j["timing"] = {{"wall_s", elapsed()},
+                   {"sim_steps", rec.sim_steps},
+                   {"stage1_wall_s", rec.stage1_wall},
+                   {"stage2_wall_s", rec.stage2_wall},
+                   {"threads", config.threads}};
+    return j.dump(2) + "\n";
+  };
+  auto save = [&] {
+    rec.total_wall = elapsed();
+    Checkpoint c{config_json, backend, rec, s1.state_bytes(), s2 ? s2->state_bytes() : ""};
+    write_text(dir / "trials.csv", std::string(kCsvHeader) + rec.csv);
+    write_text(dir / "checkpoint.bin", to_bytes(c));
+  };
+  auto trials_done = [&] { return long(s1.trials_done()) + (s2 ? s2->trials_done() : 0); };
+  auto interrupted = [&] { return options.stop_after >= 0 && trials_done() >= options.stop_after; };
+  auto stop = [&] {
+    save();
+    const std::string text = report(false);
+    write_text(dir / "report.json", text);
+    return text;
+  };
+
+  // Stage 1: training with its learning curve.
+  const auto curve_set = s1.held_out_targets(c1.curve_targets);
+  auto curve_point = [&] {
+    const Evaluation e = s1.evaluate(curve_set, c1.threads);
+    add_stage1_rows(rec, "curve", curve_set, e);
+    rec.curve.push_back(
+        {{"trial", s1.trials_done()}, {"rmse_cm", e.rmse_cm}, {"success_rate", e.success_rate}});
+  };
+  if (rec.phase == stage1_training) {
+    const auto t1 = std::chrono::steady_clock::now();
+    const double before = rec.stage1_wall;
+    if (c1.curve_interval > 0 && s1.trials_done() == 0 && rec.curve.empty()) curve_point();
+    while (s1.trials_done() < c1.trials) {
+      if (interrupted()) {
+        rec.stage1_wall = before + seconds_since(t1);
+        return stop();
+      }
+      const int i = s1.trials_done();
+      const scene::TargetSample where = s1.training_target(i);
+      const TrialResult r = s1.run_trial();
+      add_row(rec, 1, "train", i, where, r, Eigen::Vector3d::Zero(), to_string(r.end), false,
+              false);
+      if (c1.curve_interval > 0 &&
+          (s1.trials_done() % c1.curve_interval == 0 || s1.trials_done() == c1.trials))
+        curve_point();
+      rec.stage1_wall = before + seconds_since(t1);
+      save();
+      notify("stage1", s1.trials_done(), c1.trials);
+    }
+    rec.phase = stage1_eval;
+  }
+  if (rec.phase == stage1_eval) {
+    const auto t1 = std::chrono::steady_clock::now();
+    const auto targets = s1.held_out_targets(c1.eval_targets);
+    notify("stage1-eval", 0, int(targets.size()));
+    const Evaluation e = s1.evaluate(targets, c1.threads);
+    add_stage1_rows(rec, "eval", targets, e);
+    rec.stage1_eval = stage1_eval_json(targets, e);
+    rec.stage1_wall += seconds_since(t1);
+    rec.phase = stage2_training;
+    s2.emplace(Stage2::create(c2, s1));
+    save();
+    notify("stage1-eval", int(targets.size()), int(targets.size()));
+  }
+  if (!s2) s2.emplace(Stage2::create(c2, s1));
+  if (rec.phase == stage2_training) {
+    const auto t1 = std::chrono::steady_clock::now();
+    const double before = rec.stage2_wall;
+    while (s2->trials_done() < c2.trials) {
+      if (interrupted()) {
+        rec.stage2_wall = before + seconds_since(t1);
+        return stop();
+      }
+      const int i = s2->trials_done();
+      const scene::TargetSample where = s2->training_target(i);
+      const GraspTrialResult r = s2->run_trial();
+      add_row(rec, 2, "train", i, where, r.reach, r.perturbation, outcome(r), r.opposition,
+              r.grasped);
+      rec.stage2_wall = before + seconds_since(t1);
+      save();
+      notify("stage2", s2->trials_done(), c2.trials);
+    }
+    rec.phase = stage2_eval;
+  }
+  const auto grid = s2->grid();
+  if (rec.phase == stage2_eval || rec.phase == stage2_eval_unperturbed) {
+    const bool perturbed = rec.phase == stage2_eval;
+    const char* phase = perturbed ? "stage2-eval" : "stage2-eval-unperturbed";
+    const auto t1 = std::chrono::steady_clock::now();
+    notify(phase, 0, int(grid.size()));
+    const GraspEvaluation e = s2->evaluate(grid, perturbed, c2.threads);
+    add_stage2_rows(rec, perturbed ? "eval" : "eval_noperturb", e);
+    (perturbed ? rec.stage2_eval : rec.stage2_eval_u) = stage2_eval_json(e);
+    rec.stage2_wall += seconds_since(t1);
+    rec.phase = perturbed ? stage2_eval_unperturbed : done;
+    save();
+    notify(phase, int(grid.size()), int(grid.size()));
+    if (rec.phase == stage2_eval_unperturbed) {
+      const auto t2 = std::chrono::steady_clock::now();
+      notify("stage2-eval-unperturbed", 0, int(grid.size()));
+      const GraspEvaluation u = s2->evaluate(grid, false, c2.threads);
+      add_stage2_rows(rec, "eval_noperturb", u);
+      rec.stage2_eval_u = stage2_eval_json(u);
+      rec.stage2_wall += seconds_since(t2);
+      rec.phase = done;
+      save();
+      notify("stage2-eval-unperturbed", int(grid.size()), int(grid.size()));
+    }
+  }
+  const std::string text = report(true);
+  write_text(dir / "report.json", text);
+  save();  // the final wall time
+  return text;
+}
+
+}  // namespace graspling::experiment

@@ -1,0 +1,234 @@
+#include "graspling/experiment/stage2.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "../learn/binary_io.hpp"
+#include "detail.hpp"
+#include "graspling/physics/errors.hpp"
+
+namespace graspling::experiment {
+
+using namespace physics;
+using detail::seconds_since;
+using detail::Stream;
+using detail::stream_seed;
+
+learn::PerturbationNetworkConfig Stage2Config::default_network() {
+  learn::PerturbationNetworkConfig c;
+  c.perturbation_min = {-0.6, -0.6, -0.6};
+  c.perturbation_max = {0.6, 0.6, 0.6};
+  c.bank_size = 25;
+  return c;
+}
+
+learn::AnnealingConfig Stage2Config::default_perturbation_noise() {
+  learn::AnnealingConfig a;
+  a.shape = learn::AnnealingShape::Exponential;
+  a.initial = 1.0;
+  a.final_value = 0.05;
+  a.time_constant = 100;
+  return a;
+}
+
+learn::TrainConfig Stage2Config::default_train() {
+  learn::TrainConfig t;
+  t.epochs = 3;
+  return t;
+}
+
+void validate(const Stage2Config& c) {
+  if (c.trials < 0)
+    throw ConfigError("Stage2Config.trials", "must be >= 0, got " + std::to_string(c.trials));
+  if (c.threads < 1 || c.threads > 64)
+    throw ConfigError("Stage2Config.threads",
+                      "must be in [1, 64], got " + std::to_string(c.threads));
+  if (!(c.reach_noise >= 0) || !std::isfinite(c.reach_noise))
+    throw ConfigError("Stage2Config.reach_noise",
+                      "must be >= 0 rad, got " + std::to_string(c.reach_noise));
+  if (!(c.min_reward > 0) || !std::isfinite(c.min_reward))
+    throw ConfigError("Stage2Config.min_reward",
+                      "must be > 0, got " + std::to_string(c.min_reward));
+  for (int k = 0; k < 3; ++k)
+    if (c.grid[k] < 1 || c.grid[k] > 100)
+      throw ConfigError("Stage2Config.grid",
+                        "each count must be in [1, 100], got " + std::to_string(c.grid[k]));
+  if (c.buffer.input_size != 3 || c.buffer.target_size != 3)
+    throw ConfigError("Stage2Config.buffer", "items must be 3 -> 3 (goal -> perturbation)");
+  validate(c.trial);
+  (void)learn::AnnealingSchedule::create(c.perturbation_noise);
+}
+
+Stage2::Stage2(Stage2Config config, std::uint64_t seed, std::shared_ptr<const TrialSetup> setup,
+               std::shared_ptr<const scene::TargetSampler> sampler, learn::ReachNetwork reach,
+               learn::TrainingBuffer reach_buffer, learn::TrainConfig reach_train,
+               learn::PerturbationNetwork perturb, learn::TrainingBuffer perturb_buffer,
+               learn::AnnealingSchedule noise)
+    : config_(std::move(config)),
+      seed_(seed),
+      setup_(std::move(setup)),
+      sampler_(std::move(sampler)),
+      reach_(std::move(reach)),
+      reach_buffer_(std::move(reach_buffer)),
+      reach_train_(std::move(reach_train)),
+      perturb_(std::move(perturb)),
+      perturb_buffer_(std::move(perturb_buffer)),
+      noise_(std::move(noise)),
+      train_targets_(scene::TargetStream::training(stream_seed(seed, Stream::stage2_targets))),
+      train_rng_(stream_seed(seed, Stream::stage2_training)) {}
+
+Stage2 Stage2::create(const Stage2Config& config, const Stage1& stage1) {
+  validate(config);
+  Stage2Config cfg = config;
+  const body::ArmSpec& arm = stage1.config().arm;
+  for (int k = 0; k < 3; ++k) {
+    cfg.network.goal_min[k] = arm.ranges[k].lower;
+    cfg.network.goal_max[k] = arm.ranges[k].upper;
+  }
+  const std::uint64_t seed = stage1.config().seed;
+  learn::Rng weights(stream_seed(seed, Stream::stage2_weights));
+  learn::PerturbationNetwork net = learn::PerturbationNetwork::create(cfg.network, weights);
+  auto setup = std::make_shared<const TrialSetup>(stage1.setup());
+  auto sampler = std::make_shared<const scene::TargetSampler>(stage1.sampler());
+  return Stage2(cfg, seed, std::move(setup), std::move(sampler), stage1.network(), stage1.buffer(),
+                stage1.config().train, std::move(net), learn::TrainingBuffer::create(cfg.buffer),
+                learn::AnnealingSchedule::create(cfg.perturbation_noise));
+}
+
+const scene::TargetSample& Stage2::training_target(int i) {
+  if (i < 0) throw ConfigError("Stage2::training_target.i", "must be >= 0");
+  while (int(drawn_.size()) <= i) drawn_.push_back(sampler_->draw(train_targets_));
+  return drawn_[std::size_t(i)];
+}
+
+std::vector<scene::TargetSample> Stage2::grid() const {
+  return sampler_->grid(config_.grid);
+}
+
+GraspTrialResult Stage2::run_trial() {
+  const int i = trials_done_;
+  const scene::TargetSample where = training_target(i);
+  // Trial i's noise (reach goal and perturbation) from its own generator.
+  learn::Rng rng(stream_seed(seed_, Stream::stage2_noise, std::uint64_t(i)));
+  const double level = noise_.value(i);
+  const learn::ReachNetwork& reach = reach_;
+  const learn::PerturbationNetwork& perturb = perturb_;
+  const double reach_sd = config_.reach_noise;
+  GraspTrialResult r = run_grasp_trial(
+      *setup_, config_.trial, where,
+      [&](const Eigen::Vector3d& loc) { return reach.noisy_goal(loc, reach_sd, rng); },
+      [&](const Eigen::Vector3d& goal) { return perturb.sample(goal, level, rng).perturbation; });
+  ++trials_done_;
+  if (r.reach.end == TrialEnd::failed) ++failed_;
+  if (r.opposition) ++opposition_;
+  if (r.grasped) ++stable_;
+  if (r.reward >= config_.min_reward) {
+    ++rewarded_;
+    // The perturbation that led to the grasp-like touch, for the goal it perturbed...
+    perturb_buffer_.log(r.reach.goal, r.perturbation, r.reward);
+    perturb_.train(perturb_buffer_, config_.train, train_rng_);
+    // ...and the arm state of the best frame for what the retina saw (paper §6: the reach
+    // network keeps learning, so its goal becomes a grasping state rather than a touch).
+    reach_buffer_.log(r.reach.retina_location, r.reach.best_joints, r.reward);
+    reach_.train(reach_buffer_, reach_train_, train_rng_);
+  }
+  return r;
+}
+
+GraspEvaluation summarise(std::vector<GraspTrialResult> results, bool perturbed) {
+  GraspEvaluation e;
+  e.perturbed = perturbed;
+  e.targets = int(results.size());
+  for (const auto& r : results) {
+    e.grasped += r.grasped;
+    e.opposition += r.opposition;
+    e.touched += r.reach.touched;
+    e.failed += r.reach.end == TrialEnd::failed;
+    e.sim_steps += r.reach.steps;
+  }
+  if (e.targets > 0) {
+    e.grasp_success_rate = double(e.grasped) / e.targets;
+    e.opposition_touch_rate = double(e.opposition) / e.targets;
+    e.touch_rate = double(e.touched) / e.targets;
+  }
+  e.results = std::move(results);
+  return e;
+}
+
+GraspEvaluation Stage2::evaluate(const std::vector<scene::TargetSample>& targets, bool perturbed,
+                                 int threads) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<GraspTrialResult> results(targets.size());
+  const learn::ReachNetwork& reach = reach_;
+  const learn::PerturbationNetwork& perturb = perturb_;
+  const TrialSetup& setup = *setup_;
+  const GraspTrialConfig& gc = config_.trial;
+  detail::parallel_for(targets.size(), threads, [&](std::size_t i) {
+    results[i] = run_grasp_trial(
+        setup, gc, targets[i], [&](const Eigen::Vector3d& loc) { return reach.goal(loc); },
+        [&](const Eigen::Vector3d& goal) -> Eigen::Vector3d {
+          if (!perturbed) return Eigen::Vector3d::Zero();
+          return perturb.best(goal).perturbation;
+        });
+  });
+  GraspEvaluation e = summarise(std::move(results), perturbed);
+  e.locations = targets;
+  e.wall_time = seconds_since(t0);
+  return e;
+}
+
+std::string Stage2::state_bytes() const {
+  learn::detail::ByteWriter w;
+  w.bytes("GRSPST2S");
+  w.u32(1);
+  auto blob = [&](const std::string& b) {
+    w.u64(b.size());
+    w.bytes(b);
+  };
+  blob(reach_.to_bytes());
+  blob(reach_buffer_.to_bytes());
+  blob(perturb_.to_bytes());
+  blob(perturb_buffer_.to_bytes());
+  std::ostringstream rng;
+  rng << train_rng_;
+  blob(rng.str());
+  for (int v : {trials_done_, rewarded_, opposition_, stable_, failed_}) w.u64(std::uint64_t(v));
+  return w.finish();
+}
+
+void Stage2::restore(std::string_view bytes, const std::string& source) {
+  learn::detail::ByteReader r(bytes, source);
+  r.begin("GRSPST2S", "Stage 2 state");
+  auto blob = [&](std::string_view what) { return r.bytes(r.u64(what), what); };
+  learn::ReachNetwork reach = reach_;
+  reach.from_bytes(blob("reach network"), source);
+  learn::TrainingBuffer reach_buffer = reach_buffer_;
+  reach_buffer.from_bytes(blob("reach buffer"), source);
+  learn::PerturbationNetwork perturb = perturb_;
+  perturb.from_bytes(blob("perturbation network"), source);
+  learn::TrainingBuffer perturb_buffer = perturb_buffer_;
+  perturb_buffer.from_bytes(blob("perturbation buffer"), source);
+  learn::Rng rng;
+  std::istringstream in{std::string(blob("training-order stream"))};
+  in >> rng;
+  if (!in) r.fail("the training-order stream does not parse");
+  int counts[5];
+  for (int& c : counts) c = int(r.u64("counters"));
+  r.end();
+  if (counts[0] > config_.trials) r.fail("more trials done than the config's trials");
+  reach_ = std::move(reach);
+  reach_buffer_ = std::move(reach_buffer);
+  perturb_ = std::move(perturb);
+  perturb_buffer_ = std::move(perturb_buffer);
+  train_rng_ = rng;
+  trials_done_ = counts[0];
+  rewarded_ = counts[1];
+  opposition_ = counts[2];
+  stable_ = counts[3];
+  failed_ = counts[4];
+  drawn_.clear();
+  train_targets_ = scene::TargetStream::training(stream_seed(seed_, Stream::stage2_targets));
+}
+
+}  // namespace graspling::experiment
