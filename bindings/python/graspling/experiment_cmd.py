@@ -34,9 +34,16 @@ def _error(message: str) -> int:
     return 2
 
 
-def load_config(args: argparse.Namespace) -> "g.ExperimentConfig":
-    """The experiment config: ``--config`` (validated strictly) or the defaults, with ``--seed``."""
-    cfg = g.ExperimentConfig.load(str(args.config)) if args.config else g.ExperimentConfig()
+def load_config(args: argparse.Namespace, backend: str) -> "g.ExperimentConfig":
+    """The experiment config: ``--config`` (validated strictly), else with ``--resume`` the run's
+    own ``config.json`` in ``--out``, else the defaults; then ``--seed``."""
+    if args.config:
+        cfg = g.ExperimentConfig.load(str(args.config))
+    else:
+        seed = args.seed if args.seed is not None else 1
+        out = Path(args.out) if args.out else Path("runs") / f"{backend}-seed{seed}"
+        own = out / "config.json"
+        cfg = g.ExperimentConfig.load(str(own)) if args.resume and own.exists() else g.ExperimentConfig()
     if args.seed is not None:
         try:
             cfg.seed = args.seed
@@ -117,7 +124,7 @@ def run(args: argparse.Namespace) -> int:
     if args.resume and args.force:
         return _error("--resume and --force exclude each other (continue the run, or start it afresh)")
     try:
-        cfg = load_config(args)  # before any trial and before anything is written
+        cfg = load_config(args, backend)  # before any trial and before anything is written
     except USER_ERRORS as e:
         return _error(str(e))
     except OSError as e:
