@@ -3,8 +3,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <map>
 
 #include "support/backends.hpp"
 
@@ -15,6 +17,7 @@
 using namespace graspling;
 using namespace graspling::experiment;
 using graspling::test::backends_under_test;
+using physics::Vec3;
 
 namespace {
 
@@ -144,4 +147,127 @@ TEST_CASE("Stage 2 training changes both networks and its state round-trips",
   CHECK(a.reach.goal == b.reach.goal);
   CHECK(a.reach.steps == b.reach.steps);
   CHECK(s2.state_bytes() == copy.state_bytes());
+}
+
+namespace {
+
+double env_or(const char* name, double fallback) {
+  const char* v = std::getenv(name);
+  return v ? std::atof(v) : fallback;
+}
+
+}  // namespace
+
+// A study harness, hidden: Stage 1 (cached in /tmp by backend and seed), then Stage 2 with
+// the S2_* overrides, then both grid evaluations. Prints the counts.
+TEST_CASE("study: Stage 2 variants", "[.stage2-study]") {
+  const char* be = std::getenv("S2_BACKEND");
+  const std::string backend = be ? be : "bullet";
+  const auto seed = std::uint64_t(env_or("S2_SEED", 1));
+  Stage1Config c1;
+  c1.seed = seed;
+  c1.curve_interval = 0;
+  Stage1 s1 = Stage1::create(c1, default_registry(), backend);
+  const std::string cache = "/tmp/s1-" + backend + "-" + std::to_string(seed) + ".bin";
+  if (std::FILE* f = std::fopen(cache.c_str(), "rb")) {
+    std::string bytes;
+    char buf[65536];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) bytes.append(buf, n);
+    std::fclose(f);
+    s1.restore(bytes, cache);
+  } else {
+    while (s1.trials_done() < c1.trials) s1.run_trial();
+    const std::string bytes = s1.state_bytes();
+    std::FILE* o = std::fopen(cache.c_str(), "wb");
+    std::fwrite(bytes.data(), 1, bytes.size(), o);
+    std::fclose(o);
+  }
+  Stage2Config c2;
+  c2.trials = int(env_or("S2_TRIALS", c2.trials));
+  c2.trial.reflex.palm_triggers = env_or("S2_PALM", 1) != 0;
+  c2.trial.close_time = env_or("S2_CLOSE", c2.trial.close_time);
+  c2.trial.removal_distance = env_or("S2_REMOVAL", c2.trial.removal_distance);
+  c2.trial.removal_timeout = env_or("S2_REMOVAL_T", c2.trial.removal_timeout);
+  c2.trial.presenter.max_force = env_or("S2_HOLD", c2.trial.presenter.max_force);
+  c2.perturbation_noise.initial = env_or("S2_NOISE0", c2.perturbation_noise.initial);
+  c2.perturbation_noise.time_constant = env_or("S2_TAU", c2.perturbation_noise.time_constant);
+  c2.reach_noise = env_or("S2_REACHNOISE", c2.reach_noise);
+  c2.min_reward = env_or("S2_MINREWARD", c2.min_reward);
+  c2.train.epochs = int(env_or("S2_EPOCHS", c2.train.epochs));
+  const double pr = env_or("S2_PRANGE", 1.0);
+  c2.network.perturbation_min = Eigen::Vector3d::Constant(-pr);
+  c2.network.perturbation_max = Eigen::Vector3d::Constant(pr);
+  Stage2 s2 = Stage2::create(c2, s1);
+  std::map<std::string, int> ends;
+  int window_opp = 0, window_grasp = 0;
+  while (s2.trials_done() < c2.trials) {
+    const auto r = s2.run_trial();
+    ++ends[outcome(r)];
+    if (s2.trials_done() > c2.trials - 100) window_opp += r.opposition, window_grasp += r.grasped;
+  }
+  std::cout << backend << " seed " << seed << " training:";
+  for (const auto& [k, v] : ends) std::cout << " " << k << " " << v;
+  std::cout << "; last 100: opposition " << window_opp << " grasped " << window_grasp << "\n";
+  for (bool perturbed : {true, false}) {
+    const auto e = s2.evaluate(s2.grid(), perturbed, 2);
+    std::map<std::string, int> ee;
+    for (const auto& r : e.results) ++ee[outcome(r)];
+    std::cout << "  grid " << (perturbed ? "perturbed  " : "unperturbed") << ": grasp "
+              << e.grasp_success_rate << " opposition " << e.opposition_touch_rate << " touch "
+              << e.touch_rate << " |";
+    for (const auto& [k, v] : ee) std::cout << " " << k << " " << v;
+    std::cout << "\n";
+  }
+}
+
+// Hidden: for each of 12 targets reached at their own motor state, which of a 3 x 3 set of
+// perturbations (shoulder pitch x elbow) grasps it. Shows how learnable Stage 2 is.
+TEST_CASE("probe: perturbations that grasp each target", "[.stage2-sweep]") {
+  const char* be = std::getenv("PROBE_BACKEND");
+  const std::string backend = be ? be : "bullet";
+  auto arm = default_arm();
+  scene::TargetSpec spec;
+  spec.cylinder.radius = env_or("PROBE_RADIUS", spec.cylinder.radius);
+  TrialConfig tc;
+  GraspTrialConfig gc;
+  gc.presenter.max_force = env_or("PROBE_HOLD", 5.0);
+  for (auto* spring : {&tc.pads.anchor, &tc.pads.neighbour}) {
+    spring->stiffness = Vec3::Constant(env_or("PROBE_K", spring->stiffness[0]));
+    spring->damping = Vec3::Constant(env_or("PROBE_C", spring->damping[0]));
+  }
+  const auto setup =
+      TrialSetup::create(default_registry(), backend, arm, spec, vision::RetinaSpec{}, tc);
+  const auto sampler = scene::TargetSampler::create(arm);
+  auto stream = scene::TargetStream::training(5);
+  const auto targets = sampler.draw(stream, int(env_or("PROBE_N", 12)));
+  int any = 0, total = 0;
+  std::map<std::string, int> ends;
+  for (const auto& where : targets) {
+    const Eigen::Vector3d own = where.motor_state.head<3>();
+    std::string row;
+    bool some = false;
+    for (double dp : {env_or("PROBE_P0", -0.6), env_or("PROBE_P1", -0.3), env_or("PROBE_P2", 0.0)})
+      for (double de : {-0.3, 0.0, 0.3}) {
+        const auto r = run_grasp_trial(
+            setup, gc, where, [&](const Eigen::Vector3d&) { return own; },
+            [&](const Eigen::Vector3d&) { return Eigen::Vector3d(0, dp, de); });
+        row += r.grasped ? "G" : r.opposition ? "o" : r.reach.end == TrialEnd::failed ? "x" : ".";
+        if (std::getenv("PROBE_VERBOSE"))
+          std::cout << "    " << dp << "," << de << " " << outcome(r) << " thumb "
+                    << r.thumb_touch_closed << " finger " << r.finger_touch_closed << " shift "
+                    << r.target_shift_closed << " reflex " << r.reflex_time << " "
+                    << (r.tested ? r.test.reason : "") << " status "
+                    << physics::to_string(r.reach.status.code) << " intact " << r.reach.pads_intact
+                    << " dev " << r.max_deviation << " step " << r.reach.failed_step << "\n";
+        some = some || r.grasped;
+        total += r.grasped;
+        ++ends[outcome(r)];
+      }
+    any += some;
+    std::cout << "  " << row << "\n";
+  }
+  std::cout << backend << ": targets with a grasping perturbation " << any << " of "
+            << targets.size() << ", grasps " << total << " of " << 9 * targets.size() << " |";
+  for (const auto& [k, v] : ends) std::cout << " " << k << " " << v;
+  std::cout << "\n";
 }

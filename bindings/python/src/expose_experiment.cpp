@@ -144,6 +144,7 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("removal_distance", &GraspTrialConfig::removal_distance)
       .def_readwrite("removal_timeout", &GraspTrialConfig::removal_timeout)
       .def_readwrite("close_time", &GraspTrialConfig::close_time)
+      .def_readwrite("presenter", &GraspTrialConfig::presenter)
       .def_readwrite("reflex", &GraspTrialConfig::reflex)
       .def_readwrite("test", &GraspTrialConfig::test);
 

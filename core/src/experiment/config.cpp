@@ -291,6 +291,13 @@ void bind(Binder& b, learn::TrainingBufferConfig& c) {
   b.number("capacity", c.capacity, between(1, 1e6, "items"));
 }
 
+void bind(Binder& b, scene::PresenterConfig& p) {
+  b.number("frequency", p.frequency, above(0, "Hz"));
+  b.number("damping_ratio", p.damping_ratio, above(0));
+  b.number("max_force", p.max_force, above(0, "N"));
+  b.number("max_torque", p.max_torque, above(0, "N m"));
+}
+
 void bind(Binder& b, TrialConfig& t) {
   b.section("world", [&] {
     b.number("time_step", t.world.time_step, between(1e-5, 0.01, "s"));
@@ -302,12 +309,7 @@ void bind(Binder& b, TrialConfig& t) {
   b.number("settle_hold", t.settle_hold, at_least(0, "s"));
   b.number("touch_window", t.touch_window, at_least(0, "s"));
   b.vec3("hand_point", t.hand_point, between(-0.5, 0.5, "m"));
-  b.section("presenter", [&] {
-    b.number("frequency", t.presenter.frequency, above(0, "Hz"));
-    b.number("damping_ratio", t.presenter.damping_ratio, above(0));
-    b.number("max_force", t.presenter.max_force, above(0, "N"));
-    b.number("max_torque", t.presenter.max_torque, above(0, "N m"));
-  });
+  b.section("presenter", [&] { bind(b, t.presenter); });
   b.section("pads", [&] {
     b.number("cube_mass", t.pads.cube_mass, above(0, "kg"));
     b.number("friction", t.pads.friction, at_least(0));
@@ -389,6 +391,7 @@ void bind(Binder& b, Stage2Config& s) {
     b.number("removal_distance", t.removal_distance, above(0, "m"));
     b.number("removal_timeout", t.removal_timeout, above(0, "s"));
     b.number("close_time", t.close_time, above(0, "s"));
+    b.section("presenter", [&] { bind(b, t.presenter); });
     b.section("reflex", [&] {
       b.number("threshold", t.reflex.threshold, at_least(0, "N"));
       b.number("closing_rate", t.reflex.closing_rate, above(0, "1/s"));

@@ -1,5 +1,6 @@
 #include "graspling/experiment/grasp_trial.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <vector>
@@ -27,6 +28,7 @@ void validate(const GraspTrialConfig& c) {
   positive(c.removal_distance, "GraspTrialConfig.removal_distance", "m");
   positive(c.removal_timeout, "GraspTrialConfig.removal_timeout", "s");
   positive(c.close_time, "GraspTrialConfig.close_time", "s");
+  scene::validate(c.presenter);
   touch::validate(c.reflex);
   touch::validate(c.test);
 }
@@ -54,7 +56,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
   const body::MotorState rest = setup.arm->spec().rest;
   const body::HandArm arm = body::HandArm::build(*world, setup.arm, rest);
   body::FingerPads pads = body::FingerPads::build(*world, arm, cfg.pads, cfg.pad_sleep);
-  scene::Presenter presenter = scene::Presenter::create(cfg.presenter);
+  scene::Presenter presenter = scene::Presenter::create(gc.presenter);
   const BodyId target =
       presenter.present(*world, setup.target, {where.position, where.orientation});
   pads.watch(target, setup.target.bounding_radius());
@@ -132,6 +134,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
     ++step;
     world->read_joint_states(js);
     const auto& rd = touch.readings();
+    out.max_deviation = std::max(out.max_deviation, rd.max_deviation);
     if (!st.ok() || !rd.intact) {
       r.end = TrialEnd::failed;
       r.status = st;
@@ -184,6 +187,14 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
   }
   if (r.end != TrialEnd::failed && r.touched) r.end = TrialEnd::touched;
 
+  if (closed) {
+    for (int p = 0; p < touch.pad_count(); ++p) {
+      double& side = touch.is_thumb_pad(p) ? out.thumb_touch_closed : out.finger_touch_closed;
+      side = std::max(side, touch.pad_touch(p));
+    }
+    out.target_shift_closed =
+        (touch.body_states().position_of(target.index) - where.position).norm();
+  }
   // The grasp: with the thumb and a finger pad on the target, let go of it and lift.
   if (closed && last.grade == touch::TouchGrade::opposition) {
     const body::MotorState q = arm.motor_state(js);

@@ -17,9 +17,9 @@ using detail::stream_seed;
 
 learn::PerturbationNetworkConfig Stage2Config::default_network() {
   learn::PerturbationNetworkConfig c;
-  c.perturbation_min = {-0.6, -0.6, -0.6};
-  c.perturbation_max = {0.6, 0.6, 0.6};
-  c.bank_size = 25;
+  c.perturbation_min = {-1.0, -1.0, -1.0};
+  c.perturbation_max = {1.0, 1.0, 1.0};
+  c.bank_size = 41;
   return c;
 }
 

@@ -31,6 +31,11 @@ struct GraspTrialConfig {
   /// s after the reflex triggered at which the grasp is tested: the reflex closes fully in
   /// 1 / closing_rate = 0.5 s, plus 0.2 s for the digits to settle on the object.
   double close_time = 0.7;
+  /// The caregiver's hold in Stage 2 (its own, so a study can hold firmer for grasping than
+  /// for touching): by default Stage 1's 5 N cap. A 15 N cap doubled the grasps from fixed
+  /// perturbations at the targets' own motor states (Bullet, 20 against 10 of 108) but, with
+  /// the network's goals, doubled the torn pads and grasped no more (docs/experiment.md).
+  scene::PresenterConfig presenter;
   touch::GraspReflexConfig reflex;  ///< the hard-wired closing (paper §6)
   touch::GraspTestConfig test;      ///< release, lift, hold: stable when nothing slips
 };
@@ -47,9 +52,16 @@ struct GraspTrialResult {
   Eigen::Vector3d perturbation = Eigen::Vector3d::Zero();  ///< rad, as applied
   double removal_time = -1;  ///< s, when the perturbation was removed (-1: never applied)
   bool reflex_triggered = false;
-  double reflex_time = -1;      ///< s, when the reflex triggered (-1: never)
-  bool opposition = false;      ///< some frame had an opposition touch
-  bool tested = false;          ///< the stable-grasp test ran (opposition held after closing)
+  double reflex_time = -1;  ///< s, when the reflex triggered (-1: never)
+  bool opposition = false;  ///< some frame had an opposition touch
+  bool tested = false;      ///< the stable-grasp test ran (opposition held after closing)
+  /// N, when the hand had closed (close_time after the reflex): the thumb pad's touch and
+  /// the strongest finger pad's, and m, how far the target then was from where it was
+  /// presented (a shove by the arriving hand). 0 when the reflex never triggered.
+  double thumb_touch_closed = 0;
+  double finger_touch_closed = 0;
+  double target_shift_closed = 0;
+  double max_deviation = 0;     ///< m, the largest pad-cube deviation from rest in the reach
   bool grasped = false;         ///< the test found a stable grasp
   touch::GraspTestResult test;  ///< its details, when tested
   /// The trial's reward: the best frame's graded reward, or TactileRewardConfig::
