@@ -27,44 +27,30 @@ REPORT_KEYS = (
     "timing.wall_s", "timing.sim_steps",
 )
 
-# The counts of the tiny experiment. ASSUMED config keys (cfg.to_json() is searched for them
-# by name, at any depth under "stage1" and "stage2"): "trials", "eval_targets",
-# "curve_targets", "curve_interval", "grid" (a [yaw, pitch, elbow] list or an object of three
-# counts), and "timeout" (simulated seconds per reach, shortened to keep the tests fast). The
-# test fails, rather than running the paper's 600 trials, if "trials" is not found in both.
+# The tiny experiment: a few trials per stage, targets from a small region of motor space
+# around the untrained network's goals (so a few noisy reaches touch and learning happens),
+# short reaches. Keys as in ExperimentConfig().to_json() (docs/experiment.md).
 STAGE1 = {"trials": 4, "eval_targets": 4, "curve_targets": 2, "curve_interval": 2}
-STAGE2 = {"trials": 3, "eval_targets": 4, "curve_targets": 2, "curve_interval": 2}
-GRID = (2, 1, 2)
-TIMEOUT_S = 1.5
-
-
-def _shrink(node, counts: dict, found: set) -> None:
-    """Set every key of ``counts`` (and grid, timeout) found in ``node``, recursively."""
-    if not isinstance(node, dict):
-        return
-    for key, value in node.items():
-        if key in counts and isinstance(value, int) and not isinstance(value, bool):
-            node[key] = counts[key]
-            found.add(key)
-        elif key == "grid" and isinstance(value, list) and len(value) == 3:
-            node[key] = list(GRID)
-            found.add(key)
-        elif key == "grid" and isinstance(value, dict) and len(value) == 3 and all(
-                isinstance(v, int) for v in value.values()):
-            node[key] = dict(zip(value, GRID))  # GRID is symmetric, so the keys' order does not matter
-            found.add(key)
-        elif key == "timeout" and isinstance(value, (int, float)):
-            node[key] = TIMEOUT_S
-        else:
-            _shrink(value, counts, found)
+STAGE2 = {"trials": 6}
+GRID = [2, 1, 2]
+SMALL_REGION = {
+    "motor_ranges": [[-0.15, 0.15], [0.55, 0.85], [1.15, 1.45], [0.0, 0.0]],
+    "mean_distance": 0.11, "min_distance": 0.05, "arm_clearance": 0.05,
+}
 
 
 def tiny_config() -> dict:
     cfg = json.loads(g.ExperimentConfig().to_json())
-    for stage, counts in (("stage1", STAGE1), ("stage2", STAGE2)):
-        found = set()
-        _shrink(cfg[stage], counts, found)
-        assert "trials" in found, f"no {stage}.trials in ExperimentConfig().to_json(): update the test's key names"
+    s1, s2 = cfg["stage1"], cfg["stage2"]
+    s1.update(STAGE1)
+    s1["trial"]["timeout"] = 1.5
+    s1["noise"]["initial"] = 0.25
+    s1["sampler"].update(SMALL_REGION)
+    s2.update(STAGE2)
+    s2["grid"] = GRID
+    s2["reach_noise"] = 0.25
+    s2["min_reward"] = 1e-6  # any touch trains the networks here, so a few trials learn
+    s2["trial"]["removal_timeout"] = 0.5
     return cfg
 
 
@@ -135,6 +121,13 @@ def test_experiment_writes_every_file_and_key(backend, tiny, tmp_path, capsys):
     assert json.loads((out / "config.json").read_text())["seed"] == 3
     md = (out / "report.md").read_text()
     assert "76.0 %" in md and f"--backend {backend} --seed 3" in md
+    # Learning changed the networks: Stage 1 trained the reach network after its touches,
+    # Stage 2 both networks after its rewarded trials.
+    nets = r["networks"]
+    assert r["stage1"]["rewarded_trials"] >= 1 and r["stage2"]["rewarded_trials"] >= 1
+    assert nets["reach_after_stage1"] != nets["reach_initial"]
+    assert nets["reach_final"] != nets["reach_after_stage1"]
+    assert nets["perturbation_final"] != nets["perturbation_initial"]
 
 
 def test_resumed_run_matches_an_uninterrupted_one(backend, tiny, tmp_path, capsys):
@@ -197,3 +190,11 @@ def test_unknown_backend_exits_2(tiny, tmp_path, capsys):
 def test_compare_refuses_a_folder_without_runs(tmp_path, capsys):
     assert main(["compare", str(tmp_path)]) == 2
     assert "report.json" in capsys.readouterr().err
+
+
+def test_print_config_is_a_valid_config_file(tiny, tmp_path, capsys):
+    assert main(["experiment", "--config", str(tiny), "--seed", "9", "--print-config"]) == 0
+    text = capsys.readouterr().out
+    cfg = g.ExperimentConfig.from_json(text)
+    assert cfg.seed == 9 and cfg.stage1.trials == STAGE1["trials"]
+    assert cfg.to_json() == text

@@ -129,6 +129,9 @@ def run(args: argparse.Namespace) -> int:
         return _error(str(e))
     except OSError as e:
         return _error(f"{args.config}: {e.strerror or e}")
+    if args.print_config:
+        print(cfg.to_json(), end="")
+        return 0
     out_dir = Path(args.out) if args.out else Path("runs") / f"{backend}-seed{cfg.seed}"
 
     opts = g.RunOptions()
@@ -178,6 +181,8 @@ def add_parser(sub) -> None:
     p.add_argument("--resume", action="store_true", help="continue the interrupted run in --out from its checkpoint")
     p.add_argument("--force", action="store_true", help="replace the results already in --out")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
+    p.add_argument("--print-config", action="store_true",
+                   help="print the whole config (defaults, --config and --seed applied) as a config file, and exit")
     # Tests only: stop after this many trials in total, as if interrupted (-1: run to the end).
     p.add_argument("--stop-after", type=int, default=-1, help=argparse.SUPPRESS)
     p.set_defaults(func=run)

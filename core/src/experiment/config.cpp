@@ -1,5 +1,6 @@
 #include "graspling/experiment/config.hpp"
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -193,6 +194,34 @@ class Binder {
       for (std::size_t k = 0; k < got.size(); ++k) value[k] = got[k];
   }
 
+  /// A list of [lower, upper] pairs, e.g. motor sub-ranges; each pair must have lower <= upper.
+  template <std::size_t N>
+  void ranges(const char* key, std::array<body::Range, N>& value, const Range& range) {
+    if (mode_ == Mode::write) {
+      Json a = Json::array();
+      for (const auto& r : value) a.push_back({r.lower, r.upper});
+      (*top().node)[key] = a;
+      return;
+    }
+    const Json* j = find(key);
+    if (!j) return;
+    const std::string expect = "a list of " + std::to_string(N) + " [lower, upper] pairs";
+    if (!j->is_array() || j->size() != N)
+      fail(path(key), "must be " + expect + ", got " + j->dump());
+    std::array<body::Range, N> got{};
+    for (std::size_t k = 0; k < N; ++k) {
+      const Json& e = (*j)[k];
+      const std::string at = path(key) + "[" + std::to_string(k) + "]";
+      if (!e.is_array() || e.size() != 2 || !e[0].is_number() || !e[1].is_number())
+        fail(at, "must be a [lower, upper] pair of numbers, got " + e.dump());
+      got[k] = {e[0].get<double>(), e[1].get<double>()};
+      if (!range.contains(got[k].lower) || !range.contains(got[k].upper))
+        fail(at, range.describe() + ", got " + e.dump());
+      if (got[k].lower > got[k].upper) fail(at, "lower must be <= upper, got " + e.dump());
+    }
+    value = got;
+  }
+
   template <class E>
   void choice(const char* key, E& value, const std::vector<std::pair<const char*, E>>& names) {
     if (mode_ == Mode::write) {
@@ -358,8 +387,10 @@ void bind(Binder& b, Stage1Config& s) {
   b.number("eval_targets", s.eval_targets, between(1, 1e5, "targets"));
   b.section("trial", [&] { bind(b, s.trial); });
   b.section("sampler", [&] {
+    b.ranges("motor_ranges", s.sampler.motor_ranges, between(-3.2, 3.2, "rad"));
     b.number("mean_distance", s.sampler.mean_distance, above(0, "m"));
     b.number("min_distance", s.sampler.min_distance, at_least(0, "m"));
+    b.number("arm_clearance", s.sampler.arm_clearance, at_least(0, "m"));
     b.number("split_cell", s.sampler.split_cell, above(0, "m"));
     b.number("split_margin", s.sampler.split_margin, at_least(0, "m"));
   });

@@ -253,6 +253,20 @@ std::string run_experiment(const ExperimentConfig& config, const physics::Backen
   const Stage2Config c2 = config.resolved_stage2();
   Stage1 s1 = Stage1::create(c1, registry, backend);
   std::optional<Stage2> s2;
+  // Fingerprints of the networks (FNV-1a of their checkpoint bytes), so a report shows that
+  // learning changed them: initial, after Stage 1, at the end.
+  auto fingerprint = [](const std::string& bytes) {
+    char b[17];
+    std::snprintf(b, sizeof b, "%016llx",
+                  static_cast<unsigned long long>(learn::detail::fnv1a64(bytes)));
+    return std::string(b);
+  };
+  const std::string reach_initial = fingerprint(s1.network().to_bytes());
+  std::string perturbation_initial;
+  auto make_stage2 = [&] {
+    s2.emplace(Stage2::create(c2, s1));
+    perturbation_initial = fingerprint(s2->perturbation_network().to_bytes());
+  };
   Record rec;
 
   if (options.resume) {
@@ -276,7 +290,7 @@ std::string run_experiment(const ExperimentConfig& config, const physics::Backen
     try {
       s1.restore(c.stage1_state, cp.string());
       if (!c.stage2_state.empty()) {
-        s2.emplace(Stage2::create(c2, s1));
+        make_stage2();
         s2->restore(c.stage2_state, cp.string());
       }
     } catch (const Error& e) {
@@ -325,6 +339,15 @@ std::string run_experiment(const ExperimentConfig& config, const physics::Backen
       st2["wall_s"] = rec.stage2_wall;
       j["stage2"] = st2;
     }
+    Json nets;
+    nets["reach_initial"] = reach_initial;
+    nets["reach_after_stage1"] = fingerprint(s1.network().to_bytes());
+    if (s2) {
+      nets["reach_final"] = fingerprint(s2->reach_network().to_bytes());
+      nets["perturbation_initial"] = perturbation_initial;
+      nets["perturbation_final"] = fingerprint(s2->perturbation_network().to_bytes());
+    }
+    j["networks"] = nets;
     j["paper"] = paper_numbers();
     j["timing"] = {{"wall_s", elapsed()},
                    {"sim_steps", rec.sim_steps},
@@ -388,11 +411,11 @@ std::string run_experiment(const ExperimentConfig& config, const physics::Backen
     rec.stage1_eval = stage1_eval_json(targets, e);
     rec.stage1_wall += seconds_since(t1);
     rec.phase = stage2_training;
-    s2.emplace(Stage2::create(c2, s1));
+    make_stage2();
     save();
     notify("stage1-eval", int(targets.size()), int(targets.size()));
   }
-  if (!s2) s2.emplace(Stage2::create(c2, s1));
+  if (!s2) make_stage2();
   if (rec.phase == stage2_training) {
     const auto t1 = std::chrono::steady_clock::now();
     const double before = rec.stage2_wall;
