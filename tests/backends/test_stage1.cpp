@@ -11,6 +11,7 @@
 #include "support/backends.hpp"
 
 #include "graspling/backends.hpp"
+#include "graspling/experiment/hand_gap.hpp"
 #include "graspling/experiment/stage1.hpp"
 #include "graspling/experiment/trial.hpp"
 
@@ -58,6 +59,61 @@ Stage1Config short_stage1() {
 
 }  // namespace
 
+TEST_CASE("the hand-target gap on a built hand matches the engine-free geometry",
+          "[backend][experiment]") {
+  // The hand at rest, pads at rest: HandGap from the world's readout equals the minimum of
+  // convex_distance over the palm, the phalanges and every pad cube placed by the core's own
+  // forward kinematics (no engine), and its pruned running minimum equals the full one.
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  auto arm_model = default_arm();
+  auto world = default_registry().create(backend, {});
+  const body::HandArm arm = body::HandArm::build(*world, arm_model, arm_model->spec().rest);
+  const body::FingerPads pads = body::FingerPads::build(*world, arm);
+  const scene::Target target = scene::Target::create();
+  const HandGap gap = HandGap::create(arm, pads, target.shape());
+  CHECK(gap.part_count() == 1 + 6 + 3 * 18);
+  physics::BodyStates states;
+  world->read_body_states(states);
+
+  const auto poses = arm_model->link_poses(arm_model->spec().rest);
+  const physics::Shape cube = physics::Box{physics::Vec3::Constant(pads.spec().cube_size / 2)};
+  auto reference = [&](const physics::Pose& t) {
+    double best = 1e9;
+    const auto& links = arm_model->links();
+    for (std::size_t i = 0; i < links.size(); ++i)
+      if (int(i) == arm_model->palm() || links[i].digit >= 0)
+        best = std::min(best, convex_distance(links[i].shape, poses[i], target.shape(), t));
+    for (const body::Pad& pad : pads.pads()) {
+      std::size_t link = 0;
+      for (std::size_t i = 0; i < arm.bodies().size(); ++i)
+        if (arm.bodies()[i].index == pad.mount.phalanx.index) link = i;
+      for (const physics::Vec3& rest : pad.rest)
+        best = std::min(
+            best,
+            convex_distance(cube, {poses[link].transform_point(rest), poses[link].orientation},
+                            target.shape(), t));
+    }
+    return best;
+  };
+  const physics::Vec3 palm = poses[arm_model->palm()].position;
+  const physics::Quat across = physics::axis_angle(physics::Vec3::UnitZ(), M_PI / 2);
+  int exercised = 0;
+  for (const physics::Vec3& off :
+       {physics::Vec3(0, 0, -0.2), physics::Vec3(0.05, 0.1, -0.08), physics::Vec3(0.15, -0.02, 0.0),
+        physics::Vec3(0.3, 0.2, 0.1), physics::Vec3(0.02, 0, -0.075)}) {
+    const physics::Pose t{palm + off, across};
+    const double want = reference(t);
+    const double got = gap.distance(states, t);
+    INFO(backend << ": offset " << off.transpose() << ": gap " << got << " m, reference " << want);
+    CHECK(got == Approx(want).margin(2e-4));  // the engines' rest poses agree to 0.1 mm
+    // A running minimum: exact below the bound, at least the bound above it.
+    CHECK(gap.distance(states, t, got + 0.01) == got);
+    CHECK(gap.distance(states, t, got * 0.5) >= got * 0.5);
+    if (want > 0.005) ++exercised;
+  }
+  CHECK(exercised >= 4);
+}
+
 TEST_CASE("a trial reaching to the target's own motor state touches it", "[backend][experiment]") {
   const std::string backend = GENERATE(from_range(backends_under_test()));
   auto arm = default_arm();
@@ -84,11 +140,15 @@ TEST_CASE("a trial reaching to the target's own motor state touches it", "[backe
   CHECK((hand - where.position).norm() < setup.target.bounding_radius() + 0.1);
   CHECK(r.best_time > 0);
   CHECK(r.best_time <= r.duration);
-  CHECK(r.closest_distance < 0.08);
+  CHECK(r.closest_distance == 0);  // the hand-target gap: touching
+  CHECK(r.closest_point_distance > 0);
+  CHECK(r.closest_point_distance < 0.15);
   WARN(backend << ": own-motor-state reach touched at " << r.best_time << " s, reward "
                << r.best_reward << " (" << r.best_total_touch << " N), hand point "
-               << (hand - where.position).norm() * 100 << " cm from the target, " << r.wall_time
-               << " s wall (" << r.build_time << " s building the world)");
+               << (hand - where.position).norm() * 100 << " cm from the target (closest "
+               << r.closest_point_distance * 100 << " cm), target shifted "
+               << r.target_max_shift * 100 << " cm, " << r.wall_time << " s wall (" << r.build_time
+               << " s building the world)");
 }
 
 TEST_CASE("a trial reaching away from the target does not touch and gives no training item",
@@ -106,13 +166,18 @@ TEST_CASE("a trial reaching away from the target does not touch and gives no tra
   // A goal on the far right, at the target's own height and reach.
   const Eigen::Vector3d far(-1.0, where.motor_state[1], where.motor_state[2]);
   const TrialResult r = run_trial(setup, where, [&](const Eigen::Vector3d&) { return far; });
-  INFO(backend << ": end " << to_string(r.end) << ", closest " << r.closest_distance * 100
-               << " cm");
+  INFO(backend << ": end " << to_string(r.end) << ", gap " << r.closest_distance * 100
+               << " cm, hand point " << r.closest_point_distance * 100 << " cm");
+  WARN(backend << ": far reach: gap " << r.closest_distance * 100 << " cm, hand point "
+               << r.closest_point_distance * 100 << " cm, target shifted "
+               << r.target_max_shift * 100 << " cm");
   CHECK_FALSE(r.touched);
   CHECK(r.best_reward == 0);
   CHECK(r.end != TrialEnd::touched);
   CHECK(r.end != TrialEnd::failed);
-  CHECK(r.closest_distance > 0.1);
+  CHECK(r.closest_distance > 0.05);  // the gap: the hand stays well clear of the target
+  CHECK(r.closest_point_distance > 0.1);
+  CHECK(r.closest_point_distance >= r.closest_distance);
 
   // In Stage 1 no touch means no item: a trial is logged only when it touched.
   Stage1Config c = short_stage1();

@@ -20,7 +20,8 @@ def test_stage1_runs_trials_and_evaluates(backend):
     assert stage.trials_done == 0
     r = stage.run_trial()
     assert stage.trials_done == 1
-    assert r.seen and r.closest_distance > 0
+    assert r.seen and r.closest_point_distance > 0
+    assert r.closest_distance >= 0 and (r.closest_distance == 0 or not r.touched)  # the gap
     assert r.end in (g.TrialEnd.settled, g.TrialEnd.timeout, g.TrialEnd.touched, g.TrialEnd.failed)
     assert len(stage.buffer) == (1 if r.touched else 0)
     e = stage.evaluate(stage.held_out_targets(2), 2)

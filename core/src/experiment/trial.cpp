@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "graspling/body/hand_arm.hpp"
+#include "graspling/experiment/hand_gap.hpp"
 #include "graspling/physics/errors.hpp"
 
 namespace graspling::experiment {
@@ -121,7 +122,12 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
   auto hand_point = [&] {
     return touch.body_states().pose_of(palm.index).transform_point(cfg.hand_point);
   };
-  r.closest_distance = (hand_point() - where.position).norm();
+  // The gap is measured to the target where it was presented: what the retina saw and the
+  // network aims at; a shove by the arm neither shrinks nor grows a miss (docs/experiment.md).
+  const HandGap gap = HandGap::create(arm, pads, setup.target.shape());
+  const Pose presented{where.position, where.orientation};
+  r.closest_distance = gap.distance(touch.body_states(), presented);
+  r.closest_point_distance = (hand_point() - where.position).norm();
   r.final_hand = hand_point();
   {
     const body::MotorState q = arm.motor_state(js);
@@ -175,11 +181,11 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
       break;
     }
     const body::MotorState q = arm.motor_state(js);
-    const double d = (hand_point() - where.position).norm();
-    if (d < r.closest_distance) {
-      r.closest_distance = d;
-      r.closest_joints = q.head<3>();
-    }
+    r.closest_point_distance =
+        std::min(r.closest_point_distance, (hand_point() - where.position).norm());
+    r.target_max_shift =
+        std::max(r.target_max_shift,
+                 (touch.body_states().position_of(target.index) - where.position).norm());
     // Stage 1's reward: the touch of the whole hand, every part summed (paper §5), graded
     // as a touch (no opposition bonus: the fingers do not move).
     const double reward =
@@ -194,6 +200,16 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
     if (reward > 0 && !touched) {
       touched = true;
       first_touch = step;
+    }
+    if (touched) {
+      if (r.closest_distance > 0) r.closest_joints = q.head<3>();
+      r.closest_distance = 0;  // touching: no gap, whatever the shove
+    } else if (r.closest_distance > 0) {
+      const double d = gap.distance(touch.body_states(), presented, r.closest_distance);
+      if (d < r.closest_distance) {
+        r.closest_distance = d;
+        r.closest_joints = q.head<3>();
+      }
     }
     if (touched) {
       if (step - first_touch >= window_steps) {

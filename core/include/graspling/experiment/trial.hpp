@@ -107,11 +107,18 @@ struct TrialResult {
   Eigen::Vector3d best_joints = Eigen::Vector3d::Zero();  ///< joint angles in that frame
   double best_time = 0;                                   ///< s, when that frame was
   double best_total_touch = 0;                            ///< N, whole-hand touch in that frame
-  /// m: the smallest distance over the trial between the hand point (TrialConfig::hand_point,
-  /// read from the simulated palm) and the presented target position.
+  /// m: the hand–target gap: the smallest distance over the trial between the hand's
+  /// surface (palm, phalanges, pad cubes; HandGap) and the target's surface at its presented
+  /// pose; 0 from the first touching frame on. The miss distance of Stage 1.
   double closest_distance = 0;
   Eigen::Vector3d closest_joints = Eigen::Vector3d::Zero();  ///< joint angles there
-  physics::Vec3 final_hand = physics::Vec3::Zero();          ///< m, hand point at the end
+  /// m: the smallest distance over the trial between the hand point (TrialConfig::hand_point,
+  /// read from the simulated palm) and the presented target position (the sampler's terms).
+  double closest_point_distance = 0;
+  /// m: the largest distance the target's centre moved from where it was presented (the
+  /// hand or arm shoving the softly held target).
+  double target_max_shift = 0;
+  physics::Vec3 final_hand = physics::Vec3::Zero();  ///< m, hand point at the end
   std::uint64_t steps = 0;
   double duration = 0;         ///< s simulated
   physics::StepStatus status;  ///< the first failed step, when end == failed
