@@ -4,9 +4,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
+#include <thread>
 
 #include "support/backends.hpp"
 
@@ -55,6 +58,32 @@ Stage1Config short_stage1() {
       }
   c.sampler.mean_distance = sum / n;
   return c;
+}
+
+// Environment overrides for the hidden probes below (PROBE_*), so one build can measure many
+// settings; unset, each probe runs the defaults.
+void apply_probe_env(Stage1Config& c) {
+  auto num = [](const char* name, auto& field) {
+    if (const char* v = std::getenv(name)) field = decltype(field + 0)(std::atof(v));
+  };
+  num("PROBE_SEED", c.seed);
+  num("PROBE_TAU", c.noise.time_constant);
+  num("PROBE_NOISE", c.noise.initial);
+  num("PROBE_NOISE_FINAL", c.noise.final_value);
+  num("PROBE_EPOCHS", c.train.epochs);
+  num("PROBE_THREADS", c.threads);
+  num("PROBE_WIDEN", c.goal_widening);
+  num("PROBE_LR", c.train.learning_rate);
+  num("PROBE_REACH_TIME", c.trial.reach_time);
+  num("PROBE_WINDOW", c.trial.touch_window);
+  num("PROBE_TIMEOUT", c.trial.timeout);
+  num("PROBE_TRIALS", c.trials);
+  if (const char* n = std::getenv("PROBE_LINEAR_FINAL")) {
+    c.noise.shape = learn::AnnealingShape::Linear;
+    c.noise.final_value = std::atof(n);
+    c.noise.end_trial = c.trials;
+  }
+  if (const char* n = std::getenv("PROBE_HIDDEN")) c.network.hidden_layers = {std::atoi(n)};
 }
 
 }  // namespace
@@ -236,18 +265,7 @@ TEST_CASE("a short Stage 1 learns from touches and is bit-for-bit reproducible",
 TEST_CASE("full Stage 1 with the defaults", "[.][stage1-full]") {
   for (const std::string& backend : backends_under_test()) {
     Stage1Config c;
-    if (const char* n = std::getenv("PROBE_SEED")) c.seed = std::atoi(n);
-    if (const char* n = std::getenv("PROBE_TAU")) c.noise.time_constant = std::atof(n);
-    if (const char* n = std::getenv("PROBE_NOISE")) c.noise.initial = std::atof(n);
-    if (const char* n = std::getenv("PROBE_EPOCHS")) c.train.epochs = std::atoi(n);
-    if (const char* n = std::getenv("PROBE_THREADS")) c.threads = std::atoi(n);
-    if (const char* n = std::getenv("PROBE_WIDEN")) c.goal_widening = std::atof(n);
-    if (const char* n = std::getenv("PROBE_LINEAR_FINAL")) {
-      c.noise.shape = learn::AnnealingShape::Linear;
-      c.noise.final_value = std::atof(n);
-      c.noise.end_trial = c.trials;
-    }
-    if (const char* n = std::getenv("PROBE_LR")) c.train.learning_rate = std::atof(n);
+    apply_probe_env(c);
     Stage1 s = Stage1::create(c, default_registry(), backend);
     const Stage1Report r = s.run([](int i, const TrialResult& t) {
       if (i % 25 == 0)
@@ -263,5 +281,56 @@ TEST_CASE("full Stage 1 with the defaults", "[.][stage1-full]") {
     CHECK(r.trials == c.trials);
     CHECK(r.final_evaluation.targets == c.eval_targets);
     CHECK(r.curve.size() == std::size_t(c.trials / c.curve_interval + 1));
+  }
+}
+
+// How accurate must a goal be to touch? Reaches to each held-out target's own motor state
+// plus Gaussian noise of sd sigma per goal joint, printed (about a minute per backend):
+//   tests_backends "[stage1-tolerance]"   (PROBE_TARGETS=n, default 100)
+TEST_CASE("touch tolerance of the reach goal", "[.][stage1-tolerance]") {
+  int n = 100;
+  if (const char* v = std::getenv("PROBE_TARGETS")) n = std::atoi(v);
+  for (const std::string& backend : backends_under_test()) {
+    Stage1Config c;
+    apply_probe_env(c);
+    Stage1 s = Stage1::create(c, default_registry(), backend);
+    const auto targets = s.held_out_targets(n);
+    std::vector<double> sigmas{0.0, 0.05, 0.1, 0.2, 0.3};
+    if (const char* v = std::getenv("PROBE_SIGMA")) sigmas = {std::atof(v)};
+    for (double sigma : sigmas) {
+      const auto t0 = std::chrono::steady_clock::now();
+      std::vector<TrialResult> results(targets.size());
+      std::atomic<std::size_t> next{0};
+      auto work = [&] {
+        for (std::size_t i = next++; i < targets.size(); i = next++) {
+          learn::Rng rng(1000003 * (i + 1));
+          Eigen::Vector3d goal = targets[i].motor_state.head<3>();
+          for (int k = 0; k < 3; ++k) goal[k] += sigma * learn::standard_normal(rng);
+          results[i] =
+              run_trial(s.setup(), targets[i], [&](const Eigen::Vector3d&) { return goal; });
+        }
+      };
+      std::thread a(work), b(work);
+      a.join();
+      b.join();
+      const Evaluation e = summarise(results);
+      double shift = 0;
+      std::vector<double> lag;  // ms from the first touch to the failure
+      for (const auto& r : results) {
+        shift = std::max(shift, r.target_max_shift);
+        if (r.end == TrialEnd::failed && r.first_touch_time >= 0)
+          lag.push_back(1000 * (r.failed_step * 0.001 - r.first_touch_time));
+      }
+      std::sort(lag.begin(), lag.end());
+      if (!lag.empty())
+        std::cout << "  failures after first touch: min " << lag.front() << " ms, median "
+                  << lag[lag.size() / 2] << " ms, max " << lag.back() << " ms\n";
+      std::cout << backend << " sigma " << sigma << " rad: touched " << e.touched << "/"
+                << e.targets << ", failed " << e.failed << " (touched first "
+                << e.touched_then_failed << "), misses' gap " << e.miss_mean_cm << " +- "
+                << e.miss_sd_cm << " cm, largest target shift " << shift * 100 << " cm, "
+                << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
+                << " s\n";
+    }
   }
 }

@@ -169,7 +169,7 @@ Evaluation summarise(std::vector<TrialResult> results) {
     if (r.end == TrialEnd::failed && r.touched_before_failure) ++e.touched_then_failed;
     if (r.touched) {
       ++e.touched;
-    } else {
+    } else if (r.end != TrialEnd::failed) {
       ++misses;
       miss_sum += cm;
       miss_sq += cm * cm;

@@ -51,6 +51,9 @@ void validate(const TrialConfig& c) {
   if (!(c.settle_hold >= 0) || !std::isfinite(c.settle_hold))
     throw ConfigError("TrialConfig.settle_hold",
                       "must be >= 0 s, got " + std::to_string(c.settle_hold));
+  if (!(c.reach_time >= 0) || !std::isfinite(c.reach_time))
+    throw ConfigError("TrialConfig.reach_time",
+                      "must be >= 0 s, got " + std::to_string(c.reach_time));
   if (!(c.touch_window >= 0) || !std::isfinite(c.touch_window))
     throw ConfigError("TrialConfig.touch_window",
                       "must be >= 0 s, got " + std::to_string(c.touch_window));
@@ -144,6 +147,15 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
   goal.head<3>() = r.goal;
   controller.set_goal_clamped(goal);
   r.goal = controller.goal().head<3>();
+  goal = controller.goal();
+  // The PID's goal along the way: a minimum-jerk blend from rest to the goal over reach_time.
+  auto goal_at = [&](double t) {
+    const double u = std::min(1.0, t / cfg.reach_time);
+    const double blend = u * u * u * (10 + u * (-15 + 6 * u));
+    body::MotorState g = rest + blend * (goal - rest);
+    return g;
+  };
+  if (cfg.reach_time > 0) controller.set_goal(goal_at(0));
 
   // The hinges the goal sets (shoulder yaw, pitch, elbow), for the settle test.
   std::vector<std::pair<std::size_t, std::uint32_t>> arm_joints;  // (joint index, slot)
@@ -159,12 +171,14 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
   const std::uint64_t max_steps = std::uint64_t(std::ceil(cfg.timeout / dt - 1e-9));
   const std::uint64_t hold_steps = std::uint64_t(std::ceil(cfg.settle_hold / dt - 1e-9));
   const std::uint64_t window_steps = std::uint64_t(std::ceil(cfg.touch_window / dt - 1e-9));
+  const std::uint64_t ramp_steps = std::uint64_t(std::ceil(cfg.reach_time / dt - 1e-9));
   const auto& joint_goals = controller.joint_goals();
   std::uint64_t inside_since = 0, first_touch = 0;
   bool inside = false, touched = false;
   r.end = TrialEnd::timeout;
   std::uint64_t step = 0;
   while (step < max_steps) {
+    if (step < ramp_steps) controller.set_goal(goal_at(double(step + 1) * dt));
     controller.update(js, dt, torques);
     world->set_joint_torques(torques);
     presenter.apply(*world, touch.body_states());
@@ -200,6 +214,7 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
     if (reward > 0 && !touched) {
       touched = true;
       first_touch = step;
+      r.first_touch_time = double(step) * dt;
     }
     if (touched) {
       if (r.closest_distance > 0) r.closest_joints = q.head<3>();
@@ -222,6 +237,7 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
     for (const auto& [j, slot] : arm_joints)
       ok = ok && std::abs(joint_goals[j] - js.angle[slot]) < cfg.settle_tolerance &&
            std::abs(js.velocity[slot]) < cfg.settle_velocity;
+    ok = ok && step >= ramp_steps;  // settled only at the final goal
     if (ok && !inside) inside_since = step;
     inside = ok;
     if (inside && step - inside_since >= hold_steps) {

@@ -47,6 +47,9 @@ TEST_CASE("trial config errors name the field", "[experiment]") {
   c.touch_window = std::nan("");
   CHECK(field_of([&] { validate(c); }) == "TrialConfig.touch_window");
   c = {};
+  c.reach_time = -0.5;
+  CHECK(field_of([&] { validate(c); }) == "TrialConfig.reach_time");
+  c = {};
   c.world.time_step = 0;
   CHECK(field_of([&] { validate(c); }) == "TrialConfig.world.time_step");
   c = {};
@@ -81,19 +84,24 @@ TEST_CASE("Stage 1 config errors name the field", "[experiment]") {
 
 TEST_CASE("the held-out summary: success rate, RMSE and the misses' mean and SD in cm",
           "[experiment]") {
-  // Two touches (closest 1 and 3 cm), three misses at 2, 4 and 6 cm.
-  const Evaluation e = summarise({result(0.01, true), result(0.02, false), result(0.03, true),
-                                  result(0.04, false), result(0.06, false, TrialEnd::failed)});
-  CHECK(e.targets == 5);
+  // Two touches (gap 0), three misses at 2, 4 and 6 cm, and a failed trial that touched
+  // before its pads tore (gap 0): not a touch, and not a miss distance either.
+  TrialResult torn = result(0.0, false, TrialEnd::failed);
+  torn.touched_before_failure = true;
+  const Evaluation e =
+      summarise({result(0.0, true), result(0.02, false), result(0.0, true),
+                 result(0.04, false, TrialEnd::timeout), result(0.06, false), torn});
+  CHECK(e.targets == 6);
   CHECK(e.touched == 2);
   CHECK(e.failed == 1);
-  CHECK(e.success_rate == Approx(0.4));
+  CHECK(e.touched_then_failed == 1);
+  CHECK(e.success_rate == Approx(2.0 / 6));
   CHECK(e.miss_mean_cm == Approx(4.0));
   CHECK(e.miss_sd_cm == Approx(2.0));  // sample SD of 2, 4, 6
-  CHECK(e.rmse_cm == Approx(std::sqrt((1 + 4 + 9 + 16 + 36) / 5.0)));
-  CHECK(e.results.size() == 5);
+  CHECK(e.rmse_cm == Approx(std::sqrt((4 + 16 + 36) / 6.0)));
+  CHECK(e.results.size() == 6);
 
-  const Evaluation all = summarise({result(0.01, true)});
+  const Evaluation all = summarise({result(0.0, true)});
   CHECK(all.success_rate == 1.0);
   CHECK(all.miss_mean_cm == 0.0);
   CHECK(all.miss_sd_cm == 0.0);

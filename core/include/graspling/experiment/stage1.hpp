@@ -70,9 +70,11 @@ struct Evaluation {
   int touched = 0;
   double success_rate = 0;  ///< touched / targets
   double rmse_cm = 0;       ///< RMS closest approach over all targets (cm; Fig. 4b)
-  double miss_mean_cm = 0;  ///< mean closest approach of the misses (cm)
-  double miss_sd_cm = 0;    ///< its sample SD (cm; 0 with fewer than 2 misses)
-  int failed = 0;           ///< trials whose simulation blew up (counted as misses)
+  /// Mean hand-target gap of the misses (cm): the trials that did not touch and did not fail
+  /// (a failed trial is not a touch, but its gap up to the failure says nothing of a miss).
+  double miss_mean_cm = 0;
+  double miss_sd_cm = 0;  ///< its sample SD (cm; 0 with fewer than 2 misses)
+  int failed = 0;         ///< trials whose simulation blew up (counted as not touched)
   /// Of those, the ones that touched before the blow-up (the success rate if they counted).
   int touched_then_failed = 0;
   double wall_time = 0;              ///< s

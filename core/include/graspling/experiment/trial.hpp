@@ -41,6 +41,11 @@ struct TrialConfig {
   /// s: ...for this long. Looser than ReachOptions' 0.005 rad / 0.2 s: Stage 1 needs where
   /// the hand ended, not the last millirad.
   double settle_hold = 0.1;
+  /// s: the PID's goal moves from the start pose to the trial's goal along a minimum-jerk
+  /// profile over this time (then stays), instead of jumping there at once (0). A gradual
+  /// goal brings the hand to the target slowly, with little overshoot: a jump makes the tuned
+  /// PID strike the target at metres per second, which tears the finger pads.
+  double reach_time = 0.0;
   /// s of frames still read after the first touch, for the best frame (the hand usually
   /// presses on for a few tens of ms after first contact); then the trial ends.
   double touch_window = 0.1;
@@ -107,6 +112,7 @@ struct TrialResult {
   Eigen::Vector3d best_joints = Eigen::Vector3d::Zero();  ///< joint angles in that frame
   double best_time = 0;                                   ///< s, when that frame was
   double best_total_touch = 0;                            ///< N, whole-hand touch in that frame
+  double first_touch_time = -1;  ///< s, the first touching frame (-1: no touch)
   /// m: the hand–target gap: the smallest distance over the trial between the hand's
   /// surface (palm, phalanges, pad cubes; HandGap) and the target's surface at its presented
   /// pose; 0 from the first touching frame on. The miss distance of Stage 1.
