@@ -78,12 +78,18 @@ void apply_probe_env(Stage1Config& c) {
   num("PROBE_WINDOW", c.trial.touch_window);
   num("PROBE_TIMEOUT", c.trial.timeout);
   num("PROBE_TRIALS", c.trials);
+  num("PROBE_RADIUS", c.noise_competence_radius);
+  num("PROBE_HOLD", c.trial.presenter.max_force);
+  num("PROBE_NEAR", c.noise_near);
   if (const char* n = std::getenv("PROBE_LINEAR_FINAL")) {
     c.noise.shape = learn::AnnealingShape::Linear;
     c.noise.final_value = std::atof(n);
     c.noise.end_trial = c.trials;
   }
   if (const char* n = std::getenv("PROBE_HIDDEN")) c.network.hidden_layers = {std::atoi(n)};
+  if (const char* n = std::getenv("PROBE_CLOCK"))
+    c.noise_clock = std::string(n) == "touches" ? NoiseClock::touches : NoiseClock::trials;
+  if (std::getenv("PROBE_NO_CURVE")) c.curve_interval = 0;
 }
 
 }  // namespace
@@ -267,20 +273,54 @@ TEST_CASE("full Stage 1 with the defaults", "[.][stage1-full]") {
     Stage1Config c;
     apply_probe_env(c);
     Stage1 s = Stage1::create(c, default_registry(), backend);
-    const Stage1Report r = s.run([](int i, const TrialResult& t) {
-      if (i % 25 == 0)
-        std::cout << "trial " << i << " " << to_string(t.end) << " " << t.wall_time << " s\n";
+    std::vector<int> touches_by;  // touches so far, every 25 trials
+    double item_sq = 0;           // logged joints against the training target's own motor state
+    int items = 0;
+    const Stage1Report r = s.run([&](int i, const TrialResult& t) {
+      if ((i + 1) % 25 == 0) touches_by.push_back(s.rewarded_trials());
+      if (t.touched) {
+        item_sq += (t.best_joints - s.training_target(i).motor_state.head<3>()).squaredNorm() / 3;
+        ++items;
+      }
     });
+    std::cout << backend << " diag: logged joints vs own motor state rms "
+              << std::sqrt(item_sq / std::max(1, items)) << " rad over " << items << " items\n";
+    {  // Diagnostics: the network's goal error against each held-out target's own motor
+       // state, and its distance to the nearest logged touch (normalised input units).
+      const auto targets = s.held_out_targets(c.eval_targets);
+      double err_hit = 0, err_miss = 0, d_hit = 0, d_miss = 0;
+      int hit = 0, miss = 0;
+      for (std::size_t i = 0; i < targets.size(); ++i) {
+        const TrialResult& t = r.final_evaluation.results[i];
+        const double e = std::sqrt((t.goal - targets[i].motor_state.head<3>()).squaredNorm() / 3);
+        double d = 1e9;
+        const auto x = s.network().normalise_input(t.retina_location);
+        for (std::size_t k = 0; k < s.buffer().size(); ++k)
+          d = std::min(d, (s.network().normalise_input(s.buffer()[k].input.head<3>()) - x).norm());
+        (t.touched ? err_hit : err_miss) += e * e;
+        (t.touched ? d_hit : d_miss) += d;
+        ++(t.touched ? hit : miss);
+      }
+      std::cout << backend << " diag: goal error rms " << std::sqrt(err_hit / std::max(1, hit))
+                << " rad (touched), " << std::sqrt(err_miss / std::max(1, miss))
+                << " rad (missed); nearest item " << d_hit / std::max(1, hit) << " / "
+                << d_miss / std::max(1, miss) << "\n";
+    }
+    std::cout << backend << " seed " << c.seed << " touches every 25 trials:";
+    for (int t : touches_by) std::cout << " " << t;
+    std::cout << "\n";
     std::cout << backend << ": " << r.trials << " trials, " << r.rewarded_trials
               << " touched; success " << r.final_evaluation.success_rate * 100 << " %, miss "
               << r.final_evaluation.miss_mean_cm << " +- " << r.final_evaluation.miss_sd_cm
               << " cm, rmse " << r.final_evaluation.rmse_cm << " cm; training "
-              << r.training_wall_time << " s, total " << r.wall_time << " s\n  curve:";
+              << r.training_wall_time << " s, total " << r.wall_time << " s; failed "
+              << r.failed_trials << " training, " << r.final_evaluation.failed
+              << " held-out\n  curve:";
     for (const auto& p : r.curve) std::cout << " " << p.trials << ":" << p.rmse_cm;
     std::cout << "\n";
     CHECK(r.trials == c.trials);
     CHECK(r.final_evaluation.targets == c.eval_targets);
-    CHECK(r.curve.size() == std::size_t(c.trials / c.curve_interval + 1));
+    if (c.curve_interval > 0) CHECK(r.curve.size() == std::size_t(c.trials / c.curve_interval + 1));
   }
 }
 
@@ -304,8 +344,21 @@ TEST_CASE("touch tolerance of the reach goal", "[.][stage1-tolerance]") {
       auto work = [&] {
         for (std::size_t i = next++; i < targets.size(); i = next++) {
           learn::Rng rng(1000003 * (i + 1));
+          // PROBE_BASE=network: around the (untrained) network's goal instead.
           Eigen::Vector3d goal = targets[i].motor_state.head<3>();
+          if (std::getenv("PROBE_BASE")) {
+            vision::RetinaFrame f;
+            s.setup().retina.look(s.setup().target.surface(),
+                                  {targets[i].position, targets[i].orientation}, f);
+            goal = s.network().goal(*f.location());
+            if (std::string(std::getenv("PROBE_BASE")) == "centre")
+              for (int k = 0; k < 3; ++k)
+                goal[k] = 0.5 * (c.sampler.motor_ranges[k].lower + c.sampler.motor_ranges[k].upper);
+          }
           for (int k = 0; k < 3; ++k) goal[k] += sigma * learn::standard_normal(rng);
+          for (int k = 0; k < 3; ++k)
+            goal[k] = std::clamp(goal[k], s.network().config().output_min[k],
+                                 s.network().config().output_max[k]);
           results[i] =
               run_trial(s.setup(), targets[i], [&](const Eigen::Vector3d&) { return goal; });
         }

@@ -19,6 +19,7 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("settle_velocity", &TrialConfig::settle_velocity)
       .def_readwrite("settle_hold", &TrialConfig::settle_hold)
       .def_readwrite("touch_window", &TrialConfig::touch_window)
+      .def_readwrite("reach_time", &TrialConfig::reach_time)
       .def_readwrite("hand_point", &TrialConfig::hand_point)
       .def_readwrite("presenter", &TrialConfig::presenter)
       .def_readwrite("pads", &TrialConfig::pads)
@@ -55,8 +56,14 @@ void expose_experiment(py::module_& m) {
       .def_readonly("failed_step", &TrialResult::failed_step)
       .def_readonly("pads_intact", &TrialResult::pads_intact)
       .def_readonly("touched_before_failure", &TrialResult::touched_before_failure)
+      .def_readonly("first_touch_time", &TrialResult::first_touch_time)
+      .def_readonly("exploration_noise", &TrialResult::exploration_noise)
       .def_readonly("wall_time", &TrialResult::wall_time)
       .def_readonly("build_time", &TrialResult::build_time);
+
+  py::enum_<NoiseClock>(m, "NoiseClock")
+      .value("trials", NoiseClock::trials)
+      .value("touches", NoiseClock::touches);
 
   py::class_<Stage1Config>(m, "Stage1Config", "Every number of Stage 1 (docs/experiment.md).")
       .def(py::init<>())
@@ -71,6 +78,9 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("goal_widening", &Stage1Config::goal_widening)
       .def_readwrite("goal_margin", &Stage1Config::goal_margin)
       .def_readwrite("noise", &Stage1Config::noise)
+      .def_readwrite("noise_clock", &Stage1Config::noise_clock)
+      .def_readwrite("noise_competence_radius", &Stage1Config::noise_competence_radius)
+      .def_readwrite("noise_near", &Stage1Config::noise_near)
       .def_readwrite("buffer", &Stage1Config::buffer)
       .def_readwrite("train", &Stage1Config::train)
       .def_readwrite("curve_interval", &Stage1Config::curve_interval)
@@ -117,7 +127,8 @@ void expose_experiment(py::module_& m) {
       .def_property_readonly("trials_done", &Stage1::trials_done)
       .def_property_readonly("rewarded_trials", &Stage1::rewarded_trials)
       .def_property_readonly("failed_trials", &Stage1::failed_trials)
-      .def("noise_at", &Stage1::noise_at, py::arg("trial"))
+      .def("noise_at", &Stage1::noise_at, py::arg("t"))
+      .def("next_noise", &Stage1::next_noise)
       .def("training_target", &Stage1::training_target, py::arg("trial"),
            py::return_value_policy::copy)
       .def("held_out_targets", &Stage1::held_out_targets, py::arg("n"))

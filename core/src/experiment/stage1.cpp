@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <thread>
 
 #include "graspling/physics/errors.hpp"
@@ -38,6 +39,10 @@ void require_count(int v, int min, const char* field) {
 }
 
 }  // namespace
+
+const char* to_string(NoiseClock clock) {
+  return clock == NoiseClock::touches ? "touches" : "trials";
+}
 
 learn::ReachNetworkConfig Stage1Config::default_network() {
   learn::ReachNetworkConfig c;
@@ -78,6 +83,15 @@ void validate(const Stage1Config& c) {
       throw ConfigError("Stage1Config.goal_margin",
                         "must be >= 0 rad and leave each arm joint's range non-empty, got " +
                             std::to_string(c.goal_margin));
+  if (c.noise_clock != NoiseClock::trials && c.noise_clock != NoiseClock::touches)
+    throw ConfigError("Stage1Config.noise_clock", "must be trials or touches");
+  if (!(c.noise_competence_radius >= 0) || !std::isfinite(c.noise_competence_radius))
+    throw ConfigError(
+        "Stage1Config.noise_competence_radius",
+        "must be >= 0 (normalised input units), got " + std::to_string(c.noise_competence_radius));
+  if (!(c.noise_near >= 0) || !std::isfinite(c.noise_near))
+    throw ConfigError("Stage1Config.noise_near",
+                      "must be >= 0 rad, got " + std::to_string(c.noise_near));
   if (c.threads > 64)
     throw ConfigError("Stage1Config.threads", "must be <= 64, got " + std::to_string(c.threads));
   if (c.buffer.input_size != 3 || c.buffer.target_size != 3)
@@ -140,11 +154,13 @@ TrialResult Stage1::run_trial() {
   // The noise of trial i comes from its own generator, so trial i is reproducible from
   // (config, backend, seed, i) and the network's state.
   learn::Rng noise_rng(stream_seed(config_.seed, Stream::noise, std::uint64_t(i)));
-  const double sd = noise_.value(i);
+  double sd = 0;
   const learn::ReachNetwork& net = network_;
   TrialResult r = experiment::run_trial(*setup_, where, [&](const Eigen::Vector3d& loc) {
+    sd = noise_for(loc);
     return net.noisy_goal(loc, sd, noise_rng);
   });
+  r.exploration_noise = sd;
   ++trials_done_;
   if (r.end == TrialEnd::failed) ++failed_;
   if (r.touched && r.best_reward > 0) {
@@ -155,6 +171,18 @@ TrialResult Stage1::run_trial() {
     ++rewarded_;
   }
   return r;
+}
+
+double Stage1::noise_for(const Eigen::Vector3d& loc) const {
+  const double far = next_noise();
+  const double radius = config_.noise_competence_radius;
+  if (!(radius > 0) || buffer_.empty()) return far;
+  const Eigen::VectorXd x = network_.normalise_input(loc);
+  double d2 = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < buffer_.size(); ++i)
+    d2 = std::min(d2, (network_.normalise_input(buffer_[i].input.head<3>()) - x).squaredNorm());
+  const double near = std::min(config_.noise_near, far);
+  return near + (far - near) * (1 - std::exp(-d2 / (2 * radius * radius)));
 }
 
 Evaluation summarise(std::vector<TrialResult> results) {

@@ -21,6 +21,13 @@
 
 namespace graspling::experiment {
 
+/// What the exploration noise schedule counts.
+enum class NoiseClock {
+  trials,   ///< training trials done (the paper's "annealed over trials")
+  touches,  ///< rewarded training trials so far: the noise falls as competence grows
+};
+const char* to_string(NoiseClock clock);
+
 /// Every number of Stage 1. docs/experiment.md gives each default's reason.
 struct Stage1Config {
   int trials = 300;        ///< training trials (paper §5: 300)
@@ -47,6 +54,16 @@ struct Stage1Config {
   /// exploration must stay wide for all of Stage 1; learn::stage1_reach_noise() (0.6 rad,
   /// 60 trials) touched 0 times in 300 trials.
   learn::AnnealingConfig noise = default_noise();
+  /// What the noise schedule's time counts (its time_constant and end_trial are in these
+  /// units): trials done, or touches (rewarded trials) so far.
+  NoiseClock noise_clock = NoiseClock::trials;
+  /// Local competence (0 turns it off): the noise of a trial falls from the schedule's value
+  /// towards `noise_near` as the seen location nears a location where a touch was logged,
+  /// sd = near + (schedule - near) (1 - exp(-d^2 / (2 radius^2))), d the distance in the
+  /// network's normalised input units ([-1, 1] per input) to the nearest buffer item. The
+  /// network is trusted where it has touched, and explores where it has not.
+  double noise_competence_radius = 0.0;
+  double noise_near = 0.1;  ///< rad sd next to a logged touch (with noise_competence_radius)
   learn::TrainingBufferConfig buffer;          ///< 175 items of 3 -> 3 (paper §5)
   learn::TrainConfig train = default_train();  ///< after every rewarded trial
   /// Trials between learning-curve points (a point before the first trial and after the
@@ -115,8 +132,16 @@ class Stage1 {
   int trials_done() const { return trials_done_; }
   int rewarded_trials() const { return rewarded_; }
   int failed_trials() const { return failed_; }
-  /// The exploration noise (rad sd) of training trial `i`.
-  double noise_at(int i) const { return noise_.value(i); }
+  /// The noise schedule (rad sd) at clock value `t` (trials or touches: noise_clock).
+  double noise_at(int t) const { return noise_.value(t); }
+  /// The schedule's exploration noise (rad sd) for the next training trial, before the local
+  /// competence term.
+  double next_noise() const {
+    return noise_.value(config_.noise_clock == NoiseClock::touches ? rewarded_ : trials_done_);
+  }
+  /// The exploration noise (rad sd) of the next training trial for a seen location (retina
+  /// units): next_noise() lowered near logged touches (noise_competence_radius).
+  double noise_for(const Eigen::Vector3d& retina_location) const;
 
   /// The target of training trial `i` (the i-th draw of the sampler's training stream).
   const scene::TargetSample& training_target(int i);

@@ -133,8 +133,9 @@ struct TrialResult {
   /// A failed trial that had touched before it failed (a fast hand's impact that then tore
   /// the pads): reported, still never learnt from, and not counted as a touch.
   bool touched_before_failure = false;
-  double wall_time = 0;   ///< s of wall clock, world building included
-  double build_time = 0;  ///< s of wall clock spent building the world
+  double exploration_noise = 0;  ///< rad sd added to the goal (Stage 1 training trials)
+  double wall_time = 0;          ///< s of wall clock, world building included
+  double build_time = 0;         ///< s of wall clock spent building the world
 };
 
 /// Runs one trial on a fresh world: presents the target at `where` (position and the
