@@ -4,13 +4,17 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
+#include <thread>
 
 #include "support/backends.hpp"
 
 #include "graspling/backends.hpp"
+#include "graspling/experiment/hand_gap.hpp"
 #include "graspling/experiment/stage1.hpp"
 #include "graspling/experiment/trial.hpp"
 
@@ -56,7 +60,94 @@ Stage1Config short_stage1() {
   return c;
 }
 
+// Environment overrides for the hidden probes below (PROBE_*), so one build can measure many
+// settings; unset, each probe runs the defaults.
+void apply_probe_env(Stage1Config& c) {
+  auto num = [](const char* name, auto& field) {
+    if (const char* v = std::getenv(name)) field = decltype(field + 0)(std::atof(v));
+  };
+  num("PROBE_SEED", c.seed);
+  num("PROBE_TAU", c.noise.time_constant);
+  num("PROBE_NOISE", c.noise.initial);
+  num("PROBE_NOISE_FINAL", c.noise.final_value);
+  num("PROBE_EPOCHS", c.train.epochs);
+  num("PROBE_THREADS", c.threads);
+  num("PROBE_WIDEN", c.goal_widening);
+  num("PROBE_LR", c.train.learning_rate);
+  num("PROBE_REACH_TIME", c.trial.reach_time);
+  num("PROBE_WINDOW", c.trial.touch_window);
+  num("PROBE_TIMEOUT", c.trial.timeout);
+  num("PROBE_TRIALS", c.trials);
+  num("PROBE_RADIUS", c.noise_competence_radius);
+  num("PROBE_HOLD", c.trial.presenter.max_force);
+  num("PROBE_NEAR", c.noise_near);
+  if (const char* n = std::getenv("PROBE_LINEAR_FINAL")) {
+    c.noise.shape = learn::AnnealingShape::Linear;
+    c.noise.final_value = std::atof(n);
+    c.noise.end_trial = c.trials;
+  }
+  if (const char* n = std::getenv("PROBE_HIDDEN")) c.network.hidden_layers = {std::atoi(n)};
+  if (const char* n = std::getenv("PROBE_CLOCK"))
+    c.noise_clock = std::string(n) == "touches" ? NoiseClock::touches : NoiseClock::trials;
+  if (std::getenv("PROBE_NO_CURVE")) c.curve_interval = 0;
+}
+
 }  // namespace
+
+TEST_CASE("the hand-target gap on a built hand matches the engine-free geometry",
+          "[backend][experiment]") {
+  // The hand at rest, pads at rest: HandGap from the world's readout equals the minimum of
+  // convex_distance over the palm, the phalanges and every pad cube placed by the core's own
+  // forward kinematics (no engine), and its pruned running minimum equals the full one.
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  auto arm_model = default_arm();
+  auto world = default_registry().create(backend, {});
+  const body::HandArm arm = body::HandArm::build(*world, arm_model, arm_model->spec().rest);
+  const body::FingerPads pads = body::FingerPads::build(*world, arm);
+  const scene::Target target = scene::Target::create();
+  const HandGap gap = HandGap::create(arm, pads, target.shape());
+  CHECK(gap.part_count() == 1 + 6 + 3 * 18);
+  physics::BodyStates states;
+  world->read_body_states(states);
+
+  const auto poses = arm_model->link_poses(arm_model->spec().rest);
+  const physics::Shape cube = physics::Box{physics::Vec3::Constant(pads.spec().cube_size / 2)};
+  auto reference = [&](const physics::Pose& t) {
+    double best = 1e9;
+    const auto& links = arm_model->links();
+    for (std::size_t i = 0; i < links.size(); ++i)
+      if (int(i) == arm_model->palm() || links[i].digit >= 0)
+        best = std::min(best, convex_distance(links[i].shape, poses[i], target.shape(), t));
+    for (const body::Pad& pad : pads.pads()) {
+      std::size_t link = 0;
+      for (std::size_t i = 0; i < arm.bodies().size(); ++i)
+        if (arm.bodies()[i].index == pad.mount.phalanx.index) link = i;
+      for (const physics::Vec3& rest : pad.rest)
+        best = std::min(
+            best,
+            convex_distance(cube, {poses[link].transform_point(rest), poses[link].orientation},
+                            target.shape(), t));
+    }
+    return best;
+  };
+  const physics::Vec3 palm = poses[arm_model->palm()].position;
+  const physics::Quat across = physics::axis_angle(physics::Vec3::UnitZ(), M_PI / 2);
+  int exercised = 0;
+  for (const physics::Vec3& off :
+       {physics::Vec3(0, 0, -0.2), physics::Vec3(0.05, 0.1, -0.08), physics::Vec3(0.15, -0.02, 0.0),
+        physics::Vec3(0.3, 0.2, 0.1), physics::Vec3(0.02, 0, -0.075)}) {
+    const physics::Pose t{palm + off, across};
+    const double want = reference(t);
+    const double got = gap.distance(states, t);
+    INFO(backend << ": offset " << off.transpose() << ": gap " << got << " m, reference " << want);
+    CHECK(got == Approx(want).margin(2e-4));  // the engines' rest poses agree to 0.1 mm
+    // A running minimum: exact below the bound, at least the bound above it.
+    CHECK(gap.distance(states, t, got + 0.01) == got);
+    CHECK(gap.distance(states, t, got * 0.5) >= got * 0.5);
+    if (want > 0.005) ++exercised;
+  }
+  CHECK(exercised >= 4);
+}
 
 TEST_CASE("a trial reaching to the target's own motor state touches it", "[backend][experiment]") {
   const std::string backend = GENERATE(from_range(backends_under_test()));
@@ -84,11 +175,15 @@ TEST_CASE("a trial reaching to the target's own motor state touches it", "[backe
   CHECK((hand - where.position).norm() < setup.target.bounding_radius() + 0.1);
   CHECK(r.best_time > 0);
   CHECK(r.best_time <= r.duration);
-  CHECK(r.closest_distance < 0.08);
+  CHECK(r.closest_distance == 0);  // the hand-target gap: touching
+  CHECK(r.closest_point_distance > 0);
+  CHECK(r.closest_point_distance < 0.15);
   WARN(backend << ": own-motor-state reach touched at " << r.best_time << " s, reward "
                << r.best_reward << " (" << r.best_total_touch << " N), hand point "
-               << (hand - where.position).norm() * 100 << " cm from the target, " << r.wall_time
-               << " s wall (" << r.build_time << " s building the world)");
+               << (hand - where.position).norm() * 100 << " cm from the target (closest "
+               << r.closest_point_distance * 100 << " cm), target shifted "
+               << r.target_max_shift * 100 << " cm, " << r.wall_time << " s wall (" << r.build_time
+               << " s building the world)");
 }
 
 TEST_CASE("a trial reaching away from the target does not touch and gives no training item",
@@ -106,13 +201,18 @@ TEST_CASE("a trial reaching away from the target does not touch and gives no tra
   // A goal on the far right, at the target's own height and reach.
   const Eigen::Vector3d far(-1.0, where.motor_state[1], where.motor_state[2]);
   const TrialResult r = run_trial(setup, where, [&](const Eigen::Vector3d&) { return far; });
-  INFO(backend << ": end " << to_string(r.end) << ", closest " << r.closest_distance * 100
-               << " cm");
+  INFO(backend << ": end " << to_string(r.end) << ", gap " << r.closest_distance * 100
+               << " cm, hand point " << r.closest_point_distance * 100 << " cm");
+  WARN(backend << ": far reach: gap " << r.closest_distance * 100 << " cm, hand point "
+               << r.closest_point_distance * 100 << " cm, target shifted "
+               << r.target_max_shift * 100 << " cm");
   CHECK_FALSE(r.touched);
   CHECK(r.best_reward == 0);
   CHECK(r.end != TrialEnd::touched);
   CHECK(r.end != TrialEnd::failed);
-  CHECK(r.closest_distance > 0.1);
+  CHECK(r.closest_distance > 0.05);  // the gap: the hand stays well clear of the target
+  CHECK(r.closest_point_distance > 0.1);
+  CHECK(r.closest_point_distance >= r.closest_distance);
 
   // In Stage 1 no touch means no item: a trial is logged only when it touched.
   Stage1Config c = short_stage1();
@@ -171,32 +271,119 @@ TEST_CASE("a short Stage 1 learns from touches and is bit-for-bit reproducible",
 TEST_CASE("full Stage 1 with the defaults", "[.][stage1-full]") {
   for (const std::string& backend : backends_under_test()) {
     Stage1Config c;
-    if (const char* n = std::getenv("PROBE_SEED")) c.seed = std::atoi(n);
-    if (const char* n = std::getenv("PROBE_TAU")) c.noise.time_constant = std::atof(n);
-    if (const char* n = std::getenv("PROBE_NOISE")) c.noise.initial = std::atof(n);
-    if (const char* n = std::getenv("PROBE_EPOCHS")) c.train.epochs = std::atoi(n);
-    if (const char* n = std::getenv("PROBE_THREADS")) c.threads = std::atoi(n);
-    if (const char* n = std::getenv("PROBE_WIDEN")) c.goal_widening = std::atof(n);
-    if (const char* n = std::getenv("PROBE_LINEAR_FINAL")) {
-      c.noise.shape = learn::AnnealingShape::Linear;
-      c.noise.final_value = std::atof(n);
-      c.noise.end_trial = c.trials;
-    }
-    if (const char* n = std::getenv("PROBE_LR")) c.train.learning_rate = std::atof(n);
+    apply_probe_env(c);
     Stage1 s = Stage1::create(c, default_registry(), backend);
-    const Stage1Report r = s.run([](int i, const TrialResult& t) {
-      if (i % 25 == 0)
-        std::cout << "trial " << i << " " << to_string(t.end) << " " << t.wall_time << " s\n";
+    std::vector<int> touches_by;  // touches so far, every 25 trials
+    double item_sq = 0;           // logged joints against the training target's own motor state
+    int items = 0;
+    const Stage1Report r = s.run([&](int i, const TrialResult& t) {
+      if ((i + 1) % 25 == 0) touches_by.push_back(s.rewarded_trials());
+      if (t.touched) {
+        item_sq += (t.best_joints - s.training_target(i).motor_state.head<3>()).squaredNorm() / 3;
+        ++items;
+      }
     });
+    std::cout << backend << " diag: logged joints vs own motor state rms "
+              << std::sqrt(item_sq / std::max(1, items)) << " rad over " << items << " items\n";
+    {  // Diagnostics: the network's goal error against each held-out target's own motor
+       // state, and its distance to the nearest logged touch (normalised input units).
+      const auto targets = s.held_out_targets(c.eval_targets);
+      double err_hit = 0, err_miss = 0, d_hit = 0, d_miss = 0;
+      int hit = 0, miss = 0;
+      for (std::size_t i = 0; i < targets.size(); ++i) {
+        const TrialResult& t = r.final_evaluation.results[i];
+        const double e = std::sqrt((t.goal - targets[i].motor_state.head<3>()).squaredNorm() / 3);
+        double d = 1e9;
+        const auto x = s.network().normalise_input(t.retina_location);
+        for (std::size_t k = 0; k < s.buffer().size(); ++k)
+          d = std::min(d, (s.network().normalise_input(s.buffer()[k].input.head<3>()) - x).norm());
+        (t.touched ? err_hit : err_miss) += e * e;
+        (t.touched ? d_hit : d_miss) += d;
+        ++(t.touched ? hit : miss);
+      }
+      std::cout << backend << " diag: goal error rms " << std::sqrt(err_hit / std::max(1, hit))
+                << " rad (touched), " << std::sqrt(err_miss / std::max(1, miss))
+                << " rad (missed); nearest item " << d_hit / std::max(1, hit) << " / "
+                << d_miss / std::max(1, miss) << "\n";
+    }
+    std::cout << backend << " seed " << c.seed << " touches every 25 trials:";
+    for (int t : touches_by) std::cout << " " << t;
+    std::cout << "\n";
     std::cout << backend << ": " << r.trials << " trials, " << r.rewarded_trials
               << " touched; success " << r.final_evaluation.success_rate * 100 << " %, miss "
               << r.final_evaluation.miss_mean_cm << " +- " << r.final_evaluation.miss_sd_cm
               << " cm, rmse " << r.final_evaluation.rmse_cm << " cm; training "
-              << r.training_wall_time << " s, total " << r.wall_time << " s\n  curve:";
+              << r.training_wall_time << " s, total " << r.wall_time << " s; failed "
+              << r.failed_trials << " training, " << r.final_evaluation.failed
+              << " held-out\n  curve:";
     for (const auto& p : r.curve) std::cout << " " << p.trials << ":" << p.rmse_cm;
     std::cout << "\n";
     CHECK(r.trials == c.trials);
     CHECK(r.final_evaluation.targets == c.eval_targets);
-    CHECK(r.curve.size() == std::size_t(c.trials / c.curve_interval + 1));
+    if (c.curve_interval > 0) CHECK(r.curve.size() == std::size_t(c.trials / c.curve_interval + 1));
+  }
+}
+
+// How accurate must a goal be to touch? Reaches to each held-out target's own motor state
+// plus Gaussian noise of sd sigma per goal joint, printed (about a minute per backend):
+//   tests_backends "[stage1-tolerance]"   (PROBE_TARGETS=n, default 100)
+TEST_CASE("touch tolerance of the reach goal", "[.][stage1-tolerance]") {
+  int n = 100;
+  if (const char* v = std::getenv("PROBE_TARGETS")) n = std::atoi(v);
+  for (const std::string& backend : backends_under_test()) {
+    Stage1Config c;
+    apply_probe_env(c);
+    Stage1 s = Stage1::create(c, default_registry(), backend);
+    const auto targets = s.held_out_targets(n);
+    std::vector<double> sigmas{0.0, 0.05, 0.1, 0.2, 0.3};
+    if (const char* v = std::getenv("PROBE_SIGMA")) sigmas = {std::atof(v)};
+    for (double sigma : sigmas) {
+      const auto t0 = std::chrono::steady_clock::now();
+      std::vector<TrialResult> results(targets.size());
+      std::atomic<std::size_t> next{0};
+      auto work = [&] {
+        for (std::size_t i = next++; i < targets.size(); i = next++) {
+          learn::Rng rng(1000003 * (i + 1));
+          // PROBE_BASE=network: around the (untrained) network's goal instead.
+          Eigen::Vector3d goal = targets[i].motor_state.head<3>();
+          if (std::getenv("PROBE_BASE")) {
+            vision::RetinaFrame f;
+            s.setup().retina.look(s.setup().target.surface(),
+                                  {targets[i].position, targets[i].orientation}, f);
+            goal = s.network().goal(*f.location());
+            if (std::string(std::getenv("PROBE_BASE")) == "centre")
+              for (int k = 0; k < 3; ++k)
+                goal[k] = 0.5 * (c.sampler.motor_ranges[k].lower + c.sampler.motor_ranges[k].upper);
+          }
+          for (int k = 0; k < 3; ++k) goal[k] += sigma * learn::standard_normal(rng);
+          for (int k = 0; k < 3; ++k)
+            goal[k] = std::clamp(goal[k], s.network().config().output_min[k],
+                                 s.network().config().output_max[k]);
+          results[i] =
+              run_trial(s.setup(), targets[i], [&](const Eigen::Vector3d&) { return goal; });
+        }
+      };
+      std::thread a(work), b(work);
+      a.join();
+      b.join();
+      const Evaluation e = summarise(results);
+      double shift = 0;
+      std::vector<double> lag;  // ms from the first touch to the failure
+      for (const auto& r : results) {
+        shift = std::max(shift, r.target_max_shift);
+        if (r.end == TrialEnd::failed && r.first_touch_time >= 0)
+          lag.push_back(1000 * (r.failed_step * 0.001 - r.first_touch_time));
+      }
+      std::sort(lag.begin(), lag.end());
+      if (!lag.empty())
+        std::cout << "  failures after first touch: min " << lag.front() << " ms, median "
+                  << lag[lag.size() / 2] << " ms, max " << lag.back() << " ms\n";
+      std::cout << backend << " sigma " << sigma << " rad: touched " << e.touched << "/"
+                << e.targets << ", failed " << e.failed << " (touched first "
+                << e.touched_then_failed << "), misses' gap " << e.miss_mean_cm << " +- "
+                << e.miss_sd_cm << " cm, largest target shift " << shift * 100 << " cm, "
+                << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
+                << " s\n";
+    }
   }
 }

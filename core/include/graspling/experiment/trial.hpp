@@ -41,6 +41,11 @@ struct TrialConfig {
   /// s: ...for this long. Looser than ReachOptions' 0.005 rad / 0.2 s: Stage 1 needs where
   /// the hand ended, not the last millirad.
   double settle_hold = 0.1;
+  /// s: the PID's goal moves from the start pose to the trial's goal along a minimum-jerk
+  /// profile over this time (then stays), instead of jumping there at once (0). A gradual
+  /// goal brings the hand to the target slowly, with little overshoot: a jump makes the tuned
+  /// PID strike the target at metres per second, which tears the finger pads.
+  double reach_time = 0.0;
   /// s of frames still read after the first touch, for the best frame (the hand usually
   /// presses on for a few tens of ms after first contact); then the trial ends.
   double touch_window = 0.1;
@@ -107,11 +112,19 @@ struct TrialResult {
   Eigen::Vector3d best_joints = Eigen::Vector3d::Zero();  ///< joint angles in that frame
   double best_time = 0;                                   ///< s, when that frame was
   double best_total_touch = 0;                            ///< N, whole-hand touch in that frame
-  /// m: the smallest distance over the trial between the hand point (TrialConfig::hand_point,
-  /// read from the simulated palm) and the presented target position.
+  double first_touch_time = -1;  ///< s, the first touching frame (-1: no touch)
+  /// m: the hand–target gap: the smallest distance over the trial between the hand's
+  /// surface (palm, phalanges, pad cubes; HandGap) and the target's surface at its presented
+  /// pose; 0 from the first touching frame on. The miss distance of Stage 1.
   double closest_distance = 0;
   Eigen::Vector3d closest_joints = Eigen::Vector3d::Zero();  ///< joint angles there
-  physics::Vec3 final_hand = physics::Vec3::Zero();          ///< m, hand point at the end
+  /// m: the smallest distance over the trial between the hand point (TrialConfig::hand_point,
+  /// read from the simulated palm) and the presented target position (the sampler's terms).
+  double closest_point_distance = 0;
+  /// m: the largest distance the target's centre moved from where it was presented (the
+  /// hand or arm shoving the softly held target).
+  double target_max_shift = 0;
+  physics::Vec3 final_hand = physics::Vec3::Zero();  ///< m, hand point at the end
   std::uint64_t steps = 0;
   double duration = 0;         ///< s simulated
   physics::StepStatus status;  ///< the first failed step, when end == failed
@@ -120,8 +133,9 @@ struct TrialResult {
   /// A failed trial that had touched before it failed (a fast hand's impact that then tore
   /// the pads): reported, still never learnt from, and not counted as a touch.
   bool touched_before_failure = false;
-  double wall_time = 0;   ///< s of wall clock, world building included
-  double build_time = 0;  ///< s of wall clock spent building the world
+  double exploration_noise = 0;  ///< rad sd added to the goal (Stage 1 training trials)
+  double wall_time = 0;          ///< s of wall clock, world building included
+  double build_time = 0;         ///< s of wall clock spent building the world
 };
 
 /// Runs one trial on a fresh world: presents the target at `where` (position and the
