@@ -167,6 +167,7 @@ TEST_CASE("study: Stage 2 variants", "[.stage2-study]") {
   Stage1Config c1;
   c1.seed = seed;
   c1.curve_interval = 0;
+  c1.trial.reach_time = env_or("S2_RAMP", c1.trial.reach_time);
   Stage1 s1 = Stage1::create(c1, default_registry(), backend);
   const std::string cache = "/tmp/s1-" + backend + "-" + std::to_string(seed) + ".bin";
   if (std::FILE* f = std::fopen(cache.c_str(), "rb")) {

@@ -5,20 +5,13 @@
 #include <cmath>
 #include <vector>
 
-#include "graspling/body/hand_arm.hpp"
 #include "graspling/physics/errors.hpp"
+#include "trial_rig.hpp"
 
 namespace graspling::experiment {
 
 using namespace physics;
-
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
+using detail::seconds_since;
 
 void validate(const GraspTrialConfig& c) {
   auto positive = [](double v, const char* field, const char* unit) {
@@ -52,87 +45,66 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
   TrialResult& r = out.reach;
   r.target_position = where.position;
 
-  std::unique_ptr<World> world = setup.registry->create(setup.backend, cfg.world);
-  const body::MotorState rest = setup.arm->spec().rest;
-  const body::HandArm arm = body::HandArm::build(*world, setup.arm, rest);
-  body::FingerPads pads = body::FingerPads::build(*world, arm, cfg.pads, cfg.pad_sleep);
-  scene::Presenter presenter = scene::Presenter::create(gc.presenter);
-  const BodyId target =
-      presenter.present(*world, setup.target, {where.position, where.orientation});
-  pads.watch(target, setup.target.bounding_radius());
-  touch::TouchSystem touch(&arm, pads, cfg.touch);
-  control::ArmController controller(arm, setup.pid);
-  controller.set_goal(rest);
-  touch::GraspReflex reflex(gc.reflex);
-  std::vector<double> torques(world->joint_slot_count(), 0.0);
-  JointStates js;
-  world->read_joint_states(js);
-  touch.read(*world);
+  detail::TrialRig rig(setup, where, gc.presenter);
   r.build_time = seconds_since(t0);
-
-  vision::RetinaFrame frame;
-  setup.retina.look(setup.target.surface(), touch.body_states().pose_of(target.index), frame);
-  r.seen = frame.seen();
-  const BodyId palm = arm.palm_body();
-  auto hand_point = [&] {
-    return touch.body_states().pose_of(palm.index).transform_point(cfg.hand_point);
-  };
-  r.closest_distance = (hand_point() - where.position).norm();
-  r.closest_joints = arm.motor_state(js).head<3>();
-  r.final_hand = hand_point();
+  const auto seen = rig.look();
+  r.seen = seen.has_value();
+  r.closest_distance = rig.gap();
+  r.closest_point_distance = rig.hand_point_distance();
+  r.closest_joints = rig.motor_state().head<3>();
+  r.final_hand = rig.hand_point();
   if (!r.seen) {
     r.end = TrialEnd::unseen;
     r.wall_time = seconds_since(t0);
     return out;
   }
-  r.retina_location = *frame.location();
+  control::ArmController& controller = rig.controller();
+  touch::TouchSystem& touch = rig.touch();
+  r.retina_location = *seen;
   r.goal = goal_of(r.retina_location);
-  body::MotorState goal = rest;
+  body::MotorState goal = rig.rest();
   goal.head<3>() = r.goal;
   controller.set_goal_clamped(goal);
-  r.goal = controller.goal().head<3>();
   goal = controller.goal();
+  r.goal = goal.head<3>();
   out.perturbation = perturb_of(r.goal);
   body::MotorState perturbed = goal;
   perturbed.head<3>() += out.perturbation;
   controller.set_goal_clamped(perturbed);
+  perturbed = controller.goal();
+  // The goal moves along minimum-jerk ramps (TrialConfig::reach_time): from rest to the
+  // perturbed goal, and on removal from where the ramp is to the plain goal. The arm DOFs
+  // only: the reflex owns the closure.
+  detail::GoalRamp ramp{rig.rest(), perturbed, 0.0, cfg.reach_time};
+  auto follow = [&](double t) {
+    body::MotorState g = ramp.at(t);
+    g[4] = controller.goal()[4];
+    controller.set_goal(g);
+  };
+  follow(0);
   bool perturbing = true;
   auto remove_perturbation = [&](double t) {
     if (!perturbing) return;
     perturbing = false;
     out.removal_time = t;
-    body::MotorState g = goal;
-    g[4] = controller.goal()[4];  // the reflex owns the closure
-    controller.set_goal_clamped(g);
+    ramp = {ramp.at(t), goal, t, cfg.reach_time};
   };
 
-  std::vector<std::pair<std::size_t, std::uint32_t>> arm_joints;  // (joint index, slot)
-  {
-    const auto& links = setup.arm->links();
-    const auto& jl = setup.arm->jointed_links();
-    for (std::size_t j = 0; j < arm.joints().size(); ++j)
-      if (links[jl[j]].dof >= 0 && links[jl[j]].dof < 3)
-        arm_joints.emplace_back(j, arm.joints()[j].index);
-  }
-
-  const double dt = world->config().time_step;
-  const std::uint64_t max_steps = std::uint64_t(std::ceil(cfg.timeout / dt - 1e-9));
-  const std::uint64_t hold_steps = std::uint64_t(std::ceil(cfg.settle_hold / dt - 1e-9));
-  const auto& joint_goals = controller.joint_goals();
+  const double dt = rig.dt();
+  const std::uint64_t max_steps = detail::steps_for(cfg.timeout, dt);
+  const std::uint64_t hold_steps = detail::steps_for(cfg.settle_hold, dt);
   std::uint64_t inside_since = 0;
   bool inside = false, closed = false;
   touch::TactileReward last;
+  touch::GraspReflex reflex(gc.reflex);
   r.end = TrialEnd::timeout;
   std::uint64_t step = 0;
   // The reach: until the reflex has closed the hand, or the arm settles / times out untouched.
   while (true) {
     if (!reflex.triggered() && step >= max_steps) break;
-    controller.update(js, dt, torques);
-    world->set_joint_torques(torques);
-    presenter.apply(*world, touch.body_states());
-    const StepStatus st = touch.step(*world, pads);
+    follow(double(step + 1) * dt);
+    const StepStatus st = rig.step();
     ++step;
-    world->read_joint_states(js);
     const auto& rd = touch.readings();
     out.max_deviation = std::max(out.max_deviation, rd.max_deviation);
     if (!st.ok() || !rd.intact) {
@@ -144,12 +116,10 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
       break;
     }
     const double t = double(step) * dt;
-    const body::MotorState q = arm.motor_state(js);
-    const double d = (hand_point() - where.position).norm();
-    if (d < r.closest_distance) {
-      r.closest_distance = d;
-      r.closest_joints = q.head<3>();
-    }
+    const body::MotorState q = rig.motor_state();
+    const double d = rig.hand_point_distance();
+    r.closest_point_distance = std::min(r.closest_point_distance, d);
+    r.target_max_shift = std::max(r.target_max_shift, rig.target_shift());
     if (d < gc.removal_distance || t >= gc.removal_timeout) remove_perturbation(t);
     last = touch::tactile_reward(touch, cfg.reward);
     if (last.grade == touch::TouchGrade::opposition) out.opposition = true;
@@ -160,7 +130,20 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
       r.best_total_touch = rd.total_touch;
       out.grade = last.grade;
     }
-    if (last.value > 0) r.touched = true;
+    if (last.value > 0 && !r.touched) {
+      r.touched = true;
+      r.first_touch_time = t;
+    }
+    if (r.touched) {
+      if (r.closest_distance > 0) r.closest_joints = q.head<3>();
+      r.closest_distance = 0;
+    } else if (r.closest_distance > 0) {
+      const double g = rig.gap(r.closest_distance);
+      if (g < r.closest_distance) {
+        r.closest_distance = g;
+        r.closest_joints = q.head<3>();
+      }
+    }
     reflex.update(touch, dt, controller);
     if (reflex.triggered()) {
       if (!out.reflex_triggered) {
@@ -174,10 +157,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
       }
       continue;
     }
-    bool ok = !perturbing;
-    for (const auto& [j, slot] : arm_joints)
-      ok = ok && std::abs(joint_goals[j] - js.angle[slot]) < cfg.settle_tolerance &&
-           std::abs(js.velocity[slot]) < cfg.settle_velocity;
+    const bool ok = !perturbing && ramp.done(t) && rig.arm_at_goal();
     if (ok && !inside) inside_since = step;
     inside = ok;
     if (inside && step - inside_since >= hold_steps) {
@@ -192,19 +172,17 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
       double& side = touch.is_thumb_pad(p) ? out.thumb_touch_closed : out.finger_touch_closed;
       side = std::max(side, touch.pad_touch(p));
     }
-    out.target_shift_closed =
-        (touch.body_states().position_of(target.index) - where.position).norm();
+    out.target_shift_closed = rig.target_shift();
   }
   // The grasp: with the thumb and a finger pad on the target, let go of it and lift.
   if (closed && last.grade == touch::TouchGrade::opposition) {
-    const body::MotorState q = arm.motor_state(js);
+    const body::MotorState q = rig.motor_state();
     out.tested = true;
     out.test = touch::run_grasp_test(
-        *world, arm, controller, pads, touch, target, [&] { presenter.release(); }, gc.test,
-        &reflex);
-    step += std::uint64_t(std::lround(gc.test.settle_time / dt)) +
-            std::uint64_t(std::lround(gc.test.lift_time / dt)) +
-            std::uint64_t(std::lround(gc.test.hold_time / dt));
+        rig.world(), rig.arm(), controller, rig.pads(), touch, rig.target(),
+        [&] { rig.presenter().release(); }, gc.test, &reflex);
+    step += detail::steps_for(gc.test.settle_time, dt) + detail::steps_for(gc.test.lift_time, dt) +
+            detail::steps_for(gc.test.hold_time, dt);
     if (!out.test.status.ok() || out.test.max_deviation > cfg.touch.tear_deviation) {
       r.end = TrialEnd::failed;
       r.status = out.test.status;
@@ -225,11 +203,10 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
     out.grade = touch::TouchGrade::none;
     out.grasped = false;
   }
-  if (!perturbing && out.removal_time < 0) out.removal_time = 0;
   out.reward = r.best_reward;
   r.steps = step;
   r.duration = double(step) * dt;
-  r.final_hand = hand_point();
+  r.final_hand = rig.hand_point();
   r.wall_time = seconds_since(t0);
   return out;
 }

@@ -1,0 +1,150 @@
+#pragma once
+// Private: what every trial builds and does, shared by run_trial (Stage 1) and
+// run_grasp_trial (Stage 2): a fresh world with the hand/arm, sleeping pads, the presented
+// target, touch and the PID; the retina's look; one controlled step; the hand point and the
+// hand-target gap; the settle test; the minimum-jerk goal ramp.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "detail.hpp"
+#include "graspling/body/hand_arm.hpp"
+#include "graspling/experiment/hand_gap.hpp"
+#include "graspling/experiment/trial.hpp"
+
+namespace graspling::experiment::detail {
+
+// The PID's goal moving from `from` to `to` along a minimum-jerk profile over `duration`
+// seconds from `start` (a jump when duration is 0).
+struct GoalRamp {
+  body::MotorState from = body::MotorState::Zero();
+  body::MotorState to = body::MotorState::Zero();
+  double start = 0;
+  double duration = 0;
+  body::MotorState at(double t) const {
+    if (!(duration > 0)) return to;
+    const double u = std::clamp((t - start) / duration, 0.0, 1.0);
+    const double blend = u * u * u * (10 + u * (-15 + 6 * u));
+    return from + blend * (to - from);
+  }
+  bool done(double t) const { return !(duration > 0) || t >= start + duration; }
+};
+
+// One trial's world and everything in it. Not movable: the touch system and the controller
+// refer to the arm and pads it owns.
+class TrialRig {
+ public:
+  TrialRig(const TrialSetup& setup, const scene::TargetSample& where,
+           const scene::PresenterConfig& hold)
+      : setup_(setup),
+        where_(where),
+        world_(setup.registry->create(setup.backend, setup.config.world)),
+        rest_(setup.arm->spec().rest),
+        arm_(body::HandArm::build(*world_, setup.arm, rest_)),
+        pads_(body::FingerPads::build(*world_, arm_, setup.config.pads, setup.config.pad_sleep)),
+        presenter_(scene::Presenter::create(hold)),
+        target_(presenter_.present(*world_, setup.target, {where.position, where.orientation})),
+        touch_(&arm_, pads_, setup.config.touch),
+        controller_(arm_, setup.pid),
+        gap_(HandGap::create(arm_, pads_, setup.target.shape())),
+        presented_{where.position, where.orientation} {
+    pads_.watch(target_, setup.target.bounding_radius());
+    controller_.set_goal(rest_);
+    torques_.assign(world_->joint_slot_count(), 0.0);
+    world_->read_joint_states(js_);
+    touch_.read(*world_);
+    const auto& links = setup.arm->links();
+    const auto& jl = setup.arm->jointed_links();
+    for (std::size_t j = 0; j < arm_.joints().size(); ++j)
+      if (links[jl[j]].dof >= 0 && links[jl[j]].dof < 3)
+        arm_joints_.emplace_back(j, arm_.joints()[j].index);
+  }
+  TrialRig(const TrialRig&) = delete;
+  TrialRig& operator=(const TrialRig&) = delete;
+
+  physics::World& world() { return *world_; }
+  const body::HandArm& arm() const { return arm_; }
+  body::FingerPads& pads() { return pads_; }
+  scene::Presenter& presenter() { return presenter_; }
+  physics::BodyId target() const { return target_; }
+  touch::TouchSystem& touch() { return touch_; }
+  control::ArmController& controller() { return controller_; }
+  const body::MotorState& rest() const { return rest_; }
+  double dt() const { return world_->config().time_step; }
+  body::MotorState motor_state() const { return arm_.motor_state(js_); }
+
+  // What the retina sees of the presented target: its location, or nothing.
+  std::optional<Eigen::Vector3d> look() const {
+    vision::RetinaFrame frame;
+    setup_.retina.look(setup_.target.surface(), touch_.body_states().pose_of(target_.index), frame);
+    if (!frame.seen()) return std::nullopt;
+    return *frame.location();
+  }
+
+  // One controlled step: PID torques, the presenter's hold, pads + step + touch readout.
+  physics::StepStatus step() {
+    controller_.update(js_, dt(), torques_);
+    world_->set_joint_torques(torques_);
+    presenter_.apply(*world_, touch_.body_states());
+    const physics::StepStatus st = touch_.step(*world_, pads_);
+    world_->read_joint_states(js_);
+    return st;
+  }
+
+  // m: the hand point (TrialConfig::hand_point on the palm) to the presented position.
+  physics::Vec3 hand_point() const {
+    return touch_.body_states()
+        .pose_of(arm_.palm_body().index)
+        .transform_point(setup_.config.hand_point);
+  }
+  double hand_point_distance() const { return (hand_point() - where_.position).norm(); }
+  // m: the hand-target surface gap to the target as presented (HandGap); `limit` as there.
+  double gap(double limit = std::numeric_limits<double>::infinity()) const {
+    return gap_.distance(touch_.body_states(), presented_, limit);
+  }
+  // m: how far the target's centre now is from where it was presented.
+  double target_shift() const {
+    return (touch_.body_states().position_of(target_.index) - where_.position).norm();
+  }
+
+  // Whether the three goal joints are within `tolerance` of their goals and slower than
+  // `velocity` (TrialConfig's settle test, one step of it).
+  bool arm_at_goal() const {
+    const auto& goals = controller_.joint_goals();
+    for (const auto& [j, slot] : arm_joints_)
+      if (!(std::abs(goals[j] - js_.angle[slot]) < setup_.config.settle_tolerance &&
+            std::abs(js_.velocity[slot]) < setup_.config.settle_velocity))
+        return false;
+    return true;
+  }
+
+ private:
+  const TrialSetup& setup_;
+  scene::TargetSample where_;
+  std::unique_ptr<physics::World> world_;
+  body::MotorState rest_;
+  body::HandArm arm_;
+  body::FingerPads pads_;
+  scene::Presenter presenter_;
+  physics::BodyId target_;
+  touch::TouchSystem touch_;
+  control::ArmController controller_;
+  HandGap gap_;
+  physics::Pose presented_;
+  std::vector<double> torques_;
+  physics::JointStates js_;
+  std::vector<std::pair<std::size_t, std::uint32_t>> arm_joints_;  // (joint index, slot)
+};
+
+// Steps needed to cover `seconds` at `dt` (rounding a whole number of steps down exactly).
+inline std::uint64_t steps_for(double seconds, double dt) {
+  return std::uint64_t(std::ceil(seconds / dt - 1e-9));
+}
+
+}  // namespace graspling::experiment::detail
