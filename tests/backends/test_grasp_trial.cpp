@@ -212,7 +212,13 @@ TEST_CASE("study: Stage 2 variants", "[.stage2-study]") {
   for (bool perturbed : {true, false}) {
     const auto e = s2.evaluate(s2.grid(), perturbed, 2);
     std::map<std::string, int> ee;
-    for (const auto& r : e.results) ++ee[outcome(r)];
+    for (const auto& r : e.results) {
+      ++ee[outcome(r)];
+      if (r.tested && !r.grasped)
+        std::cout << "    dropped: " << r.test.reason << " slip " << r.test.max_slip << " drift "
+                  << r.test.drift << " rise " << r.test.target_rise << " thumb "
+                  << r.test.min_thumb_touch << " finger " << r.test.min_finger_touch << "\n";
+    }
     std::cout << "  grid " << (perturbed ? "perturbed  " : "unperturbed") << ": grasp "
               << e.grasp_success_rate << " opposition " << e.opposition_touch_rate << " touch "
               << e.touch_rate << " |";
