@@ -55,7 +55,7 @@ learn::ReachNetworkConfig Stage1Config::default_network() {
 
 learn::TrainConfig Stage1Config::default_train() {
   learn::TrainConfig t;
-  t.epochs = 5;
+  t.epochs = 50;
   return t;
 }
 
@@ -63,8 +63,8 @@ learn::AnnealingConfig Stage1Config::default_noise() {
   learn::AnnealingConfig a;
   a.shape = learn::AnnealingShape::Exponential;
   a.initial = 1.2;
-  a.final_value = 0.01;
-  a.time_constant = 1000;
+  a.final_value = 0.3;
+  a.time_constant = 10;  // touches (noise_clock)
   return a;
 }
 

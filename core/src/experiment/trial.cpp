@@ -43,6 +43,12 @@ const char* to_string(TrialEnd end) {
   return "?";
 }
 
+scene::PresenterConfig TrialConfig::default_presenter() {
+  scene::PresenterConfig p;
+  p.max_force = 2.0;
+  return p;
+}
+
 void validate(const TrialConfig& c) {
   require_positive(c.world.time_step, "TrialConfig.world.time_step", "s");
   require_positive(c.timeout, "TrialConfig.timeout", "s");

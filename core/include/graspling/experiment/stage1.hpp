@@ -45,18 +45,19 @@ struct Stage1Config {
   /// targets are presented) widened by this on each side, so an untrained network reaches
   /// around the middle of that space rather than anywhere the joints allow; a large value
   /// gives the arm's whole joint ranges (less goal_margin).
-  double goal_widening = 10.0;
+  double goal_widening = 0.1;
   /// rad: the network's goals are kept this far inside each joint's range, so no goal drives
   /// a joint into its hard stop (at full PID speed that jerk tore ODE's pads).
   double goal_margin = 0.1;
-  /// rad sd per joint, per trial: exponential from 1.2 rad, time constant 1000 trials (0.89
-  /// rad at trial 300). Touches are rare (a reach must come within ~0.1 rad per joint), so
-  /// exploration must stay wide for all of Stage 1; learn::stage1_reach_noise() (0.6 rad,
-  /// 60 trials) touched 0 times in 300 trials.
+  /// rad sd per joint: exponential from 1.2 rad to 0.3 rad with a time constant of 10
+  /// (touches, with noise_clock): wide until the first touches arrive (touches are rare: ~2 %
+  /// of random reaches), narrower as the network learns, never below 0.3 rad so the touches
+  /// keep spreading over the space. learn::stage1_reach_noise() (0.6 rad, 60 trials) is the
+  /// paper's; it touched 0 times in 300 trials here.
   learn::AnnealingConfig noise = default_noise();
   /// What the noise schedule's time counts (its time_constant and end_trial are in these
   /// units): trials done, or touches (rewarded trials) so far.
-  NoiseClock noise_clock = NoiseClock::trials;
+  NoiseClock noise_clock = NoiseClock::touches;
   /// Local competence (0 turns it off): the noise of a trial falls from the schedule's value
   /// towards `noise_near` as the seen location nears a location where a touch was logged,
   /// sd = near + (schedule - near) (1 - exp(-d^2 / (2 radius^2))), d the distance in the

@@ -45,18 +45,22 @@ struct TrialConfig {
   /// profile over this time (then stays), instead of jumping there at once (0). A gradual
   /// goal brings the hand to the target slowly, with little overshoot: a jump makes the tuned
   /// PID strike the target at metres per second, which tears the finger pads.
-  double reach_time = 0.0;
+  double reach_time = 1.0;
   /// s of frames still read after the first touch, for the best frame (the hand usually
   /// presses on for a few tens of ms after first contact); then the trial ends.
   double touch_window = 0.1;
   /// m: the closest-approach point, in the palm frame: the sampler's touch point (where a
   /// held cylinder's axis lies in the open hand), so 0 means the target is exactly in hand.
   physics::Vec3 hand_point{0.01, 0.0, -0.04};
-  scene::PresenterConfig presenter;   ///< the caregiver's hold
+  /// The caregiver's hold: PresenterConfig's defaults but a 2 N corrective force (not 5):
+  /// against a 5 N hold the pressing hand tore the pads (Bullet, 23-40 of 100 reaches).
+  scene::PresenterConfig presenter = default_presenter();
   body::PadSpec pads;                 ///< the finger pads
   body::PadSleepConfig pad_sleep;     ///< pads sleep while the target is far
   touch::TouchConfig touch;           ///< sensor thresholds
   touch::TactileRewardConfig reward;  ///< the touch reward's scale
+
+  static scene::PresenterConfig default_presenter();
 };
 
 /// Checks every field; throws ConfigError naming it ("TrialConfig.timeout", ...).
