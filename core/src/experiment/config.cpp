@@ -336,6 +336,7 @@ void bind(Binder& b, TrialConfig& t) {
   b.number("settle_tolerance", t.settle_tolerance, above(0, "rad"));
   b.number("settle_velocity", t.settle_velocity, above(0, "rad/s"));
   b.number("settle_hold", t.settle_hold, at_least(0, "s"));
+  b.number("reach_time", t.reach_time, at_least(0, "s"));
   b.number("touch_window", t.touch_window, at_least(0, "s"));
   b.vec3("hand_point", t.hand_point, between(-0.5, 0.5, "m"));
   b.section("presenter", [&] { bind(b, t.presenter); });
@@ -375,6 +376,10 @@ void bind(Binder& b, Stage1Config& s) {
   b.number("goal_widening", s.goal_widening, above(0, "rad"));
   b.number("goal_margin", s.goal_margin, at_least(0, "rad"));
   b.section("noise", [&] { bind(b, s.noise, "rad"); });
+  b.choice<NoiseClock>("noise_clock", s.noise_clock,
+                       {{"trials", NoiseClock::trials}, {"touches", NoiseClock::touches}});
+  b.number("noise_competence_radius", s.noise_competence_radius, at_least(0));
+  b.number("noise_near", s.noise_near, at_least(0, "rad"));
   b.section("train", [&] { bind(b, s.train); });
   b.section("buffer", [&] { bind(b, s.buffer); });
   b.section("network", [&] {

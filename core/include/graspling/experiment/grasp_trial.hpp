@@ -32,10 +32,11 @@ struct GraspTrialConfig {
   /// 1 / closing_rate = 0.5 s, plus 0.2 s for the digits to settle on the object.
   double close_time = 0.7;
   /// The caregiver's hold in Stage 2 (its own, so a study can hold firmer for grasping than
-  /// for touching): by default Stage 1's 5 N cap. A 15 N cap doubled the grasps from fixed
-  /// perturbations at the targets' own motor states (Bullet, 20 against 10 of 108) but, with
-  /// the network's goals, doubled the torn pads and grasped no more (docs/experiment.md).
-  scene::PresenterConfig presenter;
+  /// for touching): by default Stage 1's (TrialConfig::default_presenter()). A 15 N cap
+  /// doubled the grasps from fixed perturbations at the targets' own motor states (Bullet,
+  /// 20 against 10 of 108) but, with the network's goals, doubled the torn pads and grasped
+  /// no more (docs/experiment.md).
+  scene::PresenterConfig presenter = TrialConfig::default_presenter();
   touch::GraspReflexConfig reflex;  ///< the hard-wired closing (paper §6)
   touch::GraspTestConfig test;      ///< release, lift, hold: stable when nothing slips
 };
