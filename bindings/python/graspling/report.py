@@ -395,8 +395,9 @@ def write_markdown(report: dict, out_dir: str | Path, figures: Iterable[str | Pa
     n1, miss_n = get(s1, "eval.n"), get(s1, "eval.miss_distance_cm.n")
     if n1 is not None:
         L += ["", f"Stage 1: {get(s1, 'eval.touched', '?')} of {n1} held-out targets touched; the miss "
-                  f"distance is the closest approach of the hand point over the {miss_n if miss_n is not None else '?'} "
-                  f"misses (failed trials count as misses: {get(s1, 'eval.failed', 0)})."]
+                  f"distance is the closest approach (the hand–target surface gap) over the "
+                  f"{miss_n if miss_n is not None else '?'} misses that ran to their end; "
+                  f"{get(s1, 'eval.failed', 0)} trials failed (a torn pad lattice) and count as not touched."]
     L += ["", "The paper gives no Stage 2 numbers: it reports Stage 2 only as Fig. 5a and 5b "
               "(perturbations over a grid, and where grasps were achieved)."
               + (f" Stage 2 here: {get(s2, 'eval.n')} grid points, each reached with and without the "

@@ -104,7 +104,8 @@ Json stage1_eval_json(const std::vector<scene::TargetSample>& at, const Evaluati
                       {"closest_cm", 100 * r.closest_distance},
                       {"end", to_string(r.end)}});
   }
-  const int misses = e.targets - e.touched;
+  int misses = 0;  // the misses the miss distance is over: not touched, not failed
+  for (const TrialResult& r : e.results) misses += !r.touched && r.end != TrialEnd::failed;
   return {{"n", e.targets},
           {"touched", e.touched},
           {"touch_success_rate", e.success_rate},
