@@ -56,6 +56,7 @@ learn::ReachNetworkConfig Stage1Config::default_network() {
 learn::TrainConfig Stage1Config::default_train() {
   learn::TrainConfig t;
   t.epochs = 50;
+  t.learning_rate = 0.03;  // the logged joints scatter ~0.25 rad: a smaller step averages them
   return t;
 }
 
