@@ -77,37 +77,38 @@ TEST_CASE("a Stage 2 trial applies its perturbation, removes it, and a grasp can
   auto stream = scene::TargetStream::training(5);
   const auto targets = sampler.draw(stream, 12);
   const GraspTrialConfig gc;
-  // From above: the shoulder raised (pitch -0.5 rad) and the elbow opened (+0.2 rad) until
-  // the hand is near, then the plain goal: the hand comes down onto the target.
-  const Eigen::Vector3d from_above(0.0, -0.5, 0.2);
-  int grasped = 0, grasped_plain = 0;
+  // Straight in, and from above (the shoulder raised 0.8 rad, the elbow closed or opened
+  // 0.3 rad) until the hand is near, then the plain goal: the hand comes down onto the target.
+  const std::vector<Eigen::Vector3d> perturbations = {
+      {0.0, 0.0, 0.0}, {0.0, -0.8, -0.3}, {0.0, -0.8, 0.3}};
+  int grasped = 0;
   for (const auto& where : targets) {
     const Eigen::Vector3d own = where.motor_state.head<3>();
     auto goal = [&](const Eigen::Vector3d&) { return own; };
-    const auto r =
-        run_grasp_trial(setup, gc, where, goal, [&](const Eigen::Vector3d&) { return from_above; });
-    const auto plain = run_grasp_trial(
-        setup, gc, where, goal, [](const Eigen::Vector3d&) { return Eigen::Vector3d(0, 0, 0); });
-    INFO(backend << ": " << outcome(r) << " / " << outcome(plain));
-    CHECK(r.perturbation.isApprox(from_above));
-    CHECK(r.reach.goal.isApprox(own));  // the goal is never the perturbed one
-    if (r.reach.end != TrialEnd::failed) {
-      CHECK(r.removal_time > 0);
-      CHECK(r.removal_time <= gc.removal_timeout + 1e-9);
+    for (const Eigen::Vector3d& p : perturbations) {
+      const auto r =
+          run_grasp_trial(setup, gc, where, goal, [&](const Eigen::Vector3d&) { return p; });
+      INFO(backend << ": perturbation " << p.transpose() << ": " << outcome(r));
+      CHECK(r.perturbation.isApprox(p));
+      CHECK(r.reach.goal.isApprox(own));  // the goal is never the perturbed one
+      if (r.reach.end != TrialEnd::failed && !p.isZero()) {
+        CHECK(r.removal_time > 0);
+        CHECK(r.removal_time <= gc.removal_timeout + 1e-9);
+      }
+      if (r.grasped) {
+        CHECK(r.tested);
+        CHECK(r.opposition);
+        CHECK(r.reward == setup.config.reward.stable_reward);
+        CHECK(r.test.target_rise > 0.05);  // carried up with the hand
+      }
+      grasped += r.grasped;
     }
-    if (r.grasped) {
-      CHECK(r.tested);
-      CHECK(r.opposition);
-      CHECK(r.reward == setup.config.reward.stable_reward);
-      CHECK(r.test.target_rise > 0.05);  // carried up with the hand
-    }
-    grasped += r.grasped;
-    grasped_plain += plain.grasped;
   }
-  INFO(backend << ": grasped " << grasped << " of 12 from above, " << grasped_plain << " plain");
-  // Measured: Bullet 2-3 of these 12 from above, none straight in; ODE none from above, 2
-  // straight in (which perturbation helps is the engine's business: Stage 2 learns it).
-  CHECK(grasped + grasped_plain >= 1);
+  INFO(backend << ": grasped " << grasped << " of " << 3 * targets.size());
+  // Measured with the defaults (1 s goal ramp, 2 N hold): Bullet grasps 4 of these 36, ODE 1;
+  // which perturbation helps is the engine's business (Stage 2 learns it): the test asks
+  // that grasping is possible at all.
+  CHECK(grasped >= 1);
 }
 
 TEST_CASE("Stage 2 training changes both networks and its state round-trips",

@@ -47,20 +47,12 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
 
   detail::TrialRig rig(setup, where, gc.presenter);
   r.build_time = seconds_since(t0);
-  const auto seen = rig.look();
-  r.seen = seen.has_value();
-  r.closest_distance = rig.gap();
-  r.closest_point_distance = rig.hand_point_distance();
-  r.closest_joints = rig.motor_state().head<3>();
-  r.final_hand = rig.hand_point();
-  if (!r.seen) {
-    r.end = TrialEnd::unseen;
+  if (!rig.begin(r)) {
     r.wall_time = seconds_since(t0);
     return out;
   }
   control::ArmController& controller = rig.controller();
   touch::TouchSystem& touch = rig.touch();
-  r.retina_location = *seen;
   r.goal = goal_of(r.retina_location);
   body::MotorState goal = rig.rest();
   goal.head<3>() = r.goal;
@@ -118,8 +110,6 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
     const double t = double(step) * dt;
     const body::MotorState q = rig.motor_state();
     const double d = rig.hand_point_distance();
-    r.closest_point_distance = std::min(r.closest_point_distance, d);
-    r.target_max_shift = std::max(r.target_max_shift, rig.target_shift());
     if (d < gc.removal_distance || t >= gc.removal_timeout) remove_perturbation(t);
     last = touch::tactile_reward(touch, cfg.reward);
     if (last.grade == touch::TouchGrade::opposition) out.opposition = true;
@@ -134,16 +124,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
       r.touched = true;
       r.first_touch_time = t;
     }
-    if (r.touched) {
-      if (r.closest_distance > 0) r.closest_joints = q.head<3>();
-      r.closest_distance = 0;
-    } else if (r.closest_distance > 0) {
-      const double g = rig.gap(r.closest_distance);
-      if (g < r.closest_distance) {
-        r.closest_distance = g;
-        r.closest_joints = q.head<3>();
-      }
-    }
+    rig.track_closest(r, r.touched);
     reflex.update(touch, dt, controller);
     if (reflex.triggered()) {
       if (!out.reflex_triggered) {

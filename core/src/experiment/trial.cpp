@@ -107,20 +107,10 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
   // A fresh world per trial: every trial starts from the same state, bit for bit.
   detail::TrialRig rig(setup, where, cfg.presenter);
   r.build_time = seconds_since(t0);
-  const auto seen = rig.look();
-  r.seen = seen.has_value();
-  // The gap is measured to the target where it was presented: what the retina saw and the
-  // network aims at; a shove by the arm neither shrinks nor grows a miss (docs/experiment.md).
-  r.closest_distance = rig.gap();
-  r.closest_point_distance = rig.hand_point_distance();
-  r.final_hand = rig.hand_point();
-  r.closest_joints = rig.motor_state().head<3>();
-  if (!r.seen) {
-    r.end = TrialEnd::unseen;
+  if (!rig.begin(r)) {
     r.wall_time = seconds_since(t0);
     return r;
   }
-  r.retina_location = *seen;
   r.goal = goal_of(r.retina_location);
   control::ArmController& controller = rig.controller();
   body::MotorState goal = rig.rest();
@@ -154,8 +144,6 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
       break;
     }
     const body::MotorState q = rig.motor_state();
-    r.closest_point_distance = std::min(r.closest_point_distance, rig.hand_point_distance());
-    r.target_max_shift = std::max(r.target_max_shift, rig.target_shift());
     // Stage 1's reward: the touch of the whole hand, every part summed (paper §5), graded
     // as a touch (no opposition bonus: the fingers do not move).
     const double reward =
@@ -172,16 +160,7 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
       first_touch = step;
       r.first_touch_time = double(step) * dt;
     }
-    if (touched) {
-      if (r.closest_distance > 0) r.closest_joints = q.head<3>();
-      r.closest_distance = 0;  // touching: no gap, whatever the shove
-    } else if (r.closest_distance > 0) {
-      const double d = rig.gap(r.closest_distance);
-      if (d < r.closest_distance) {
-        r.closest_distance = d;
-        r.closest_joints = q.head<3>();
-      }
-    }
+    rig.track_closest(r, touched);
     if (touched) {
       if (step - first_touch >= window_steps) {
         r.end = TrialEnd::touched;

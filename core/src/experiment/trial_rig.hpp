@@ -113,6 +113,43 @@ class TrialRig {
     return (touch_.body_states().position_of(target_.index) - where_.position).norm();
   }
 
+  // What every trial records before its reach: whether the retina sees the target (its
+  // location, or nothing: then the trial ends unseen), the first gap and hand-point
+  // distance, the joints, the hand. The gap is to the target where it was presented: what
+  // the retina saw and the network aims at; a shove by the arm neither shrinks nor grows a
+  // miss (docs/experiment.md).
+  std::optional<Eigen::Vector3d> begin(TrialResult& r) const {
+    const auto seen = look();
+    r.seen = seen.has_value();
+    r.closest_distance = gap();
+    r.closest_point_distance = hand_point_distance();
+    r.closest_joints = motor_state().head<3>();
+    r.final_hand = hand_point();
+    if (seen)
+      r.retina_location = *seen;
+    else
+      r.end = TrialEnd::unseen;
+    return seen;
+  }
+
+  // After a step: the closest approach so far (the gap, 0 from the first touch on, with the
+  // joints where it was reached) and the hand point's.
+  void track_closest(TrialResult& r, bool touched) const {
+    const body::MotorState q = motor_state();
+    r.closest_point_distance = std::min(r.closest_point_distance, hand_point_distance());
+    r.target_max_shift = std::max(r.target_max_shift, target_shift());
+    if (touched) {
+      if (r.closest_distance > 0) r.closest_joints = q.head<3>();
+      r.closest_distance = 0;  // touching: no gap, whatever the shove
+    } else if (r.closest_distance > 0) {
+      const double d = gap(r.closest_distance);
+      if (d < r.closest_distance) {
+        r.closest_distance = d;
+        r.closest_joints = q.head<3>();
+      }
+    }
+  }
+
   // Whether the three goal joints are within `tolerance` of their goals and slower than
   // `velocity` (TrialConfig's settle test, one step of it).
   bool arm_at_goal() const {
