@@ -437,8 +437,9 @@ std::string run_experiment(const ExperimentConfig& config, const physics::Backen
     rec.phase = stage2_eval;
   }
   const auto grid = s2->grid();
-  if (rec.phase == stage2_eval || rec.phase == stage2_eval_unperturbed) {
-    const bool perturbed = rec.phase == stage2_eval;
+  // The grid, with the learnt perturbation and then without: each phase is checkpointed.
+  for (const bool perturbed : {true, false}) {
+    if (rec.phase != (perturbed ? stage2_eval : stage2_eval_unperturbed)) continue;
     const char* phase = perturbed ? "stage2-eval" : "stage2-eval-unperturbed";
     const auto t1 = std::chrono::steady_clock::now();
     notify(phase, 0, int(grid.size()));
@@ -449,17 +450,6 @@ std::string run_experiment(const ExperimentConfig& config, const physics::Backen
     rec.phase = perturbed ? stage2_eval_unperturbed : done;
     save();
     notify(phase, int(grid.size()), int(grid.size()));
-    if (rec.phase == stage2_eval_unperturbed) {
-      const auto t2 = std::chrono::steady_clock::now();
-      notify("stage2-eval-unperturbed", 0, int(grid.size()));
-      const GraspEvaluation u = s2->evaluate(grid, false, c2.threads);
-      add_stage2_rows(rec, "eval_noperturb", u);
-      rec.stage2_eval_u = stage2_eval_json(u);
-      rec.stage2_wall += seconds_since(t2);
-      rec.phase = done;
-      save();
-      notify("stage2-eval-unperturbed", int(grid.size()), int(grid.size()));
-    }
   }
   const std::string text = report(true);
   write_text(dir / "report.json", text);

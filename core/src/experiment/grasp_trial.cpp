@@ -99,14 +99,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
     ++step;
     const auto& rd = touch.readings();
     out.max_deviation = std::max(out.max_deviation, rd.max_deviation);
-    if (!st.ok() || !rd.intact) {
-      r.end = TrialEnd::failed;
-      r.status = st;
-      r.failed_step = int(step);
-      r.pads_intact = rd.intact;
-      r.touched_before_failure = r.touched;
-      break;
-    }
+    if (rig.failed(r, st, step, r.touched)) break;
     const double t = double(step) * dt;
     const body::MotorState q = rig.motor_state();
     const double d = rig.hand_point_distance();
@@ -185,10 +178,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
     out.grasped = false;
   }
   out.reward = r.best_reward;
-  r.steps = step;
-  r.duration = double(step) * dt;
-  r.final_hand = rig.hand_point();
-  r.wall_time = seconds_since(t0);
+  rig.finish(r, step, t0);
   return out;
 }
 

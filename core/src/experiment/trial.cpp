@@ -135,14 +135,7 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
     const StepStatus st = rig.step();
     ++step;
     const auto& rd = rig.touch().readings();
-    if (!st.ok() || !rd.intact) {
-      r.end = TrialEnd::failed;
-      r.status = st;
-      r.failed_step = int(step);
-      r.pads_intact = rd.intact;
-      r.touched_before_failure = touched;
-      break;
-    }
+    if (rig.failed(r, st, step, touched)) break;
     const body::MotorState q = rig.motor_state();
     // Stage 1's reward: the touch of the whole hand, every part summed (paper §5), graded
     // as a touch (no opposition bonus: the fingers do not move).
@@ -179,10 +172,7 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
   if (touched && r.end != TrialEnd::failed) r.end = TrialEnd::touched;
   r.touched = touched && r.end != TrialEnd::failed;
   if (r.end == TrialEnd::failed) r.best_reward = 0;  // never learnt from
-  r.steps = step;
-  r.duration = double(step) * dt;
-  r.final_hand = rig.hand_point();
-  r.wall_time = seconds_since(t0);
+  rig.finish(r, step, t0);
   return r;
 }
 

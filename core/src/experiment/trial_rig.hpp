@@ -5,6 +5,7 @@
 // hand-target gap; the settle test; the minimum-jerk goal ramp.
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -148,6 +149,27 @@ class TrialRig {
         r.closest_joints = q.head<3>();
       }
     }
+  }
+
+  // A step that failed (engine trouble, or a torn pad lattice): records it and returns true.
+  bool failed(TrialResult& r, const physics::StepStatus& st, std::uint64_t step,
+              bool touched) const {
+    const bool intact = touch_.readings().intact;
+    if (st.ok() && intact) return false;
+    r.end = TrialEnd::failed;
+    r.status = st;
+    r.failed_step = int(step);
+    r.pads_intact = intact;
+    r.touched_before_failure = touched;
+    return true;
+  }
+
+  // What every trial records at its end.
+  void finish(TrialResult& r, std::uint64_t steps, std::chrono::steady_clock::time_point t0) const {
+    r.steps = steps;
+    r.duration = double(steps) * dt();
+    r.final_hand = hand_point();
+    r.wall_time = seconds_since(t0);
   }
 
   // Whether the three goal joints are within `tolerance` of their goals and slower than
