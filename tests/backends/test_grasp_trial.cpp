@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <map>
+#include <memory>
 
 #include "support/backends.hpp"
 
@@ -157,18 +158,13 @@ double env_or(const char* name, double fallback) {
   return v ? std::atof(v) : fallback;
 }
 
-}  // namespace
-
-// A study harness, hidden: Stage 1 (cached in /tmp by backend and seed), then Stage 2 with
-// the S2_* overrides, then both grid evaluations. Prints the counts.
-TEST_CASE("study: Stage 2 variants", "[.stage2-study]") {
-  const char* be = std::getenv("S2_BACKEND");
-  const std::string backend = be ? be : "bullet";
-  const auto seed = std::uint64_t(env_or("S2_SEED", 1));
+// Stage 1 with the defaults (but `reach_time`, s), trained once per backend and seed and
+// cached in /tmp, for the hidden Stage 2 probes.
+Stage1 cached_stage1(const std::string& backend, std::uint64_t seed, double reach_time) {
   Stage1Config c1;
   c1.seed = seed;
   c1.curve_interval = 0;
-  c1.trial.reach_time = env_or("S2_RAMP", c1.trial.reach_time);
+  c1.trial.reach_time = reach_time;
   Stage1 s1 = Stage1::create(c1, default_registry(), backend);
   const std::string cache = "/tmp/s1-" + backend + "-" + std::to_string(seed) + ".bin";
   if (std::FILE* f = std::fopen(cache.c_str(), "rb")) {
@@ -184,10 +180,27 @@ TEST_CASE("study: Stage 2 variants", "[.stage2-study]") {
     std::fwrite(bytes.data(), 1, bytes.size(), o);
     std::fclose(o);
   }
+  return s1;
+}
+
+}  // namespace
+
+// A study harness, hidden: Stage 1 (cached in /tmp by backend and seed), then Stage 2 with
+// the S2_* overrides, then both grid evaluations. Prints the counts.
+TEST_CASE("study: Stage 2 variants", "[.stage2-study]") {
+  const char* be = std::getenv("S2_BACKEND");
+  const std::string backend = be ? be : "bullet";
+  const auto seed = std::uint64_t(env_or("S2_SEED", 1));
+  Stage1 s1 = cached_stage1(backend, seed, env_or("S2_RAMP", TrialConfig{}.reach_time));
   Stage2Config c2;
   c2.trials = int(env_or("S2_TRIALS", c2.trials));
   c2.trial.reflex.palm_triggers = env_or("S2_PALM", 1) != 0;
   c2.trial.close_time = env_or("S2_CLOSE", c2.trial.close_time);
+  c2.trial.reflex.pads_trigger = env_or("S2_PADS_TRIGGER", 1) != 0;
+  c2.trial.reflex.threshold = env_or("S2_THRESHOLD", c2.trial.reflex.threshold);
+  c2.trial.reflex.closing_rate = env_or("S2_RATE", c2.trial.reflex.closing_rate);
+  if (const char* a = std::getenv("S2_ARM"))
+    c2.trial.arm_at_reflex = std::string(a) == "stop" ? ArmAtReflex::stop : ArmAtReflex::reach_on;
   c2.trial.removal_distance = env_or("S2_REMOVAL", c2.trial.removal_distance);
   c2.trial.removal_timeout = env_or("S2_REMOVAL_T", c2.trial.removal_timeout);
   c2.trial.presenter.max_force = env_or("S2_HOLD", c2.trial.presenter.max_force);
@@ -195,6 +208,7 @@ TEST_CASE("study: Stage 2 variants", "[.stage2-study]") {
   c2.perturbation_noise.time_constant = env_or("S2_TAU", c2.perturbation_noise.time_constant);
   c2.reach_noise = env_or("S2_REACHNOISE", c2.reach_noise);
   c2.min_reward = env_or("S2_MINREWARD", c2.min_reward);
+  c2.reach_min_reward = env_or("S2_REACH_MIN", c2.reach_min_reward);
   c2.train.epochs = int(env_or("S2_EPOCHS", c2.train.epochs));
   const double pr = env_or("S2_PRANGE", 1.0);
   c2.network.perturbation_min = Eigen::Vector3d::Constant(-pr);
@@ -239,6 +253,13 @@ TEST_CASE("probe: perturbations that grasp each target", "[.stage2-sweep]") {
   TrialConfig tc;
   GraspTrialConfig gc;
   gc.presenter.max_force = env_or("PROBE_HOLD", 5.0);
+  gc.reflex.pads_trigger = env_or("PROBE_PADS_TRIGGER", 1) != 0;
+  gc.reflex.threshold = env_or("PROBE_THRESHOLD", gc.reflex.threshold);
+  gc.reflex.closing_rate = env_or("PROBE_RATE", gc.reflex.closing_rate);
+  gc.close_time = env_or("PROBE_CLOSE", gc.close_time);
+  gc.removal_distance = env_or("PROBE_REMOVAL", gc.removal_distance);
+  if (const char* a = std::getenv("PROBE_ARM"))
+    gc.arm_at_reflex = std::string(a) == "stop" ? ArmAtReflex::stop : ArmAtReflex::reach_on;
   for (auto* spring : {&tc.pads.anchor, &tc.pads.neighbour}) {
     spring->stiffness = Vec3::Constant(env_or("PROBE_K", spring->stiffness[0]));
     spring->damping = Vec3::Constant(env_or("PROBE_C", spring->damping[0]));
@@ -248,17 +269,30 @@ TEST_CASE("probe: perturbations that grasp each target", "[.stage2-sweep]") {
   const auto sampler = scene::TargetSampler::create(arm);
   auto stream = scene::TargetStream::training(5);
   const auto targets = sampler.draw(stream, int(env_or("PROBE_N", 12)));
+  // PROBE_NET_SEED=S: reach to a trained Stage 1 network's goals (seed S, cached) instead of
+  // each target's own motor state.
+  std::unique_ptr<Stage1> s1;
+  if (std::getenv("PROBE_NET_SEED"))
+    s1 = std::make_unique<Stage1>(
+        cached_stage1(backend, std::uint64_t(env_or("PROBE_NET_SEED", 1)), tc.reach_time));
   int any = 0, total = 0;
   std::map<std::string, int> ends;
   for (const auto& where : targets) {
-    const Eigen::Vector3d own = where.motor_state.head<3>();
+    // PROBE_GOAL_DP, PROBE_GOAL_DE (rad): the goal off the target's own motor state (a Stage 1
+    // network's goals lie about +0.15 rad in pitch and elbow from it: where the hand touches).
+    const Eigen::Vector3d own =
+        where.motor_state.head<3>() +
+        Eigen::Vector3d(0, env_or("PROBE_GOAL_DP", 0), env_or("PROBE_GOAL_DE", 0));
+    auto goal_of = [&](const Eigen::Vector3d& loc) -> Eigen::Vector3d {
+      return s1 ? s1->network().goal(loc) : own;
+    };
     std::string row;
     bool some = false;
     for (double dp : {env_or("PROBE_P0", -0.6), env_or("PROBE_P1", -0.3), env_or("PROBE_P2", 0.0)})
       for (double de : {-0.3, 0.0, 0.3}) {
-        const auto r = run_grasp_trial(
-            setup, gc, where, [&](const Eigen::Vector3d&) { return own; },
-            [&](const Eigen::Vector3d&) { return Eigen::Vector3d(0, dp, de); });
+        const auto r = run_grasp_trial(setup, gc, where, goal_of, [&](const Eigen::Vector3d&) {
+          return Eigen::Vector3d(0, dp, de);
+        });
         row += r.grasped ? "G" : r.opposition ? "o" : r.reach.end == TrialEnd::failed ? "x" : ".";
         if (std::getenv("PROBE_VERBOSE"))
           std::cout << "    " << dp << "," << de << " " << outcome(r) << " thumb "

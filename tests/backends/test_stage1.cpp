@@ -90,6 +90,9 @@ void apply_probe_env(Stage1Config& c) {
   if (const char* n = std::getenv("PROBE_CLOCK"))
     c.noise_clock = std::string(n) == "touches" ? NoiseClock::touches : NoiseClock::trials;
   if (std::getenv("PROBE_NO_CURVE")) c.curve_interval = 0;
+  if (const char* n = std::getenv("PROBE_BOUND"))
+    c.noise_bound =
+        std::string(n) == "reflect" ? learn::NoiseBound::reflect : learn::NoiseBound::clamp;
 }
 
 }  // namespace

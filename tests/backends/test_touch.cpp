@@ -274,6 +274,11 @@ TEST_CASE("the grasp reflex closes the fingers when the pads feel contact", "[ba
   cfg.centre_in_palm = {0.09, 0.0, -0.043};
   GraspScenario s = GraspScenario::create(test::world_on(backend), cfg);
   GraspReflex reflex;
+  // The palmar reflex alone (pads_trigger false): the same touch on the distal pads, with the
+  // palm untouched, must not trigger it.
+  GraspReflexConfig palm_cfg;
+  palm_cfg.pads_trigger = false;
+  GraspReflex palm_only(palm_cfg);
   REQUIRE(s.reach());
   CHECK(s.touch->readings().total_touch == 0);
   // Presentation with the reflex listening every step.
@@ -285,6 +290,7 @@ TEST_CASE("the grasp reflex closes the fingers when the pads feel contact", "[ba
     REQUIRE(s.step().ok());
     const bool before = reflex.triggered();
     reflex.update(*s.touch, dt, *s.controller);
+    palm_only.update(*s.touch, dt, *s.controller);
     if (!before && reflex.triggered()) {
       double pads = 0;
       for (int p = 0; p < s.touch->pad_count(); ++p) pads = std::max(pads, s.touch->pad_touch(p));
@@ -294,6 +300,7 @@ TEST_CASE("the grasp reflex closes the fingers when the pads feel contact", "[ba
     }
   }
   REQUIRE(reflex.triggered());
+  CHECK_FALSE(palm_only.triggered());
   CHECK(s.controller->goal()[4] == Approx(1.0));  // ramped at 2 /s: closed 0.5 s after the trigger
   const double closure = s.arm->motor_state(s.js)[4];
   std::printf("[%s] closure after the reflex: %.3f\n", backend.c_str(), closure);

@@ -81,6 +81,7 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("goal_margin", &Stage1Config::goal_margin)
       .def_readwrite("noise", &Stage1Config::noise)
       .def_readwrite("noise_clock", &Stage1Config::noise_clock)
+      .def_readwrite("noise_bound", &Stage1Config::noise_bound)
       .def_readwrite("noise_competence_radius", &Stage1Config::noise_competence_radius)
       .def_readwrite("noise_near", &Stage1Config::noise_near)
       .def_readwrite("buffer", &Stage1Config::buffer)
@@ -152,12 +153,16 @@ void expose_experiment(py::module_& m) {
           py::arg("progress") = py::none());
 
   // ---- Stage 2 and the whole experiment ----
+  py::enum_<ArmAtReflex>(m, "ArmAtReflex", "What the arm does once the grasp reflex triggered.")
+      .value("reach_on", ArmAtReflex::reach_on)
+      .value("stop", ArmAtReflex::stop);
   py::class_<GraspTrialConfig>(m, "GraspTrialConfig",
                                "What a Stage 2 trial adds: perturbation removal, reflex, test.")
       .def(py::init<>())
       .def_readwrite("removal_distance", &GraspTrialConfig::removal_distance)
       .def_readwrite("removal_timeout", &GraspTrialConfig::removal_timeout)
       .def_readwrite("close_time", &GraspTrialConfig::close_time)
+      .def_readwrite("arm_at_reflex", &GraspTrialConfig::arm_at_reflex)
       .def_readwrite("presenter", &GraspTrialConfig::presenter)
       .def_readwrite("reflex", &GraspTrialConfig::reflex)
       .def_readwrite("test", &GraspTrialConfig::test);
@@ -170,6 +175,7 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("perturbation_noise", &Stage2Config::perturbation_noise)
       .def_readwrite("reach_noise", &Stage2Config::reach_noise)
       .def_readwrite("min_reward", &Stage2Config::min_reward)
+      .def_readwrite("reach_min_reward", &Stage2Config::reach_min_reward)
       .def_readwrite("buffer", &Stage2Config::buffer)
       .def_readwrite("train", &Stage2Config::train)
       .def_readwrite("grid", &Stage2Config::grid)

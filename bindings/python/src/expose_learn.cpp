@@ -117,13 +117,18 @@ void expose_learn(py::module_& m) {
       .def_readwrite("hidden_layers", &ReachNetworkConfig::hidden_layers)
       .def_readwrite("clamp_goal", &ReachNetworkConfig::clamp_goal);
 
+  py::enum_<NoiseBound>(m, "NoiseBound",
+                        "What noisy_goal does with a goal beyond the output range.")
+      .value("clamp", NoiseBound::clamp)
+      .value("reflect", NoiseBound::reflect);
+
   py::class_<ReachNetwork>(m, "ReachNetwork", "Retina location -> goal arm state (paper 5).")
       .def(py::init(
                [](const ReachNetworkConfig& c, Rng& rng) { return ReachNetwork::create(c, rng); }),
            py::arg("config"), py::arg("rng"))
       .def("goal", &ReachNetwork::goal, py::arg("retina_location"))
       .def("noisy_goal", &ReachNetwork::noisy_goal, py::arg("retina_location"), py::arg("noise_sd"),
-           py::arg("rng"))
+           py::arg("rng"), py::arg("bound") = NoiseBound::clamp)
       .def("train", &ReachNetwork::train, py::arg("buffer"), py::arg("config"), py::arg("rng"),
            py::call_guard<py::gil_scoped_release>())
       .def("save", &ReachNetwork::save, py::arg("path"))

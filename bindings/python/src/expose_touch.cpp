@@ -169,6 +169,7 @@ void expose_touch(py::module_& m) {
       .def_readwrite("threshold", &GraspReflexConfig::threshold)
       .def_readwrite("closing_rate", &GraspReflexConfig::closing_rate)
       .def_readwrite("closed", &GraspReflexConfig::closed)
+      .def_readwrite("pads_trigger", &GraspReflexConfig::pads_trigger)
       .def_readwrite("thumb_triggers", &GraspReflexConfig::thumb_triggers)
       .def_readwrite("palm_triggers", &GraspReflexConfig::palm_triggers);
 

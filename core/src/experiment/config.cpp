@@ -378,6 +378,9 @@ void bind(Binder& b, Stage1Config& s) {
   b.section("noise", [&] { bind(b, s.noise, "rad"); });
   b.choice<NoiseClock>("noise_clock", s.noise_clock,
                        {{"trials", NoiseClock::trials}, {"touches", NoiseClock::touches}});
+  b.choice<learn::NoiseBound>(
+      "noise_bound", s.noise_bound,
+      {{"clamp", learn::NoiseBound::clamp}, {"reflect", learn::NoiseBound::reflect}});
   b.number("noise_competence_radius", s.noise_competence_radius, at_least(0));
   b.number("noise_near", s.noise_near, at_least(0, "rad"));
   b.section("train", [&] { bind(b, s.train); });
@@ -411,6 +414,7 @@ void bind(Binder& b, Stage2Config& s) {
   b.number("trials", s.trials, between(0, 1e6, "trials"));
   b.number("reach_noise", s.reach_noise, at_least(0, "rad"));
   b.number("min_reward", s.min_reward, above(0));
+  b.number("reach_min_reward", s.reach_min_reward, at_least(0));
   b.ints("grid", s.grid, between(1, 100, "points"), 3, 3);
   b.section("perturbation_noise", [&] { bind(b, s.perturbation_noise, "activity"); });
   b.section("train", [&] { bind(b, s.train); });
@@ -427,11 +431,14 @@ void bind(Binder& b, Stage2Config& s) {
     b.number("removal_distance", t.removal_distance, above(0, "m"));
     b.number("removal_timeout", t.removal_timeout, above(0, "s"));
     b.number("close_time", t.close_time, above(0, "s"));
+    b.choice<ArmAtReflex>("arm_at_reflex", t.arm_at_reflex,
+                          {{"reach_on", ArmAtReflex::reach_on}, {"stop", ArmAtReflex::stop}});
     b.section("presenter", [&] { bind(b, t.presenter); });
     b.section("reflex", [&] {
       b.number("threshold", t.reflex.threshold, at_least(0, "N"));
       b.number("closing_rate", t.reflex.closing_rate, above(0, "1/s"));
       b.number("closed", t.reflex.closed, between(0, 1));
+      b.flag("pads_trigger", t.reflex.pads_trigger);
       b.flag("thumb_triggers", t.reflex.thumb_triggers);
       b.flag("palm_triggers", t.reflex.palm_triggers);
     });

@@ -21,9 +21,15 @@ void validate(const GraspTrialConfig& c) {
   positive(c.removal_distance, "GraspTrialConfig.removal_distance", "m");
   positive(c.removal_timeout, "GraspTrialConfig.removal_timeout", "s");
   positive(c.close_time, "GraspTrialConfig.close_time", "s");
+  if (c.arm_at_reflex != ArmAtReflex::reach_on && c.arm_at_reflex != ArmAtReflex::stop)
+    throw ConfigError("GraspTrialConfig.arm_at_reflex", "must be reach_on or stop");
   scene::validate(c.presenter);
   touch::validate(c.reflex);
   touch::validate(c.test);
+}
+
+const char* to_string(ArmAtReflex mode) {
+  return mode == ArmAtReflex::stop ? "stop" : "reach_on";
 }
 
 const char* outcome(const GraspTrialResult& r) {
@@ -124,6 +130,10 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
         out.reflex_triggered = true;
         out.reflex_time = t;
         remove_perturbation(t);  // the hand has arrived
+        if (gc.arm_at_reflex == ArmAtReflex::stop) {
+          body::MotorState here = q;
+          ramp = {here, here, t, 0.0};  // hold where the arm is
+        }
       }
       if (reflex.time_since_trigger() >= gc.close_time) {
         closed = true;

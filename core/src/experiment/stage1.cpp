@@ -74,6 +74,8 @@ void validate(const Stage1Config& c) {
                             std::to_string(c.goal_margin));
   if (c.noise_clock != NoiseClock::trials && c.noise_clock != NoiseClock::touches)
     throw ConfigError("Stage1Config.noise_clock", "must be trials or touches");
+  if (c.noise_bound != learn::NoiseBound::clamp && c.noise_bound != learn::NoiseBound::reflect)
+    throw ConfigError("Stage1Config.noise_bound", "must be clamp or reflect");
   if (!(c.noise_competence_radius >= 0) || !std::isfinite(c.noise_competence_radius))
     throw ConfigError(
         "Stage1Config.noise_competence_radius",
@@ -147,7 +149,7 @@ TrialResult Stage1::run_trial() {
   const learn::ReachNetwork& net = network_;
   TrialResult r = experiment::run_trial(*setup_, where, [&](const Eigen::Vector3d& loc) {
     sd = noise_for(loc);
-    return net.noisy_goal(loc, sd, noise_rng);
+    return net.noisy_goal(loc, sd, noise_rng, config_.noise_bound);
   });
   r.exploration_noise = sd;
   ++trials_done_;

@@ -47,6 +47,9 @@ void validate(const Stage2Config& c) {
   if (!(c.reach_noise >= 0) || !std::isfinite(c.reach_noise))
     throw ConfigError("Stage2Config.reach_noise",
                       "must be >= 0 rad, got " + std::to_string(c.reach_noise));
+  if (!(c.reach_min_reward >= 0) || !std::isfinite(c.reach_min_reward))
+    throw ConfigError("Stage2Config.reach_min_reward",
+                      "must be >= 0, got " + std::to_string(c.reach_min_reward));
   if (!(c.min_reward > 0) || !std::isfinite(c.min_reward))
     throw ConfigError("Stage2Config.min_reward",
                       "must be > 0, got " + std::to_string(c.min_reward));
@@ -128,8 +131,10 @@ GraspTrialResult Stage2::run_trial() {
     // The perturbation that led to the grasp-like touch, for the goal it perturbed...
     perturb_buffer_.log(r.reach.goal, r.perturbation, r.reward);
     perturb_.train(perturb_buffer_, config_.train, train_rng_);
-    // ...and the arm state of the best frame for what the retina saw (paper §6: the reach
-    // network keeps learning, so its goal becomes a grasping state rather than a touch).
+  }
+  // The arm state of the best frame for what the retina saw: the reach network keeps
+  // learning (issue 6), its goals drawn towards the states of the best-rewarded touches.
+  if (r.reward > 0 && r.reward >= config_.reach_min_reward) {
     reach_buffer_.log(r.reach.retina_location, r.reach.best_joints, r.reward);
     reach_.train(reach_buffer_, reach_train_, train_rng_);
   }

@@ -64,14 +64,41 @@ Eigen::Vector3d ReachNetwork::goal(const Eigen::Vector3d& retina_location) const
   return q;
 }
 
+const char* to_string(NoiseBound bound) {
+  switch (bound) {
+    case NoiseBound::clamp:
+      return "clamp";
+    case NoiseBound::reflect:
+      return "reflect";
+  }
+  return "?";
+}
+
+namespace {
+// x folded into [lo, hi] by reflection at its ends (a triangle wave of period 2 (hi - lo)).
+double reflect_into(double x, double lo, double hi) {
+  if (x >= lo && x <= hi) return x;  // inside: untouched, to the bit
+  const double w = hi - lo;
+  if (!(w > 0.0)) return lo;
+  double u = std::fmod(x - lo, 2.0 * w);
+  if (u < 0.0) u += 2.0 * w;
+  return lo + (u <= w ? u : 2.0 * w - u);
+}
+}  // namespace
+
 Eigen::Vector3d ReachNetwork::noisy_goal(const Eigen::Vector3d& retina_location, double noise_sd,
-                                         Rng& rng) const {
+                                         Rng& rng, NoiseBound bound) const {
   if (!std::isfinite(noise_sd) || noise_sd < 0.0)
     throw ConfigError("ReachNetwork::noisy_goal.noise_sd",
                       "must be finite and >= 0 rad, got " + std::to_string(noise_sd));
   Eigen::VectorXd q = goal(retina_location);
   if (noise_sd == 0.0) return q;
   for (int i = 0; i < 3; ++i) q[i] += noise_sd * standard_normal(rng);
+  if (bound == NoiseBound::reflect) {
+    for (int i = 0; i < 3; ++i)
+      q[i] = reflect_into(q[i], output_scaling_.min()[i], output_scaling_.max()[i]);
+    return q;
+  }
   return output_scaling_.clamp(q);
 }
 

@@ -22,7 +22,7 @@ GraspReflex::GraspReflex(const GraspReflexConfig& config) : config_(config) {
 
 void GraspReflex::update(const TouchSystem& touch, double dt, control::ArmController& controller) {
   if (!triggered_) {
-    for (int p = 0; p < touch.pad_count(); ++p)
+    for (int p = 0; config_.pads_trigger && p < touch.pad_count(); ++p)
       if ((config_.thumb_triggers || !touch.is_thumb_pad(p)) &&
           touch.pad_touch(p) > config_.threshold)
         triggered_ = true;

@@ -38,8 +38,11 @@ TEST_CASE("the defaults written as a file read back to the same config", "[exper
 TEST_CASE("a config file sets what it names and keeps the rest", "[experiment]") {
   const ExperimentConfig c = config_from_json(
       R"({"seed": 7, "stage1": {"trials": 12, "trial": {"timeout": 2.5,
-          "touch": {"sense_self_contact": true}}, "noise": {"shape": "linear"}},
-          "stage2": {"grid": [3, 2, 4], "trial": {"reflex": {"palm_triggers": false}}}})");
+          "touch": {"sense_self_contact": true}}, "noise": {"shape": "linear"},
+          "noise_bound": "reflect"},
+          "stage2": {"grid": [3, 2, 4], "reach_min_reward": 0,
+                     "trial": {"arm_at_reflex": "stop",
+                               "reflex": {"palm_triggers": false, "pads_trigger": false}}}})");
   CHECK(c.seed == 7);
   CHECK(c.stage1.trials == 12);
   CHECK(c.stage1.trial.timeout == 2.5);
@@ -47,6 +50,10 @@ TEST_CASE("a config file sets what it names and keeps the rest", "[experiment]")
   CHECK(c.stage1.noise.shape == learn::AnnealingShape::Linear);
   CHECK(c.stage2.grid == std::array<int, 3>{3, 2, 4});
   CHECK_FALSE(c.stage2.trial.reflex.palm_triggers);
+  CHECK_FALSE(c.stage2.trial.reflex.pads_trigger);
+  CHECK(c.stage1.noise_bound == learn::NoiseBound::reflect);
+  CHECK(c.stage2.trial.arm_at_reflex == ArmAtReflex::stop);
+  CHECK(c.stage2.reach_min_reward == 0);
   const ExperimentConfig d;
   CHECK(c.stage1.eval_targets == d.stage1.eval_targets);
   CHECK(c.stage2.trials == d.stage2.trials);
@@ -71,10 +78,14 @@ TEST_CASE("a wrong type is refused with its path", "[experiment]") {
   CHECK(refusal(R"({"stage1": {"trial": []}})").first == "stage1.trial");
   CHECK(refusal(R"({"stage2": {"grid": [7, 7]}})").first == "stage2.grid");
   CHECK(refusal(R"({"stage1": {"noise": {"shape": "cubic"}}})").first == "stage1.noise.shape");
+  CHECK(refusal(R"({"stage1": {"noise_bound": "wrap"}})").first == "stage1.noise_bound");
+  CHECK(refusal(R"({"stage2": {"trial": {"arm_at_reflex": true}}})").first ==
+        "stage2.trial.arm_at_reflex");
   CHECK(refusal(R"({"seed": -1})").first == "seed");
 }
 
 TEST_CASE("a value out of range is refused with its path and range", "[experiment]") {
+  CHECK(refusal(R"({"stage2": {"reach_min_reward": -0.5}})").first == "stage2.reach_min_reward");
   auto [field, what] = refusal(R"({"stage1": {"trial": {"timeout": -1}}})");
   CHECK(field == "stage1.trial.timeout");
   CHECK_THAT(what, Catch::Contains("> 0 s") && Catch::Contains("-1"));

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -118,6 +120,44 @@ TEST_CASE("noisy_goal adds the requested spread and stays within the joint range
   }
   CHECK(std::sqrt(sq / n) == Approx(0.05).epsilon(0.05));
   REQUIRE_THROWS_AS(net.noisy_goal(p, -1.0, a), graspling::ConfigError);
+}
+
+TEST_CASE("wide noise is clamped onto the range's ends or reflected evenly inside it",
+          "[learn][reach]") {
+  Rng rng(3);
+  const ReachNetwork net = ReachNetwork::create(ik_config(), rng);
+  const auto& c = net.config();
+  const Eigen::Vector3d p(0.3, 0.1, 0.0);
+  // Noise far wider than the range: clamped, a large share lands exactly on an end; reflected,
+  // none does and each joint's goals fill the range about evenly (a quarter in each quarter).
+  const int n = 8000;
+  for (NoiseBound bound : {NoiseBound::clamp, NoiseBound::reflect}) {
+    Rng a(7);
+    int at_end = 0;
+    std::array<std::array<int, 4>, 3> quarter{};
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector3d q = net.noisy_goal(p, 10.0, a, bound);
+      for (int j = 0; j < 3; ++j) {
+        REQUIRE(q[j] >= c.output_min[j]);
+        REQUIRE(q[j] <= c.output_max[j]);
+        if (q[j] == c.output_min[j] || q[j] == c.output_max[j]) ++at_end;
+        const double u = (q[j] - c.output_min[j]) / (c.output_max[j] - c.output_min[j]);
+        ++quarter[j][std::min(3, int(u * 4))];
+      }
+    }
+    INFO(to_string(bound));
+    if (bound == NoiseBound::clamp) {
+      CHECK(at_end > 3 * n * 0.8);
+    } else {
+      CHECK(at_end == 0);
+      for (const auto& joint : quarter)
+        for (int k : joint) CHECK(k == Approx(n / 4.0).epsilon(0.08));
+    }
+  }
+  // Small noise far from the ends: the two modes agree to the bit.
+  Rng a(9), b(9);
+  CHECK(bit_equal(net.noisy_goal(p, 1e-3, a, NoiseBound::clamp),
+                  net.noisy_goal(p, 1e-3, b, NoiseBound::reflect)));
 }
 
 TEST_CASE("reach network save and load give bit-identical goals", "[learn][reach][checkpoint]") {

@@ -20,6 +20,15 @@
 namespace graspling::experiment {
 
 /// What a Stage 2 trial adds to a TrialConfig. Units: m, s. docs/experiment.md gives reasons.
+/// What the arm does once the grasp reflex has triggered (the hand has touched).
+enum class ArmAtReflex {
+  /// the reach goes on to the plain goal (the perturbation is removed) while the hand closes
+  reach_on,
+  /// the arm holds where it is (its goal becomes its current state) while the hand closes
+  stop,
+};
+const char* to_string(ArmAtReflex mode);
+
 struct GraspTrialConfig {
   /// m: the perturbation is removed when the hand point (TrialConfig::hand_point) comes this
   /// close to the target's centre (paper §6: "removed when the hand reaches a certain
@@ -31,6 +40,8 @@ struct GraspTrialConfig {
   /// s after the reflex triggered at which the grasp is tested: the reflex closes fully in
   /// 1 / closing_rate = 0.5 s, plus 0.2 s for the digits to settle on the object.
   double close_time = 0.7;
+  /// What the arm does while the reflex closes the hand: reach on to the goal, or stop.
+  ArmAtReflex arm_at_reflex = ArmAtReflex::reach_on;
   /// The caregiver's hold in Stage 2 (its own, so a study can hold firmer for grasping than
   /// for touching): by default Stage 1's (TrialConfig::default_presenter()). A 15 N cap
   /// doubled the grasps from fixed perturbations at the targets' own motor states (Bullet,

@@ -59,6 +59,9 @@ struct Stage1Config {
   /// What the noise schedule's time counts (its time_constant and end_trial are in these
   /// units): trials done, or touches (rewarded trials) so far.
   NoiseClock noise_clock = NoiseClock::touches;
+  /// What happens to a noisy goal beyond the network's output range: clamped onto its end, or
+  /// reflected back in (wide noise then spreads evenly over where targets can be).
+  learn::NoiseBound noise_bound = learn::NoiseBound::clamp;
   /// Local competence (0 turns it off): the noise of a trial falls from the schedule's value
   /// towards `noise_near` as the seen location nears a location where a touch was logged,
   /// sd = near + (schedule - near) (1 - exp(-d^2 / (2 radius^2))), d the distance in the

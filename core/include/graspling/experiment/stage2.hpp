@@ -39,6 +39,11 @@ struct Stage2Config {
   /// Smallest trial reward that logs training items: 1, the opposition grade (paper §6: only
   /// grasp-like touches — opposition or a stable grasp — are learnt from in Stage 2).
   double min_reward = 1.0;
+  /// Smallest trial reward from which the reach network keeps learning in Stage 2 (its best
+  /// frame's arm state for what the retina saw); any touch counts when 0, as in Stage 1 (the
+  /// graded rewards still weight opposition and grasps above touches). Only trials with a
+  /// reward > 0 ever train it.
+  double reach_min_reward = 1.0;
   learn::TrainingBufferConfig buffer;          ///< perturbation items, 175 of 3 -> 3
   learn::TrainConfig train = default_train();  ///< the perturbation network, per rewarded trial
   /// Evaluation grid in motor space (TargetSampler::grid): 7 yaw x 1 pitch x 7 elbow = 49

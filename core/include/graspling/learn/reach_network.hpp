@@ -44,6 +44,13 @@ struct ReachNetworkConfig {
   bool clamp_goal = true;
 };
 
+/// What noisy_goal does with a noisy goal that falls outside the network's output range.
+enum class NoiseBound : unsigned char {
+  clamp,    ///< onto the range's end: wide noise piles up at the ends (and in the corners)
+  reflect,  ///< mirrored back in at the end it crossed: wide noise spreads evenly inside
+};
+const char* to_string(NoiseBound bound);
+
 /// Retina location -> goal arm state (rad). The config is fixed; the weights are the state.
 class ReachNetwork {
  public:
@@ -55,10 +62,11 @@ class ReachNetwork {
   /// The goal arm state (shoulder 1, shoulder 2, elbow; rad) for a retina-centred location.
   Eigen::Vector3d goal(const Eigen::Vector3d& retina_location) const;
   /// goal() plus independent Gaussian noise of sd `noise_sd` rad on each joint (Stage 1
-  /// exploration), clamped to the joint ranges. Draws 3 normals (6 draws) from `rng`, none when
-  /// noise_sd is 0. Throws ConfigError when noise_sd is negative or not finite.
-  Eigen::Vector3d noisy_goal(const Eigen::Vector3d& retina_location, double noise_sd,
-                             Rng& rng) const;
+  /// exploration), kept in the output range by `bound` (clamped, or reflected at the end it
+  /// crossed, as often as needed). Draws 3 normals (6 draws) from `rng`, none when noise_sd is
+  /// 0. Throws ConfigError when noise_sd is negative or not finite.
+  Eigen::Vector3d noisy_goal(const Eigen::Vector3d& retina_location, double noise_sd, Rng& rng,
+                             NoiseBound bound = NoiseBound::clamp) const;
   /// Trains on every item of `buffer` (inputs: raw retina locations; targets: raw joint angles in
   /// rad; each step scaled by the item's reward). Throws ConfigError when the buffer's item sizes
   /// are not 3 -> 3 or `config` is invalid.

@@ -21,7 +21,9 @@ struct GraspReflexConfig {
   /// Closure goal at the end of the reflex (0..1): 1, fully curled; the object stops the
   /// digits before that, and the PID's integral clamp bounds the squeeze.
   double closed = 1.0;
-  /// Whether pads on the thumb alone trigger it (true: any pad counts).
+  /// Whether the finger pads trigger it (false: only the palm, if palm_triggers, does).
+  bool pads_trigger = true;
+  /// Whether pads on the thumb alone trigger it (true: any pad counts; with pads_trigger).
   bool thumb_triggers = true;
   /// Whether touch on the palm (over `threshold`) triggers it too: true, as the infant's
   /// palmar grasp reflex is elicited by touching the palm; an object that lands in the open
