@@ -197,6 +197,8 @@ TEST_CASE("study: Stage 2 variants", "[.stage2-study]") {
   c2.trial.reflex.palm_triggers = env_or("S2_PALM", 1) != 0;
   c2.trial.close_time = env_or("S2_CLOSE", c2.trial.close_time);
   c2.trial.reflex.pads_trigger = env_or("S2_PADS_TRIGGER", 1) != 0;
+  c2.trial.test.slip_time_constant = env_or("S2_SLIPTAU", c2.trial.test.slip_time_constant);
+  c2.trial.test.grace_steps = int(env_or("S2_GRACE", c2.trial.test.grace_steps));
   c2.trial.reflex.threshold = env_or("S2_THRESHOLD", c2.trial.reflex.threshold);
   c2.trial.reflex.closing_rate = env_or("S2_RATE", c2.trial.reflex.closing_rate);
   if (const char* a = std::getenv("S2_ARM"))
@@ -219,6 +221,12 @@ TEST_CASE("study: Stage 2 variants", "[.stage2-study]") {
   while (s2.trials_done() < c2.trials) {
     const auto r = s2.run_trial();
     ++ends[outcome(r)];
+    if (std::getenv("S2_VERBOSE") && r.tested)
+      std::cout << "    trial " << s2.trials_done() - 1 << " " << outcome(r) << ": "
+                << r.test.reason << " slip " << r.test.max_slip << " drift " << r.test.drift
+                << " rise " << r.test.target_rise << " thumb " << r.test.min_thumb_touch
+                << " finger " << r.test.min_finger_touch << " shift " << r.target_shift_closed
+                << "\n";
     if (s2.trials_done() > c2.trials - 100) window_opp += r.opposition, window_grasp += r.grasped;
   }
   std::cout << backend << " seed " << seed << " training:";
@@ -254,6 +262,8 @@ TEST_CASE("probe: perturbations that grasp each target", "[.stage2-sweep]") {
   GraspTrialConfig gc;
   gc.presenter.max_force = env_or("PROBE_HOLD", 5.0);
   gc.reflex.pads_trigger = env_or("PROBE_PADS_TRIGGER", 1) != 0;
+  gc.test.slip_time_constant = env_or("PROBE_SLIPTAU", gc.test.slip_time_constant);
+  gc.test.grace_steps = int(env_or("PROBE_GRACE", gc.test.grace_steps));
   gc.reflex.threshold = env_or("PROBE_THRESHOLD", gc.reflex.threshold);
   gc.reflex.closing_rate = env_or("PROBE_RATE", gc.reflex.closing_rate);
   gc.close_time = env_or("PROBE_CLOSE", gc.close_time);

@@ -31,7 +31,7 @@ REPORT_KEYS = (
 # around the untrained network's goals (so a few noisy reaches touch and learning happens),
 # short reaches. Keys as in ExperimentConfig().to_json() (docs/experiment.md).
 STAGE1 = {"trials": 4, "eval_targets": 4, "curve_targets": 2, "curve_interval": 2}
-STAGE2 = {"trials": 6}
+STAGE2 = {"trials": 6, "curve_interval": 4}  # blocks of 4 and 2 trials
 GRID = [2, 1, 2]
 SMALL_REGION = {
     "motor_ranges": [[-0.15, 0.15], [0.55, 0.85], [1.15, 1.45], [0.0, 0.0]],
@@ -118,6 +118,11 @@ def test_experiment_writes_every_file_and_key(backend, tiny, tmp_path, capsys):
     assert curve and all(set(p) >= {"trial", "rmse_cm"} for p in curve)
     assert curve[0]["trial"] == 0 and curve[-1]["trial"] == STAGE1["trials"]
     assert 0 <= r["stage1"]["eval"]["touch_success_rate"] <= 1 and r["timing"]["sim_steps"] > 0
+    # Stage 2's learning curve: blocks of training trials covering all of them, each with its rates.
+    curve2 = r["stage2"]["learning_curve"]
+    assert [(p["trial"], p["trials"]) for p in curve2] == [(4, 4), (6, 2)]
+    assert all(0 <= p["grasp_success_rate"] <= p["opposition_touch_rate"] <= 1 for p in curve2)
+    assert sum(round(p["opposition_touch_rate"] * p["trials"]) for p in curve2) == r["stage2"]["opposition_trials"]
     assert json.loads((out / "config.json").read_text())["seed"] == 3
     md = (out / "report.md").read_text()
     assert "76.0 %" in md and f"--backend {backend} --seed 3" in md

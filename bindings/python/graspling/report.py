@@ -416,7 +416,7 @@ def write_markdown(report: dict, out_dir: str | Path, figures: Iterable[str | Pa
             (p.get("trial"), fmt(p.get("rmse_cm"), "cm"), fmt(p.get("success_rate"), "rate")) for p in _thin(curve)])
     curve2 = s2.get("learning_curve") or []
     if curve2:
-        L += ["", "Stage 2:", ""]
+        L += ["", "Stage 2, training trials in blocks (exploration noise on):", ""]
         L += _table(("trial", "grasp success", "opposition touches"), [
             (p.get("trial"), fmt(p.get("grasp_success_rate"), "rate"), fmt(p.get("opposition_touch_rate"), "rate"))
             for p in _thin(curve2)])

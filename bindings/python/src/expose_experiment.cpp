@@ -176,6 +176,7 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("reach_noise", &Stage2Config::reach_noise)
       .def_readwrite("min_reward", &Stage2Config::min_reward)
       .def_readwrite("reach_min_reward", &Stage2Config::reach_min_reward)
+      .def_readwrite("curve_interval", &Stage2Config::curve_interval)
       .def_readwrite("buffer", &Stage2Config::buffer)
       .def_readwrite("train", &Stage2Config::train)
       .def_readwrite("grid", &Stage2Config::grid)

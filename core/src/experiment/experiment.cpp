@@ -58,6 +58,7 @@ struct Record {
   Json stage1_eval;                 // null until done
   Json stage2_eval, stage2_eval_u;  // null until done
   std::string csv;                  // rows, header excluded
+  std::string stage2_outcomes;  // per Stage 2 training trial: '.', 'o' (opposition), 'G' (grasp)
   std::uint64_t sim_steps = 0;
   double stage1_wall = 0, stage2_wall = 0, total_wall = 0;  // s, summed over resumes
 };
@@ -140,7 +141,30 @@ Json stage2_eval_json(const GraspEvaluation& e) {
           {"wall_s", e.wall_time}};
 }
 
+// Stage 2's learning curve: the opposition and grasp rates of each block of `interval`
+// training trials (the last block may be shorter; `trials` says how many it holds).
+Json stage2_curve(const std::string& outcomes, int interval) {
+  Json curve = Json::array();
+  if (interval <= 0) return curve;
+  for (std::size_t start = 0; start < outcomes.size(); start += std::size_t(interval)) {
+    const std::size_t n = std::min(outcomes.size() - start, std::size_t(interval));
+    int opposition = 0, grasped = 0;
+    for (std::size_t k = start; k < start + n; ++k) {
+      opposition += outcomes[k] != '.';
+      grasped += outcomes[k] == 'G';
+    }
+    curve.push_back({{"trial", start + n},
+                     {"trials", n},
+                     {"opposition_touch_rate", double(opposition) / double(n)},
+                     {"grasp_success_rate", double(grasped) / double(n)}});
+  }
+  return curve;
+}
+
 // ---- the checkpoint file ----
+
+// 2: the Stage 2 training outcomes (for its learning curve) follow the trial rows.
+constexpr std::uint32_t kCheckpointVersion = 2;
 
 struct Checkpoint {
   std::string config_json;
@@ -152,7 +176,7 @@ struct Checkpoint {
 std::string to_bytes(const Checkpoint& c) {
   learn::detail::ByteWriter w;
   w.bytes("GRSPEXP1");
-  w.u32(1);
+  w.u32(kCheckpointVersion);
   auto blob = [&](const std::string& b) {
     w.u64(b.size());
     w.bytes(b);
@@ -165,6 +189,7 @@ std::string to_bytes(const Checkpoint& c) {
   blob(c.record.stage2_eval.dump());
   blob(c.record.stage2_eval_u.dump());
   blob(c.record.csv);
+  blob(c.record.stage2_outcomes);
   w.u64(c.record.sim_steps);
   w.f64(c.record.stage1_wall);
   w.f64(c.record.stage2_wall);
@@ -176,7 +201,10 @@ std::string to_bytes(const Checkpoint& c) {
 
 Checkpoint checkpoint_from_bytes(std::string_view bytes, const std::string& source) {
   learn::detail::ByteReader r(bytes, source);
-  r.begin("GRSPEXP1", "experiment checkpoint");
+  const std::uint32_t version = r.begin("GRSPEXP1", "experiment checkpoint");
+  if (version != kCheckpointVersion)
+    r.fail("checkpoint format " + std::to_string(version) + ", this build reads format " +
+           std::to_string(kCheckpointVersion) + "; start the run afresh (--force)");
   auto blob = [&](std::string_view what) { return std::string(r.bytes(r.u64(what), what)); };
   Checkpoint c;
   c.config_json = blob("config");
@@ -192,6 +220,7 @@ Checkpoint checkpoint_from_bytes(std::string_view bytes, const std::string& sour
     r.fail(std::string("a stored evaluation does not parse: ") + e.what());
   }
   c.record.csv = blob("trial rows");
+  c.record.stage2_outcomes = blob("stage 2 outcomes");
   c.record.sim_steps = r.u64("sim steps");
   c.record.stage1_wall = r.f64("stage 1 wall time");
   c.record.stage2_wall = r.f64("stage 2 wall time");
@@ -331,7 +360,7 @@ std::string run_experiment(const ExperimentConfig& config, const physics::Backen
       st2["opposition_trials"] = s2->opposition_trials();
       st2["stable_trials"] = s2->stable_trials();
       st2["failed_trials"] = s2->failed_trials();
-      st2["learning_curve"] = Json::array();
+      st2["learning_curve"] = stage2_curve(rec.stage2_outcomes, c2.curve_interval);
       if (!rec.stage2_eval.is_null()) {
         Json e = rec.stage2_eval;
         if (!rec.stage2_eval_u.is_null()) e["without_perturbation"] = rec.stage2_eval_u;
@@ -430,6 +459,7 @@ std::string run_experiment(const ExperimentConfig& config, const physics::Backen
       const GraspTrialResult r = s2->run_trial();
       add_row(rec, 2, "train", i, where, r.reach, r.perturbation, outcome(r), r.opposition,
               r.grasped);
+      rec.stage2_outcomes += r.grasped ? 'G' : r.opposition ? 'o' : '.';
       rec.stage2_wall = before + seconds_since(t1);
       save();
       notify("stage2", s2->trials_done(), c2.trials);

@@ -47,6 +47,9 @@ void validate(const Stage2Config& c) {
   if (!(c.reach_noise >= 0) || !std::isfinite(c.reach_noise))
     throw ConfigError("Stage2Config.reach_noise",
                       "must be >= 0 rad, got " + std::to_string(c.reach_noise));
+  if (c.curve_interval < 0)
+    throw ConfigError("Stage2Config.curve_interval",
+                      "must be >= 0 trials, got " + std::to_string(c.curve_interval));
   if (!(c.reach_min_reward >= 0) || !std::isfinite(c.reach_min_reward))
     throw ConfigError("Stage2Config.reach_min_reward",
                       "must be >= 0, got " + std::to_string(c.reach_min_reward));

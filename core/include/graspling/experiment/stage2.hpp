@@ -50,6 +50,10 @@ struct Stage2Config {
   /// locations over the reachable space (paper §6: "a grid of locations unseen in training").
   std::array<int, 3> grid{{7, 1, 7}};
   int threads = 2;  ///< threads for the grid evaluation
+  /// Training trials per point of the Stage 2 learning curve (the report's
+  /// stage2.learning_curve: the opposition and stable-grasp rates of each block of training
+  /// trials, exploration noise included); 0 turns it off.
+  int curve_interval = 50;
 
   static learn::PerturbationNetworkConfig default_network();
   static learn::AnnealingConfig default_perturbation_noise();
