@@ -128,7 +128,8 @@ TEST_CASE("Stage 2 training changes both networks and its state round-trips",
   Stage1 s1 = Stage1::create(c1, default_registry(), backend);
   Stage2Config c2;
   c2.trials = 16;
-  c2.min_reward = 1e-6;  // any touch trains here, so a few trials surely learn
+  c2.min_reward = 1e-6;     // any touch trains here, so a few trials surely learn
+  c2.reach_min_reward = 0;  // the reach network too
   c2.reach_noise = 0.25;
   c2.trial.removal_timeout = 0.5;
   Stage2 s2 = Stage2::create(c2, s1);

@@ -50,6 +50,7 @@ def tiny_config() -> dict:
     s2["grid"] = GRID
     s2["reach_noise"] = 0.25
     s2["min_reward"] = 1e-6  # any touch trains the networks here, so a few trials learn
+    s2["reach_min_reward"] = 0
     s2["trial"]["removal_timeout"] = 0.5
     return cfg
 
