@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
@@ -377,6 +378,18 @@ TEST_CASE("touch tolerance of the reach goal", "[.][stage1-tolerance]") {
         if (r.end == TrialEnd::failed && r.first_touch_time >= 0)
           lag.push_back(1000 * (r.failed_step * 0.001 - r.first_touch_time));
       }
+      // Touches by thirds of the sampler's shoulder pitch range (low pitch: the arm raised).
+      std::array<int, 3> n3{}, t3{};
+      const auto& pr = c.sampler.motor_ranges[1];
+      for (std::size_t i = 0; i < targets.size(); ++i) {
+        const double u = (targets[i].motor_state[1] - pr.lower) / (pr.upper - pr.lower);
+        const int k = std::clamp(int(u * 3), 0, 2);
+        ++n3[std::size_t(k)];
+        t3[std::size_t(k)] += results[i].touched;
+      }
+      std::cout << "  touched by pitch third (low, middle, high):";
+      for (int k = 0; k < 3; ++k) std::cout << " " << t3[std::size_t(k)] << "/" << n3[std::size_t(k)];
+      std::cout << "\n";
       std::sort(lag.begin(), lag.end());
       if (!lag.empty())
         std::cout << "  failures after first touch: min " << lag.front() << " ms, median "
