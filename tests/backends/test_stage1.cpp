@@ -388,7 +388,8 @@ TEST_CASE("touch tolerance of the reach goal", "[.][stage1-tolerance]") {
         t3[std::size_t(k)] += results[i].touched;
       }
       std::cout << "  touched by pitch third (low, middle, high):";
-      for (int k = 0; k < 3; ++k) std::cout << " " << t3[std::size_t(k)] << "/" << n3[std::size_t(k)];
+      for (int k = 0; k < 3; ++k)
+        std::cout << " " << t3[std::size_t(k)] << "/" << n3[std::size_t(k)];
       std::cout << "\n";
       std::sort(lag.begin(), lag.end());
       if (!lag.empty())
