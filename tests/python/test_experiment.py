@@ -173,6 +173,30 @@ def test_resume_without_a_checkpoint_is_refused(backend, tiny, tmp_path):
     assert experiment(backend, tiny, tmp_path / "empty", "--resume") == 2
 
 
+def _fnv1a64(data: bytes) -> int:
+    h = 0xCBF29CE484222325
+    for b in data:
+        h = ((h ^ b) * 0x100000001B3) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
+def test_resume_from_an_older_checkpoint_format_is_refused_by_name(tiny, tmp_path, capsys):
+    out = tmp_path / "run"
+    backend = g.default_backend()
+    assert experiment(backend, tiny, out, "--stop-after", "1") == 0
+    cp = out / "checkpoint.bin"
+    body = bytearray(cp.read_bytes()[:-8])
+    assert body[:8] == b"GRSPEXP1" and struct.unpack("<I", body[8:12])[0] == 2
+    body[8:12] = struct.pack("<I", 1)  # the format before the Stage 2 learning curve
+    cp.write_bytes(bytes(body) + struct.pack("<Q", _fnv1a64(bytes(body))))
+    capsys.readouterr()
+    before = snapshot(out)
+    assert experiment(backend, tiny, out, "--resume") == 2
+    err = capsys.readouterr().err
+    assert "checkpoint format 1" in err and "--force" in err
+    assert snapshot(out) == before  # nothing rewritten
+
+
 @pytest.mark.parametrize("edit, key", [
     (lambda c: c.update(no_such_key=1), "no_such_key"),                        # unknown key
     (lambda c: c["stage1"].update(no_such_field=1), "no_such_field"),          # unknown nested key
