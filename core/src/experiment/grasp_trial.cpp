@@ -129,7 +129,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
       if (!out.reflex_triggered) {
         out.reflex_triggered = true;
         out.reflex_time = t;
-        remove_perturbation(t);  // the hand has arrived
+        remove_perturbation(t);                                            // the hand has arrived
         if (gc.arm_at_reflex == ArmAtReflex::stop) ramp = {q, q, t, 0.0};  // hold where it is
       }
       if (reflex.time_since_trigger() >= gc.close_time) {
