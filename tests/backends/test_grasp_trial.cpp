@@ -112,6 +112,54 @@ TEST_CASE("a Stage 2 trial applies its perturbation, removes it, and a grasp can
   CHECK(grasped >= 1);
 }
 
+TEST_CASE(
+    "the palm-alone reflex fires no earlier than the paper's; a stopped arm changes the trial",
+    "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  auto arm = default_arm();
+  const auto setup = TrialSetup::create(default_registry(), backend, arm);
+  const auto sampler = scene::TargetSampler::create(arm);
+  auto stream = scene::TargetStream::training(5);
+  const auto targets = sampler.draw(stream, 4);
+  GraspTrialConfig paper, palm, stop;
+  palm.reflex.pads_trigger = false;
+  stop.arm_at_reflex = ArmAtReflex::stop;
+  int pads_first = 0, palm_fired = 0, stop_differs = 0, fired = 0;
+  for (const auto& where : targets) {
+    const Eigen::Vector3d own = where.motor_state.head<3>();
+    auto goal = [&](const Eigen::Vector3d&) { return own; };
+    for (const Eigen::Vector3d p : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, -0.8, -0.3),
+                                    Eigen::Vector3d(0, -0.8, 0.3)}) {
+      auto perturb = [&](const Eigen::Vector3d&) { return p; };
+      const auto a = run_grasp_trial(setup, paper, where, goal, perturb);
+      const auto b = run_grasp_trial(setup, palm, where, goal, perturb);
+      const auto c = run_grasp_trial(setup, stop, where, goal, perturb);
+      INFO(backend << ": perturbation " << p.transpose());
+      // The trials are the same until a reflex fires, and the paper's reflex (pads or palm)
+      // fires whenever and no later than the palm alone does.
+      if (b.reflex_triggered) {
+        ++palm_fired;
+        REQUIRE(a.reflex_triggered);
+        CHECK(a.reflex_time <= b.reflex_time);
+      }
+      if (a.reflex_triggered && (!b.reflex_triggered || a.reflex_time < b.reflex_time))
+        ++pads_first;
+      // Stopping the arm changes nothing before the reflex, and where the hand ends after it.
+      CHECK(c.reflex_triggered == a.reflex_triggered);
+      if (a.reflex_triggered) {
+        ++fired;
+        CHECK(c.reflex_time == a.reflex_time);
+        stop_differs += (c.reach.final_hand - a.reach.final_hand).norm() > 1e-3;
+      }
+    }
+  }
+  INFO(backend << ": reflex " << fired << ", palm alone " << palm_fired << ", pads first "
+               << pads_first << ", stopped arm ends elsewhere " << stop_differs);
+  CHECK(palm_fired >= 1);    // the palm does trigger it
+  CHECK(pads_first >= 1);    // and the pads, in the paper's reflex, often earlier
+  CHECK(stop_differs >= 1);  // the stop does hold the arm
+}
+
 TEST_CASE("Stage 2 training changes both networks and its state round-trips",
           "[backend][experiment]") {
   const std::string backend = GENERATE(from_range(backends_under_test()));

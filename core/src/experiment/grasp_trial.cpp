@@ -28,10 +28,6 @@ void validate(const GraspTrialConfig& c) {
   touch::validate(c.test);
 }
 
-const char* to_string(ArmAtReflex mode) {
-  return mode == ArmAtReflex::stop ? "stop" : "reach_on";
-}
-
 const char* outcome(const GraspTrialResult& r) {
   if (r.reach.end == TrialEnd::failed) return "failed";
   if (r.reach.end == TrialEnd::unseen) return "unseen";

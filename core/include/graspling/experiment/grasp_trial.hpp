@@ -27,7 +27,6 @@ enum class ArmAtReflex {
   /// the arm holds where it is (its goal becomes its current state) while the hand closes
   stop,
 };
-const char* to_string(ArmAtReflex mode);
 
 struct GraspTrialConfig {
   /// m: the perturbation is removed when the hand point (TrialConfig::hand_point) comes this
