@@ -160,20 +160,56 @@ TEST_CASE(
   CHECK(stop_differs >= 1);  // the stop does hold the arm
 }
 
-TEST_CASE("Stage 2 training changes both networks and its state round-trips",
-          "[backend][experiment]") {
-  const std::string backend = GENERATE(from_range(backends_under_test()));
+namespace {
+
+// An untrained Stage 1 whose targets lie in a small region around the untrained network's
+// goals, so Stage 2 trials from it touch often, some with opposition.
+Stage1 untrained_stage1_near(const std::string& backend) {
   Stage1Config c1;
   c1.trials = 0;
   c1.seed = 3;
   c1.eval_targets = 1;
   c1.curve_interval = 0;
-  // A small region around the untrained network's goals, so trials touch often.
   c1.sampler.motor_ranges = {{{-0.15, 0.15}, {0.55, 0.85}, {1.15, 1.45}, {0.0, 0.0}}};
   c1.sampler.min_distance = 0.05;
   c1.sampler.arm_clearance = 0.05;
   c1.sampler.mean_distance = 0.11;
-  Stage1 s1 = Stage1::create(c1, default_registry(), backend);
+  return Stage1::create(c1, default_registry(), backend);
+}
+
+}  // namespace
+
+TEST_CASE("by default the reach network learns in Stage 2 from stable grasps only",
+          "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  Stage1 s1 = untrained_stage1_near(backend);
+  Stage2Config c2;
+  CHECK(c2.reach_min_reward == s1.setup().config.reward.stable_reward);
+  c2.trials = 8;
+  c2.min_reward = 1e-6;  // the perturbation network learns from every touch
+  c2.reach_noise = 0.25;
+  c2.trial.removal_timeout = 0.5;
+  Stage2 s2 = Stage2::create(c2, s1);
+  int touched = 0, grasped = 0;
+  while (s2.trials_done() < c2.trials) {
+    const std::string reach0 = s2.reach_network().to_bytes();
+    const std::string perturb0 = s2.perturbation_network().to_bytes();
+    const auto r = s2.run_trial();
+    touched += r.reward > 0;
+    grasped += r.grasped;
+    INFO(backend << " trial " << s2.trials_done() - 1 << ": " << outcome(r) << ", reward "
+                 << r.reward);
+    CHECK((s2.perturbation_network().to_bytes() != perturb0) == (r.reward > 0));
+    CHECK((s2.reach_network().to_bytes() != reach0) == r.grasped);
+  }
+  INFO(backend << ": touched " << touched << ", grasped " << grasped << " of " << c2.trials);
+  CHECK(touched >= 2);  // the touches that did not train the reach network were there
+}
+
+TEST_CASE("Stage 2 training changes both networks and its state round-trips",
+          "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  Stage1 s1 = untrained_stage1_near(backend);
   Stage2Config c2;
   c2.trials = 16;
   c2.min_reward = 1e-6;     // any touch trains here, so a few trials surely learn
@@ -261,6 +297,7 @@ TEST_CASE("study: Stage 2 variants", "[.stage2-study]") {
   c2.min_reward = env_or("S2_MINREWARD", c2.min_reward);
   c2.reach_min_reward = env_or("S2_REACH_MIN", c2.reach_min_reward);
   c2.train.epochs = int(env_or("S2_EPOCHS", c2.train.epochs));
+  c2.grid[1] = int(env_or("S2_GRID_PITCH", c2.grid[1]));
   const double pr = env_or("S2_PRANGE", 1.0);
   c2.network.perturbation_min = Eigen::Vector3d::Constant(-pr);
   c2.network.perturbation_max = Eigen::Vector3d::Constant(pr);
@@ -316,6 +353,7 @@ TEST_CASE("probe: perturbations that grasp each target", "[.stage2-sweep]") {
   gc.reflex.threshold = env_or("PROBE_THRESHOLD", gc.reflex.threshold);
   gc.reflex.closing_rate = env_or("PROBE_RATE", gc.reflex.closing_rate);
   gc.close_time = env_or("PROBE_CLOSE", gc.close_time);
+  gc.reflex.closed = env_or("PROBE_CLOSED", gc.reflex.closed);
   gc.removal_distance = env_or("PROBE_REMOVAL", gc.removal_distance);
   if (const char* a = std::getenv("PROBE_ARM"))
     gc.arm_at_reflex = std::string(a) == "stop" ? ArmAtReflex::stop : ArmAtReflex::reach_on;
@@ -325,7 +363,9 @@ TEST_CASE("probe: perturbations that grasp each target", "[.stage2-sweep]") {
   }
   const auto setup =
       TrialSetup::create(default_registry(), backend, arm, spec, vision::RetinaSpec{}, tc);
-  const auto sampler = scene::TargetSampler::create(arm);
+  scene::TargetSamplerConfig sc;
+  sc.touch_point.z() = env_or("PROBE_TOUCH_Z", sc.touch_point.z());
+  const auto sampler = scene::TargetSampler::create(arm, sc);
   auto stream = scene::TargetStream::training(5);
   const auto targets = sampler.draw(stream, int(env_or("PROBE_N", 12)));
   // PROBE_NET_SEED=S: reach to a trained Stage 1 network's goals (seed S, cached) instead of

@@ -32,7 +32,7 @@ TEST_CASE("the defaults written as a file read back to the same config", "[exper
   const ExperimentConfig back = config_from_json(text);
   CHECK(to_json(back) == text);
   CHECK(back.stage1.trials == 300);
-  CHECK(back.stage2.grid == std::array<int, 3>{7, 1, 7});
+  CHECK(back.stage2.grid == std::array<int, 3>{7, 3, 7});
 }
 
 TEST_CASE("a config file sets what it names and keeps the rest", "[experiment]") {

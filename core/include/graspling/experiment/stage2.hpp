@@ -20,6 +20,7 @@
 #include "graspling/experiment/grasp_trial.hpp"
 #include "graspling/experiment/stage1.hpp"
 #include "graspling/learn/perturbation_network.hpp"
+#include "graspling/touch/tactile_reward.hpp"
 
 namespace graspling::experiment {
 
@@ -40,15 +41,19 @@ struct Stage2Config {
   /// grasp-like touches — opposition or a stable grasp — are learnt from in Stage 2).
   double min_reward = 1.0;
   /// Smallest trial reward from which the reach network keeps learning in Stage 2 (its best
-  /// frame's arm state for what the retina saw); any touch counts when 0, as in Stage 1 (the
-  /// graded rewards still weight opposition and grasps above touches). Only trials with a
-  /// reward > 0 ever train it.
-  double reach_min_reward = 1.0;
+  /// frame's arm state for what the retina saw). By default the stable-grasp reward
+  /// (touch::TactileRewardConfig::stable_reward, 3; every opposition touch scores below 2):
+  /// the reach network learns from stable grasps only, the arm state that holds the target
+  /// (paper §6: "by the end of this stage the goal arm state computed from vision is a state
+  /// achieving a stable grasp on the target, rather than just a touch"). 1 adds opposition
+  /// touches, 0 any touch, as in Stage 1. Only trials with a reward > 0 ever train it.
+  double reach_min_reward = touch::TactileRewardConfig{}.stable_reward;
   learn::TrainingBufferConfig buffer;          ///< perturbation items, 175 of 3 -> 3
   learn::TrainConfig train = default_train();  ///< the perturbation network, per rewarded trial
-  /// Evaluation grid in motor space (TargetSampler::grid): 7 yaw x 1 pitch x 7 elbow = 49
-  /// locations over the reachable space (paper §6: "a grid of locations unseen in training").
-  std::array<int, 3> grid{{7, 1, 7}};
+  /// Evaluation grid in motor space (TargetSampler::grid): 7 yaw x 3 pitch x 7 elbow = 147
+  /// locations over the reachable space (paper §6: "a grid of locations unseen in training"),
+  /// three pitch levels so the low and high reaches count as much as the middle ones.
+  std::array<int, 3> grid{{7, 3, 7}};
   int threads = 2;  ///< threads for the grid evaluation
   /// Training trials per point of the Stage 2 learning curve (the report's
   /// stage2.learning_curve: the opposition and stable-grasp rates of each block of training
