@@ -250,8 +250,24 @@ Stage1 cached_stage1(const std::string& backend, std::uint64_t seed, double reac
   c1.seed = seed;
   c1.curve_interval = 0;
   c1.trial.reach_time = reach_time;
+  // S2_TARGET_RADIUS (m), S2_TOUCH_Z (m, the touch point under the palm), S2_THUMB_FLEX (rad):
+  // another target and thumb for both stages, cached apart.
+  std::string variant;
+  if (const char* v = std::getenv("S2_TARGET_RADIUS")) {
+    c1.target.cylinder.radius = std::atof(v);
+    variant += std::string("-r") + v;
+  }
+  if (const char* v = std::getenv("S2_TOUCH_Z")) {
+    c1.sampler.touch_point.z() = c1.trial.hand_point.z() = std::atof(v);
+    variant += std::string("-z") + v;
+  }
+  if (const char* v = std::getenv("S2_THUMB_FLEX")) {
+    for (auto& d : c1.arm.digits)
+      if (d.is_thumb) d.max_flexion = std::atof(v);
+    variant += std::string("-t") + v;
+  }
   Stage1 s1 = Stage1::create(c1, default_registry(), backend);
-  const std::string cache = "/tmp/s1-" + backend + "-" + std::to_string(seed) + ".bin";
+  const std::string cache = "/tmp/s1-" + backend + "-" + std::to_string(seed) + variant + ".bin";
   if (std::FILE* f = std::fopen(cache.c_str(), "rb")) {
     std::string bytes;
     char buf[65536];
@@ -341,7 +357,11 @@ TEST_CASE("study: Stage 2 variants", "[.stage2-study]") {
 TEST_CASE("probe: perturbations that grasp each target", "[.stage2-sweep]") {
   const char* be = std::getenv("PROBE_BACKEND");
   const std::string backend = be ? be : "bullet";
-  auto arm = default_arm();
+  // PROBE_THUMB_FLEX (rad): the thumb's flexion per joint at full closure.
+  body::ArmSpec arm_spec;
+  for (auto& d : arm_spec.digits)
+    if (d.is_thumb) d.max_flexion = env_or("PROBE_THUMB_FLEX", d.max_flexion);
+  auto arm = std::make_shared<const body::ArmModel>(body::ArmModel::create(arm_spec));
   scene::TargetSpec spec;
   spec.cylinder.radius = env_or("PROBE_RADIUS", spec.cylinder.radius);
   TrialConfig tc;

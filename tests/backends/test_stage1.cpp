@@ -91,6 +91,11 @@ void apply_probe_env(Stage1Config& c) {
   if (const char* n = std::getenv("PROBE_CLOCK"))
     c.noise_clock = std::string(n) == "touches" ? NoiseClock::touches : NoiseClock::trials;
   if (std::getenv("PROBE_NO_CURVE")) c.curve_interval = 0;
+  num("PROBE_TARGET_RADIUS", c.target.cylinder.radius);
+  if (const char* z = std::getenv("PROBE_TOUCH_Z"))  // m: the touch point under the palm
+    c.sampler.touch_point.z() = c.trial.hand_point.z() = std::atof(z);
+  for (auto& d : c.arm.digits)
+    if (d.is_thumb) num("PROBE_THUMB_FLEX", d.max_flexion);
   if (const char* n = std::getenv("PROBE_BOUND"))
     c.noise_bound =
         std::string(n) == "reflect" ? learn::NoiseBound::reflect : learn::NoiseBound::clamp;
