@@ -228,3 +228,24 @@ def test_print_config_is_a_valid_config_file(tiny, tmp_path, capsys):
     cfg = g.ExperimentConfig.from_json(text)
     assert cfg.seed == 9 and cfg.stage1.trials == STAGE1["trials"]
     assert cfg.to_json() == text
+
+
+SHIPPED_CONFIGS = sorted((Path(__file__).parents[2] / "config" / "experiment").glob("*.json"))
+
+
+@pytest.mark.parametrize("path", SHIPPED_CONFIGS, ids=lambda p: p.name)
+def test_shipped_experiment_configs_load_and_change_what_they_name(path):
+    # Every config file the repository ships reads strictly (no unknown key, every value in
+    # range) and differs from the defaults: a measured alternative, not a copy.
+    config = g.ExperimentConfig.load(path)
+    config.validate()
+    assert json.loads(config.to_json()) != json.loads(g.ExperimentConfig().to_json())
+
+
+def test_thin_target_config_sets_the_target_touch_point_and_thumb():
+    path = Path(__file__).parents[2] / "config" / "experiment" / "thin-target.json"
+    s1 = json.loads(g.ExperimentConfig.load(path).to_json())["stage1"]
+    assert s1["target"]["radius"] == 0.02
+    assert s1["sampler"]["touch_point"][2] == s1["trial"]["hand_point"][2] == -0.03
+    assert s1["arm"]["digits"]["thumb"]["max_flexion"] == 0.6
+    assert s1["arm"]["digits"]["index"]["max_flexion"] == 1.4  # the fingers keep theirs

@@ -401,6 +401,14 @@ void bind(Binder& b, Stage1Config& s) {
     b.number("arm_clearance", s.sampler.arm_clearance, at_least(0, "m"));
     b.number("split_cell", s.sampler.split_cell, above(0, "m"));
     b.number("split_margin", s.sampler.split_margin, at_least(0, "m"));
+    b.vec3("touch_point", s.sampler.touch_point, between(-0.5, 0.5, "m"));
+  });
+  b.section("arm", [&] {
+    b.section("digits", [&] {
+      for (body::DigitSpec& d : s.arm.digits)
+        b.section(d.name.c_str(),
+                  [&] { b.number("max_flexion", d.max_flexion, between(0, 3.2, "rad")); });
+    });
   });
   b.section("target", [&] {
     b.number("radius", s.target.cylinder.radius, between(0.005, 0.2, "m"));

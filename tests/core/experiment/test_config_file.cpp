@@ -39,7 +39,8 @@ TEST_CASE("a config file sets what it names and keeps the rest", "[experiment]")
   const ExperimentConfig c = config_from_json(
       R"({"seed": 7, "stage1": {"trials": 12, "trial": {"timeout": 2.5,
           "touch": {"sense_self_contact": true}}, "noise": {"shape": "linear"},
-          "noise_bound": "reflect"},
+          "noise_bound": "reflect", "sampler": {"touch_point": [0.01, 0, -0.03]},
+          "arm": {"digits": {"thumb": {"max_flexion": 0.6}}}},
           "stage2": {"grid": [3, 2, 4], "reach_min_reward": 0,
                      "trial": {"arm_at_reflex": "stop",
                                "reflex": {"palm_triggers": false, "pads_trigger": false}}}})");
@@ -54,7 +55,11 @@ TEST_CASE("a config file sets what it names and keeps the rest", "[experiment]")
   CHECK(c.stage1.noise_bound == learn::NoiseBound::reflect);
   CHECK(c.stage2.trial.arm_at_reflex == ArmAtReflex::stop);
   CHECK(c.stage2.reach_min_reward == 0);
+  CHECK(c.stage1.sampler.touch_point.z() == -0.03);
   const ExperimentConfig d;
+  for (std::size_t i = 0; i < d.stage1.arm.digits.size(); ++i)
+    CHECK(c.stage1.arm.digits[i].max_flexion ==
+          (c.stage1.arm.digits[i].is_thumb ? 0.6 : d.stage1.arm.digits[i].max_flexion));
   CHECK(c.stage1.eval_targets == d.stage1.eval_targets);
   CHECK(c.stage2.trials == d.stage2.trials);
   CHECK(c.resolved_stage1().seed == 7);
@@ -86,6 +91,10 @@ TEST_CASE("a wrong type is refused with its path", "[experiment]") {
 
 TEST_CASE("a value out of range is refused with its path and range", "[experiment]") {
   CHECK(refusal(R"({"stage2": {"reach_min_reward": -0.5}})").first == "stage2.reach_min_reward");
+  CHECK(refusal(R"({"stage1": {"arm": {"digits": {"thumb": {"max_flexion": 5}}}}})").first ==
+        "stage1.arm.digits.thumb.max_flexion");
+  CHECK(refusal(R"({"stage1": {"arm": {"digits": {"pinky": {"max_flexion": 1}}}}})").first ==
+        "stage1.arm.digits.pinky");
   auto [field, what] = refusal(R"({"stage1": {"trial": {"timeout": -1}}})");
   CHECK(field == "stage1.trial.timeout");
   CHECK_THAT(what, Catch::Contains("> 0 s") && Catch::Contains("-1"));
