@@ -203,7 +203,9 @@ TEST_CASE("by default the reach network learns in Stage 2 from stable grasps onl
     CHECK((s2.reach_network().to_bytes() != reach0) == r.grasped);
   }
   INFO(backend << ": touched " << touched << ", grasped " << grasped << " of " << c2.trials);
-  CHECK(touched >= 2);  // the touches that did not train the reach network were there
+  // Touches that were not grasps came, and left the reach network as it was (with a lower
+  // threshold, or none, they would have trained it).
+  CHECK(touched - grasped >= 2);
 }
 
 TEST_CASE("Stage 2 training changes both networks and its state round-trips",
