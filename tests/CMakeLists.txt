@@ -26,8 +26,9 @@ function(graspling_add_test_folder name dir per_backend)
     GRASPLING_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"
     GRASPLING_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
   # Tests that do not depend on a backend run once; in tests/backends, those tagged
-  # [backend] run once per backend.
-  add_test(NAME ${name} COMMAND tests_${name} "~[backend]")
+  # [backend] run once per backend. Hidden probes ([.]) never run here: Catch2 v2 runs hidden
+  # tests when a spec only excludes tags, so "~[.]" keeps them out.
+  add_test(NAME ${name} COMMAND tests_${name} "~[backend]~[.]")
   set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 4)
   if(NOT per_backend)
     return()

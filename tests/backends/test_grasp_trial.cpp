@@ -259,6 +259,10 @@ Stage1 cached_stage1(const std::string& backend, std::uint64_t seed, double reac
     c1.target.cylinder.radius = std::atof(v);
     variant += std::string("-r") + v;
   }
+  if (const char* v = std::getenv("S2_TARGET_LENGTH")) {
+    c1.target.cylinder.length = std::atof(v);
+    variant += std::string("-l") + v;
+  }
   if (const char* v = std::getenv("S2_TOUCH_Z")) {
     c1.sampler.touch_point.z() = c1.trial.hand_point.z() = std::atof(v);
     variant += std::string("-z") + v;
@@ -269,7 +273,8 @@ Stage1 cached_stage1(const std::string& backend, std::uint64_t seed, double reac
     variant += std::string("-t") + v;
   }
   Stage1 s1 = Stage1::create(c1, default_registry(), backend);
-  const std::string cache = "/tmp/s1-" + backend + "-" + std::to_string(seed) + variant + ".bin";
+  // The cache is named after the defaults it was trained with (v2: the 4 cm x 20 cm target).
+  const std::string cache = "/tmp/s1-v2-" + backend + "-" + std::to_string(seed) + variant + ".bin";
   if (std::FILE* f = std::fopen(cache.c_str(), "rb")) {
     std::string bytes;
     char buf[65536];
@@ -366,6 +371,7 @@ TEST_CASE("probe: perturbations that grasp each target", "[.stage2-sweep]") {
   auto arm = std::make_shared<const body::ArmModel>(body::ArmModel::create(arm_spec));
   scene::TargetSpec spec;
   spec.cylinder.radius = env_or("PROBE_RADIUS", spec.cylinder.radius);
+  spec.cylinder.length = env_or("PROBE_LENGTH", spec.cylinder.length);
   TrialConfig tc;
   GraspTrialConfig gc;
   gc.presenter.max_force = env_or("PROBE_HOLD", 5.0);
@@ -379,6 +385,8 @@ TEST_CASE("probe: perturbations that grasp each target", "[.stage2-sweep]") {
   gc.removal_distance = env_or("PROBE_REMOVAL", gc.removal_distance);
   if (const char* a = std::getenv("PROBE_ARM"))
     gc.arm_at_reflex = std::string(a) == "stop" ? ArmAtReflex::stop : ArmAtReflex::reach_on;
+  // PROBE_ITER: the engine's solver iterations (Bullet's pad stiffness depends on them).
+  tc.world.solver_iterations = int(env_or("PROBE_ITER", tc.world.solver_iterations));
   for (auto* spring : {&tc.pads.anchor, &tc.pads.neighbour}) {
     spring->stiffness = Vec3::Constant(env_or("PROBE_K", spring->stiffness[0]));
     spring->damping = Vec3::Constant(env_or("PROBE_C", spring->damping[0]));

@@ -92,6 +92,7 @@ void apply_probe_env(Stage1Config& c) {
     c.noise_clock = std::string(n) == "touches" ? NoiseClock::touches : NoiseClock::trials;
   if (std::getenv("PROBE_NO_CURVE")) c.curve_interval = 0;
   num("PROBE_TARGET_RADIUS", c.target.cylinder.radius);
+  num("PROBE_TARGET_LENGTH", c.target.cylinder.length);
   if (const char* z = std::getenv("PROBE_TOUCH_Z"))  // m: the touch point under the palm
     c.sampler.touch_point.z() = c.trial.hand_point.z() = std::atof(z);
   for (auto& d : c.arm.digits)

@@ -242,10 +242,24 @@ def test_shipped_experiment_configs_load_and_change_what_they_name(path):
     assert json.loads(config.to_json()) != json.loads(g.ExperimentConfig().to_json())
 
 
-def test_thin_target_config_sets_the_target_touch_point_and_thumb():
+def test_wide_target_config_restores_the_earlier_target_touch_point_and_thumb():
+    # The defaults until the 4 cm x 20 cm target: a 6 cm x 12 cm cylinder, touched 4 cm
+    # under the palm, the thumb flexing as far as ArmSpec's.
+    path = Path(__file__).parents[2] / "config" / "experiment" / "wide-target.json"
+    s1 = json.loads(g.ExperimentConfig.load(path).to_json())["stage1"]
+    assert s1["target"]["radius"] == 0.03 and s1["target"]["length"] == 0.12
+    assert s1["sampler"]["touch_point"][2] == s1["trial"]["hand_point"][2] == -0.04
+    assert s1["arm"]["digits"]["thumb"]["max_flexion"] == 1.2
+    assert s1["arm"]["digits"]["index"]["max_flexion"] == 1.4  # the fingers keep theirs
+
+
+def test_default_target_is_thin_and_long_and_thin_target_config_only_shortens_it():
+    defaults = json.loads(g.ExperimentConfig().to_json())["stage1"]
+    assert defaults["target"]["radius"] == 0.02 and defaults["target"]["length"] == 0.2
+    assert defaults["sampler"]["touch_point"][2] == defaults["trial"]["hand_point"][2] == -0.03
+    assert defaults["arm"]["digits"]["thumb"]["max_flexion"] == 0.6
     path = Path(__file__).parents[2] / "config" / "experiment" / "thin-target.json"
     s1 = json.loads(g.ExperimentConfig.load(path).to_json())["stage1"]
-    assert s1["target"]["radius"] == 0.02
-    assert s1["sampler"]["touch_point"][2] == s1["trial"]["hand_point"][2] == -0.03
-    assert s1["arm"]["digits"]["thumb"]["max_flexion"] == 0.6
-    assert s1["arm"]["digits"]["index"]["max_flexion"] == 1.4  # the fingers keep theirs
+    assert s1["target"]["length"] == 0.12
+    s1["target"]["length"] = defaults["target"]["length"]
+    assert s1 == defaults

@@ -57,6 +57,36 @@ learn::AnnealingConfig Stage1Config::default_noise() {
   return a;
 }
 
+physics::Vec3 Stage1Config::default_touch_point() {
+  return {0.01, 0.0, -0.03};
+}
+
+TrialConfig Stage1Config::default_trial() {
+  TrialConfig t;
+  t.hand_point = default_touch_point();
+  return t;
+}
+
+body::ArmSpec Stage1Config::default_arm() {
+  body::ArmSpec a;
+  for (auto& d : a.digits)
+    if (d.is_thumb) d.max_flexion = 0.6;  // at 1.2 it curled round the 4 cm target and tore its pad
+  return a;
+}
+
+scene::TargetSamplerConfig Stage1Config::default_sampler() {
+  scene::TargetSamplerConfig s;
+  s.touch_point = default_touch_point();
+  return s;
+}
+
+scene::TargetSpec Stage1Config::default_target() {
+  scene::TargetSpec t;
+  t.cylinder.radius = 0.02;
+  t.cylinder.length = 0.2;
+  return t;
+}
+
 void validate(const Stage1Config& c) {
   require_count(c.trials, 0, "Stage1Config.trials");
   require_count(c.curve_interval, 0, "Stage1Config.curve_interval");

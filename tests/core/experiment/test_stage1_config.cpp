@@ -107,3 +107,34 @@ TEST_CASE("the held-out summary: success rate, RMSE and the misses' mean and SD 
   CHECK(all.miss_sd_cm == 0.0);
   CHECK(to_string(TrialEnd::failed) == std::string("failed"));
 }
+
+TEST_CASE("the experiment's target is the 4 cm x 20 cm cylinder the hand can wrap",
+          "[experiment]") {
+  // Stage1Config chooses the experiment's target, touch point and thumb; the components'
+  // own defaults (TargetSpec{}, TargetSamplerConfig{}, ArmSpec{}) stay as they are.
+  const Stage1Config c;
+  CHECK(c.target.cylinder.radius == 0.02);
+  CHECK(c.target.cylinder.length == 0.2);
+  CHECK(c.target.cylinder.mass == scene::TargetSpec{}.cylinder.mass);
+  CHECK(scene::TargetSpec{}.cylinder.radius == 0.03);
+  // The sampler places the target where the trial measures the hand point: the target's
+  // axis one radius plus 1 cm (the palm's half thickness) under the palm's centre line.
+  CHECK(c.sampler.touch_point == c.trial.hand_point);
+  CHECK(c.sampler.touch_point.z() == Approx(-(c.target.cylinder.radius + 0.01)));
+  CHECK(scene::TargetSamplerConfig{}.touch_point == TrialConfig{}.hand_point);
+  // Only the thumb's flexion changes: the fingers keep ArmSpec{}'s.
+  const body::ArmSpec plain;
+  REQUIRE(c.arm.digits.size() == plain.digits.size());
+  int thumbs = 0;
+  for (std::size_t i = 0; i < plain.digits.size(); ++i) {
+    if (plain.digits[i].is_thumb) {
+      ++thumbs;
+      CHECK(c.arm.digits[i].max_flexion == 0.6);
+      CHECK(plain.digits[i].max_flexion == 1.2);
+    } else {
+      CHECK(c.arm.digits[i].max_flexion == plain.digits[i].max_flexion);
+    }
+  }
+  CHECK(thumbs == 1);
+  CHECK_NOTHROW(validate(c));
+}

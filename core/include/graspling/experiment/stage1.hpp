@@ -33,11 +33,17 @@ const char* to_string(NoiseClock clock);
 struct Stage1Config {
   int trials = 300;        ///< training trials (paper §5: 300)
   std::uint64_t seed = 1;  ///< the run's seed: targets, initial weights, noise, training order
-  TrialConfig trial;       ///< how each trial runs
-  body::ArmSpec arm;       ///< the hand/arm
-  scene::TargetSamplerConfig sampler;  ///< where targets appear (mean 0.40 m from the hand)
-  scene::TargetSpec target;            ///< the paper's horizontal cylinder
-  vision::RetinaSpec retina;           ///< the camera
+  /// How each trial runs; its hand point is the sampler's touch point (default_trial()).
+  TrialConfig trial = default_trial();
+  /// The hand/arm: ArmSpec{} but the thumb flexes 0.6 rad per joint at full closure, not
+  /// 1.2, so it stops at the experiment's target instead of curling round it (default_arm()).
+  body::ArmSpec arm = default_arm();
+  /// Where targets appear (mean 0.40 m from the hand), touched 3 cm under the palm.
+  scene::TargetSamplerConfig sampler = default_sampler();
+  /// The paper's horizontal cylinder: 4 cm across (what the 6 cm fingers can wrap), 20 cm
+  /// long, 0.1 kg (default_target()).
+  scene::TargetSpec target = default_target();
+  vision::RetinaSpec retina;  ///< the camera
   /// The reach network; its input ranges cover what the default retina reports for sampled
   /// targets (x ±0.50, y -0.35..0.26, depth 0.45-1.31 m) with a margin; its output
   /// ranges are set at creation from goal_widening and goal_margin.
@@ -81,6 +87,13 @@ struct Stage1Config {
   static learn::ReachNetworkConfig default_network();
   static learn::TrainConfig default_train();
   static learn::AnnealingConfig default_noise();
+  static TrialConfig default_trial();
+  static body::ArmSpec default_arm();
+  static scene::TargetSamplerConfig default_sampler();
+  static scene::TargetSpec default_target();
+  /// m, palm frame: where the sampler places the target's axis and the trial's hand point
+  /// (the target's radius plus 1 cm under the palm's centre line).
+  static physics::Vec3 default_touch_point();
 };
 
 /// Checks every field; throws ConfigError naming it ("Stage1Config.trials", ...).
