@@ -58,7 +58,10 @@ learn::AnnealingConfig Stage1Config::default_noise() {
 }
 
 physics::Vec3 Stage1Config::default_touch_point() {
-  return {0.01, 0.0, -0.03};
+  // The target resting against the palm's underside: its radius plus the palm's half
+  // thickness below the palm's centre line (0.02 + 0.01 = 0.03 m), 1 cm towards the fingers.
+  const double below = default_target().cylinder.radius + body::ArmSpec{}.palm_half_extents.z();
+  return {0.01, 0.0, -below};
 }
 
 TrialConfig Stage1Config::default_trial() {

@@ -120,7 +120,8 @@ TEST_CASE("the experiment's target is the 4 cm x 20 cm cylinder the hand can wra
   // The sampler places the target where the trial measures the hand point: the target's
   // axis one radius plus 1 cm (the palm's half thickness) under the palm's centre line.
   CHECK(c.sampler.touch_point == c.trial.hand_point);
-  CHECK(c.sampler.touch_point.z() == Approx(-(c.target.cylinder.radius + 0.01)));
+  CHECK(c.sampler.touch_point.z() == -(c.target.cylinder.radius + c.arm.palm_half_extents.z()));
+  CHECK(c.sampler.touch_point == physics::Vec3(0.01, 0.0, -0.03));  // what was measured
   CHECK(scene::TargetSamplerConfig{}.touch_point == TrialConfig{}.hand_point);
   // Only the thumb's flexion changes: the fingers keep ArmSpec{}'s.
   const body::ArmSpec plain;

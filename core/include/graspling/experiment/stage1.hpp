@@ -91,8 +91,9 @@ struct Stage1Config {
   static body::ArmSpec default_arm();
   static scene::TargetSamplerConfig default_sampler();
   static scene::TargetSpec default_target();
-  /// m, palm frame: where the sampler places the target's axis and the trial's hand point
-  /// (the target's radius plus 1 cm under the palm's centre line).
+  /// m, palm frame: where the sampler places the target's axis and the trial's hand point:
+  /// default_target()'s radius plus the default palm's half thickness under the palm's
+  /// centre line, derived from them (a config that changes the target sets it too).
   static physics::Vec3 default_touch_point();
 };
 
