@@ -128,8 +128,8 @@ TEST_CASE(
   for (const auto& where : targets) {
     const Eigen::Vector3d own = where.motor_state.head<3>();
     auto goal = [&](const Eigen::Vector3d&) { return own; };
-    for (const Eigen::Vector3d p : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, -0.8, -0.3),
-                                    Eigen::Vector3d(0, -0.8, 0.3)}) {
+    for (const Eigen::Vector3d& p : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, -0.8, -0.3),
+                                     Eigen::Vector3d(0, -0.8, 0.3)}) {
       auto perturb = [&](const Eigen::Vector3d&) { return p; };
       const auto a = run_grasp_trial(setup, paper, where, goal, perturb);
       const auto b = run_grasp_trial(setup, palm, where, goal, perturb);

@@ -82,6 +82,9 @@ void apply_probe_env(Stage1Config& c) {
   num("PROBE_RADIUS", c.noise_competence_radius);
   num("PROBE_HOLD", c.trial.presenter.max_force);
   num("PROBE_NEAR", c.noise_near);
+  num("PROBE_NOVELTY", c.novelty_noise);
+  num("PROBE_NOVELTY_FROM", c.novelty_from);
+  num("PROBE_NOVELTY_TO", c.novelty_to);
   if (const char* n = std::getenv("PROBE_LINEAR_FINAL")) {
     c.noise.shape = learn::AnnealingShape::Linear;
     c.noise.final_value = std::atof(n);
@@ -267,6 +270,20 @@ TEST_CASE("a short Stage 1 learns from touches and is bit-for-bit reproducible",
     CHECK(ea.results[i].closest_distance == eb.results[i].closest_distance);
     CHECK(ea.results[i].goal == eb.results[i].goal);
   }
+  // Novelty noise: the same learning state under a config with novelty on explores at the
+  // novelty noise far from every logged touch and at the schedule's noise on one.
+  Stage1Config cn = c;
+  cn.novelty_noise = 2.0;
+  Stage1 n = Stage1::create(cn, default_registry(), backend);
+  CHECK(n.noise_for(Eigen::Vector3d(0, 0, 1)) == 2.0);  // nothing logged yet: all is novel
+  n.restore(a.state_bytes(), "test");
+  CHECK(n.next_noise() == a.next_noise());
+  const Eigen::Vector3d seen = a.buffer()[0].input.head<3>();
+  CHECK(n.noise_for(seen) == a.next_noise());
+  CHECK(a.noise_for(seen) == a.next_noise());                      // off: the schedule everywhere
+  const Eigen::Vector3d far = seen + Eigen::Vector3d(10, 10, 10);  // retina units
+  CHECK(n.noise_for(far) == 2.0);
+  CHECK(a.noise_for(far) == a.next_noise());
   // Evaluation on one thread gives what two threads gave.
   const Evaluation one = a.evaluate(a.held_out_targets(4), 1);
   for (std::size_t i = 0; i < ea.results.size(); ++i)
@@ -285,21 +302,26 @@ TEST_CASE("full Stage 1 with the defaults", "[.][stage1-full]") {
     Stage1 s = Stage1::create(c, default_registry(), backend);
     std::vector<int> touches_by;  // touches so far, every 25 trials
     double item_sq = 0;           // logged joints against the training target's own motor state
+    double shift = 0, lag = 0;    // touched trials: the target's largest shift, best - first touch
     int items = 0;
     const Stage1Report r = s.run([&](int i, const TrialResult& t) {
       if ((i + 1) % 25 == 0) touches_by.push_back(s.rewarded_trials());
       if (t.touched) {
         item_sq += (t.best_joints - s.training_target(i).motor_state.head<3>()).squaredNorm() / 3;
+        shift += t.target_max_shift;
+        lag += t.best_time - t.first_touch_time;
         ++items;
       }
     });
     std::cout << backend << " diag: logged joints vs own motor state rms "
-              << std::sqrt(item_sq / std::max(1, items)) << " rad over " << items << " items\n";
+              << std::sqrt(item_sq / std::max(1, items)) << " rad over " << items
+              << " items; target shift " << shift / std::max(1, items) * 100 << " cm, best frame "
+              << lag / std::max(1, items) * 1000 << " ms after the first touch (means)\n";
     {  // Diagnostics: the network's goal error against each held-out target's own motor
        // state, and its distance to the nearest logged touch (normalised input units).
       const auto targets = s.held_out_targets(c.eval_targets);
-      double err_hit = 0, err_miss = 0, d_hit = 0, d_miss = 0;
-      int hit = 0, miss = 0;
+      double err_hit = 0, err_miss = 0, d_hit = 0, d_miss = 0, d_region = 0;
+      int hit = 0, miss = 0, region = 0, region_hit = 0;
       for (std::size_t i = 0; i < targets.size(); ++i) {
         const TrialResult& t = r.final_evaluation.results[i];
         const double e = std::sqrt((t.goal - targets[i].motor_state.head<3>()).squaredNorm() / 3);
@@ -307,6 +329,12 @@ TEST_CASE("full Stage 1 with the defaults", "[.][stage1-full]") {
         const auto x = s.network().normalise_input(t.retina_location);
         for (std::size_t k = 0; k < s.buffer().size(); ++k)
           d = std::min(d, (s.network().normalise_input(s.buffer()[k].input.head<3>()) - x).norm());
+        // The region the babbling misses most (arm raised and extended: the far, high targets).
+        if (targets[i].motor_state(1) < 0.35 && targets[i].motor_state(2) < 1.4) {
+          ++region;
+          region_hit += t.touched;
+          d_region += d;
+        }
         (t.touched ? err_hit : err_miss) += e * e;
         (t.touched ? d_hit : d_miss) += d;
         ++(t.touched ? hit : miss);
@@ -314,7 +342,9 @@ TEST_CASE("full Stage 1 with the defaults", "[.][stage1-full]") {
       std::cout << backend << " diag: goal error rms " << std::sqrt(err_hit / std::max(1, hit))
                 << " rad (touched), " << std::sqrt(err_miss / std::max(1, miss))
                 << " rad (missed); nearest item " << d_hit / std::max(1, hit) << " / "
-                << d_miss / std::max(1, miss) << "\n";
+                << d_miss / std::max(1, miss) << "; raised-arm region (pitch < 0.35, elbow < 1.4) "
+                << region_hit << " of " << region << " touched, nearest item "
+                << d_region / std::max(1, region) << "\n";
     }
     std::cout << backend << " seed " << c.seed << " touches every 25 trials:";
     for (int t : touches_by) std::cout << " " << t;

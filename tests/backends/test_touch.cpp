@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "graspling/body/finger_pads.hpp"
+#include "graspling/body/hand_arm.hpp"
 #include "graspling/body/pad_spec.hpp"
 #include "graspling/touch/grasp_reflex.hpp"
 #include "graspling/touch/grasp_scenario.hpp"
@@ -213,6 +215,42 @@ TEST_CASE("sleeping pads report what always-live pads report", "[backend][touch]
   CHECK(live.test.stable == opt.test.stable);
   CHECK(live.test.contact_kept == opt.test.contact_kept);
   CHECK(std::abs(live.test.target_rise - opt.test.target_rise) < 0.002);
+}
+
+TEST_CASE("a long body wakes the pads by its bounding capsule, not its bounding sphere",
+          "[backend][touch]") {
+  const std::string backend = GENERATE(from_range(test::backends_under_test()));
+  INFO("backend " << backend);
+  auto world = test::world_on(backend);
+  REQUIRE(world);
+  const body::HandArm arm = body::HandArm::build(*world);
+  body::FingerPads pads = body::FingerPads::build(*world, arm);
+  const auto pad_centre = [&](std::size_t p) {
+    const auto& pad = pads.pads()[p];
+    return test::states(*world).pose_of(pad.mount.phalanx.index).transform_point(pad.centre);
+  };
+  physics::Vec3 mean = physics::Vec3::Zero();
+  for (std::size_t p = 0; p < pads.size(); ++p) mean += pad_centre(p) / double(pads.size());
+  // A 60 cm rod (radius 2 cm) along x, 20 cm above the pads: inside its bounding sphere
+  // (30 cm), 15 cm or more from its surface.
+  const double r = 0.02, half = 0.3;
+  physics::BodyDesc d;
+  d.name = "rod";
+  d.shape = physics::Cylinder{r, 2 * half};
+  d.mass = 0.1;  // dynamic, but the world is never stepped here
+  d.pose.position = mean + physics::Vec3(0, 0, 0.2);
+  const physics::BodyId rod = world->add_body(d);
+  const auto update = [&] { pads.update(*world, test::states(*world), {}); };
+  pads.watch(rod, std::hypot(r, half));  // the sphere alone: every pad within its reach
+  update();
+  CHECK(pads.awake_count() == int(pads.size()));
+  pads.watch(rod, body::WatchBounds{std::hypot(r, half), half, r});
+  update();
+  CHECK(pads.awake_count() == 0);
+  // Its axis through the first pad: that pad wakes by the capsule too.
+  world->set_body_pose(rod, physics::Pose{pad_centre(0), physics::Quat::Identity()});
+  update();
+  CHECK(pads.awake_count() >= 1);
 }
 
 TEST_CASE("the pads are stable at the default step; above the explicit bound Bullet warns",

@@ -79,6 +79,8 @@ void expose_scene(py::module_& m) {
       .def_property_readonly("volume", &Target::volume)
       .def_property_readonly("inertia", &Target::inertia)
       .def_property_readonly("bounding_radius", &Target::bounding_radius)
+      .def_property_readonly("capsule_half_length", &Target::capsule_half_length)
+      .def_property_readonly("capsule_radius", &Target::capsule_radius)
       .def_property_readonly("file_origin", &Target::file_origin)
       .def_property_readonly(
           "surface", [](const Target& t) { return mesh_arrays(t.surface()); },

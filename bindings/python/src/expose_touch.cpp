@@ -106,8 +106,16 @@ void expose_touch(py::module_& m) {
       .def(
           "cube_bodies", [](const FingerPads& p, int i) { return p.pads().at(i).cubes; },
           py::arg("pad"))
-      .def("watch", &FingerPads::watch, py::arg("body"), py::arg("radius"),
-           "Declares a body the hand may touch, with its bounding radius (m).")
+      .def(
+          "watch",
+          [](FingerPads& p, physics::BodyId body, double radius, double capsule_half_length,
+             double capsule_radius) {
+            p.watch(body, body::WatchBounds{radius, capsule_half_length, capsule_radius});
+          },
+          py::arg("body"), py::arg("radius"), py::arg("capsule_half_length") = 0.0,
+          py::arg("capsule_radius") = -1.0,
+          "Declares a body the hand may touch, with its bounding radius (m) and optionally a "
+          "bounding capsule along its local x (half length, radius, m; radius < 0: none).")
       .def("unwatch", &FingerPads::unwatch, py::arg("body"))
       .def("set_sleep_enabled", &FingerPads::set_sleep_enabled, py::arg("world"),
            py::arg("enabled"))

@@ -169,15 +169,32 @@ FingerPads FingerPads::build(World& world, const std::vector<PadMount>& mounts, 
   return fp;
 }
 
+void validate(const WatchBounds& b) {
+  if (!(b.radius >= 0 && std::isfinite(b.radius)))
+    throw ConfigError("WatchBounds.radius", "must be >= 0 m, got " + num(b.radius));
+  if (!std::isfinite(b.capsule_radius))
+    throw ConfigError("WatchBounds.capsule_radius",
+                      "must be finite (< 0: no capsule), got " + num(b.capsule_radius));
+  if (b.capsule_radius >= 0 &&
+      !(b.capsule_half_length >= 0 && std::isfinite(b.capsule_half_length)))
+    throw ConfigError("WatchBounds.capsule_half_length",
+                      "must be >= 0 m, got " + num(b.capsule_half_length));
+}
+
 void FingerPads::watch(BodyId body, double radius) {
   if (!(radius >= 0 && std::isfinite(radius)))
     throw ConfigError("FingerPads::watch.radius", "must be >= 0 m, got " + num(radius));
+  watch(body, WatchBounds{radius});
+}
+
+void FingerPads::watch(BodyId body, const WatchBounds& bounds) {
+  validate(bounds);
   for (auto& w : watched_)
     if (w.body == body) {
-      w.radius = radius;
+      w.bounds = bounds;
       return;
     }
-  watched_.push_back({body, radius});
+  watched_.push_back({body, bounds});
 }
 
 void FingerPads::unwatch(BodyId body) {
@@ -259,8 +276,17 @@ void FingerPads::update(World& world, const BodyStates& states, std::span<const 
     double gap = 1e300;
     for (const Watched& w : watched_) {
       if (w.body.index >= states.size() || !world.is_valid(w.body)) continue;  // removed
-      const double d = (states.position_of(w.body.index) - centre).norm() - w.radius - pad.radius;
-      gap = std::min(gap, d);
+      const Pose body = states.pose_of(w.body.index);
+      const Vec3 rel = centre - body.position;
+      double d = rel.norm() - w.bounds.radius;
+      if (w.bounds.capsule_radius >= 0) {
+        // Distance from the pad centre to the body's x segment, in the body frame.
+        Vec3 local = body.orientation.conjugate() * rel;
+        local.x() -=
+            std::clamp(local.x(), -w.bounds.capsule_half_length, w.bounds.capsule_half_length);
+        d = std::max(d, local.norm() - w.bounds.capsule_radius);
+      }
+      gap = std::min(gap, d - pad.radius);
     }
     if (!pad.awake) {
       if (touched_[p] || gap < sleep_.wake_distance)

@@ -383,6 +383,9 @@ void bind(Binder& b, Stage1Config& s) {
       {{"clamp", learn::NoiseBound::clamp}, {"reflect", learn::NoiseBound::reflect}});
   b.number("noise_competence_radius", s.noise_competence_radius, at_least(0));
   b.number("noise_near", s.noise_near, at_least(0, "rad"));
+  b.number("novelty_noise", s.novelty_noise, at_least(0, "rad"));
+  b.number("novelty_from", s.novelty_from, at_least(0));
+  b.number("novelty_to", s.novelty_to, above(0));
   b.section("train", [&] { bind(b, s.train); });
   b.section("buffer", [&] { bind(b, s.buffer); });
   b.section("network", [&] {

@@ -116,6 +116,16 @@ void validate(const Stage1Config& c) {
   if (!(c.noise_near >= 0) || !std::isfinite(c.noise_near))
     throw ConfigError("Stage1Config.noise_near",
                       "must be >= 0 rad, got " + std::to_string(c.noise_near));
+  if (!(c.novelty_noise >= 0) || !std::isfinite(c.novelty_noise))
+    throw ConfigError("Stage1Config.novelty_noise",
+                      "must be >= 0 rad (0: off), got " + std::to_string(c.novelty_noise));
+  if (!(c.novelty_from >= 0) || !std::isfinite(c.novelty_from))
+    throw ConfigError("Stage1Config.novelty_from", "must be >= 0 (normalised input units), got " +
+                                                       std::to_string(c.novelty_from));
+  if (!(c.novelty_to > c.novelty_from) || !std::isfinite(c.novelty_to))
+    throw ConfigError("Stage1Config.novelty_to",
+                      "must be finite and > novelty_from (normalised input units), got " +
+                          std::to_string(c.novelty_to));
   if (c.threads > 64)
     throw ConfigError("Stage1Config.threads", "must be <= 64, got " + std::to_string(c.threads));
   if (c.buffer.input_size != 3 || c.buffer.target_size != 3)
@@ -198,15 +208,29 @@ TrialResult Stage1::run_trial() {
 }
 
 double Stage1::noise_for(const Eigen::Vector3d& loc) const {
-  const double far = next_noise();
+  const double schedule = next_noise();
   const double radius = config_.noise_competence_radius;
-  if (!(radius > 0) || buffer_.empty()) return far;
-  const Eigen::VectorXd x = network_.normalise_input(loc);
-  double d2 = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < buffer_.size(); ++i)
-    d2 = std::min(d2, (network_.normalise_input(buffer_[i].input.head<3>()) - x).squaredNorm());
-  const double near = std::min(config_.noise_near, far);
-  return near + (far - near) * (1 - std::exp(-d2 / (2 * radius * radius)));
+  const bool novelty = config_.novelty_noise > 0;
+  if (!(radius > 0) && !novelty) return schedule;
+  double d = std::numeric_limits<double>::infinity();  // to the nearest logged touch
+  if (!buffer_.empty()) {
+    const Eigen::VectorXd x = network_.normalise_input(loc);
+    double d2 = d;
+    for (std::size_t i = 0; i < buffer_.size(); ++i)
+      d2 = std::min(d2, (network_.normalise_input(buffer_[i].input.head<3>()) - x).squaredNorm());
+    d = std::sqrt(d2);
+  }
+  double sd = schedule;
+  if (radius > 0 && !buffer_.empty()) {
+    const double near = std::min(config_.noise_near, schedule);
+    sd = near + (schedule - near) * (1 - std::exp(-d * d / (2 * radius * radius)));
+  }
+  if (novelty && config_.novelty_noise > sd) {
+    const double ramp = std::clamp(
+        (d - config_.novelty_from) / (config_.novelty_to - config_.novelty_from), 0.0, 1.0);
+    sd += (config_.novelty_noise - sd) * ramp;
+  }
+  return sd;
 }
 
 Evaluation summarise(std::vector<TrialResult> results) {

@@ -55,7 +55,8 @@ class TrialRig {
         controller_(arm_, setup.pid),
         gap_(HandGap::create(arm_, pads_, setup.target.shape())),
         presented_{where.position, where.orientation} {
-    pads_.watch(target_, setup.target.bounding_radius());
+    pads_.watch(target_, {setup.target.bounding_radius(), setup.target.capsule_half_length(),
+                          setup.target.capsule_radius()});
     controller_.set_goal(rest_);
     torques_.assign(world_->joint_slot_count(), 0.0);
     world_->read_joint_states(js_);

@@ -84,8 +84,11 @@ Target Target::create(const TargetSpec& spec) {
     if (!(t.mass_ > 0)) throw MeshError(spec.mesh.path, "gives no mass");
   }
   t.inertia_ = physics::mass_properties(t.shape_).inertia_per_mass * t.mass_;
-  for (const auto& v : t.surface_.vertices)
+  for (const auto& v : t.surface_.vertices) {
     t.bounding_radius_ = std::max(t.bounding_radius_, v.norm());
+    t.capsule_half_length_ = std::max(t.capsule_half_length_, std::abs(v.x()));
+    t.capsule_radius_ = std::max(t.capsule_radius_, std::hypot(v.y(), v.z()));
+  }
   return t;
 }
 

@@ -35,7 +35,8 @@ GraspScenario GraspScenario::create(std::unique_ptr<World> world, const GraspSce
   s.target = s.world->add_body(d);
   // Held in place (kinematic) until the test lets it go; created dynamic so it has its mass.
   s.world->set_body_motion(s.target, MotionType::kinematic);
-  if (cfg.watch_target) s.pads->watch(s.target, std::hypot(cfg.radius, cfg.length / 2));
+  if (cfg.watch_target)
+    s.pads->watch(s.target, {std::hypot(cfg.radius, cfg.length / 2), cfg.length / 2, cfg.radius});
   s.touch = std::make_unique<TouchSystem>(s.arm.get(), *s.pads, cfg.touch);
   s.torques.assign(s.world->joint_slot_count(), 0.0);
   s.world->read_joint_states(s.js);

@@ -80,6 +80,15 @@ TEST_CASE("Stage 1 config errors name the field", "[experiment]") {
   c = {};
   c.trial.timeout = -2;
   CHECK(field_of([&] { validate(c); }) == "TrialConfig.timeout");
+  c = {};
+  c.novelty_noise = -0.5;
+  CHECK(field_of([&] { validate(c); }) == "Stage1Config.novelty_noise");
+  c = {};
+  c.novelty_to = c.novelty_from;  // an empty ramp
+  CHECK(field_of([&] { validate(c); }) == "Stage1Config.novelty_to");
+  c = {};
+  c.novelty_from = -0.1;
+  CHECK(field_of([&] { validate(c); }) == "Stage1Config.novelty_from");
 }
 
 TEST_CASE("the held-out summary: success rate, RMSE and the misses' mean and SD in cm",

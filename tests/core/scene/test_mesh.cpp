@@ -73,6 +73,9 @@ TEST_CASE("a mesh target: hull shape centred, mass from density x volume", "[sce
   for (const auto& p : hull.points) mean += p;
   CHECK((mean / double(hull.points.size())).norm() < 1e-12);
   CHECK(t.bounding_radius() == Approx(std::sqrt(0.03 * 0.03 + 0.02 * 0.02 + 0.015 * 0.015)));
+  // Its bounding capsule along x: the box's half length in x and its corners' distance from x.
+  CHECK(t.capsule_half_length() == Approx(0.03));
+  CHECK(t.capsule_radius() == Approx(std::hypot(0.02, 0.015)));
   // The wedge's centroid is not its file origin: its triangle's centroid is at y = -0.02/3,
   // so the file origin sits at +0.02/3 in the body frame (glTF stores floats).
   const Target w = Target::from_mesh(meshes() / "wedge.gltf");

@@ -23,6 +23,10 @@ TEST_CASE("the default target is the paper's horizontal cylinder", "[scene][targ
   double max_x = 0;
   for (const auto& v : t.surface().vertices) max_x = std::max(max_x, std::abs(v.x()));
   CHECK(max_x == Approx(0.06));
+  // Bounds for the pads' wake test: the sphere through its rims, the capsule along its axis.
+  CHECK(t.bounding_radius() == Approx(std::hypot(0.03, 0.06)));
+  CHECK(t.capsule_half_length() == Approx(0.06));
+  CHECK(t.capsule_radius() == Approx(0.03));
   const physics::BodyDesc d = t.body_desc({});
   CHECK(d.mass == 0.1);
   CHECK(d.friction == 1.0);

@@ -100,5 +100,14 @@ TEST_CASE("the touch configs are validated, naming the field", "[touch][config]"
   p.sleep_distance = 0.01;  // below wake_distance
   CHECK_THROWS_WITH(validate(p), Catch::StartsWith("PadSleepConfig.sleep_distance"));
   CHECK_NOTHROW(validate(PadSleepConfig{}));
+  WatchBounds w{0.1, 0.1, 0.02};
+  CHECK_NOTHROW(validate(w));
+  CHECK_NOTHROW(validate(WatchBounds{0.1}));  // a sphere alone (no capsule)
+  w.capsule_half_length = -0.01;
+  CHECK_THROWS_WITH(validate(w), Catch::StartsWith("WatchBounds.capsule_half_length"));
+  w = {-0.1};
+  CHECK_THROWS_WITH(validate(w), Catch::StartsWith("WatchBounds.radius"));
+  w = {0.1, 0.1, std::nan("")};
+  CHECK_THROWS_WITH(validate(w), Catch::StartsWith("WatchBounds.capsule_radius"));
   CHECK_NOTHROW(touch::validate(touch::TouchConfig{}));
 }

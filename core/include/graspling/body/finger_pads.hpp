@@ -36,6 +36,21 @@ struct PadSleepConfig {
 /// Checks the fields; ConfigError naming e.g. "PadSleepConfig.wake_distance".
 void validate(const PadSleepConfig& config);
 
+/// Where a watched body can be, for the wake test: every point of it lies within `radius`
+/// of its origin and, when `capsule_radius` >= 0, within `capsule_radius` of the segment from
+/// -capsule_half_length to +capsule_half_length along its local x axis. The pads take the
+/// larger of the two gaps (both are lower bounds on the true one), so a long thin body (a
+/// cylinder along x: half its length, its radius) wakes them only when they come near its
+/// surface, not its bounding sphere.
+struct WatchBounds {
+  double radius = 0;               ///< m, bounding sphere about the body origin
+  double capsule_half_length = 0;  ///< m, along the body's local x
+  double capsule_radius = -1;      ///< m; < 0: no capsule, the sphere alone
+};
+
+/// Checks the fields; ConfigError naming e.g. "WatchBounds.capsule_radius".
+void validate(const WatchBounds& bounds);
+
 /// Where one pad sits: the phalanx body it rides on and that phalanx's box geometry.
 struct PadMount {
   physics::BodyId phalanx;
@@ -80,8 +95,10 @@ class FingerPads {
   const std::vector<std::string>& warnings() const { return warnings_; }
 
   /// Declares a body the hand may touch, with a bounding-sphere radius (m) about its origin;
-  /// pads sleep only while every watched body is far. Watching again updates the radius.
+  /// pads sleep only while every watched body is far. Watching again updates the bounds.
   void watch(physics::BodyId body, double radius);
+  /// The same with a bounding capsule as well (WatchBounds).
+  void watch(physics::BodyId body, const WatchBounds& bounds);
   void unwatch(physics::BodyId body);
   /// Turns sleeping on or off; off wakes every pad now.
   void set_sleep_enabled(physics::World& world, bool enabled);
@@ -114,7 +131,7 @@ class FingerPads {
   std::vector<std::string> warnings_;
   struct Watched {
     physics::BodyId body;
-    double radius;
+    WatchBounds bounds;
   };
   std::vector<Watched> watched_;
   std::vector<int> slot_pad_, slot_cube_;

@@ -75,7 +75,16 @@ struct Stage1Config {
   /// network is trusted where it has touched, and explores where it has not.
   double noise_competence_radius = 0.0;
   double noise_near = 0.1;  ///< rad sd next to a logged touch (with noise_competence_radius)
-  learn::TrainingBufferConfig buffer;          ///< 175 items of 3 -> 3 (paper §5)
+  /// Novelty (0 turns it off): a trial whose seen location lies far from every logged touch
+  /// explores as widely as `novelty_noise` (rad sd), however many touches were logged
+  /// elsewhere: sd = base + (novelty_noise - base) clamp((d - novelty_from) / (novelty_to -
+  /// novelty_from), 0, 1), never below base (the schedule with the competence term), d as
+  /// above. A region the early, wide babbling missed stays unexplored once the schedule has
+  /// narrowed, since the network's extrapolated goals there are far off.
+  double novelty_noise = 0.0;
+  double novelty_from = 0.2;           ///< normalised input units: novelty starts beyond this
+  double novelty_to = 0.4;             ///< normalised input units: full novelty noise beyond this
+  learn::TrainingBufferConfig buffer;  ///< 175 items of 3 -> 3 (paper §5)
   learn::TrainConfig train = default_train();  ///< after every rewarded trial
   /// Trials between learning-curve points (a point before the first trial and after the
   /// last too); 0 turns the curve off.
@@ -159,7 +168,8 @@ class Stage1 {
     return noise_.value(config_.noise_clock == NoiseClock::touches ? rewarded_ : trials_done_);
   }
   /// The exploration noise (rad sd) of the next training trial for a seen location (retina
-  /// units): next_noise() lowered near logged touches (noise_competence_radius).
+  /// units): next_noise() lowered near logged touches (noise_competence_radius) and widened
+  /// far from every one (novelty_noise).
   double noise_for(const Eigen::Vector3d& retina_location) const;
 
   /// The target of training trial `i` (the i-th draw of the sampler's training stream).

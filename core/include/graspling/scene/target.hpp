@@ -65,6 +65,12 @@ class Target {
   const physics::Vec3& file_origin() const { return file_origin_; }
   /// Largest distance (m) of a surface point from the body origin.
   double bounding_radius() const { return bounding_radius_; }
+  /// A capsule holding every surface point: the segment from -half length to +half length
+  /// along the body's x axis (the largest |x| of a surface point, m) and its radius (the
+  /// largest distance of a surface point from that axis, m). For the cylinder: half its
+  /// length and its radius, much tighter than the bounding sphere for a long one.
+  double capsule_half_length() const { return capsule_half_length_; }
+  double capsule_radius() const { return capsule_radius_; }
   /// A dynamic body of this target at `pose` (the body origin at the centre of mass).
   physics::BodyDesc body_desc(const physics::Pose& pose) const;
 
@@ -77,6 +83,8 @@ class Target {
   physics::TriangleMesh surface_;
   physics::Vec3 file_origin_ = physics::Vec3::Zero();
   double bounding_radius_ = 0;
+  double capsule_half_length_ = 0;
+  double capsule_radius_ = 0;
 };
 
 /// A closed triangulated cylinder along x (m), `segments` facets around, outward wound.
