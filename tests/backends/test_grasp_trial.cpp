@@ -273,8 +273,9 @@ Stage1 cached_stage1(const std::string& backend, std::uint64_t seed, double reac
     variant += std::string("-t") + v;
   }
   Stage1 s1 = Stage1::create(c1, default_registry(), backend);
-  // The cache is named after the defaults it was trained with (v2: the 4 cm x 20 cm target).
-  const std::string cache = "/tmp/s1-v2-" + backend + "-" + std::to_string(seed) + variant + ".bin";
+  // The cache is named after the defaults it was trained with (v2: the 4 cm x 20 cm target;
+  // v3: the pads woken by the target's bounding capsule).
+  const std::string cache = "/tmp/s1-v3-" + backend + "-" + std::to_string(seed) + variant + ".bin";
   if (std::FILE* f = std::fopen(cache.c_str(), "rb")) {
     std::string bytes;
     char buf[65536];

@@ -91,6 +91,10 @@ void apply_probe_env(Stage1Config& c) {
     c.noise.end_trial = c.trials;
   }
   if (const char* n = std::getenv("PROBE_HIDDEN")) c.network.hidden_layers = {std::atoi(n)};
+  if (const char* a = std::getenv("PROBE_ACT"))  // hidden units: relu or sigmoid (default tanh)
+    c.network.hidden_activation = std::string(a) == "relu"      ? learn::Activation::Relu
+                                  : std::string(a) == "sigmoid" ? learn::Activation::Sigmoid
+                                                                : learn::Activation::Tanh;
   if (const char* n = std::getenv("PROBE_CLOCK"))
     c.noise_clock = std::string(n) == "touches" ? NoiseClock::touches : NoiseClock::trials;
   if (std::getenv("PROBE_NO_CURVE")) c.curve_interval = 0;

@@ -22,6 +22,9 @@ def test_default_target_is_the_cylinder():
     v, tri = t.surface
     assert v.shape[1] == 3 and tri.shape[1] == 3
     assert np.abs(v[:, 0]).max() == pytest.approx(0.06)
+    # Bounds for the pads' wake test: a sphere through the rims, a capsule along the axis.
+    assert t.bounding_radius == pytest.approx(math.hypot(0.03, 0.06))
+    assert (t.capsule_half_length, t.capsule_radius) == pytest.approx((0.06, 0.03))
 
 
 @pytest.mark.parametrize("name,scale", [("box.obj", 1.0), ("hex_prism.stl", 0.001),

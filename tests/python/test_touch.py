@@ -40,6 +40,19 @@ def test_pads_on_the_hand_and_touch_arrays_are_views(backend):
     assert touch.intact
 
 
+def test_watch_bounds_are_checked():
+    world = g.create_world(g.default_backend())
+    arm = g.HandArm.build(world)
+    pads = g.FingerPads.build(world, arm)
+    body = g.BodyId()
+    pads.watch(body, 0.1, 0.1, 0.02)  # sphere and capsule
+    pads.watch(body, 0.1)  # the sphere alone
+    with pytest.raises(g.ConfigError, match="WatchBounds.capsule_half_length"):
+        pads.watch(body, 0.1, -0.1, 0.02)
+    with pytest.raises(g.ConfigError, match="FingerPads::watch.radius|WatchBounds.radius"):
+        pads.watch(body, -0.1)
+
+
 def test_press_light_then_firm(backend):
     s = g.PressScenario(backend)
     light = s.press(0.0003)
