@@ -49,7 +49,7 @@ def test_watch_bounds_are_checked():
     pads.watch(body, 0.1)  # the sphere alone
     with pytest.raises(g.ConfigError, match="WatchBounds.capsule_half_length"):
         pads.watch(body, 0.1, -0.1, 0.02)
-    with pytest.raises(g.ConfigError, match="FingerPads::watch.radius|WatchBounds.radius"):
+    with pytest.raises(g.ConfigError, match="WatchBounds.radius"):
         pads.watch(body, -0.1)
 
 

@@ -182,8 +182,6 @@ void validate(const WatchBounds& b) {
 }
 
 void FingerPads::watch(BodyId body, double radius) {
-  if (!(radius >= 0 && std::isfinite(radius)))
-    throw ConfigError("FingerPads::watch.radius", "must be >= 0 m, got " + num(radius));
   watch(body, WatchBounds{radius});
 }
 
