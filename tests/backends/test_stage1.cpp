@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -98,6 +99,8 @@ void apply_probe_env(Stage1Config& c) {
   if (const char* n = std::getenv("PROBE_CLOCK"))
     c.noise_clock = std::string(n) == "touches" ? NoiseClock::touches : NoiseClock::trials;
   if (std::getenv("PROBE_NO_CURVE")) c.curve_interval = 0;
+  num("PROBE_REWARD_TAU", c.trial.reward_time_constant);
+  if (std::getenv("PROBE_ITEM_AT_BEST")) c.item_location = ItemLocation::best_frame;
   num("PROBE_TARGET_RADIUS", c.target.cylinder.radius);
   num("PROBE_TARGET_LENGTH", c.target.cylinder.length);
   if (const char* z = std::getenv("PROBE_TOUCH_Z"))  // m: the touch point under the palm
@@ -166,6 +169,25 @@ TEST_CASE("the hand-target gap on a built hand matches the engine-free geometry"
   CHECK(exercised >= 4);
 }
 
+TEST_CASE("a trial's world gets the backend's solver iterations unless the config sets them",
+          "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  auto arm = default_arm();
+  CHECK(TrialConfig{}.world.solver_iterations == 0);  // left to the backend
+  const auto setup = TrialSetup::create(default_registry(), backend, arm);
+  CHECK(setup.config.world.solver_iterations == default_solver_iterations(backend));
+  CHECK(default_solver_iterations(backend) == (backend == "bullet" ? 30 : 20));
+  TrialConfig tc;
+  tc.world.solver_iterations = 7;
+  const auto seven =
+      TrialSetup::create(default_registry(), backend, arm, scene::TargetSpec{}, {}, tc);
+  CHECK(seven.config.world.solver_iterations == 7);
+  tc.world.solver_iterations = -1;
+  CHECK_THROWS_WITH(
+      TrialSetup::create(default_registry(), backend, arm, scene::TargetSpec{}, {}, tc),
+      Catch::Contains("TrialConfig.world.solver_iterations"));
+}
+
 TEST_CASE("a trial reaching to the target's own motor state touches it", "[backend][experiment]") {
   const std::string backend = GENERATE(from_range(backends_under_test()));
   auto arm = default_arm();
@@ -192,6 +214,12 @@ TEST_CASE("a trial reaching to the target's own motor state touches it", "[backe
   CHECK((hand - where.position).norm() < setup.target.bounding_radius() + 0.1);
   CHECK(r.best_time > 0);
   CHECK(r.best_time <= r.duration);
+  // The target where that frame found it: pushed no further than the trial's largest shove.
+  CHECK(r.best_target_position != physics::Vec3::Zero());
+  CHECK((r.best_target_position - where.position).norm() <= r.target_max_shift + 1e-12);
+  // And where the retina would see it there: the same as presented for an unmoved target.
+  CHECK(r.best_retina_location != Eigen::Vector3d::Zero());
+  CHECK((r.best_retina_location - r.retina_location).norm() < 0.2);
   CHECK(r.closest_distance == 0);  // the hand-target gap: touching
   CHECK(r.closest_point_distance > 0);
   CHECK(r.closest_point_distance < 0.15);
@@ -308,7 +336,9 @@ TEST_CASE("full Stage 1 with the defaults", "[.][stage1-full]") {
     double item_sq = 0;           // logged joints against the training target's own motor state
     double shift = 0, lag = 0;    // touched trials: the target's largest shift, best - first touch
     int items = 0;
+    std::vector<TrialResult> train_log;
     const Stage1Report r = s.run([&](int i, const TrialResult& t) {
+      train_log.push_back(t);
       if ((i + 1) % 25 == 0) touches_by.push_back(s.rewarded_trials());
       if (t.touched) {
         item_sq += (t.best_joints - s.training_target(i).motor_state.head<3>()).squaredNorm() / 3;
@@ -349,6 +379,33 @@ TEST_CASE("full Stage 1 with the defaults", "[.][stage1-full]") {
                 << d_miss / std::max(1, miss) << "; raised-arm region (pitch < 0.35, elbow < 1.4) "
                 << region_hit << " of " << region << " touched, nearest item "
                 << d_region / std::max(1, region) << "\n";
+    }
+    // PROBE_DUMP=prefix: the touched training trials and the held-out trials as CSV
+    // (prefix-backend-seed.csv), for offline refits of the logged items.
+    if (const char* dump = std::getenv("PROBE_DUMP")) {
+      std::ofstream out(std::string(dump) + "-" + backend + "-" + std::to_string(c.seed) + ".csv");
+      out.precision(9);
+      out << "set,index,touched,rx,ry,rz,px,py,pz,q0,q1,q2,b0,b1,b2,g0,g1,g2,reward,lag_ms,"
+             "bx,by,bz,c0,c1,c2,f0,f1,f2,brx,bry,brz\n";
+      auto row = [&](const char* set, int i, const TrialResult& t, const scene::TargetSample& x) {
+        out << set << "," << i << "," << t.touched;
+        for (int k = 0; k < 3; ++k) out << "," << t.retina_location(k);
+        for (int k = 0; k < 3; ++k) out << "," << x.position(k);
+        for (int k = 0; k < 3; ++k) out << "," << x.motor_state(k);
+        for (int k = 0; k < 3; ++k) out << "," << t.best_joints(k);
+        for (int k = 0; k < 3; ++k) out << "," << t.goal(k);
+        out << "," << t.best_reward << "," << 1000 * (t.best_time - t.first_touch_time);
+        for (int k = 0; k < 3; ++k) out << "," << t.best_target_position(k);
+        for (int k = 0; k < 3; ++k) out << "," << t.closest_joints(k);
+        for (int k = 0; k < 3; ++k) out << "," << t.final_joints(k);
+        for (int k = 0; k < 3; ++k) out << "," << t.best_retina_location(k);
+        out << "\n";
+      };
+      for (std::size_t i = 0; i < train_log.size(); ++i)
+        row("train", int(i), train_log[i], s.training_target(int(i)));
+      const auto targets = s.held_out_targets(c.eval_targets);
+      for (std::size_t i = 0; i < targets.size(); ++i)
+        row("eval", int(i), r.final_evaluation.results[i], targets[i]);
     }
     std::cout << backend << " seed " << c.seed << " touches every 25 trials:";
     for (int t : touches_by) std::cout << " " << t;

@@ -125,6 +125,8 @@ def test_experiment_writes_every_file_and_key(backend, tiny, tmp_path, capsys):
     assert all(0 <= p["grasp_success_rate"] <= p["opposition_touch_rate"] <= 1 for p in curve2)
     assert sum(round(p["opposition_touch_rate"] * p["trials"]) for p in curve2) == r["stage2"]["opposition_trials"]
     assert json.loads((out / "config.json").read_text())["seed"] == 3
+    # The config's solver iterations (0: the backend's) are reported as the number that ran.
+    assert r["config"]["stage1"]["trial"]["world"]["solver_iterations"] == {"bullet": 30, "ode": 20}[backend]
     md = (out / "report.md").read_text()
     assert "76.0 %" in md and f"--backend {backend} --seed 3" in md
     # Learning changed the networks: Stage 1 trained the reach network after its touches,

@@ -24,11 +24,30 @@ def test_stage1_runs_trials_and_evaluates(backend):
     assert r.closest_distance >= 0 and (r.closest_distance == 0 or not r.touched)  # the gap
     assert r.end in (g.TrialEnd.settled, g.TrialEnd.timeout, g.TrialEnd.touched, g.TrialEnd.failed)
     assert len(stage.buffer) == (1 if r.touched else 0)
+    assert len(r.final_joints) == 3 and len(r.best_target_position) == 3
+    assert len(r.best_retina_location) == 3
     e = stage.evaluate(stage.held_out_targets(2), 2)
     assert e.targets == 2 and len(e.results) == 2
     assert 0.0 <= e.success_rate <= 1.0
     assert e.rmse_cm == pytest.approx(
         (sum((100 * t.closest_distance) ** 2 for t in e.results) / 2) ** 0.5)
+
+
+def test_solver_iterations_are_the_backends_unless_set():
+    assert g.TrialConfig().world.solver_iterations == 0  # left to the backend
+    assert g.default_solver_iterations("bullet") == 30
+    assert g.default_solver_iterations("ode") == 20
+    c = g.Stage1Config()
+    c.trial.world.solver_iterations = -1
+    with pytest.raises(g.ConfigError, match="TrialConfig.world.solver_iterations"):
+        g.Stage1(c, g.default_backend())
+
+
+def test_items_pair_the_presented_location_unless_asked_otherwise():
+    c = g.Stage1Config()
+    assert c.item_location == g.ItemLocation.presented
+    c.item_location = g.ItemLocation.best_frame
+    c.validate()
 
 
 def test_stage1_config_errors_name_the_field():

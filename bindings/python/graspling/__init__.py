@@ -124,6 +124,7 @@ from ._graspling import (  # noqa: F401  (experiment: issue 6)
     Evaluation,
     ExperimentConfig,
     GraspTrialConfig,
+    ItemLocation,
     OutputError,
     Progress,
     RunOptions,
@@ -134,6 +135,7 @@ from ._graspling import (  # noqa: F401  (experiment: issue 6)
     TrialConfig,
     TrialEnd,
     TrialResult,
+    default_solver_iterations,
     run_experiment,
 )
 from .reach import reach  # noqa: F401

@@ -21,6 +21,7 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("settle_velocity", &TrialConfig::settle_velocity)
       .def_readwrite("settle_hold", &TrialConfig::settle_hold)
       .def_readwrite("touch_window", &TrialConfig::touch_window)
+      .def_readwrite("reward_time_constant", &TrialConfig::reward_time_constant)
       .def_readwrite("reach_time", &TrialConfig::reach_time)
       .def_readwrite("hand_point", &TrialConfig::hand_point)
       .def_readwrite("presenter", &TrialConfig::presenter)
@@ -47,6 +48,9 @@ void expose_experiment(py::module_& m) {
       .def_readonly("best_joints", &TrialResult::best_joints)
       .def_readonly("best_time", &TrialResult::best_time)
       .def_readonly("best_total_touch", &TrialResult::best_total_touch)
+      .def_readonly("best_target_position", &TrialResult::best_target_position)
+      .def_readonly("best_retina_location", &TrialResult::best_retina_location)
+      .def_readonly("final_joints", &TrialResult::final_joints)
       .def_readonly("closest_distance", &TrialResult::closest_distance)
       .def_readonly("closest_joints", &TrialResult::closest_joints)
       .def_readonly("closest_point_distance", &TrialResult::closest_point_distance)
@@ -63,9 +67,16 @@ void expose_experiment(py::module_& m) {
       .def_readonly("wall_time", &TrialResult::wall_time)
       .def_readonly("build_time", &TrialResult::build_time);
 
+  m.def("default_solver_iterations", &default_solver_iterations, py::arg("backend"),
+        "The solver iterations a trial's world gets on `backend` when the config leaves them "
+        "to it (TrialConfig.world.solver_iterations 0): Bullet 30, ODE 20.");
+
   py::enum_<NoiseClock>(m, "NoiseClock")
       .value("trials", NoiseClock::trials)
       .value("touches", NoiseClock::touches);
+  py::enum_<ItemLocation>(m, "ItemLocation")
+      .value("presented", ItemLocation::presented)
+      .value("best_frame", ItemLocation::best_frame);
 
   py::class_<Stage1Config>(m, "Stage1Config", "Every number of Stage 1 (docs/experiment.md).")
       .def(py::init<>())
@@ -82,6 +93,7 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("noise", &Stage1Config::noise)
       .def_readwrite("noise_clock", &Stage1Config::noise_clock)
       .def_readwrite("noise_bound", &Stage1Config::noise_bound)
+      .def_readwrite("item_location", &Stage1Config::item_location)
       .def_readwrite("noise_competence_radius", &Stage1Config::noise_competence_radius)
       .def_readwrite("noise_near", &Stage1Config::noise_near)
       .def_readwrite("novelty_noise", &Stage1Config::novelty_noise)

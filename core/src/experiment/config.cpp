@@ -330,7 +330,7 @@ void bind(Binder& b, scene::PresenterConfig& p) {
 void bind(Binder& b, TrialConfig& t) {
   b.section("world", [&] {
     b.number("time_step", t.world.time_step, between(1e-5, 0.01, "s"));
-    b.number("solver_iterations", t.world.solver_iterations, between(1, 1000));
+    b.number("solver_iterations", t.world.solver_iterations, between(0, 1000));
   });
   b.number("timeout", t.timeout, above(0, "s"));
   b.number("settle_tolerance", t.settle_tolerance, above(0, "rad"));
@@ -339,6 +339,7 @@ void bind(Binder& b, TrialConfig& t) {
   b.number("reach_time", t.reach_time, at_least(0, "s"));
   b.number("touch_window", t.touch_window, at_least(0, "s"));
   b.vec3("hand_point", t.hand_point, between(-0.5, 0.5, "m"));
+  b.number("reward_time_constant", t.reward_time_constant, at_least(0, "s"));
   b.section("presenter", [&] { bind(b, t.presenter); });
   b.section("pads", [&] {
     b.number("cube_mass", t.pads.cube_mass, above(0, "kg"));
@@ -381,6 +382,9 @@ void bind(Binder& b, Stage1Config& s) {
   b.choice<learn::NoiseBound>(
       "noise_bound", s.noise_bound,
       {{"clamp", learn::NoiseBound::clamp}, {"reflect", learn::NoiseBound::reflect}});
+  b.choice<ItemLocation>(
+      "item_location", s.item_location,
+      {{"presented", ItemLocation::presented}, {"best_frame", ItemLocation::best_frame}});
   b.number("noise_competence_radius", s.noise_competence_radius, at_least(0));
   b.number("noise_near", s.noise_near, at_least(0, "rad"));
   b.number("novelty_noise", s.novelty_noise, at_least(0, "rad"));

@@ -270,11 +270,17 @@ Json paper_numbers() {
 
 }  // namespace
 
-std::string run_experiment(const ExperimentConfig& config, const physics::BackendRegistry& registry,
-                           const std::string& backend, const RunOptions& options) {
+std::string run_experiment(const ExperimentConfig& config_given,
+                           const physics::BackendRegistry& registry, const std::string& backend,
+                           const RunOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
-  validate(config);
+  validate(config_given);
   (void)registry.info(backend);  // BackendError naming the backends there are
+  // The report and the checkpoint carry the numbers that ran: the backend's solver
+  // iterations where the config leaves them to the backend (0).
+  ExperimentConfig config = config_given;
+  if (config.stage1.trial.world.solver_iterations == 0)
+    config.stage1.trial.world.solver_iterations = default_solver_iterations(backend);
   const fs::path dir = options.out_dir;
   const std::string config_json = to_json(config);
   prepare_folder(dir, options);

@@ -32,6 +32,10 @@ const char* to_string(NoiseClock clock) {
   return clock == NoiseClock::touches ? "touches" : "trials";
 }
 
+const char* to_string(ItemLocation where) {
+  return where == ItemLocation::best_frame ? "best_frame" : "presented";
+}
+
 learn::ReachNetworkConfig Stage1Config::default_network() {
   learn::ReachNetworkConfig c;
   // The default retina reports x in ±0.50, y in -0.35..0.26 and depth 0.45-1.31 m for sampled
@@ -109,6 +113,8 @@ void validate(const Stage1Config& c) {
     throw ConfigError("Stage1Config.noise_clock", "must be trials or touches");
   if (c.noise_bound != learn::NoiseBound::clamp && c.noise_bound != learn::NoiseBound::reflect)
     throw ConfigError("Stage1Config.noise_bound", "must be clamp or reflect");
+  if (c.item_location != ItemLocation::presented && c.item_location != ItemLocation::best_frame)
+    throw ConfigError("Stage1Config.item_location", "must be presented or best_frame");
   if (!(c.noise_competence_radius >= 0) || !std::isfinite(c.noise_competence_radius))
     throw ConfigError(
         "Stage1Config.noise_competence_radius",
@@ -200,7 +206,9 @@ TrialResult Stage1::run_trial() {
   if (r.touched && r.best_reward > 0) {
     // Paper §5: the best frame pairs the seen location with the joint angles of that frame,
     // tagged with its reward; the network trains on the whole buffer after the trial.
-    buffer_.log(r.retina_location, r.best_joints, r.best_reward);
+    buffer_.log(config_.item_location == ItemLocation::best_frame ? r.best_retina_location
+                                                                  : r.retina_location,
+                r.best_joints, r.best_reward);
     network_.train(buffer_, config_.train, train_rng_);
     ++rewarded_;
   }

@@ -41,6 +41,18 @@ const char* to_string(TrialEnd end) {
   return "?";
 }
 
+int default_solver_iterations(const std::string& backend) {
+  if (backend == "bullet") return 30;
+  if (backend == "ode") return 20;
+  return physics::WorldConfig{}.solver_iterations;
+}
+
+physics::WorldConfig TrialConfig::default_world() {
+  physics::WorldConfig w;
+  w.solver_iterations = 0;  // the backend's: default_solver_iterations
+  return w;
+}
+
 scene::PresenterConfig TrialConfig::default_presenter() {
   scene::PresenterConfig p;
   p.max_force = 2.0;
@@ -49,6 +61,10 @@ scene::PresenterConfig TrialConfig::default_presenter() {
 
 void validate(const TrialConfig& c) {
   require_positive(c.world.time_step, "TrialConfig.world.time_step", "s");
+  if (c.world.solver_iterations < 0 || c.world.solver_iterations > 1000)
+    throw ConfigError("TrialConfig.world.solver_iterations",
+                      "must be in [0, 1000] (0: the backend's default), got " +
+                          std::to_string(c.world.solver_iterations));
   require_positive(c.timeout, "TrialConfig.timeout", "s");
   require_positive(c.settle_tolerance, "TrialConfig.settle_tolerance", "rad");
   require_positive(c.settle_velocity, "TrialConfig.settle_velocity", "rad/s");
@@ -68,6 +84,9 @@ void validate(const TrialConfig& c) {
   body::validate(c.pad_sleep);
   touch::validate(c.touch);
   touch::validate(c.reward);
+  if (!(c.reward_time_constant >= 0) || !std::isfinite(c.reward_time_constant))
+    throw ConfigError("TrialConfig.reward_time_constant",
+                      "must be >= 0 s, got " + std::to_string(c.reward_time_constant));
 }
 
 TrialSetup TrialSetup::create(const BackendRegistry& registry, const std::string& backend,
@@ -94,6 +113,8 @@ TrialSetup TrialSetup::create(const BackendRegistry& registry, const std::string
                vision::Retina::create(retina),
                pid,
                config};
+  if (s.config.world.solver_iterations == 0)
+    s.config.world.solver_iterations = default_solver_iterations(backend);
   return s;
 }
 
@@ -126,6 +147,10 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
   const std::uint64_t hold_steps = detail::steps_for(cfg.settle_hold, dt);
   const std::uint64_t window_steps = detail::steps_for(cfg.touch_window, dt);
   const std::uint64_t ramp_steps = detail::steps_for(cfg.reach_time, dt);
+  physics::Pose best_target;  // the target in the best frame
+  double filtered = 0;        // the low-passed reward (reward_time_constant)
+  const double filter_gain =
+      cfg.reward_time_constant > 0 ? 1.0 - std::exp(-rig.dt() / cfg.reward_time_constant) : 1.0;
   std::uint64_t inside_since = 0, first_touch = 0;
   bool inside = false, touched = false;
   r.end = TrialEnd::timeout;
@@ -139,14 +164,18 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
     const body::MotorState q = rig.motor_state();
     // Stage 1's reward: the touch of the whole hand, every part summed (paper §5), graded
     // as a touch (no opposition bonus: the fingers do not move).
-    const double reward =
+    const double raw =
         touch::tactile_reward(rd.total_touch, 0.0, 0.0, cfg.touch.contact_threshold, cfg.reward)
             .value;
+    // Low-passed (reward_time_constant): the touch felt builds up over a sustained press.
+    filtered += filter_gain * (raw - filtered);
+    const double reward = raw > 0 ? (cfg.reward_time_constant > 0 ? filtered : raw) : 0.0;
     if (reward > r.best_reward) {
       r.best_reward = reward;
       r.best_joints = q.head<3>();
       r.best_time = double(step) * dt;
       r.best_total_touch = rd.total_touch;
+      best_target = rig.target_pose();
     }
     if (reward > 0 && !touched) {
       touched = true;
@@ -172,6 +201,11 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
   if (touched && r.end != TrialEnd::failed) r.end = TrialEnd::touched;
   r.touched = touched && r.end != TrialEnd::failed;
   if (r.end == TrialEnd::failed) r.best_reward = 0;  // never learnt from
+  if (r.best_reward > 0) {
+    r.best_target_position = best_target.position;
+    // Where the retina would see the target in that frame (as presented if out of view).
+    r.best_retina_location = rig.look_at(best_target).value_or(r.retina_location);
+  }
   rig.finish(r, step, t0);
   return r;
 }

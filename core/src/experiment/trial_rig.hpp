@@ -82,12 +82,16 @@ class TrialRig {
   body::MotorState motor_state() const { return arm_.motor_state(js_); }
 
   // What the retina sees of the presented target: its location, or nothing.
-  std::optional<Eigen::Vector3d> look() const {
+  std::optional<Eigen::Vector3d> look() const { return look_at(target_pose()); }
+  // What the retina would see of the target at `pose`.
+  std::optional<Eigen::Vector3d> look_at(const physics::Pose& pose) const {
     vision::RetinaFrame frame;
-    setup_.retina.look(setup_.target.surface(), touch_.body_states().pose_of(target_.index), frame);
+    setup_.retina.look(setup_.target.surface(), pose, frame);
     if (!frame.seen()) return std::nullopt;
     return *frame.location();
   }
+  // The target's current pose (as the touch system last read it).
+  physics::Pose target_pose() const { return touch_.body_states().pose_of(target_.index); }
 
   // One controlled step: PID torques, the presenter's hold, pads + step + touch readout.
   physics::StepStatus step() {
@@ -170,6 +174,7 @@ class TrialRig {
     r.steps = steps;
     r.duration = double(steps) * dt();
     r.final_hand = hand_point();
+    r.final_joints = motor_state().head<3>();
     r.wall_time = seconds_since(t0);
   }
 

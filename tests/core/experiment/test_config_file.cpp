@@ -37,9 +37,11 @@ TEST_CASE("the defaults written as a file read back to the same config", "[exper
 
 TEST_CASE("a config file sets what it names and keeps the rest", "[experiment]") {
   const ExperimentConfig c = config_from_json(
-      R"({"seed": 7, "stage1": {"trials": 12, "trial": {"timeout": 2.5,
+      R"({"seed": 7, "stage1": {"trials": 12, "trial": {"timeout": 2.5, "reward_time_constant": 0.2,
+          "world": {"solver_iterations": 40},
           "touch": {"sense_self_contact": true}}, "noise": {"shape": "linear"},
-          "noise_bound": "reflect", "sampler": {"touch_point": [0.01, 0, -0.03]},
+          "noise_bound": "reflect", "item_location": "best_frame",
+          "sampler": {"touch_point": [0.01, 0, -0.03]},
           "arm": {"digits": {"thumb": {"max_flexion": 0.6}}}},
           "stage2": {"grid": [3, 2, 4], "reach_min_reward": 0,
                      "trial": {"arm_at_reflex": "stop",
@@ -53,6 +55,9 @@ TEST_CASE("a config file sets what it names and keeps the rest", "[experiment]")
   CHECK_FALSE(c.stage2.trial.reflex.palm_triggers);
   CHECK_FALSE(c.stage2.trial.reflex.pads_trigger);
   CHECK(c.stage1.noise_bound == learn::NoiseBound::reflect);
+  CHECK(c.stage1.item_location == ItemLocation::best_frame);
+  CHECK(c.stage1.trial.reward_time_constant == 0.2);
+  CHECK(c.stage1.trial.world.solver_iterations == 40);
   CHECK(c.stage2.trial.arm_at_reflex == ArmAtReflex::stop);
   CHECK(c.stage2.reach_min_reward == 0);
   CHECK(c.stage1.sampler.touch_point.z() == -0.03);
@@ -99,6 +104,8 @@ TEST_CASE("a value out of range is refused with its path and range", "[experimen
   CHECK(field == "stage1.trial.timeout");
   CHECK_THAT(what, Catch::Contains("> 0 s") && Catch::Contains("-1"));
   CHECK(refusal(R"({"threads": 0})").first == "threads");
+  CHECK(refusal(R"({"stage1": {"trial": {"world": {"solver_iterations": -1}}}})").first ==
+        "stage1.trial.world.solver_iterations");
   CHECK(refusal(R"({"stage2": {"grid": [7, 0, 7]}})").first == "stage2.grid[1]");
   CHECK(refusal(R"({"stage1": {"trial": {"hand_point": [0, 0, 9]}}})").first ==
         "stage1.trial.hand_point[2]");

@@ -29,6 +29,13 @@ enum class NoiseClock {
 };
 const char* to_string(NoiseClock clock);
 
+/// Which location a logged training item pairs with the best frame's joint angles.
+enum class ItemLocation {
+  presented,   ///< where the target was presented: what the retina saw before the reach
+  best_frame,  ///< where the retina sees the target in the best frame (pushed by the hand)
+};
+const char* to_string(ItemLocation where);
+
 /// Every number of Stage 1. docs/experiment.md gives each default's reason.
 struct Stage1Config {
   int trials = 300;        ///< training trials (paper §5: 300)
@@ -68,6 +75,10 @@ struct Stage1Config {
   /// What happens to a noisy goal beyond the network's output range: clamped onto its end, or
   /// reflected back in (wide noise then spreads evenly over where targets can be).
   learn::NoiseBound noise_bound = learn::NoiseBound::clamp;
+  /// The location a logged item pairs with the best frame's joints (paper §5: "pairing the
+  /// visually-derived location of the target with the current motor state"): as presented
+  /// (the default), or where the hand had pushed the softly held target by that frame.
+  ItemLocation item_location = ItemLocation::presented;
   /// Local competence (0 turns it off): the noise of a trial falls from the schedule's value
   /// towards `noise_near` as the seen location nears a location where a touch was logged,
   /// sd = near + (schedule - near) (1 - exp(-d^2 / (2 radius^2))), d the distance in the

@@ -28,9 +28,18 @@
 
 namespace graspling::experiment {
 
+/// The constraint-solver iterations a trial's world gets on `backend` when
+/// TrialConfig::world.solver_iterations is 0: Bullet 30, ODE 20, any other backend
+/// WorldConfig's default (20). Bullet's sequential-impulse solver needs more of them than
+/// ODE's QuickStep for the pads' springs and contacts to converge as far (ENGINE_NOTES #2;
+/// measured in docs/experiment.md: Stage 2's stable grasps).
+int default_solver_iterations(const std::string& backend);
+
 /// How one trial runs. Units: s, rad, rad/s. docs/experiment.md gives the reasons.
 struct TrialConfig {
-  physics::WorldConfig world;  ///< the engine's step (1 ms: the pads' stable step, 3x margin)
+  /// The engine's step (1 ms: the pads' stable step, 3x margin); its solver_iterations 0 (the
+  /// default here) means default_solver_iterations(backend), set when the TrialSetup is made.
+  physics::WorldConfig world = default_world();
   /// s of simulated time before the reach is given up: the tuned PID settles a reach in
   /// 2.2 s on average (docs/control.md), so 3 s lets nearly every reach finish.
   double timeout = 3.0;
@@ -59,8 +68,13 @@ struct TrialConfig {
   body::PadSleepConfig pad_sleep;     ///< pads sleep while the target is far
   touch::TouchConfig touch;           ///< sensor thresholds
   touch::TactileRewardConfig reward;  ///< the touch reward's scale
+  /// s: the best frame is that of the highest reward low-passed with this time constant
+  /// (0: the raw frame reward). A sustained press then outranks the brief force spike of the
+  /// hand striking the target, whose frame is the first contact.
+  double reward_time_constant = 0.0;
 
   static scene::PresenterConfig default_presenter();
+  static physics::WorldConfig default_world();  ///< WorldConfig{} with solver_iterations 0
 };
 
 /// Checks every field; throws ConfigError naming it ("TrialConfig.timeout", ...).
@@ -77,7 +91,8 @@ struct TrialSetup {
   control::ArmControllerConfig pid;                    ///< PID gains (tuned for the backend)
   TrialConfig config;
 
-  /// Validates everything; `pid` defaults to ArmControllerConfig::for_backend(backend).
+  /// Validates everything; `pid` defaults to ArmControllerConfig::for_backend(backend), and a
+  /// config's solver_iterations of 0 becomes default_solver_iterations(backend).
   /// BackendError for an unknown backend, ConfigError for a bad field.
   static TrialSetup create(const physics::BackendRegistry& registry, const std::string& backend,
                            std::shared_ptr<const body::ArmModel> arm,
@@ -116,6 +131,11 @@ struct TrialResult {
   Eigen::Vector3d best_joints = Eigen::Vector3d::Zero();  ///< joint angles in that frame
   double best_time = 0;                                   ///< s, when that frame was
   double best_total_touch = 0;                            ///< N, whole-hand touch in that frame
+  /// m: where the target's centre was in that frame (pushed by the hand; 0 without a touch).
+  physics::Vec3 best_target_position = physics::Vec3::Zero();
+  /// The retina's location of the target there (0 without a touch; as presented when the
+  /// target was out of view): the other half of a consistent (location, joints) pair.
+  Eigen::Vector3d best_retina_location = Eigen::Vector3d::Zero();
   double first_touch_time = -1;  ///< s, the first touching frame (-1: no touch)
   /// m: the hand–target gap: the smallest distance over the trial between the hand's
   /// surface (palm, phalanges, pad cubes; HandGap) and the target's surface at its presented
@@ -128,7 +148,8 @@ struct TrialResult {
   /// m: the largest distance the target's centre moved from where it was presented (the
   /// hand or arm shoving the softly held target).
   double target_max_shift = 0;
-  physics::Vec3 final_hand = physics::Vec3::Zero();  ///< m, hand point at the end
+  physics::Vec3 final_hand = physics::Vec3::Zero();        ///< m, hand point at the end
+  Eigen::Vector3d final_joints = Eigen::Vector3d::Zero();  ///< rad, yaw, pitch, elbow at the end
   std::uint64_t steps = 0;
   double duration = 0;         ///< s simulated
   physics::StepStatus status;  ///< the first failed step, when end == failed
