@@ -231,6 +231,40 @@ TEST_CASE("a trial reaching to the target's own motor state touches it", "[backe
                << " s building the world)");
 }
 
+TEST_CASE("a low-passed reward moves the best frame from the impact into the press",
+          "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  auto arm = default_arm();
+  const auto sampler = scene::TargetSampler::create(arm);
+  auto stream = scene::TargetStream::training(11);
+  const scene::TargetSample where = sampler.draw(stream);
+  const Eigen::Vector3d own = where.motor_state.head<3>();
+  TrialConfig raw;
+  raw.touch_window = 0.3;
+  TrialConfig slow = raw;
+  slow.reward_time_constant = 1.0;
+  auto run = [&](const TrialConfig& tc) {
+    const auto setup =
+        TrialSetup::create(default_registry(), backend, arm, scene::TargetSpec{}, {}, tc);
+    return run_trial(setup, where, [&](const Eigen::Vector3d&) { return own; });
+  };
+  const TrialResult a = run(raw), b = run(slow);
+  INFO(backend << ": best frame " << a.best_time - a.first_touch_time << " s after the first touch "
+               << "(raw), " << b.best_time - b.first_touch_time << " s (low-passed)");
+  REQUIRE(a.touched);
+  REQUIRE(b.touched);
+  // The reward does not act on the physics: the same reach, the same first touch.
+  CHECK(b.first_touch_time == a.first_touch_time);
+  CHECK(b.steps == a.steps);
+  // The low-passed reward peaks later in the press, and never above the raw one.
+  CHECK(b.best_time > a.best_time);
+  CHECK(b.best_time - b.first_touch_time > 0.1);
+  CHECK(b.best_reward <= a.best_reward);
+  CHECK(b.best_joints != a.best_joints);
+  slow.reward_time_constant = -1;
+  CHECK_THROWS_WITH(run(slow), Catch::Contains("TrialConfig.reward_time_constant"));
+}
+
 TEST_CASE("a trial reaching away from the target does not touch and gives no training item",
           "[backend][experiment]") {
   const std::string backend = GENERATE(from_range(backends_under_test()));
@@ -287,6 +321,23 @@ TEST_CASE("a short Stage 1 learns from touches and is bit-for-bit reproducible",
   REQUIRE(ra.rewarded_trials > 0);           // the seed's early, noisy reaches touch now and then
   CHECK(a.buffer().size() == std::size_t(ra.rewarded_trials));
   CHECK(a.network().to_bytes() != before);  // learning changed the network
+  {  // Items pair the presented location (the default) or where the target was in the best frame.
+    Stage1Config moved = c;
+    moved.item_location = ItemLocation::best_frame;
+    auto first_touch = [&](const Stage1Config& cfg) {
+      Stage1 st = Stage1::create(cfg, default_registry(), backend);
+      TrialResult t;
+      for (int i = 0; i < cfg.trials && !t.touched; ++i) t = st.run_trial();
+      REQUIRE(st.buffer().size() == 1);
+      return std::make_pair(t, Eigen::Vector3d(st.buffer()[0].input.head<3>()));
+    };
+    const auto [tp, item_p] = first_touch(c);
+    const auto [tm, item_m] = first_touch(moved);
+    CHECK(tm.best_retina_location == tp.best_retina_location);  // the same trials until then
+    CHECK(item_p == tp.retina_location);
+    CHECK(item_m == tm.best_retina_location);
+    CHECK(item_m != item_p);  // the touching hand had moved the target
+  }
   // Twice from the same (config, backend, seed): the same numbers to the last bit.
   CHECK(a.network().to_bytes() == b.network().to_bytes());
   CHECK(ra.rewarded_trials == rb.rewarded_trials);
