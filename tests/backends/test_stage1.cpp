@@ -217,7 +217,7 @@ TEST_CASE("a trial reaching to the target's own motor state touches it", "[backe
   // The target where that frame found it: pushed no further than the trial's largest shove.
   CHECK(r.best_target_position != physics::Vec3::Zero());
   CHECK((r.best_target_position - where.position).norm() <= r.target_max_shift + 1e-12);
-  // And where the retina would see it there: the same as presented for an unmoved target.
+  // And where the retina would see it there: near the presented location (a small shove).
   CHECK(r.best_retina_location != Eigen::Vector3d::Zero());
   CHECK((r.best_retina_location - r.retina_location).norm() < 0.2);
   CHECK(r.closest_distance == 0);  // the hand-target gap: touching
