@@ -30,6 +30,12 @@ std::shared_ptr<const body::ArmModel> default_arm() {
   return std::make_shared<const body::ArmModel>(body::ArmModel::create({}));
 }
 
+// The target the single-trial tests reach for: the first of training stream 11.
+scene::TargetSample first_target(const std::shared_ptr<const body::ArmModel>& arm) {
+  auto stream = scene::TargetStream::training(11);
+  return scene::TargetSampler::create(arm).draw(stream);
+}
+
 // A short Stage 1 that still learns in a few trials: targets from a small region of motor
 // space around the untrained network's goals (shoulder yaw ±0.15, pitch 0.55-0.85, elbow
 // 1.15-1.45 rad), so early noisy reaches touch now and then; short reaches.
@@ -100,6 +106,7 @@ void apply_probe_env(Stage1Config& c) {
     c.noise_clock = std::string(n) == "touches" ? NoiseClock::touches : NoiseClock::trials;
   if (std::getenv("PROBE_NO_CURVE")) c.curve_interval = 0;
   num("PROBE_REWARD_TAU", c.trial.reward_time_constant);
+  num("PROBE_EXTEND", c.trial.goal_extension);
   if (std::getenv("PROBE_ITEM_AT_BEST")) c.item_location = ItemLocation::best_frame;
   num("PROBE_TARGET_RADIUS", c.target.cylinder.radius);
   num("PROBE_TARGET_LENGTH", c.target.cylinder.length);
@@ -192,9 +199,7 @@ TEST_CASE("a trial reaching to the target's own motor state touches it", "[backe
   const std::string backend = GENERATE(from_range(backends_under_test()));
   auto arm = default_arm();
   const auto setup = TrialSetup::create(default_registry(), backend, arm);
-  const auto sampler = scene::TargetSampler::create(arm);
-  auto stream = scene::TargetStream::training(11);
-  const scene::TargetSample where = sampler.draw(stream);
+  const scene::TargetSample where = first_target(arm);
   const Eigen::Vector3d own = where.motor_state.head<3>();
   const TrialResult r = run_trial(setup, where, [&](const Eigen::Vector3d&) { return own; });
   INFO(backend << ": end " << to_string(r.end) << ", best reward " << r.best_reward << " at "
@@ -235,9 +240,7 @@ TEST_CASE("a low-passed reward moves the best frame from the impact into the pre
           "[backend][experiment]") {
   const std::string backend = GENERATE(from_range(backends_under_test()));
   auto arm = default_arm();
-  const auto sampler = scene::TargetSampler::create(arm);
-  auto stream = scene::TargetStream::training(11);
-  const scene::TargetSample where = sampler.draw(stream);
+  const scene::TargetSample where = first_target(arm);
   const Eigen::Vector3d own = where.motor_state.head<3>();
   TrialConfig raw;
   raw.touch_window = 0.3;
@@ -263,6 +266,50 @@ TEST_CASE("a low-passed reward moves the best frame from the impact into the pre
   CHECK(b.best_joints != a.best_joints);
   slow.reward_time_constant = -1;
   CHECK_THROWS_WITH(run(slow), Catch::Contains("TrialConfig.reward_time_constant"));
+}
+
+TEST_CASE("a goal extension carries the reach on past a goal short of the target",
+          "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  auto arm = default_arm();
+  const scene::TargetSample where = first_target(arm);
+  // A goal 0.5 rad short of the target's own motor state, on the line from rest through it:
+  // a reach that stops there stays clear of the target.
+  const Eigen::Vector3d rest = arm->spec().rest.head<3>();
+  const Eigen::Vector3d own = where.motor_state.head<3>();
+  const Eigen::Vector3d dir = (own - rest).normalized();
+  const Eigen::Vector3d shy = own - 0.5 * dir;
+  auto run = [&](double extension) {
+    TrialConfig tc;
+    tc.goal_extension = extension;
+    const auto setup =
+        TrialSetup::create(default_registry(), backend, arm, scene::TargetSpec{}, {}, tc);
+    return run_trial(setup, where, [&](const Eigen::Vector3d&) { return shy; });
+  };
+  const TrialResult plain = run(0.0), carried = run(0.5);
+  INFO(backend << ": gap " << plain.closest_distance * 100 << " cm plain, "
+               << carried.closest_distance * 100 << " cm carried on");
+  WARN(backend << ": a goal 0.5 rad short: gap " << plain.closest_distance * 100
+               << " cm; carried on 0.5 rad: gap " << carried.closest_distance * 100
+               << " cm, touched at " << carried.first_touch_time << " s");
+  // The goal logged is the provider's; the PID's goal lies 0.5 rad further on, clamped.
+  CHECK(plain.goal.isApprox(shy));
+  CHECK(carried.goal.isApprox(shy));
+  CHECK(plain.reach_goal.isApprox(shy));
+  Eigen::Vector3d expected = shy + 0.5 * dir;
+  for (int k = 0; k < 3; ++k) expected[k] = arm->spec().ranges[k].clamp(expected[k]);
+  CHECK(carried.reach_goal.isApprox(expected));
+  CHECK((carried.reach_goal - shy).norm() > 0.1);
+  // The short reach misses; carried on, it touches.
+  CHECK_FALSE(plain.touched);
+  CHECK(plain.closest_distance > 0.01);
+  CHECK(carried.touched);
+  CHECK(carried.closest_distance == 0);
+  TrialConfig bad;
+  bad.goal_extension = 1.5;
+  CHECK_THROWS_WITH(
+      TrialSetup::create(default_registry(), backend, arm, scene::TargetSpec{}, {}, bad),
+      Catch::Contains("TrialConfig.goal_extension"));
 }
 
 TEST_CASE("a trial reaching away from the target does not touch and gives no training item",

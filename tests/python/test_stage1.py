@@ -1,5 +1,6 @@
 import json
 
+import numpy as np
 import pytest
 
 import graspling as g
@@ -40,6 +41,17 @@ def test_solver_iterations_are_the_backends_unless_set():
     c = g.Stage1Config()
     c.trial.world.solver_iterations = -1
     with pytest.raises(g.ConfigError, match="TrialConfig.world.solver_iterations"):
+        g.Stage1(c, g.default_backend())
+
+
+def test_goal_extension_carries_the_pid_goal_on_from_rest():
+    c = _small_config()
+    c.trial.goal_extension = 0.2
+    r = g.Stage1(c, g.default_backend()).run_trial()
+    step = np.asarray(r.reach_goal) - np.asarray(r.goal)
+    assert 0.0 < np.linalg.norm(step) <= 0.2 + 1e-9  # clamped to the joint ranges at most
+    c.trial.goal_extension = 1.5
+    with pytest.raises(g.ConfigError, match="TrialConfig.goal_extension"):
         g.Stage1(c, g.default_backend())
 
 

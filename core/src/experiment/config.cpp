@@ -340,6 +340,7 @@ void bind(Binder& b, TrialConfig& t) {
   b.number("touch_window", t.touch_window, at_least(0, "s"));
   b.vec3("hand_point", t.hand_point, between(-0.5, 0.5, "m"));
   b.number("reward_time_constant", t.reward_time_constant, at_least(0, "s"));
+  b.number("goal_extension", t.goal_extension, between(0, 1, "rad"));
   b.section("presenter", [&] { bind(b, t.presenter); });
   b.section("pads", [&] {
     b.number("cube_mass", t.pads.cube_mass, above(0, "kg"));

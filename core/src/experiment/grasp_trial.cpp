@@ -62,6 +62,10 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
   goal = controller.goal();
   r.goal = goal.head<3>();
   out.perturbation = perturb_of(r.goal);
+  // The reach carried on past the goal as in Stage 1 (TrialConfig::goal_extension).
+  controller.set_goal_clamped(detail::extended_goal(rig.rest(), goal, cfg.goal_extension));
+  goal = controller.goal();
+  r.reach_goal = goal.head<3>();
   body::MotorState perturbed = goal;
   perturbed.head<3>() += out.perturbation;
   controller.set_goal_clamped(perturbed);

@@ -84,6 +84,9 @@ void validate(const TrialConfig& c) {
   body::validate(c.pad_sleep);
   touch::validate(c.touch);
   touch::validate(c.reward);
+  if (!(c.goal_extension >= 0 && c.goal_extension <= 1))
+    throw ConfigError("TrialConfig.goal_extension",
+                      "must be in [0, 1] rad, got " + std::to_string(c.goal_extension));
   if (!(c.reward_time_constant >= 0) || !std::isfinite(c.reward_time_constant))
     throw ConfigError("TrialConfig.reward_time_constant",
                       "must be >= 0 s, got " + std::to_string(c.reward_time_constant));
@@ -138,6 +141,10 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
   goal.head<3>() = r.goal;
   controller.set_goal_clamped(goal);
   r.goal = controller.goal().head<3>();
+  // Carried on past the goal along the line from rest through it (goal_extension).
+  controller.set_goal_clamped(
+      detail::extended_goal(rig.rest(), controller.goal(), cfg.goal_extension));
+  r.reach_goal = controller.goal().head<3>();
   // The PID's goal along the way: a minimum-jerk blend from rest to the goal over reach_time.
   const detail::GoalRamp ramp{rig.rest(), controller.goal(), 0.0, cfg.reach_time};
   controller.set_goal(ramp.at(0));

@@ -37,6 +37,16 @@ struct GoalRamp {
   bool done(double t) const { return !(duration > 0) || t >= start + duration; }
 };
 
+// `goal` carried `extension` rad further along the joint-space line (shoulder yaw, pitch,
+// elbow) from `rest` through it (TrialConfig::goal_extension); unchanged at 0 or at rest.
+inline body::MotorState extended_goal(const body::MotorState& rest, body::MotorState goal,
+                                      double extension) {
+  const Eigen::Vector3d from_rest = goal.head<3>() - rest.head<3>();
+  if (extension > 0 && from_rest.norm() > 1e-9)
+    goal.head<3>() += extension * from_rest.normalized();
+  return goal;
+}
+
 // One trial's world and everything in it. Not movable: the touch system and the controller
 // refer to the arm and pads it owns.
 class TrialRig {

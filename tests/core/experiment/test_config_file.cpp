@@ -104,6 +104,8 @@ TEST_CASE("a value out of range is refused with its path and range", "[experimen
   CHECK(field == "stage1.trial.timeout");
   CHECK_THAT(what, Catch::Contains("> 0 s") && Catch::Contains("-1"));
   CHECK(refusal(R"({"threads": 0})").first == "threads");
+  CHECK(refusal(R"({"stage1": {"trial": {"goal_extension": 2}}})").first ==
+        "stage1.trial.goal_extension");
   CHECK(refusal(R"({"stage1": {"trial": {"world": {"solver_iterations": -1}}}})").first ==
         "stage1.trial.world.solver_iterations");
   CHECK(refusal(R"({"stage2": {"grid": [7, 0, 7]}})").first == "stage2.grid[1]");

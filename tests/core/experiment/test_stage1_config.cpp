@@ -53,6 +53,11 @@ TEST_CASE("trial config errors name the field", "[experiment]") {
   c.world.time_step = 0;
   CHECK(field_of([&] { validate(c); }) == "TrialConfig.world.time_step");
   c = {};
+  c.goal_extension = -0.1;
+  CHECK(field_of([&] { validate(c); }) == "TrialConfig.goal_extension");
+  c.goal_extension = std::nan("");
+  CHECK(field_of([&] { validate(c); }) == "TrialConfig.goal_extension");
+  c = {};
   c.reward.touch_scale = 0;
   CHECK(field_of([&] { validate(c); }) == "TactileRewardConfig.touch_scale");
 }

@@ -90,11 +90,12 @@ const char* outcome(const GraspTrialResult& result);
 using PerturbationProvider = std::function<Eigen::Vector3d(const Eigen::Vector3d& goal)>;
 
 /// Runs one Stage 2 trial on a fresh world: present at `where`, retina, `goal_of` for the
-/// arm goal, `perturb_of` for its perturbation, the PID at goal + perturbation until the hand comes
-/// within removal_distance (or removal_timeout), then at the goal; the grasp reflex; after
-/// close_time from its trigger, the stable-grasp test if the thumb and a finger pad both touch
-/// (opposition). Without a trigger the trial ends as in Stage 1 (settled or timeout). Never throws
-/// for engine trouble; `goal_of` must not throw.
+/// arm goal, `perturb_of` for its perturbation (of that goal), the PID at goal + perturbation
+/// until the hand comes within removal_distance (or removal_timeout), then at the goal; the goal
+/// carried on by TrialConfig::goal_extension in both (TrialResult::reach_goal); the grasp reflex;
+/// after close_time from its trigger, the stable-grasp test if the thumb and a finger pad both
+/// touch (opposition). Without a trigger the trial ends as in Stage 1 (settled or timeout). Never
+/// throws for engine trouble; `goal_of` must not throw.
 GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig& config,
                                  const scene::TargetSample& where, const GoalProvider& goal_of,
                                  const PerturbationProvider& perturb_of);

@@ -72,6 +72,12 @@ struct TrialConfig {
   /// (0: the raw frame reward). A sustained press then outranks the brief force spike of the
   /// hand striking the target, whose frame is the first contact.
   double reward_time_constant = 0.0;
+  /// rad: the PID's goal lies this far beyond the goal provider's, along the line in joint
+  /// space (shoulder yaw, pitch, elbow) from the rest pose through it, so the reach carries
+  /// on past the arm state it was aimed at (then clamped to the joints' ranges). The reach
+  /// network learns the joints of the first touching frame, on the near side of the target;
+  /// a reach that stops there touches about half the time. 0: the goal as given.
+  double goal_extension = 0.0;
 
   static scene::PresenterConfig default_presenter();
   static physics::WorldConfig default_world();  ///< WorldConfig{} with solver_iterations 0
@@ -124,7 +130,10 @@ struct TrialResult {
   physics::Vec3 target_position = physics::Vec3::Zero();      ///< m, where it was presented
   Eigen::Vector3d retina_location = Eigen::Vector3d::Zero();  ///< the network's input
   bool seen = false;
-  Eigen::Vector3d goal = Eigen::Vector3d::Zero();  ///< the goal given to the PID (clamped)
+  Eigen::Vector3d goal = Eigen::Vector3d::Zero();  ///< the goal provider's goal (clamped)
+  /// The PID's final goal: `goal` carried on by TrialConfig::goal_extension (clamped; in
+  /// Stage 2 the goal the perturbation is removed to).
+  Eigen::Vector3d reach_goal = Eigen::Vector3d::Zero();
   TrialEnd end = TrialEnd::timeout;
   bool touched = false;    ///< some frame had a non-zero reward
   double best_reward = 0;  ///< the highest reward of any frame (0: no touch)
