@@ -73,7 +73,7 @@ TrialConfig Stage1Config::default_trial() {
   t.hand_point = default_touch_point();
   // The logged touches are first contacts on the near side of the target, so a reach aimed at
   // what the network learnt stops at the contact boundary; carried on 0.2 rad it touched
-  // 73-87 % (Bullet and ODE, seeds 1-3) against 59-77 % (docs/experiment.md).
+  // 80 / 76 % (Bullet / ODE, mean of seeds 1-5) against 65 / 67 % (docs/experiment.md).
   t.goal_extension = 0.2;
   return t;
 }
