@@ -112,6 +112,32 @@ TEST_CASE("a Stage 2 trial applies its perturbation, removes it, and a grasp can
   CHECK(grasped >= 1);
 }
 
+TEST_CASE("a Stage 2 trial carries its plain goal on as Stage 1 does", "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  auto arm = default_arm();
+  TrialConfig tc;
+  tc.goal_extension = 0.3;
+  const auto setup =
+      TrialSetup::create(default_registry(), backend, arm, scene::TargetSpec{}, {}, tc);
+  auto stream = scene::TargetStream::training(5);
+  const auto where = scene::TargetSampler::create(arm).draw(stream);
+  const Eigen::Vector3d own = where.motor_state.head<3>();
+  const Eigen::Vector3d rest = arm->spec().rest.head<3>();
+  const Eigen::Vector3d p(0.0, -0.8, 0.3);
+  const auto r = run_grasp_trial(
+      setup, GraspTrialConfig{}, where, [&](const Eigen::Vector3d&) { return own; },
+      [&](const Eigen::Vector3d& g) {
+        CHECK(g.isApprox(own));  // the perturbation network sees the network's goal
+        return p;
+      });
+  INFO(backend << ": " << outcome(r));
+  CHECK(r.reach.goal.isApprox(own));
+  Eigen::Vector3d expected = own + 0.3 * (own - rest).normalized();
+  for (int k = 0; k < 3; ++k) expected[k] = arm->spec().ranges[k].clamp(expected[k]);
+  CHECK(r.reach.reach_goal.isApprox(expected));
+  CHECK(r.perturbation.isApprox(p));
+}
+
 TEST_CASE(
     "the palm-alone reflex fires no earlier than the paper's; a stopped arm changes the trial",
     "[backend][experiment]") {
