@@ -40,7 +40,8 @@ const char* to_string(ItemLocation where);
 struct Stage1Config {
   int trials = 300;        ///< training trials (paper §5: 300)
   std::uint64_t seed = 1;  ///< the run's seed: targets, initial weights, noise, training order
-  /// How each trial runs; its hand point is the sampler's touch point (default_trial()).
+  /// How each trial runs; its hand point is the sampler's touch point and its goal is carried
+  /// on 0.2 rad past the network's (goal_extension; default_trial()).
   TrialConfig trial = default_trial();
   /// The hand/arm: ArmSpec{} but the thumb flexes 0.6 rad per joint at full closure, not
   /// 1.2, so it stops at the experiment's target instead of curling round it (default_arm()).
