@@ -107,6 +107,8 @@ void apply_probe_env(Stage1Config& c) {
   if (std::getenv("PROBE_NO_CURVE")) c.curve_interval = 0;
   num("PROBE_REWARD_TAU", c.trial.reward_time_constant);
   num("PROBE_EXTEND", c.trial.goal_extension);
+  num("PROBE_CURRICULUM", c.curriculum_trials);
+  num("PROBE_CURRICULUM_START", c.curriculum_start);
   if (std::getenv("PROBE_ITEM_AT_BEST")) c.item_location = ItemLocation::best_frame;
   num("PROBE_TARGET_RADIUS", c.target.cylinder.radius);
   num("PROBE_TARGET_LENGTH", c.target.cylinder.length);
@@ -421,6 +423,50 @@ TEST_CASE("a short Stage 1 learns from touches and is bit-for-bit reproducible",
   WARN(backend << ": short Stage 1 (" << c.trials << " trials, " << ra.rewarded_trials
                << " touched) twice + a re-evaluation in " << wall << " s; final rmse " << ea.rmse_cm
                << " cm");
+}
+
+TEST_CASE("a curriculum presents training targets near the rest pose first, then everywhere",
+          "[backend][experiment]") {
+  const std::string backend = backends_under_test().front();
+  Stage1Config off;
+  off.curriculum_trials = 0;
+  Stage1Config on = off;
+  on.curriculum_trials = 100;
+  on.curriculum_start = 0.6;
+  Stage1 plain = Stage1::create(off, default_registry(), backend);
+  Stage1 shaped = Stage1::create(on, default_registry(), backend);
+  const Eigen::Vector3d rest = on.arm.rest.head<3>();
+  auto from_rest = [&](const scene::TargetSample& t) {
+    return (t.motor_state.head<3>() - rest).norm();
+  };
+  // The radius grows linearly from the start to the sampler's farthest corner, then is gone.
+  const double far =
+      (Eigen::Vector3d(0.9, 1.0, 1.3)).norm();  // corner (-0.9, 0, 0.3) of the defaults
+  CHECK(shaped.curriculum_radius(0) == Approx(0.6));
+  CHECK(shaped.curriculum_radius(50) == Approx(0.6 + 0.5 * (far - 0.6)));
+  CHECK(std::isinf(shaped.curriculum_radius(100)));
+  CHECK(std::isinf(plain.curriculum_radius(0)));
+  double near_sum = 0, plain_sum = 0;
+  for (int i = 0; i < 100; ++i) {
+    const scene::TargetSample& t = shaped.training_target(i);
+    INFO("trial " << i);
+    CHECK(from_rest(t) <= shaped.curriculum_radius(i));
+    CHECK(shaped.sampler().in_set(t.position, scene::TargetSet::training));
+    if (i < 20) near_sum += from_rest(t), plain_sum += from_rest(plain.training_target(i));
+  }
+  CHECK(near_sum < 0.75 * plain_sum);  // the first 20 lie nearer the rest pose
+  // The held-out targets do not change, and a checkpoint's redraw gives the same targets.
+  const auto ha = plain.held_out_targets(10), hb = shaped.held_out_targets(10);
+  for (int i = 0; i < 10; ++i) CHECK(ha[std::size_t(i)].position == hb[std::size_t(i)].position);
+  Stage1 again = Stage1::create(on, default_registry(), backend);
+  again.restore(shaped.state_bytes(), "test");
+  for (int i : {0, 37, 99, 120})
+    CHECK(again.training_target(i).position == shaped.training_target(i).position);
+  // A start radius no target can meet is refused at creation, naming the field.
+  Stage1Config tight = on;
+  tight.curriculum_start = 1e-4;
+  CHECK_THROWS_WITH(Stage1::create(tight, default_registry(), backend),
+                    Catch::Contains("Stage1Config.curriculum_start"));
 }
 
 // The full Stage 1 with the defaults, printed (a few minutes per backend):

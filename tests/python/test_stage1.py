@@ -1,4 +1,5 @@
 import json
+import math
 
 import numpy as np
 import pytest
@@ -52,6 +53,23 @@ def test_goal_extension_carries_the_pid_goal_on_from_rest():
     assert 0.0 < np.linalg.norm(step) <= 0.2 + 1e-9  # clamped to the joint ranges at most
     c.trial.goal_extension = 1.5
     with pytest.raises(g.ConfigError, match="TrialConfig.goal_extension"):
+        g.Stage1(c, g.default_backend())
+
+
+def test_a_curriculum_presents_near_targets_first():
+    c = g.Stage1Config()
+    assert c.curriculum_trials > 0  # on by default
+    s = g.Stage1(c, g.default_backend())
+    rest = np.asarray(c.arm.rest)[:3]
+    radii = [s.curriculum_radius(i) for i in range(0, c.curriculum_trials, 10)]
+    assert radii[0] == pytest.approx(c.curriculum_start)
+    assert all(a < b for a, b in zip(radii, radii[1:]))
+    assert math.isinf(s.curriculum_radius(c.curriculum_trials))
+    for i in range(0, 60, 3):
+        q = np.asarray(s.training_target(i).motor_state)[:3]
+        assert np.linalg.norm(q - rest) <= s.curriculum_radius(i) + 1e-12
+    c.curriculum_start = 0.0
+    with pytest.raises(g.ConfigError, match="Stage1Config.curriculum_start"):
         g.Stage1(c, g.default_backend())
 
 

@@ -101,6 +101,8 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("novelty_noise", &Stage1Config::novelty_noise)
       .def_readwrite("novelty_from", &Stage1Config::novelty_from)
       .def_readwrite("novelty_to", &Stage1Config::novelty_to)
+      .def_readwrite("curriculum_trials", &Stage1Config::curriculum_trials)
+      .def_readwrite("curriculum_start", &Stage1Config::curriculum_start)
       .def_readwrite("buffer", &Stage1Config::buffer)
       .def_readwrite("train", &Stage1Config::train)
       .def_readwrite("curve_interval", &Stage1Config::curve_interval)
@@ -149,6 +151,7 @@ void expose_experiment(py::module_& m) {
       .def_property_readonly("failed_trials", &Stage1::failed_trials)
       .def("noise_at", &Stage1::noise_at, py::arg("t"))
       .def("next_noise", &Stage1::next_noise)
+      .def("curriculum_radius", &Stage1::curriculum_radius, py::arg("trial"))
       .def("training_target", &Stage1::training_target, py::arg("trial"),
            py::return_value_policy::copy)
       .def("held_out_targets", &Stage1::held_out_targets, py::arg("n"))

@@ -391,6 +391,8 @@ void bind(Binder& b, Stage1Config& s) {
   b.number("novelty_noise", s.novelty_noise, at_least(0, "rad"));
   b.number("novelty_from", s.novelty_from, at_least(0));
   b.number("novelty_to", s.novelty_to, above(0));
+  b.number("curriculum_trials", s.curriculum_trials, between(0, 1e6, "trials"));
+  b.number("curriculum_start", s.curriculum_start, above(0, "rad"));
   b.section("train", [&] { bind(b, s.train); });
   b.section("buffer", [&] { bind(b, s.buffer); });
   b.section("network", [&] {

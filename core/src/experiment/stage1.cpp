@@ -136,6 +136,10 @@ void validate(const Stage1Config& c) {
     throw ConfigError("Stage1Config.novelty_to",
                       "must be finite and > novelty_from (normalised input units), got " +
                           std::to_string(c.novelty_to));
+  require_count(c.curriculum_trials, 0, "Stage1Config.curriculum_trials");
+  if (!(c.curriculum_start > 0) || !std::isfinite(c.curriculum_start))
+    throw ConfigError("Stage1Config.curriculum_start",
+                      "must be > 0 rad, got " + std::to_string(c.curriculum_start));
   if (c.threads > 64)
     throw ConfigError("Stage1Config.threads", "must be <= 64, got " + std::to_string(c.threads));
   if (c.buffer.input_size != 3 || c.buffer.target_size != 3)
@@ -175,15 +179,48 @@ Stage1 Stage1::create(const Stage1Config& config, const BackendRegistry& registr
       std::make_shared<const scene::TargetSampler>(scene::TargetSampler::create(arm, cfg.sampler));
   learn::Rng weights(stream_seed(cfg.seed, Stream::weights));
   learn::ReachNetwork net = learn::ReachNetwork::create(cfg.network, weights);
-  return Stage1(
-      cfg, std::move(setup), std::move(sampler), std::move(net),
-      learn::TrainingBuffer::create(cfg.buffer), learn::AnnealingSchedule::create(cfg.noise),
-      scene::TargetStream::training(cfg.seed), learn::Rng(stream_seed(cfg.seed, Stream::training)));
+  Stage1 s(cfg, std::move(setup), std::move(sampler), std::move(net),
+           learn::TrainingBuffer::create(cfg.buffer), learn::AnnealingSchedule::create(cfg.noise),
+           scene::TargetStream::training(cfg.seed),
+           learn::Rng(stream_seed(cfg.seed, Stream::training)));
+  // The curriculum's narrowest radius is trial 0's: if a target lies within it, every later
+  // (wider) radius has one too, so a start radius no target meets is refused here, before
+  // any trial runs.
+  if (cfg.curriculum_trials > 0) s.training_target(0);
+  return s;
+}
+
+double Stage1::curriculum_radius(int i) const {
+  const int n = config_.curriculum_trials;
+  if (n <= 0 || i >= n) return std::numeric_limits<double>::infinity();
+  // The farthest corner of the sampler's motor ranges from the rest pose.
+  const body::MotorState& rest = config_.arm.rest;
+  double far2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const auto& r = config_.sampler.motor_ranges[k];
+    far2 += std::pow(std::max(std::abs(r.lower - rest[k]), std::abs(r.upper - rest[k])), 2);
+  }
+  const double start = std::min(config_.curriculum_start, std::sqrt(far2));
+  return start + (std::sqrt(far2) - start) * double(i) / n;
 }
 
 const scene::TargetSample& Stage1::training_target(int i) {
   if (i < 0) throw ConfigError("Stage1::training_target.i", "must be >= 0");
-  while (int(drawn_.size()) <= i) drawn_.push_back(sampler_->draw(train_targets_));
+  const body::MotorState& rest = config_.arm.rest;
+  while (int(drawn_.size()) <= i) {
+    const double radius = curriculum_radius(int(drawn_.size()));
+    for (int attempt = 0;; ++attempt) {
+      scene::TargetSample t = sampler_->draw(train_targets_);
+      if ((t.motor_state.head<3>() - rest.head<3>()).norm() <= radius) {
+        drawn_.push_back(std::move(t));
+        break;
+      }
+      if (attempt == 100000)
+        throw ConfigError("Stage1Config.curriculum_start",
+                          "no training target within " + std::to_string(radius) +
+                              " rad of the rest pose in 10^5 draws: start it wider");
+    }
+  }
   return drawn_[std::size_t(i)];
 }
 

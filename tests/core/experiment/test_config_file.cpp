@@ -106,6 +106,8 @@ TEST_CASE("a value out of range is refused with its path and range", "[experimen
   CHECK(refusal(R"({"threads": 0})").first == "threads");
   CHECK(refusal(R"({"stage1": {"trial": {"goal_extension": 2}}})").first ==
         "stage1.trial.goal_extension");
+  CHECK(refusal(R"({"stage1": {"curriculum_trials": -5}})").first == "stage1.curriculum_trials");
+  CHECK(refusal(R"({"stage1": {"curriculum_start": 0}})").first == "stage1.curriculum_start");
   CHECK(refusal(R"({"stage1": {"trial": {"world": {"solver_iterations": -1}}}})").first ==
         "stage1.trial.world.solver_iterations");
   CHECK(refusal(R"({"stage2": {"grid": [7, 0, 7]}})").first == "stage2.grid[1]");

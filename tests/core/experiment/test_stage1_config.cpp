@@ -94,6 +94,14 @@ TEST_CASE("Stage 1 config errors name the field", "[experiment]") {
   c = {};
   c.novelty_from = -0.1;
   CHECK(field_of([&] { validate(c); }) == "Stage1Config.novelty_from");
+  c = {};
+  c.curriculum_trials = -1;
+  CHECK(field_of([&] { validate(c); }) == "Stage1Config.curriculum_trials");
+  c = {};
+  c.curriculum_start = 0;
+  CHECK(field_of([&] { validate(c); }) == "Stage1Config.curriculum_start");
+  c.curriculum_start = std::numeric_limits<double>::quiet_NaN();
+  CHECK(field_of([&] { validate(c); }) == "Stage1Config.curriculum_start");
 }
 
 TEST_CASE("the held-out summary: success rate, RMSE and the misses' mean and SD in cm",

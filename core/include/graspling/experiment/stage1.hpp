@@ -94,9 +94,21 @@ struct Stage1Config {
   /// above. A region the early, wide babbling missed stays unexplored once the schedule has
   /// narrowed, since the network's extrapolated goals there are far off.
   double novelty_noise = 0.0;
-  double novelty_from = 0.2;           ///< normalised input units: novelty starts beyond this
-  double novelty_to = 0.4;             ///< normalised input units: full novelty noise beyond this
-  learn::TrainingBufferConfig buffer;  ///< 175 items of 3 -> 3 (paper §5)
+  double novelty_from = 0.2;  ///< normalised input units: novelty starts beyond this
+  double novelty_to = 0.4;    ///< normalised input units: full novelty noise beyond this
+  /// A curriculum of target locations (0 trials turns it off; on for the first 200 of the 300
+  /// trials from 0.6 rad, docs/experiment.md "A curriculum of target locations": the
+  /// babbling touches sooner near the rest pose, and the map grows outwards from there into
+  /// the raised, extended arm the plain babbling rarely touched): training trial i takes only
+  /// targets whose motor state lies within curriculum_radius(i) of the rest pose (rad, the
+  /// Euclidean norm over shoulder yaw, pitch and elbow), the radius growing linearly from
+  /// `curriculum_start` at trial 0 to the farthest corner of the sampler's motor ranges at
+  /// trial `curriculum_trials`; from then on every target is taken. Targets outside the
+  /// radius are skipped in the training stream, so the draws stay reproducible. Held-out
+  /// targets never change.
+  int curriculum_trials = 200;
+  double curriculum_start = 0.6;               ///< rad from the rest pose, at trial 0
+  learn::TrainingBufferConfig buffer;          ///< 175 items of 3 -> 3 (paper §5)
   learn::TrainConfig train = default_train();  ///< after every rewarded trial
   /// Trials between learning-curve points (a point before the first trial and after the
   /// last too); 0 turns the curve off.
@@ -184,7 +196,11 @@ class Stage1 {
   /// far from every one (novelty_noise).
   double noise_for(const Eigen::Vector3d& retina_location) const;
 
-  /// The target of training trial `i` (the i-th draw of the sampler's training stream).
+  /// rad: how far from the rest pose (yaw, pitch, elbow) training trial `i`'s target may lie
+  /// under the curriculum (infinity when it is off or over).
+  double curriculum_radius(int i) const;
+  /// The target of training trial `i`: the i-th draw of the sampler's training stream, or
+  /// under a curriculum the next draw within curriculum_radius(i).
   const scene::TargetSample& training_target(int i);
   /// The first `n` targets of the held-out test stream (disjoint from every training target).
   std::vector<scene::TargetSample> held_out_targets(int n) const;
