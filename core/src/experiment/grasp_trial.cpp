@@ -77,7 +77,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
   auto follow = [&](double t) {
     body::MotorState g = ramp.at(t);
     g[4] = controller.goal()[4];
-    controller.set_goal(g);
+    controller.set_goal_clamped(g);  // the ramp can round an ulp past a joint's end
   };
   follow(0);
   bool perturbing = true;

@@ -163,7 +163,8 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
   r.end = TrialEnd::timeout;
   std::uint64_t step = 0;
   while (step < max_steps) {
-    if (step < ramp_steps) controller.set_goal(ramp.at(double(step + 1) * dt));
+    // set_goal_clamped: the ramp can round an ulp past a joint's end (goal_ramp.hpp).
+    if (step < ramp_steps) controller.set_goal_clamped(ramp.at(double(step + 1) * dt));
     const StepStatus st = rig.step();
     ++step;
     const auto& rd = rig.touch().readings();

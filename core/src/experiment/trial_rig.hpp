@@ -15,27 +15,12 @@
 #include <vector>
 
 #include "detail.hpp"
+#include "goal_ramp.hpp"
 #include "graspling/body/hand_arm.hpp"
 #include "graspling/experiment/hand_gap.hpp"
 #include "graspling/experiment/trial.hpp"
 
 namespace graspling::experiment::detail {
-
-// The PID's goal moving from `from` to `to` along a minimum-jerk profile over `duration`
-// seconds from `start` (a jump when duration is 0).
-struct GoalRamp {
-  body::MotorState from = body::MotorState::Zero();
-  body::MotorState to = body::MotorState::Zero();
-  double start = 0;
-  double duration = 0;
-  body::MotorState at(double t) const {
-    if (!(duration > 0)) return to;
-    const double u = std::clamp((t - start) / duration, 0.0, 1.0);
-    const double blend = u * u * u * (10 + u * (-15 + 6 * u));
-    return from + blend * (to - from);
-  }
-  bool done(double t) const { return !(duration > 0) || t >= start + duration; }
-};
 
 // `goal` carried `extension` rad further along the joint-space line (shoulder yaw, pitch,
 // elbow) from `rest` through it (TrialConfig::goal_extension); unchanged at 0 or at rest.
