@@ -238,6 +238,26 @@ TEST_CASE("a trial reaching to the target's own motor state touches it", "[backe
                << " s building the world)");
 }
 
+TEST_CASE("a reach whose goal ramp rounds past a joint's end still runs", "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  // From this rest pitch, the ramp's last value rest + 1 * (1.6 - rest) is 1.6000000000000003:
+  // past the pitch's upper end, which ArmController::set_goal refuses (tests_experiment, "a
+  // ramp ending on a joint's end ..."). The trials give ramp values to set_goal_clamped.
+  body::ArmSpec spec;
+  spec.rest[1] = -0.4256193943663534;
+  REQUIRE(spec.rest[1] + 1.0 * (spec.ranges[1].upper - spec.rest[1]) > spec.ranges[1].upper);
+  const auto arm = std::make_shared<const body::ArmModel>(body::ArmModel::create(spec));
+  const auto setup = TrialSetup::create(default_registry(), backend, arm);
+  const scene::TargetSample where = first_target(default_arm());
+  const Eigen::Vector3d goal(0.0, spec.ranges[1].upper, 1.6);
+  TrialResult r;
+  REQUIRE_NOTHROW(r = run_trial(setup, where, [&](const Eigen::Vector3d&) { return goal; }));
+  INFO(backend << ": end " << to_string(r.end));
+  CHECK(r.end != TrialEnd::failed);
+  CHECK(r.goal == goal);
+  CHECK(r.final_joints[1] == Approx(spec.ranges[1].upper).margin(0.05));  // the ramp ran to it
+}
+
 TEST_CASE("a low-passed reward moves the best frame from the impact into the press",
           "[backend][experiment]") {
   const std::string backend = GENERATE(from_range(backends_under_test()));
