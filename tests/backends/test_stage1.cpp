@@ -48,6 +48,9 @@ Stage1Config short_stage1() {
   c.curve_interval = 8;
   c.curve_targets = 3;
   c.eval_targets = 4;
+  // The region and its distances are those of ArmSpec{}'s start pose (the hand lower than the
+  // experiment's default start): its reaches touch there early.
+  c.arm.rest = body::ArmSpec{}.rest;
   c.sampler.motor_ranges = {{{-0.15, 0.15}, {0.55, 0.85}, {1.15, 1.45}, {0.0, 0.0}}};
   c.sampler.min_distance = 0.05;
   c.sampler.arm_clearance = 0.05;
@@ -70,57 +73,6 @@ Stage1Config short_stage1() {
 
 // Environment overrides for the hidden probes below (PROBE_*), so one build can measure many
 // settings; unset, each probe runs the defaults.
-void apply_probe_env(Stage1Config& c) {
-  auto num = [](const char* name, auto& field) {
-    if (const char* v = std::getenv(name)) field = decltype(field + 0)(std::atof(v));
-  };
-  num("PROBE_SEED", c.seed);
-  num("PROBE_TAU", c.noise.time_constant);
-  num("PROBE_NOISE", c.noise.initial);
-  num("PROBE_NOISE_FINAL", c.noise.final_value);
-  num("PROBE_EPOCHS", c.train.epochs);
-  num("PROBE_THREADS", c.threads);
-  num("PROBE_WIDEN", c.goal_widening);
-  num("PROBE_LR", c.train.learning_rate);
-  num("PROBE_REACH_TIME", c.trial.reach_time);
-  num("PROBE_WINDOW", c.trial.touch_window);
-  num("PROBE_TIMEOUT", c.trial.timeout);
-  num("PROBE_TRIALS", c.trials);
-  num("PROBE_RADIUS", c.noise_competence_radius);
-  num("PROBE_HOLD", c.trial.presenter.max_force);
-  num("PROBE_NEAR", c.noise_near);
-  num("PROBE_NOVELTY", c.novelty_noise);
-  num("PROBE_NOVELTY_FROM", c.novelty_from);
-  num("PROBE_NOVELTY_TO", c.novelty_to);
-  if (const char* n = std::getenv("PROBE_LINEAR_FINAL")) {
-    c.noise.shape = learn::AnnealingShape::Linear;
-    c.noise.final_value = std::atof(n);
-    c.noise.end_trial = c.trials;
-  }
-  if (const char* n = std::getenv("PROBE_HIDDEN")) c.network.hidden_layers = {std::atoi(n)};
-  if (const char* a = std::getenv("PROBE_ACT"))  // hidden units: relu or sigmoid (default tanh)
-    c.network.hidden_activation = std::string(a) == "relu"      ? learn::Activation::Relu
-                                  : std::string(a) == "sigmoid" ? learn::Activation::Sigmoid
-                                                                : learn::Activation::Tanh;
-  if (const char* n = std::getenv("PROBE_CLOCK"))
-    c.noise_clock = std::string(n) == "touches" ? NoiseClock::touches : NoiseClock::trials;
-  if (std::getenv("PROBE_NO_CURVE")) c.curve_interval = 0;
-  num("PROBE_REWARD_TAU", c.trial.reward_time_constant);
-  num("PROBE_EXTEND", c.trial.goal_extension);
-  num("PROBE_CURRICULUM", c.curriculum_trials);
-  num("PROBE_CURRICULUM_START", c.curriculum_start);
-  if (std::getenv("PROBE_ITEM_AT_BEST")) c.item_location = ItemLocation::best_frame;
-  num("PROBE_TARGET_RADIUS", c.target.cylinder.radius);
-  num("PROBE_TARGET_LENGTH", c.target.cylinder.length);
-  if (const char* z = std::getenv("PROBE_TOUCH_Z"))  // m: the touch point under the palm
-    c.sampler.touch_point.z() = c.trial.hand_point.z() = std::atof(z);
-  for (auto& d : c.arm.digits)
-    if (d.is_thumb) num("PROBE_THUMB_FLEX", d.max_flexion);
-  if (const char* n = std::getenv("PROBE_BOUND"))
-    c.noise_bound =
-        std::string(n) == "reflect" ? learn::NoiseBound::reflect : learn::NoiseBound::clamp;
-}
-
 }  // namespace
 
 TEST_CASE("the hand-target gap on a built hand matches the engine-free geometry",
@@ -460,8 +412,12 @@ TEST_CASE("a curriculum presents training targets near the rest pose first, then
     return (t.motor_state.head<3>() - rest).norm();
   };
   // The radius grows linearly from the start to the sampler's farthest corner, then is gone.
-  const double far =
-      (Eigen::Vector3d(0.9, 1.0, 1.3)).norm();  // corner (-0.9, 0, 0.3) of the defaults
+  double far = 0;  // the sampler box's corner farthest from the rest pose
+  const auto& box = on.sampler.motor_ranges;
+  for (double a : {box[0].lower, box[0].upper})
+    for (double b : {box[1].lower, box[1].upper})
+      for (double e : {box[2].lower, box[2].upper})
+        far = std::max(far, (Eigen::Vector3d(a, b, e) - rest).norm());
   CHECK(shaped.curriculum_radius(0) == Approx(0.6));
   CHECK(shaped.curriculum_radius(50) == Approx(0.6 + 0.5 * (far - 0.6)));
   CHECK(std::isinf(shaped.curriculum_radius(100)));
@@ -487,181 +443,4 @@ TEST_CASE("a curriculum presents training targets near the rest pose first, then
   tight.curriculum_start = 1e-4;
   CHECK_THROWS_WITH(Stage1::create(tight, default_registry(), backend),
                     Catch::Contains("Stage1Config.curriculum_start"));
-}
-
-// The full Stage 1 with the defaults, printed (a few minutes per backend):
-//   tests_backends "[stage1-full]"
-TEST_CASE("full Stage 1 with the defaults", "[.][stage1-full]") {
-  for (const std::string& backend : backends_under_test()) {
-    Stage1Config c;
-    apply_probe_env(c);
-    Stage1 s = Stage1::create(c, default_registry(), backend);
-    std::vector<int> touches_by;  // touches so far, every 25 trials
-    double item_sq = 0;           // logged joints against the training target's own motor state
-    double shift = 0, lag = 0;    // touched trials: the target's largest shift, best - first touch
-    int items = 0;
-    std::vector<TrialResult> train_log;
-    const Stage1Report r = s.run([&](int i, const TrialResult& t) {
-      train_log.push_back(t);
-      if ((i + 1) % 25 == 0) touches_by.push_back(s.rewarded_trials());
-      if (t.touched) {
-        item_sq += (t.best_joints - s.training_target(i).motor_state.head<3>()).squaredNorm() / 3;
-        shift += t.target_max_shift;
-        lag += t.best_time - t.first_touch_time;
-        ++items;
-      }
-    });
-    std::cout << backend << " diag: logged joints vs own motor state rms "
-              << std::sqrt(item_sq / std::max(1, items)) << " rad over " << items
-              << " items; target shift " << shift / std::max(1, items) * 100 << " cm, best frame "
-              << lag / std::max(1, items) * 1000 << " ms after the first touch (means)\n";
-    {  // Diagnostics: the network's goal error against each held-out target's own motor
-       // state, and its distance to the nearest logged touch (normalised input units).
-      const auto targets = s.held_out_targets(c.eval_targets);
-      double err_hit = 0, err_miss = 0, d_hit = 0, d_miss = 0, d_region = 0;
-      int hit = 0, miss = 0, region = 0, region_hit = 0;
-      for (std::size_t i = 0; i < targets.size(); ++i) {
-        const TrialResult& t = r.final_evaluation.results[i];
-        const double e = std::sqrt((t.goal - targets[i].motor_state.head<3>()).squaredNorm() / 3);
-        double d = 1e9;
-        const auto x = s.network().normalise_input(t.retina_location);
-        for (std::size_t k = 0; k < s.buffer().size(); ++k)
-          d = std::min(d, (s.network().normalise_input(s.buffer()[k].input.head<3>()) - x).norm());
-        // The region the babbling misses most (arm raised and extended: the far, high targets).
-        if (targets[i].motor_state(1) < 0.35 && targets[i].motor_state(2) < 1.4) {
-          ++region;
-          region_hit += t.touched;
-          d_region += d;
-        }
-        (t.touched ? err_hit : err_miss) += e * e;
-        (t.touched ? d_hit : d_miss) += d;
-        ++(t.touched ? hit : miss);
-      }
-      std::cout << backend << " diag: goal error rms " << std::sqrt(err_hit / std::max(1, hit))
-                << " rad (touched), " << std::sqrt(err_miss / std::max(1, miss))
-                << " rad (missed); nearest item " << d_hit / std::max(1, hit) << " / "
-                << d_miss / std::max(1, miss) << "; raised-arm region (pitch < 0.35, elbow < 1.4) "
-                << region_hit << " of " << region << " touched, nearest item "
-                << d_region / std::max(1, region) << "\n";
-    }
-    // PROBE_DUMP=prefix: the touched training trials and the held-out trials as CSV
-    // (prefix-backend-seed.csv), for offline refits of the logged items.
-    if (const char* dump = std::getenv("PROBE_DUMP")) {
-      std::ofstream out(std::string(dump) + "-" + backend + "-" + std::to_string(c.seed) + ".csv");
-      out.precision(9);
-      out << "set,index,touched,rx,ry,rz,px,py,pz,q0,q1,q2,b0,b1,b2,g0,g1,g2,reward,lag_ms,"
-             "bx,by,bz,c0,c1,c2,f0,f1,f2,brx,bry,brz\n";
-      auto row = [&](const char* set, int i, const TrialResult& t, const scene::TargetSample& x) {
-        out << set << "," << i << "," << t.touched;
-        for (int k = 0; k < 3; ++k) out << "," << t.retina_location(k);
-        for (int k = 0; k < 3; ++k) out << "," << x.position(k);
-        for (int k = 0; k < 3; ++k) out << "," << x.motor_state(k);
-        for (int k = 0; k < 3; ++k) out << "," << t.best_joints(k);
-        for (int k = 0; k < 3; ++k) out << "," << t.goal(k);
-        out << "," << t.best_reward << "," << 1000 * (t.best_time - t.first_touch_time);
-        for (int k = 0; k < 3; ++k) out << "," << t.best_target_position(k);
-        for (int k = 0; k < 3; ++k) out << "," << t.closest_joints(k);
-        for (int k = 0; k < 3; ++k) out << "," << t.final_joints(k);
-        for (int k = 0; k < 3; ++k) out << "," << t.best_retina_location(k);
-        out << "\n";
-      };
-      for (std::size_t i = 0; i < train_log.size(); ++i)
-        row("train", int(i), train_log[i], s.training_target(int(i)));
-      const auto targets = s.held_out_targets(c.eval_targets);
-      for (std::size_t i = 0; i < targets.size(); ++i)
-        row("eval", int(i), r.final_evaluation.results[i], targets[i]);
-    }
-    std::cout << backend << " seed " << c.seed << " touches every 25 trials:";
-    for (int t : touches_by) std::cout << " " << t;
-    std::cout << "\n";
-    std::cout << backend << ": " << r.trials << " trials, " << r.rewarded_trials
-              << " touched; success " << r.final_evaluation.success_rate * 100 << " %, miss "
-              << r.final_evaluation.miss_mean_cm << " +- " << r.final_evaluation.miss_sd_cm
-              << " cm, rmse " << r.final_evaluation.rmse_cm << " cm; training "
-              << r.training_wall_time << " s, total " << r.wall_time << " s; failed "
-              << r.failed_trials << " training, " << r.final_evaluation.failed
-              << " held-out\n  curve:";
-    for (const auto& p : r.curve) std::cout << " " << p.trials << ":" << p.rmse_cm;
-    std::cout << "\n";
-    CHECK(r.trials == c.trials);
-    CHECK(r.final_evaluation.targets == c.eval_targets);
-    if (c.curve_interval > 0) CHECK(r.curve.size() == std::size_t(c.trials / c.curve_interval + 1));
-  }
-}
-
-// How accurate must a goal be to touch? Reaches to each held-out target's own motor state
-// plus Gaussian noise of sd sigma per goal joint, printed (about a minute per backend):
-//   tests_backends "[stage1-tolerance]"   (PROBE_TARGETS=n, default 100)
-TEST_CASE("touch tolerance of the reach goal", "[.][stage1-tolerance]") {
-  int n = 100;
-  if (const char* v = std::getenv("PROBE_TARGETS")) n = std::atoi(v);
-  for (const std::string& backend : backends_under_test()) {
-    Stage1Config c;
-    apply_probe_env(c);
-    Stage1 s = Stage1::create(c, default_registry(), backend);
-    const auto targets = s.held_out_targets(n);
-    std::vector<double> sigmas{0.0, 0.05, 0.1, 0.2, 0.3};
-    if (const char* v = std::getenv("PROBE_SIGMA")) sigmas = {std::atof(v)};
-    for (double sigma : sigmas) {
-      const auto t0 = std::chrono::steady_clock::now();
-      std::vector<TrialResult> results(targets.size());
-      std::atomic<std::size_t> next{0};
-      auto work = [&] {
-        for (std::size_t i = next++; i < targets.size(); i = next++) {
-          learn::Rng rng(1000003 * (i + 1));
-          // PROBE_BASE=network: around the (untrained) network's goal instead.
-          Eigen::Vector3d goal = targets[i].motor_state.head<3>();
-          if (std::getenv("PROBE_BASE")) {
-            vision::RetinaFrame f;
-            s.setup().retina.look(s.setup().target.surface(),
-                                  {targets[i].position, targets[i].orientation}, f);
-            goal = s.network().goal(*f.location());
-            if (std::string(std::getenv("PROBE_BASE")) == "centre")
-              for (int k = 0; k < 3; ++k)
-                goal[k] = 0.5 * (c.sampler.motor_ranges[k].lower + c.sampler.motor_ranges[k].upper);
-          }
-          for (int k = 0; k < 3; ++k) goal[k] += sigma * learn::standard_normal(rng);
-          for (int k = 0; k < 3; ++k)
-            goal[k] = std::clamp(goal[k], s.network().config().output_min[k],
-                                 s.network().config().output_max[k]);
-          results[i] =
-              run_trial(s.setup(), targets[i], [&](const Eigen::Vector3d&) { return goal; });
-        }
-      };
-      std::thread a(work), b(work);
-      a.join();
-      b.join();
-      const Evaluation e = summarise(results);
-      double shift = 0;
-      std::vector<double> lag;  // ms from the first touch to the failure
-      for (const auto& r : results) {
-        shift = std::max(shift, r.target_max_shift);
-        if (r.end == TrialEnd::failed && r.first_touch_time >= 0)
-          lag.push_back(1000 * (r.failed_step * 0.001 - r.first_touch_time));
-      }
-      // Touches by thirds of the sampler's shoulder pitch range (low pitch: the arm raised).
-      std::array<int, 3> n3{}, t3{};
-      const auto& pr = c.sampler.motor_ranges[1];
-      for (std::size_t i = 0; i < targets.size(); ++i) {
-        const double u = (targets[i].motor_state[1] - pr.lower) / (pr.upper - pr.lower);
-        const int k = std::clamp(int(u * 3), 0, 2);
-        ++n3[std::size_t(k)];
-        t3[std::size_t(k)] += results[i].touched;
-      }
-      std::cout << "  touched by pitch third (low, middle, high):";
-      for (int k = 0; k < 3; ++k)
-        std::cout << " " << t3[std::size_t(k)] << "/" << n3[std::size_t(k)];
-      std::cout << "\n";
-      std::sort(lag.begin(), lag.end());
-      if (!lag.empty())
-        std::cout << "  failures after first touch: min " << lag.front() << " ms, median "
-                  << lag[lag.size() / 2] << " ms, max " << lag.back() << " ms\n";
-      std::cout << backend << " sigma " << sigma << " rad: touched " << e.touched << "/"
-                << e.targets << ", failed " << e.failed << " (touched first "
-                << e.touched_then_failed << "), misses' gap " << e.miss_mean_cm << " +- "
-                << e.miss_sd_cm << " cm, largest target shift " << shift * 100 << " cm, "
-                << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
-                << " s\n";
-    }
-  }
 }

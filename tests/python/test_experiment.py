@@ -46,6 +46,7 @@ def tiny_config() -> dict:
     s1["trial"]["timeout"] = 1.5
     s1["noise"]["initial"] = 0.25
     s1["sampler"].update(SMALL_REGION)
+    s1["arm"]["rest"] = list(g.ArmSpec().rest)  # the region lies around this start's reaches
     s2.update(STAGE2)
     s2["grid"] = GRID
     s2["reach_noise"] = 0.25

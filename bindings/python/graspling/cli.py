@@ -10,6 +10,7 @@ from . import _graspling as g
 from . import retina_cmd, stage1_cmd, tune_pid_cmd
 from . import experiment_cmd
 from . import touch_demo
+from . import study
 from .reach import reach
 
 DEFAULT_GOAL = [0.4, 0.6, 1.2, 0.3, 0.5]
@@ -65,6 +66,7 @@ def build_parser() -> argparse.ArgumentParser:
     stage1_cmd.add_parser(sub)
     experiment_cmd.add_parser(sub)
     experiment_cmd.add_compare_parser(sub)
+    study.add_parser(sub)
     return p
 
 
@@ -72,7 +74,7 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
-    except (g.ConfigError, g.BackendError, g.UnsupportedError) as e:
+    except (g.ConfigError, g.BackendError, g.UnsupportedError, study.StudyError) as e:
         print(f"graspling: error: {e}", file=sys.stderr)
         return 2
 

@@ -4,6 +4,7 @@
 
 #include "graspling/backends.hpp"
 #include "graspling/experiment/experiment.hpp"
+#include "graspling/experiment/grasp_ceiling.hpp"
 #include "graspling/experiment/stage1.hpp"
 #include "graspling/experiment/stage2.hpp"
 #include "graspling/experiment/trial.hpp"
@@ -156,6 +157,16 @@ void expose_experiment(py::module_& m) {
            py::return_value_policy::copy)
       .def("held_out_targets", &Stage1::held_out_targets, py::arg("n"))
       .def("run_trial", &Stage1::run_trial, py::call_guard<py::gil_scoped_release>())
+      .def(
+          "state_bytes", [](const Stage1& s) { return py::bytes(s.state_bytes()); },
+          "The learning state (network, buffer, streams, counters) as checksummed bytes.")
+      .def(
+          "restore",
+          [](Stage1& s, const py::bytes& b, const std::string& source) {
+            s.restore(std::string(b), source);
+          },
+          py::arg("bytes"), py::arg("source") = std::string("<bytes>"),
+          "Puts back state_bytes(); FormatError naming `source` for damaged or foreign bytes.")
       .def("evaluate", &Stage1::evaluate, py::arg("targets"), py::arg("threads") = 2,
            py::call_guard<py::gil_scoped_release>())
       .def(
@@ -175,7 +186,8 @@ void expose_experiment(py::module_& m) {
   // ---- Stage 2 and the whole experiment ----
   py::enum_<ArmAtReflex>(m, "ArmAtReflex", "What the arm does once the grasp reflex triggered.")
       .value("reach_on", ArmAtReflex::reach_on)
-      .value("stop", ArmAtReflex::stop);
+      .value("stop", ArmAtReflex::stop)
+      .value("until_palm", ArmAtReflex::until_palm);
   py::class_<GraspTrialConfig>(m, "GraspTrialConfig",
                                "What a Stage 2 trial adds: perturbation removal, reflex, test.")
       .def(py::init<>())
@@ -186,6 +198,29 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("presenter", &GraspTrialConfig::presenter)
       .def_readwrite("reflex", &GraspTrialConfig::reflex)
       .def_readwrite("test", &GraspTrialConfig::test);
+
+  py::class_<GraspTrialResult>(m, "GraspTrialResult",
+                               "How a Stage 2 trial went (rad, s, N, m); `reach` holds the "
+                               "Stage 1 fields.")
+      .def_readonly("reach", &GraspTrialResult::reach)
+      .def_readonly("perturbation", &GraspTrialResult::perturbation)
+      .def_readonly("removal_time", &GraspTrialResult::removal_time)
+      .def_readonly("reflex_triggered", &GraspTrialResult::reflex_triggered)
+      .def_readonly("reflex_time", &GraspTrialResult::reflex_time)
+      .def_readonly("reflex_part", &GraspTrialResult::reflex_part)
+      .def_readonly("opposition", &GraspTrialResult::opposition)
+      .def_readonly("tested", &GraspTrialResult::tested)
+      .def_readonly("thumb_touch_closed", &GraspTrialResult::thumb_touch_closed)
+      .def_readonly("finger_touch_closed", &GraspTrialResult::finger_touch_closed)
+      .def_readonly("target_shift_closed", &GraspTrialResult::target_shift_closed)
+      .def_readonly("hand_to_axis_closed", &GraspTrialResult::hand_to_axis_closed)
+      .def_readonly("max_deviation", &GraspTrialResult::max_deviation)
+      .def_readonly("grasped", &GraspTrialResult::grasped)
+      .def_readonly("test", &GraspTrialResult::test)
+      .def_readonly("reward", &GraspTrialResult::reward)
+      .def_property_readonly("outcome", [](const GraspTrialResult& r) { return outcome(r); })
+      .def_property_readonly("failure",
+                             [](const GraspTrialResult& r) { return to_string(grasp_failure(r)); });
 
   py::class_<Stage2Config>(m, "Stage2Config", "Every number of Stage 2 (docs/experiment.md).")
       .def(py::init<>())
@@ -216,6 +251,10 @@ void expose_experiment(py::module_& m) {
                   "a wrong type or a value out of range.")
       .def_static(
           "load", [](const std::filesystem::path& p) { return load_config(p); }, py::arg("path"))
+      .def("resolved_stage1", &ExperimentConfig::resolved_stage1,
+           "Stage 1's config with the run's seed and threads applied.")
+      .def("resolved_stage2", &ExperimentConfig::resolved_stage2,
+           "Stage 2's config with the run's threads applied.")
       .def("to_json", [](const ExperimentConfig& c) { return to_json(c); })
       .def("validate", [](const ExperimentConfig& c) { validate(c); });
 
@@ -250,6 +289,65 @@ void expose_experiment(py::module_& m) {
       },
       py::arg("config"), py::arg("backend"), py::arg("options"), py::arg("progress") = py::none(),
       "Runs (or resumes) both stages into options.out_dir; returns report.json's text.");
+  // ---- the grasp ceiling (grasp_ceiling.hpp) ----
+  py::class_<GraspCeilingConfig>(m, "GraspCeilingConfig",
+                                 "How the grasp-ceiling search runs: candidates per arm DOF "
+                                 "over [-span, span] rad, tried by size, 0 first.")
+      .def(py::init<>())
+      .def_readwrite("points", &GraspCeilingConfig::points)
+      .def_readwrite("span", &GraspCeilingConfig::span)
+      .def_readwrite("stop_at_first", &GraspCeilingConfig::stop_at_first)
+      .def_readwrite("threads", &GraspCeilingConfig::threads);
+  py::enum_<CeilingStart>(m, "CeilingStart")
+      .value("own", CeilingStart::own)
+      .value("network", CeilingStart::network);
+  m.def("ceiling_candidates", &ceiling_candidates, py::arg("config"),
+        "The candidate perturbations (rad), in the order tried.");
+  py::list failures;
+  for (int c = 0; c < kGraspFailures; ++c) failures.append(to_string(GraspFailure(c)));
+  m.attr("GRASP_FAILURES") = py::tuple(failures);
+  py::class_<CeilingPoint>(m, "CeilingPoint", "One searched grid point.")
+      .def_readonly("where", &CeilingPoint::where)
+      .def_readonly("goal", &CeilingPoint::goal)
+      .def_readonly("graspable", &CeilingPoint::graspable)
+      .def_readonly("best", &CeilingPoint::best)
+      .def_readonly("tried", &CeilingPoint::tried)
+      .def_readonly("grasps", &CeilingPoint::grasps)
+      .def_readonly("trials", &CeilingPoint::trials)
+      .def_property_readonly("causes",
+                             [](const CeilingPoint& p) {
+                               py::dict d;
+                               for (int c = 0; c < kGraspFailures; ++c)
+                                 d[to_string(GraspFailure(c))] = p.causes[c];
+                               return d;
+                             })
+      .def_property_readonly("outcomes", [](const CeilingPoint& p) {
+        py::list l;
+        for (GraspFailure f : p.outcomes) l.append(to_string(f));
+        return l;
+      });
+  py::class_<CeilingReport>(m, "CeilingReport", "The grasp ceiling over a set of locations.")
+      .def_readonly("candidates", &CeilingReport::candidates)
+      .def_readonly("points", &CeilingReport::points)
+      .def_readonly("graspable", &CeilingReport::graspable)
+      .def_readonly("ceiling", &CeilingReport::ceiling)
+      .def_readonly("trials", &CeilingReport::trials)
+      .def_readonly("unperturbed_grasps", &CeilingReport::unperturbed_grasps)
+      .def_readonly("wall_time", &CeilingReport::wall_time)
+      .def_property_readonly("causes", [](const CeilingReport& r) {
+        py::dict d;
+        for (int c = 0; c < kGraspFailures; ++c) d[to_string(GraspFailure(c))] = r.causes[c];
+        return d;
+      });
+  m.def(
+      "grasp_ceiling",
+      [](const Stage1& stage1, const Stage2Config& stage2, CeilingStart from,
+         const GraspCeilingConfig& config) { return grasp_ceiling(stage1, stage2, from, config); },
+      py::arg("stage1"), py::arg("stage2"), py::arg("start"),
+      py::arg("config") = GraspCeilingConfig{}, py::call_guard<py::gil_scoped_release>(),
+      "Searches Stage 2's grid for a perturbation that grasps each point, from the targets' own "
+      "motor states or stage1's reach network.");
+
   m.attr("VERSION") = version();
 }
 

@@ -163,6 +163,30 @@ class Binder {
     }
   }
 
+  template <class V>  // a fixed-size list of numbers: an Eigen vector or a std::array<double, N>
+  void numbers(const char* key, V& value, std::size_t n, const Range& range) {
+    if (mode_ == Mode::write) {
+      Json a = Json::array();
+      for (std::size_t k = 0; k < n; ++k) a.push_back(value[k]);
+      (*top().node)[key] = a;
+      return;
+    }
+    const Json* j = find(key);
+    if (!j) return;
+    const std::string expect = "a list of " + std::to_string(n) + " numbers";
+    if (!j->is_array() || j->size() != n)
+      fail(path(key), "must be " + expect + ", got " + j->dump());
+    V got = value;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Json& e = (*j)[k];
+      if (!e.is_number()) fail(path(key), "must be " + expect + ", got " + j->dump());
+      if (!range.contains(e.get<double>()))
+        fail(path(key) + "[" + std::to_string(k) + "]", range.describe() + ", got " + e.dump());
+      got[k] = e.get<double>();
+    }
+    value = got;
+  }
+
   template <class Seq>  // std::array<int, N> or std::vector<int>
   void ints(const char* key, Seq& value, const Range& range, std::size_t min_size,
             std::size_t max_size) {
@@ -414,6 +438,10 @@ void bind(Binder& b, Stage1Config& s) {
     b.vec3("touch_point", s.sampler.touch_point, between(-0.5, 0.5, "m"));
   });
   b.section("arm", [&] {
+    // Motor state order: shoulder yaw, shoulder pitch, elbow, forearm twist (rad), closure.
+    b.numbers("rest", s.arm.rest, body::kDofs, between(-3.2, 3.2, "rad"));
+    b.numbers("max_torque", s.arm.max_torque, body::kDofs, above(0, "N m"));
+    b.number("friction", s.arm.friction, at_least(0));
     b.section("digits", [&] {
       for (body::DigitSpec& d : s.arm.digits)
         b.section(d.name.c_str(),
@@ -451,7 +479,9 @@ void bind(Binder& b, Stage2Config& s) {
     b.number("removal_timeout", t.removal_timeout, above(0, "s"));
     b.number("close_time", t.close_time, above(0, "s"));
     b.choice<ArmAtReflex>("arm_at_reflex", t.arm_at_reflex,
-                          {{"reach_on", ArmAtReflex::reach_on}, {"stop", ArmAtReflex::stop}});
+                          {{"reach_on", ArmAtReflex::reach_on},
+                           {"stop", ArmAtReflex::stop},
+                           {"until_palm", ArmAtReflex::until_palm}});
     b.section("presenter", [&] { bind(b, t.presenter); });
     b.section("reflex", [&] {
       b.number("threshold", t.reflex.threshold, at_least(0, "N"));

@@ -21,11 +21,24 @@ void validate(const GraspTrialConfig& c) {
   positive(c.removal_distance, "GraspTrialConfig.removal_distance", "m");
   positive(c.removal_timeout, "GraspTrialConfig.removal_timeout", "s");
   positive(c.close_time, "GraspTrialConfig.close_time", "s");
-  if (c.arm_at_reflex != ArmAtReflex::reach_on && c.arm_at_reflex != ArmAtReflex::stop)
-    throw ConfigError("GraspTrialConfig.arm_at_reflex", "must be reach_on or stop");
+  if (c.arm_at_reflex != ArmAtReflex::reach_on && c.arm_at_reflex != ArmAtReflex::stop &&
+      c.arm_at_reflex != ArmAtReflex::until_palm)
+    throw ConfigError("GraspTrialConfig.arm_at_reflex", "must be reach_on, stop or until_palm");
   scene::validate(c.presenter);
   touch::validate(c.reflex);
   touch::validate(c.test);
+}
+
+const char* to_string(ArmAtReflex mode) {
+  switch (mode) {
+    case ArmAtReflex::reach_on:
+      return "reach_on";
+    case ArmAtReflex::stop:
+      return "stop";
+    case ArmAtReflex::until_palm:
+      return "until_palm";
+  }
+  return "?";
 }
 
 const char* outcome(const GraspTrialResult& r) {
@@ -95,6 +108,11 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
   bool inside = false, closed = false;
   touch::TactileReward last;
   touch::GraspReflex reflex(gc.reflex);
+  // The palm's hand part, for ArmAtReflex::until_palm (-1: the hand has none).
+  const auto& parts = touch.part_names();
+  const auto palm_it = std::find(parts.begin(), parts.end(), "palm");
+  const int palm = palm_it == parts.end() ? -1 : int(palm_it - parts.begin());
+  bool arm_held = false;
   r.end = TrialEnd::timeout;
   std::uint64_t step = 0;
   // The reach: until the reflex has closed the hand, or the arm settles / times out untouched.
@@ -129,8 +147,20 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
       if (!out.reflex_triggered) {
         out.reflex_triggered = true;
         out.reflex_time = t;
-        remove_perturbation(t);                                            // the hand has arrived
-        if (gc.arm_at_reflex == ArmAtReflex::stop) ramp = {q, q, t, 0.0};  // hold where it is
+        const auto& felt = rd.part_touch;
+        if (!felt.empty())
+          out.reflex_part =
+              parts[std::size_t(std::max_element(felt.begin(), felt.end()) - felt.begin())];
+        remove_perturbation(t);  // the hand has arrived
+        if (gc.arm_at_reflex == ArmAtReflex::stop) {
+          ramp = {q, q, t, 0.0};  // hold where it is
+          arm_held = true;
+        }
+      }
+      if (gc.arm_at_reflex == ArmAtReflex::until_palm && !arm_held && palm >= 0 &&
+          rd.part_touch[std::size_t(palm)] > gc.reflex.threshold) {
+        ramp = {q, q, t, 0.0};  // seated: hold where it is
+        arm_held = true;
       }
       if (reflex.time_since_trigger() >= gc.close_time) {
         closed = true;
@@ -154,6 +184,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
       side = std::max(side, touch.pad_touch(p));
     }
     out.target_shift_closed = rig.target_shift();
+    out.hand_to_axis_closed = rig.hand_point_to_target_axis();
   }
   // The grasp: with the thumb and a finger pad on the target, let go of it and lift.
   if (closed && last.grade == touch::TouchGrade::opposition) {

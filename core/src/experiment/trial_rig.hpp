@@ -109,6 +109,15 @@ class TrialRig {
   double gap(double limit = std::numeric_limits<double>::infinity()) const {
     return gap_.distance(touch_.body_states(), presented_, limit);
   }
+  // m: from the hand point to the target's bounding-capsule axis (its body x, clamped to the
+  // capsule's half length) where the target now is: about the target's radius when it lies
+  // in the hand as the sampler places it, wherever along its length the hand holds it.
+  double hand_point_to_target_axis() const {
+    const physics::Vec3 local = target_pose().inverse().transform_point(hand_point());
+    const double h = setup_.target.capsule_half_length();
+    const physics::Vec3 on_axis(std::clamp(local.x(), -h, h), 0.0, 0.0);
+    return (local - on_axis).norm();
+  }
   // m: how far the target's centre now is from where it was presented.
   double target_shift() const {
     return (touch_.body_states().position_of(target_.index) - where_.position).norm();

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -26,7 +27,11 @@ enum class ArmAtReflex {
   reach_on,
   /// the arm holds where it is (its goal becomes its current state) while the hand closes
   stop,
+  /// the reach goes on until the palm touches the target (over the reflex threshold), then
+  /// the arm holds where it is: the target is seated in the hand, not pushed through
+  until_palm,
 };
+const char* to_string(ArmAtReflex mode);
 
 struct GraspTrialConfig {
   /// m: the perturbation is removed when the hand point (TrialConfig::hand_point) comes this
@@ -64,6 +69,9 @@ struct GraspTrialResult {
   double removal_time = -1;  ///< s, when the perturbation was removed (-1: never applied)
   bool reflex_triggered = false;
   double reflex_time = -1;  ///< s, when the reflex triggered (-1: never)
+  /// The hand part that pressed hardest when the reflex triggered (TouchSystem::part_names():
+  /// a pad, "palm", a phalanx's back...); empty when it never triggered.
+  std::string reflex_part;
   bool opposition = false;  ///< some frame had an opposition touch
   bool tested = false;      ///< the stable-grasp test ran (opposition held after closing)
   /// N, when the hand had closed (close_time after the reflex): the thumb pad's touch and
@@ -72,6 +80,11 @@ struct GraspTrialResult {
   double thumb_touch_closed = 0;
   double finger_touch_closed = 0;
   double target_shift_closed = 0;
+  /// m, when the hand had closed: from the hand point (TrialConfig::hand_point) to the
+  /// target's axis (its bounding capsule's), 0 when the reflex never triggered. The target
+  /// lies in the hand when this is near 0 (the hand point is where its axis lies in the open
+  /// hand), wherever the arm has carried it.
+  double hand_to_axis_closed = 0;
   double max_deviation = 0;     ///< m, the largest pad-cube deviation from rest in the reach
   bool grasped = false;         ///< the test found a stable grasp
   touch::GraspTestResult test;  ///< its details, when tested

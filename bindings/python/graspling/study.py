@@ -1,0 +1,491 @@
+"""``graspling study``: reruns any part of the experiment as a study, with config overrides.
+
+A study is a question a researcher asks of the experiment over seeds and backends, e.g. "how
+many grid points can be grasped at all on ODE with 50 solver iterations?" It is a command,
+never an environment variable read by a test:
+
+    graspling study ceiling --backends bullet,ode --from own --set stage1.trial.world.solver_iterations=50
+    graspling study ceiling --backends bullet --from network --seeds 1-5
+    graspling study experiment --backends bullet,ode --seeds 1-5 --set stage2.trials=600
+
+Overrides (``--set PATH=VALUE``) name a key of the experiment config by its dotted path, as in
+``config.json``; the value is JSON (``0.5``, ``true``, ``[7,3,7]``, ``"stop"``) or, when it
+does not parse, a string. Every override is checked against the config's schema before
+anything runs: an unknown path (with a did-you-mean), a wrong type or an out-of-range value
+stops the command with exit code 2, naming the path.
+
+Results go to ``--out`` (default ``studies/<kind>``): one JSON file per (backend, seed, start),
+a CSV with one row per grid point or run, and ``summary.md`` with mean ± SD over the seeds.
+Finished results are cached there, keyed on the resolved config and the build: a study that
+is interrupted and rerun continues where it stopped, and nothing already written is lost.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import difflib
+import hashlib
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+from typing import Any, Iterable
+
+from . import _graspling as g
+
+
+class StudyError(ValueError):
+    """A study's arguments are wrong (an override's path, a seed list, ...)."""
+
+
+# ---- config overrides by dotted path ----
+
+
+def _parse_value(text: str) -> Any:
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError:
+        return text
+
+
+def apply_overrides(config_json: str, sets: Iterable[str], source: str = "--set") -> "g.ExperimentConfig":
+    """The config of ``config_json`` with each ``PATH=VALUE`` of ``sets`` applied, validated
+    strictly (ConfigError naming the path). The path must name an existing key."""
+    tree = json.loads(config_json)
+    for item in sets:
+        if "=" not in item:
+            raise StudyError(f"--set {item!r}: must be PATH=VALUE, e.g. stage2.trials=600")
+        path, value = item.split("=", 1)
+        keys = path.strip().split(".")
+        node = tree
+        for depth, key in enumerate(keys):
+            if not isinstance(node, dict) or key not in node:
+                where = ".".join(keys[:depth]) or "the config"
+                choices = list(node) if isinstance(node, dict) else []
+                near = difflib.get_close_matches(key, choices, n=1)
+                hint = f' (did you mean "{".".join(keys[:depth] + [near[0]])}"?)' if near else ""
+                raise g.ConfigError(f"{path}: unknown key {key!r} in {where}{hint} (in {source})")
+            if depth == len(keys) - 1:
+                old = node[key]
+                new = _parse_value(value)
+                if isinstance(old, dict):
+                    raise g.ConfigError(f"{path}: is a section of keys, not a value (in {source})")
+                node[key] = new
+            else:
+                node = node[key]
+    return g.ExperimentConfig.from_json(json.dumps(tree), source)
+
+
+def load_study_config(config: str | None, sets: Iterable[str]) -> "g.ExperimentConfig":
+    """The experiment config of ``--config`` (or the defaults) with ``--set`` overrides."""
+    base = g.ExperimentConfig.load(config) if config else g.ExperimentConfig()
+    return apply_overrides(base.to_json(), list(sets), "--set" if not config else f"--set on {config}")
+
+
+def parse_seeds(text: str) -> list[int]:
+    """``"1-5"``, ``"1,3,7"`` or ``"2"`` as a list of seeds."""
+    seeds: list[int] = []
+    try:
+        for part in text.split(","):
+            part = part.strip()
+            if "-" in part:
+                a, b = part.split("-", 1)
+                lo, hi = int(a), int(b)
+                if hi < lo:
+                    raise StudyError(f"--seeds {text!r}: range {part!r} runs backwards")
+                seeds.extend(range(lo, hi + 1))
+            elif part:
+                seeds.append(int(part))
+    except ValueError:
+        raise StudyError(f"--seeds {text!r}: must be seeds like 1-5 or 1,3,7") from None
+    if not seeds or any(s < 0 for s in seeds):
+        raise StudyError(f"--seeds {text!r}: must name at least one seed >= 0")
+    return sorted(dict.fromkeys(seeds))
+
+
+def parse_backends(text: str) -> list[str]:
+    names = [b.strip() for b in text.split(",") if b.strip()]
+    have = g.available_backends()
+    for b in names:
+        if b not in have:
+            raise g.BackendError(f"unknown backend {b!r}; this build has: {', '.join(have)}")
+    if not names:
+        raise StudyError("--backends: name at least one backend")
+    return names
+
+
+def parse_triple(text: str, kind: type, what: str) -> list:
+    try:
+        v = [kind(x) for x in text.split(",")]
+    except ValueError:
+        raise StudyError(f"{what} {text!r}: must be three numbers, e.g. 1,5,5") from None
+    if len(v) != 3:
+        raise StudyError(f"{what} {text!r}: must be three numbers (yaw, pitch, elbow)")
+    return v
+
+
+def build_key() -> str:
+    """What identifies this build: the version and the extension module's bytes."""
+    h = hashlib.sha256(g.VERSION.encode())
+    with open(g.__file__, "rb") as f:
+        h.update(f.read())
+    return h.hexdigest()[:16]
+
+
+def cache_key(*parts: str) -> str:
+    h = hashlib.sha256()
+    for p in parts:
+        h.update(p.encode())
+        h.update(b"\0")
+    return h.hexdigest()[:16]
+
+
+def runs(cfg: "g.ExperimentConfig", backends: list[str], seeds: list[int]):
+    """(backend, seed, the resolved config's JSON) for every run of a study."""
+    for backend in backends:
+        for seed in seeds:
+            cfg.seed = seed
+            yield backend, seed, cfg.to_json()
+
+
+def atomic_write(path: Path, text: str | bytes) -> None:
+    """Writes ``path`` by a temporary file and a rename, so a kill leaves the old or the new."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + f".tmp{os.getpid()}")
+    mode = "wb" if isinstance(text, bytes) else "w"
+    with open(tmp, mode) as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def mean_sd(values: list[float]) -> tuple[float, float]:
+    if not values:
+        return float("nan"), float("nan")
+    return statistics.fmean(values), (statistics.stdev(values) if len(values) > 1 else 0.0)
+
+
+def fmt_pct(values: list[float]) -> str:
+    m, s = mean_sd([100 * v for v in values])
+    return f"{m:.1f} ± {s:.1f} %" if len(values) > 1 else f"{m:.1f} %"
+
+
+# ---- the grasp ceiling ----
+
+
+def trained_stage1(cfg: "g.ExperimentConfig", backend: str, cache_dir: Path) -> "g.Stage1":
+    """Stage 1 of ``cfg`` trained on ``backend``: from the cache when this config and build
+    trained it before, else trained now and cached."""
+    s1cfg = cfg.resolved_stage1()
+    key = cache_key(json.dumps(json.loads(cfg.to_json())["stage1"], sort_keys=True), str(cfg.seed), backend,
+                    build_key())
+    path = cache_dir / f"stage1-{backend}-seed{cfg.seed}-{key}.bin"
+    stage = g.Stage1(s1cfg, backend)
+    if path.exists():
+        stage.restore(path.read_bytes(), str(path))
+        return stage
+    while stage.trials_done < s1cfg.trials:
+        stage.run_trial()
+    atomic_write(path, stage.state_bytes())
+    return stage
+
+
+def trial_summary(t: "g.GraspTrialResult") -> dict:
+    """What a study keeps of one grasp trial: enough to tell how it went."""
+    return {
+        "perturbation": [round(float(x), 4) for x in t.perturbation],
+        "failure": t.failure,
+        "reflex_part": t.reflex_part,
+        "reflex_time": round(t.reflex_time, 4),
+        "removal_time": round(t.removal_time, 4),
+        "shift_closed_m": round(t.target_shift_closed, 4),
+        "hand_to_axis_closed_m": round(t.hand_to_axis_closed, 4),
+        "thumb_closed_n": round(t.thumb_touch_closed, 3),
+        "finger_closed_n": round(t.finger_touch_closed, 3),
+        "max_deviation_m": round(t.max_deviation, 4),
+        "test": t.test.reason if t.tested else "",
+        "drift_m": round(t.test.drift, 4) if t.tested else None,
+        "max_slip_mps": round(t.test.max_slip, 4) if t.tested else None,
+    }
+
+
+def _ceiling_job(job: dict) -> dict:
+    """One (backend, seed, start) ceiling search, in its own process."""
+    cfg = g.ExperimentConfig.from_json(job["config"], "study")
+    backend, start = job["backend"], job["start"]
+    cc = g.GraspCeilingConfig()
+    cc.points, cc.span, cc.stop_at_first, cc.threads = job["points"], job["span"], job["stop_at_first"], job["threads"]
+    t0 = time.perf_counter()
+    stage1 = (trained_stage1(cfg, backend, Path(job["cache_dir"])) if start == "network"
+              else g.Stage1(cfg.resolved_stage1(), backend))
+    rep = g.grasp_ceiling(stage1, cfg.resolved_stage2(), getattr(g.CeilingStart, start), cc)
+    points = [{
+        "motor_state": [float(x) for x in p.where.motor_state[:3]],
+        "position": [float(x) for x in p.where.position],
+        "goal": [float(x) for x in p.goal],
+        "graspable": p.graspable,
+        "best": [float(x) for x in p.best],
+        "tried": p.tried,
+        "grasps": p.grasps,
+        "outcomes": list(p.outcomes),
+        "trials": [trial_summary(t) for t in p.trials],
+    } for p in rep.points]
+    return {
+        "kind": "ceiling", "backend": backend, "seed": cfg.seed, "start": start,
+        "grid": list(cfg.stage2.grid), "points_per_dof": list(cc.points), "span": list(cc.span),
+        "stop_at_first": cc.stop_at_first,
+        "ceiling": rep.ceiling, "graspable": rep.graspable, "locations": len(rep.points),
+        "unperturbed_grasps": rep.unperturbed_grasps, "trials": rep.trials,
+        "causes": dict(rep.causes), "wall_s": time.perf_counter() - t0, "build": build_key(),
+        "points": points,
+    }
+
+
+def _run_jobs(jobs: list[dict], out: Path, fn, processes: int) -> list[dict]:
+    """Runs each job not already cached in ``out`` (``job["file"]``), ``processes`` at once,
+    writing each result as it finishes; returns every result in job order."""
+    results: dict[int, dict] = {}
+    todo = []
+    for i, job in enumerate(jobs):
+        f = out / job["file"]
+        if f.exists():
+            try:
+                r = json.loads(f.read_text())
+                if r.get("key") == job["key"]:
+                    results[i] = r
+                    print(f"  cached: {job['file']}", file=sys.stderr)
+                    continue
+            except json.JSONDecodeError:
+                pass  # a damaged result is run again
+        todo.append(i)
+    if todo:
+        with ProcessPoolExecutor(max_workers=max(1, min(processes, len(todo)))) as pool:
+            futures = {pool.submit(fn, jobs[i]): i for i in todo}
+            for fut in futures:
+                i = futures[fut]
+                r = fut.result()
+                r["key"] = jobs[i]["key"]
+                r["overrides"] = jobs[i]["overrides"]
+                atomic_write(out / jobs[i]["file"], json.dumps(r, indent=1))
+                results[i] = r
+                print(f"  done: {jobs[i]['file']} ({r.get('wall_s', 0):.0f} s)", file=sys.stderr)
+    return [results[i] for i in range(len(jobs))]
+
+
+def ceiling_summary(results: list[dict], command: str) -> str:
+    causes = list(g.GRASP_FAILURES)
+    lines = [f"# Grasp ceiling", "", f"`{command}`", "",
+             "| backend | start | seeds | ceiling (grid points with a grasping perturbation) | "
+             "unperturbed grasps | trials | " + " | ".join(causes) + " |",
+             "|---|---|---|---|---|---|" + "---|" * len(causes)]
+    groups: dict[tuple, list[dict]] = {}
+    for r in results:
+        groups.setdefault((r["backend"], r["start"]), []).append(r)
+    for (backend, start), rs in groups.items():
+        seeds = ",".join(str(r["seed"]) for r in rs) if start == "network" else "—"
+        n = rs[0]["locations"]
+        cnt = " ".join(f"{r['graspable']}" for r in rs)
+        unp = " ".join(f"{r['unperturbed_grasps']}" for r in rs)
+        tot = {c: sum(r["causes"][c] for r in rs) for c in causes}
+        lines.append(f"| {backend} | {start} | {seeds} | {fmt_pct([r['ceiling'] for r in rs])} ({cnt} of {n}) | "
+                     f"{unp} | {sum(r['trials'] for r in rs)} | " + " | ".join(str(tot[c]) for c in causes) + " |")
+    lines.append("")
+    lines.append("Causes count every trial of the search by the first thing that went wrong "
+                 "(docs/experiment.md, \"The grasp ceiling\").")
+    return "\n".join(lines) + "\n"
+
+
+def write_ceiling_csv(results: list[dict], path: Path) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["backend", "start", "seed", "yaw", "pitch", "elbow", "goal_yaw", "goal_pitch", "goal_elbow",
+                    "graspable", "best_yaw", "best_pitch", "best_elbow", "tried", "grasps", "outcomes"])
+        for r in results:
+            for p in r["points"]:
+                w.writerow([r["backend"], r["start"], r["seed"], *[f"{x:.4f}" for x in p["motor_state"]],
+                            *[f"{x:.4f}" for x in p["goal"]], int(p["graspable"]),
+                            *[f"{x:.3f}" for x in p["best"]], p["tried"], p["grasps"], " ".join(p["outcomes"])])
+    os.replace(tmp, path)
+
+
+def _cmd_ceiling(args: argparse.Namespace) -> int:
+    cfg = load_study_config(args.config, args.set)
+    backends = parse_backends(args.backends)
+    seeds = parse_seeds(args.seeds) if args.start == "network" else [cfg.seed]
+    points = parse_triple(args.points, int, "--points")
+    span = parse_triple(args.span, float, "--span")
+    cc = g.GraspCeilingConfig()
+    cc.points, cc.span = points, span  # validated here, before anything runs
+    g.ceiling_candidates(cc)
+    out = Path(args.out or "studies/ceiling")
+    build = build_key()
+    jobs = []
+    for backend, seed, text in runs(cfg, backends, seeds):
+        key = cache_key(text, backend, args.start, str(points), str(span), str(not args.all), build)
+        jobs.append({"config": text, "backend": backend, "start": args.start, "points": points, "span": span,
+                     "stop_at_first": not args.all, "threads": args.threads, "cache_dir": str(out / "cache"),
+                     "file": f"ceiling-{backend}-{args.start}-seed{seed}.json", "key": key,
+                     "overrides": list(args.set)})
+    # Each search runs `threads` trials at once; the processes share the machine's cores.
+    processes = max(1, (os.cpu_count() or 2) // max(1, args.threads))
+    results = _run_jobs(jobs, out, _ceiling_job, processes)
+    command = "graspling study ceiling " + " ".join(sys.argv[3:] if sys.argv[1:3] == ["study", "ceiling"] else [])
+    summary = ceiling_summary(results, command.strip())
+    atomic_write(out / "summary.md", summary)
+    write_ceiling_csv(results, out / "ceiling.csv")
+    if args.json:
+        print(json.dumps([{k: v for k, v in r.items() if k != "points"} for r in results], indent=2))
+    else:
+        print(summary)
+    return 0
+
+
+# ---- the whole experiment over seeds and backends ----
+
+
+def _experiment_job(job: dict) -> dict:
+    """One whole experiment run, in a child process (`graspling experiment --resume`), so an
+    interrupted study continues each run from its checkpoint."""
+    run_dir = Path(job["run_dir"])
+    run_dir.mkdir(parents=True, exist_ok=True)
+    cfg_path = run_dir / "study-config.json"
+    atomic_write(cfg_path, job["config"])
+    cmd = [sys.executable, "-m", "graspling", "experiment", "--backend", job["backend"], "--config", str(cfg_path),
+           "--out", str(run_dir), "--quiet"]
+    if (run_dir / "checkpoint.bin").exists():
+        cmd.append("--resume")
+    elif (run_dir / "report.json").exists():
+        cmd.append("--force")
+    t0 = time.perf_counter()
+    p = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if p.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} exited {p.returncode}: {p.stderr.strip()[-2000:]}")
+    rep = json.loads((run_dir / "report.json").read_text())
+    return {"kind": "experiment", "backend": job["backend"], "seed": job["seed"], "run_dir": str(run_dir),
+            "wall_s": time.perf_counter() - t0, "headline": headline(rep)}
+
+
+def headline(rep: dict) -> dict:
+    """The numbers a study compares, from a run's report.json (docs/experiment_report.md)."""
+    s1 = rep.get("stage1", {})
+    e1 = s1.get("eval", {})
+    s2 = rep.get("stage2", {})
+    e2 = s2.get("eval", {})
+    wo = e2.get("without_perturbation", {})
+    return {
+        "stage1_touch_success": e1.get("touch_success_rate"),
+        "stage1_miss_mean_cm": e1.get("miss_distance_cm", {}).get("mean"),
+        "grasp_with": e2.get("grasp_success_rate"),
+        "grasp_without": wo.get("grasp_success_rate"),
+        "opposition_with": e2.get("opposition_touch_rate"),
+        "opposition_without": wo.get("opposition_touch_rate"),
+        "stage2_stable": s2.get("stable_trials"),
+        "stage2_failed": s2.get("failed_trials"),
+        "wall_s": rep.get("timing", {}).get("wall_s"),
+    }
+
+
+def experiment_summary(results: list[dict], command: str) -> str:
+    cols = [("stage1_touch_success", "Stage 1 touch success", True),
+            ("stage1_miss_mean_cm", "misses' gap (cm)", False),
+            ("grasp_with", "grid grasps with perturbation", True),
+            ("grasp_without", "without", True),
+            ("opposition_with", "opposition with", True),
+            ("opposition_without", "without", True),
+            ("stage2_stable", "Stage 2 stable grasps in training", False),
+            ("stage2_failed", "failed (torn) training trials", False)]
+    lines = ["# Experiment study", "", f"`{command}`", "",
+             "| backend | seeds | " + " | ".join(c[1] for c in cols) + " |", "|---|---|" + "---|" * len(cols)]
+    groups: dict[str, list[dict]] = {}
+    for r in results:
+        groups.setdefault(r["backend"], []).append(r)
+    for backend, rs in groups.items():
+        cells = []
+        for key, _, pct in cols:
+            vals = [r["headline"][key] for r in rs if r["headline"].get(key) is not None]
+            if not vals:
+                cells.append("—")
+            elif pct:
+                cells.append(fmt_pct(vals))
+            else:
+                m, s = mean_sd([float(v) for v in vals])
+                cells.append(f"{m:.2f} ± {s:.2f}")
+        lines.append(f"| {backend} | {','.join(str(r['seed']) for r in rs)} | " + " | ".join(cells) + " |")
+    lines += ["", "Per run:", "", "| backend | seed | " + " | ".join(c[0] for c in cols) + " | wall s |",
+              "|---|---|" + "---|" * (len(cols) + 1)]
+    for r in results:
+        h = r["headline"]
+        lines.append(f"| {r['backend']} | {r['seed']} | " + " | ".join(
+            "—" if h.get(k) is None else (f"{100 * h[k]:.1f} %" if p else f"{h[k]:.2f}") for k, _, p in cols)
+            + f" | {r['wall_s']:.0f} |")
+    return "\n".join(lines) + "\n"
+
+
+def _cmd_experiment(args: argparse.Namespace) -> int:
+    cfg = load_study_config(args.config, args.set)
+    backends = parse_backends(args.backends)
+    seeds = parse_seeds(args.seeds)
+    out = Path(args.out or "studies/experiment")
+    build = build_key()
+    jobs = []
+    for backend, seed, text in runs(cfg, backends, seeds):
+        key = cache_key(text, backend, build)
+        jobs.append({"config": text, "backend": backend, "seed": seed,
+                     "run_dir": str(out / "runs" / f"{backend}-seed{seed}-{key[:8]}"),
+                     "file": f"experiment-{backend}-seed{seed}.json", "key": key, "overrides": list(args.set)})
+    results = _run_jobs(jobs, out, _experiment_job, args.processes)
+    command = "graspling study experiment " + " ".join(sys.argv[3:] if sys.argv[1:3] == ["study", "experiment"] else [])
+    summary = experiment_summary(results, command.strip())
+    atomic_write(out / "summary.md", summary)
+    tmp = out / "experiment.csv.tmp"
+    with open(tmp, "w", newline="") as f:
+        w = csv.writer(f)
+        keys = list(results[0]["headline"]) if results else []
+        w.writerow(["backend", "seed", *keys, "run_dir"])
+        for r in results:
+            w.writerow([r["backend"], r["seed"], *[r["headline"].get(k) for k in keys], r["run_dir"]])
+    os.replace(tmp, out / "experiment.csv")
+    print(json.dumps(results, indent=2) if args.json else summary)
+    return 0
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("study", help="rerun part of the experiment over seeds and backends, with config overrides",
+                       description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    kinds = p.add_subparsers(dest="study", required=True)
+
+    def common(q: argparse.ArgumentParser, out: str) -> None:
+        q.add_argument("--backends", default=g.default_backend(), help="comma-separated (default: %(default)s)")
+        q.add_argument("--seeds", default="1", help="e.g. 1-5 or 1,3 (default: %(default)s)")
+        q.add_argument("--config", default=None, help="an experiment config file (default: the defaults)")
+        q.add_argument("--set", action="append", default=[], metavar="PATH=VALUE",
+                       help="override one config key by its dotted path (repeatable)")
+        q.add_argument("--out", default=None, help=f"the study's folder (default: {out})")
+        q.add_argument("--json", action="store_true", help="print the results as JSON")
+
+    c = kinds.add_parser("ceiling", help="search each grid point for a perturbation that grasps (the grasp ceiling)")
+    common(c, "studies/ceiling")
+    c.add_argument("--from", dest="start", choices=["own", "network"], default="own",
+                   help="start each search at the target's own motor state or a trained Stage 1 "
+                        "network's goal (default: %(default)s; --seeds only matters for network)")
+    c.add_argument("--points", default="1,5,5", help="candidates per DOF yaw,pitch,elbow (default: %(default)s)")
+    c.add_argument("--span", default="0.4,0.6,0.6", help="largest perturbation per DOF, rad (default: %(default)s)")
+    c.add_argument("--all", action="store_true", help="try every candidate, not only up to the first grasp")
+    c.add_argument("--threads", type=int, default=2, help="trials at once per search (default: %(default)s)")
+    c.set_defaults(func=_cmd_ceiling)
+
+    e = kinds.add_parser("experiment", help="the whole experiment per (backend, seed), summarised mean ± SD")
+    common(e, "studies/experiment")
+    e.add_argument("--processes", type=int, default=1,
+                   help="runs at once (each uses the config's threads for its evaluations; default: %(default)s)")
+    e.set_defaults(func=_cmd_experiment)
+
+
+def run(args: argparse.Namespace) -> int:  # pragma: no cover - dispatch only
+    return args.func(args)

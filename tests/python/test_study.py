@@ -1,0 +1,77 @@
+"""``graspling study``: config overrides by dotted path, their refusals, the ceiling search on a
+tiny grid, and a rerun that continues from the study's cache."""
+
+import json
+from pathlib import Path
+
+import pytest
+
+import graspling._graspling as g
+from graspling import study
+from graspling.cli import main
+
+
+def test_an_override_sets_the_key_its_path_names():
+    cfg = study.apply_overrides(g.ExperimentConfig().to_json(),
+                                ["stage2.trials=17", "stage1.trial.world.solver_iterations=50",
+                                 'stage2.trial.arm_at_reflex="stop"', "stage2.grid=[3,1,2]"])
+    assert cfg.stage2.trials == 17
+    assert cfg.stage1.trial.world.solver_iterations == 50
+    assert cfg.stage2.trial.arm_at_reflex == g.ArmAtReflex.stop
+    assert list(cfg.stage2.grid) == [3, 1, 2]
+    # A value that is not JSON is taken as a string: a choice's name needs no quotes.
+    cfg = study.apply_overrides(g.ExperimentConfig().to_json(), ["stage2.trial.arm_at_reflex=until_palm"])
+    assert cfg.stage2.trial.arm_at_reflex == g.ArmAtReflex.until_palm
+
+
+@pytest.mark.parametrize("item, words", [
+    ("stage2.trails=3", ["stage2.trails", "did you mean", "stage2.trials"]),
+    ("stage2.trial.nope=1", ["stage2.trial.nope", "unknown key"]),
+    ("stage2.trials=many", ["stage2.trials", "must be a number"]),
+    ("stage2.trials=-4", ["stage2.trials", "-4"]),
+    ("stage1.trial=3", ["stage1.trial", "section"]),
+])
+def test_a_bad_override_is_refused_naming_its_path(item, words):
+    with pytest.raises(g.ConfigError) as e:
+        study.apply_overrides(g.ExperimentConfig().to_json(), [item])
+    for w in words:
+        assert w in str(e.value)
+
+
+def test_an_override_without_a_value_and_bad_seeds_are_refused():
+    with pytest.raises(study.StudyError, match="PATH=VALUE"):
+        study.apply_overrides(g.ExperimentConfig().to_json(), ["stage2.trials"])
+    assert study.parse_seeds("1-3,7") == [1, 2, 3, 7]
+    for bad in ("5-1", "x", ""):
+        with pytest.raises(study.StudyError):
+            study.parse_seeds(bad)
+
+
+def test_the_command_refuses_a_bad_override_before_anything_runs(tmp_path, capsys):
+    out = tmp_path / "s"
+    rc = main(["study", "ceiling", "--set", "stage2.gird=[1,1,1]", "--out", str(out)])
+    assert rc == 2
+    assert "stage2.gird" in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_the_ceiling_study_searches_a_tiny_grid_and_reruns_from_its_cache(tmp_path, capsys):
+    out = tmp_path / "ceiling"
+    args = ["study", "ceiling", "--backends", g.available_backends()[0], "--set", "stage2.grid=[2,1,1]",
+            "--points", "1,2,1", "--span", "0,0.3,0", "--threads", "1", "--out", str(out), "--json"]
+    assert main(args) == 0
+    first = json.loads(capsys.readouterr().out)
+    assert len(first) == 1
+    r = first[0]
+    assert r["locations"] == 2
+    assert 0 <= r["graspable"] <= 2 and r["ceiling"] == pytest.approx(r["graspable"] / 2)
+    assert sum(r["causes"].values()) == r["trials"]
+    saved = json.loads(next(out.glob("ceiling-*.json")).read_text())
+    assert [len(p["trials"]) for p in saved["points"]] == [p["tried"] for p in saved["points"]]
+    assert (out / "summary.md").read_text().startswith("# Grasp ceiling")
+    assert (out / "ceiling.csv").read_text().count("\n") == 3  # header + 2 points
+    # Rerun: nothing is searched again, the same numbers come back from the cache.
+    assert main(args) == 0
+    captured = capsys.readouterr()
+    assert "cached" in captured.err
+    assert json.loads(captured.out)[0]["causes"] == r["causes"]
