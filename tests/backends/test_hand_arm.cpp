@@ -118,3 +118,41 @@ TEST_CASE("a goal outside its range is refused", "[backend][arm]") {
   CHECK_THROWS_WITH(ctl.set_goal((MotorState() << 0, 0, -1.0, 0, 0).finished()),
                     Catch::Contains("elbow"));
 }
+
+TEST_CASE("a reach held at a joint's stop keeps the hand on the forward kinematics",
+          "[backend][arm][pid]") {
+  const std::string backend = GENERATE(from_range(test::backends_under_test()));
+  const bool tuned = GENERATE(false, true);  // `graspling reach`'s gains, and a trial's
+  // Goals on and just inside the arm joints' stops (the yaw at +-1.2 rad, the pitch and the
+  // elbow at their ends), with the tuned gains a reach uses: without anti-windup at the stops
+  // the yaw integral wound up against the stop and the palm sat 14-15 mm (Bullet) / 5-6 mm
+  // (ODE) off the FK of the measured angles.
+  const std::vector<MotorState> goals = {
+      (MotorState() << -1.2, 0.5, 1.0, 0.0, 0.0).finished(),
+      (MotorState() << -1.19, 0.5, 1.0, 0.0, 0.0).finished(),
+      (MotorState() << 1.2, 0.5, 1.0, 0.0, 0.0).finished(),
+      (MotorState() << 1.185, 0.2, 1.6, 0.0, 0.0).finished(),
+      (MotorState() << 0.3, 1.6, 0.5, 0.0, 0.0).finished(),
+      (MotorState() << 0.3, -0.8, 1.0, 0.0, 0.0).finished(),
+      (MotorState() << 0.0, 0.6, 2.6, 0.0, 0.0).finished(),
+      (MotorState() << 0.0, 0.6, 0.0, 0.0, 0.0).finished(),
+  };
+  for (const auto& q : goals) {
+    auto world = default_registry().create(backend, {});
+    HandArm arm = HandArm::build(*world);
+    ArmController ctl(arm,
+                      tuned ? ArmControllerConfig::for_backend(backend) : ArmControllerConfig{});
+    ReachOptions opt;
+    opt.timeout = 4.0;
+    const ReachResult r = run_reach(*world, arm, ctl, q, opt);
+    REQUIRE(r.status.ok());
+    const double gap = (r.hand_position - r.hand_position_fk).norm();
+    INFO(backend << (tuned ? " tuned" : " default") << " gains, goal " << q.transpose()
+                 << ": palm vs FK " << gap * 1e3 << " mm, motor errors "
+                 << r.final_error.transpose());
+    CHECK(gap < 0.002);
+    // The arm got there (the raised arm at the pitch's stop holds within 0.04 rad on ODE
+    // with the tuned gains: gravity against the integral clamp).
+    CHECK(r.final_error.head<3>().cwiseAbs().maxCoeff() < 0.05);
+  }
+}

@@ -58,12 +58,36 @@ void ArmController::set_goal_clamped(const body::MotorState& goal) {
   set_goal(g);
 }
 
+namespace {
+// rad: a joint this close to a hinge limit is at its stop (the engines' limits are soft by a
+// few mrad).
+constexpr double kAtStop = 0.01;
+}  // namespace
+
 void ArmController::update(const physics::JointStates& js, double dt, std::span<double> torques) {
   const auto& joints = arm_->joints();
+  const auto& links = arm_->model().links();
+  const auto& jl = arm_->model().jointed_links();
   for (std::size_t j = 0; j < joints.size(); ++j) {
     const std::uint32_t s = joints[j].index;
-    const double err = joint_goals_[j] - js.angle[s];
-    torques[s] = pid_update(joint_gains_[j], state_.integral[j], err, js.velocity[s], dt);
+    const double angle = js.angle[s];
+    const double err = joint_goals_[j] - angle;
+    // Anti-windup at the stops: at a hinge limit an integral pushing into the stop is let go,
+    // and an error pointing into it is not integrated. Otherwise the integral winds up to
+    // its clamp against the stop during the approach (the shoulder yaw: about 9 N m), holds
+    // the joint there, and the next hinges give, moving the hand off the forward kinematics.
+    // The arm's hinges only: the digits' stops lie 0.1 rad outside their driven range, and a
+    // digit blocked by an object is held by the integral clamp.
+    const body::Link& link = links[std::size_t(jl[j])];
+    const body::Range& lim = link.limits;
+    double& integral = state_.integral[j];
+    const bool arm_joint = link.dof != int(Dof::closure);
+    const bool at_lower = arm_joint && angle <= lim.lower + kAtStop;
+    const bool at_upper = arm_joint && angle >= lim.upper - kAtStop;
+    if (at_lower) integral = std::max(integral, 0.0);
+    if (at_upper) integral = std::min(integral, 0.0);
+    const bool hold = (at_lower && err < 0) || (at_upper && err > 0);
+    torques[s] = pid_update(joint_gains_[j], integral, err, js.velocity[s], dt, !hold);
   }
 }
 

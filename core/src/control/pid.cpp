@@ -21,8 +21,9 @@ void validate(const PidGains& g, const std::string& field) {
   nonneg(g.max_output, "max_output", true);
 }
 
-double pid_update(const PidGains& g, double& integral, double error, double rate, double dt) {
-  integral = std::clamp(integral + error * dt, -g.integral_limit, g.integral_limit);
+double pid_update(const PidGains& g, double& integral, double error, double rate, double dt,
+                  bool integrate) {
+  if (integrate) integral = std::clamp(integral + error * dt, -g.integral_limit, g.integral_limit);
   const double u = g.kp * error + g.ki * integral - g.kd * rate;
   return std::clamp(u, -g.max_output, g.max_output);
 }

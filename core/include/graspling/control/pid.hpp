@@ -25,8 +25,10 @@ struct PidGains {
 /// Throws ConfigError naming `field` for a negative or non-finite gain.
 void validate(const PidGains& gains, const std::string& field);
 
-/// One PID update for one joint: returns the torque (N m) and advances `integral`.
-/// `error` = goal − angle (rad), `rate` = the measured joint velocity (rad/s), `dt` in s.
-double pid_update(const PidGains& g, double& integral, double error, double rate, double dt);
+/// One PID update for one joint: returns the torque (N m) and advances `integral` (unless
+/// `integrate` is false: anti-windup holds it). `error` = goal − angle (rad), `rate` = the
+/// measured joint velocity (rad/s), `dt` in s.
+double pid_update(const PidGains& g, double& integral, double error, double rate, double dt,
+                  bool integrate = true);
 
 }  // namespace graspling::control
