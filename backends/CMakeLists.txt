@@ -43,7 +43,7 @@ endfunction()
 if(GRASPLING_WITH_BULLET)
   if(PkgConfig_FOUND)
     # Double precision, deliberately: the pad cubes are millimetre-sized and a resting
-    # cylinder rolls off its support in single precision (ENGINE_NOTES.md #3).
+    # cylinder rolls off its support in single precision (docs/engine_notes.md #3).
     pkg_check_modules(GRASPLING_BULLET IMPORTED_TARGET GLOBAL bullet-float64)
   endif()
   if(GRASPLING_BULLET_FOUND)

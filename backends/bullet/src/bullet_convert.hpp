@@ -5,7 +5,7 @@
 
 #include "graspling/physics/math.hpp"
 
-// The backend is built against bullet-float64 on purpose (ENGINE_NOTES.md #3): a resting
+// The backend is built against bullet-float64 on purpose (docs/engine_notes.md #3): a resting
 // cylinder rolls off its support in single precision. A single-precision Bullet would also
 // break the ABI of every btScalar in these files, so refuse it at compile time.
 static_assert(sizeof(btScalar) == sizeof(double),

@@ -91,9 +91,9 @@ void BulletWorld::do_add_spring(std::uint32_t slot, const physics::SpringDesc& d
     c->setAngularUpperLimit(btVector3(-1, -1, -1));
   }
   // Bullet's springs are explicit: a spring of stiffness k on a mass m is stable only for
-  // omega * dt below about 1, omega = sqrt(k / m) (ENGINE_NOTES.md #1); for a pad lattice
+  // omega * dt below about 1, omega = sqrt(k / m) (docs/engine_notes.md #1); for a pad lattice
   // the fastest mode is about sqrt(9 k / m). `false` turns off Bullet's silent cap on k and
-  // c (ENGINE_NOTES.md #2): the pad gets the stiffness it asked for, and must respect the
+  // c (docs/engine_notes.md #2): the pad gets the stiffness it asked for, and must respect the
   // bound itself. Equilibrium 0 = at rest when the two frames coincide.
   auto sprung = [&](int axis, double k, double damping) {
     if (!(k > 0) && !(damping > 0)) return;

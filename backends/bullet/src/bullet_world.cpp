@@ -49,7 +49,7 @@ BulletWorld::BulletWorld(const physics::WorldConfig& cfg) : World(cfg) {
   info.m_numIterations = config().solver_iterations;
   info.m_timeStep = config().time_step;
   // Two friction directions per contact: a resting cylinder creeps with one
-  // (ENGINE_NOTES.md #3). No SOLVER_RANDMIZE_ORDER: the row order is deterministic. The
+  // (docs/engine_notes.md #3). No SOLVER_RANDMIZE_ORDER: the row order is deterministic. The
   // rest stays at Bullet's defaults (ERP 0.2, split impulse, warm starting 0.85).
   info.m_solverMode = SOLVER_USE_WARMSTARTING | SOLVER_SIMD | SOLVER_USE_2_FRICTION_DIRECTIONS;
   // Split impulse for every penetration, not only those deeper than Bullet's default 4 cm:

@@ -1,6 +1,6 @@
 // 6-DOF spring-dampers as soft ODE constraint rows, integrated implicitly by the solver.
 //
-// A soft row with ERP and CFM is an implicit spring-damper (ENGINE_NOTES #1): the solver
+// A soft row with ERP and CFM is an implicit spring-damper (docs/engine_notes.md #1): the solver
 // finds the row force lambda = (rhs - J v')/CFM together with the new velocity v', and ODE
 // then moves the bodies by h v'. ODE's own recipe, ERP = h k/(h k + c) and
 // CFM = 1/(h k + c), makes that lambda = -k (x + h v') - c v': backward Euler, stable for

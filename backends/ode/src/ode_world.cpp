@@ -19,7 +19,7 @@ double damping_scale(double per_second, double h) {
 
 void set_mass(dBodyID body, double mass, const Mat3& I) {
   // The core's mass and full inertia tensor, never ODE's dMassSetBox & co, so every engine
-  // integrates the same numbers (ENGINE_NOTES #6). The centre of mass is the body origin.
+  // integrates the same numbers (docs/engine_notes.md #6). The centre of mass is the body origin.
   dMass m;
   dMassSetZero(&m);
   dMassSetParameters(&m, mass, 0, 0, 0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));

@@ -118,7 +118,8 @@ FingerPads FingerPads::build(World& world, const std::vector<PadMount>& mounts, 
       d.mass = s.cube_mass;
       d.pose = ph * Pose{pad.rest[i], Quat::Identity()};
       d.friction = s.friction;
-      // Like the arm: no collision with the phalanx, the other cubes or the arm (ENGINE_NOTES #7).
+      // Like the arm: no collision with the phalanx, the other cubes or the arm
+      // (docs/engine_notes.md #7).
       d.collision_group = kArmCollisionGroup;
       d.collision_mask = ~kArmCollisionGroup;
       pad.cubes.push_back(world.add_body(d));

@@ -34,7 +34,7 @@ struct PadSpec {
   /// Offset (m) of the lattice centre along the phalanx's +x (towards the tip) from the
   /// phalanx centre; the lattice's distal edge is flush with the tip by default.
   double offset_along = 0.005;
-  double friction = 1.0;  ///< Coulomb coefficient of the pad surface (ENGINE_NOTES' mu = 1)
+  double friction = 1.0;  ///< Coulomb coefficient of the pad surface (docs/engine_notes.md: mu = 1)
 
   int surface_links() const { return rows * columns; }
   int cubes() const { return rows * columns * layers; }

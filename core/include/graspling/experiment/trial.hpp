@@ -31,7 +31,7 @@ namespace graspling::experiment {
 /// The constraint-solver iterations a trial's world gets on `backend` when
 /// TrialConfig::world.solver_iterations is 0: Bullet 30, ODE 20, any other backend
 /// WorldConfig's default (20). Bullet's sequential-impulse solver needs more of them than
-/// ODE's QuickStep for the pads' springs and contacts to converge as far (ENGINE_NOTES #2;
+/// ODE's QuickStep for the pads' springs and contacts to converge as far (docs/engine_notes.md #2;
 /// measured in docs/experiment.md: Stage 2's stable grasps).
 int default_solver_iterations(const std::string& backend);
 

@@ -87,7 +87,7 @@ struct WorldConfig {
   Vec3 gravity{0, 0, -9.81};  ///< m/s^2
   double time_step = 0.001;   ///< s per step()
   /// Iterations of the engine's iterative constraint solver per step. Part of the physics:
-  /// spring and contact response depend on how far the solver converges (ENGINE_NOTES #2).
+  /// spring and contact response depend on how far the solver converges (docs/engine_notes.md #2).
   int solver_iterations = 20;
   /// Largest number of contact points kept per colliding body pair.
   int max_contacts_per_pair = 4;

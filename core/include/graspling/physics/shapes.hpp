@@ -1,6 +1,6 @@
 #pragma once
 /// Collision shapes and their mass properties, computed in the core so every engine uses
-/// the same inertia (engines' own approximations differ; see ENGINE_NOTES.md item 6).
+/// the same inertia (engines' own approximations differ; see docs/engine_notes.md #6).
 
 #include <variant>
 #include <vector>
