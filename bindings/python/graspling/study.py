@@ -295,7 +295,7 @@ def ceiling_summary(results: list[dict], command: str) -> str:
                      f"{unp} | {sum(r['trials'] for r in rs)} | " + " | ".join(str(tot[c]) for c in causes) + " |")
     lines.append("")
     lines.append("Causes count every trial of the search by the first thing that went wrong "
-                 "(docs/experiment.md, \"The grasp ceiling\").")
+                 "(docs/study.md).")
     return "\n".join(lines) + "\n"
 
 
@@ -486,6 +486,3 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="runs at once (each uses the config's threads for its evaluations; default: %(default)s)")
     e.set_defaults(func=_cmd_experiment)
 
-
-def run(args: argparse.Namespace) -> int:  # pragma: no cover - dispatch only
-    return args.func(args)
