@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "graspling/physics/errors.hpp"
-#include "trial_rig.hpp"
+#include "reach_loop.hpp"
 
 namespace graspling::experiment {
 
@@ -68,17 +68,10 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
   }
   control::ArmController& controller = rig.controller();
   touch::TouchSystem& touch = rig.touch();
-  r.goal = goal_of(r.retina_location);
-  body::MotorState goal = rig.rest();
-  goal.head<3>() = r.goal;
-  controller.set_goal_clamped(goal);
-  goal = controller.goal();
-  r.goal = goal.head<3>();
-  out.perturbation = perturb_of(r.goal);
+  detail::ReachLoop loop(rig, r);
   // The reach carried on past the goal as in Stage 1 (TrialConfig::goal_extension).
-  controller.set_goal_clamped(detail::extended_goal(rig.rest(), goal, cfg.goal_extension));
-  goal = controller.goal();
-  r.reach_goal = goal.head<3>();
+  const body::MotorState goal = loop.aim(goal_of(r.retina_location));
+  out.perturbation = perturb_of(r.goal);
   body::MotorState perturbed = goal;
   perturbed.head<3>() += out.perturbation;
   controller.set_goal_clamped(perturbed);
@@ -86,26 +79,16 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
   // The goal moves along minimum-jerk ramps (TrialConfig::reach_time): from rest to the
   // perturbed goal, and on removal from where the ramp is to the plain goal. The arm DOFs
   // only: the reflex owns the closure.
-  detail::GoalRamp ramp{rig.rest(), perturbed, 0.0, cfg.reach_time};
-  auto follow = [&](double t) {
-    body::MotorState g = ramp.at(t);
-    g[4] = controller.goal()[4];
-    controller.set_goal_clamped(g);  // the ramp can round an ulp past a joint's end
-  };
-  follow(0);
+  loop.ramp_to(perturbed);
   bool perturbing = true;
-  auto remove_perturbation = [&](double t) {
+  auto remove_perturbation = [&] {
     if (!perturbing) return;
     perturbing = false;
-    out.removal_time = t;
-    ramp = {ramp.at(t), goal, t, cfg.reach_time};
+    out.removal_time = loop.time();
+    loop.reramp_to(goal);
   };
 
-  const double dt = rig.dt();
-  const std::uint64_t max_steps = detail::steps_for(cfg.timeout, dt);
-  const std::uint64_t hold_steps = detail::steps_for(cfg.settle_hold, dt);
-  std::uint64_t inside_since = 0;
-  bool inside = false, closed = false;
+  bool closed = false;
   touch::TactileReward last;
   touch::GraspReflex reflex(gc.reflex);
   // The palm's hand part, for ArmAtReflex::until_palm (-1: the hand has none).
@@ -113,36 +96,19 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
   const auto palm_it = std::find(parts.begin(), parts.end(), "palm");
   const int palm = palm_it == parts.end() ? -1 : int(palm_it - parts.begin());
   bool arm_held = false;
-  r.end = TrialEnd::timeout;
-  std::uint64_t step = 0;
   // The reach: until the reflex has closed the hand, or the arm settles / times out untouched.
-  while (true) {
-    if (!reflex.triggered() && step >= max_steps) break;
-    follow(double(step + 1) * dt);
-    const StepStatus st = rig.step();
-    ++step;
+  while (reflex.triggered() || !loop.out_of_time()) {
+    const bool ok = loop.step();
     const auto& rd = touch.readings();
     out.max_deviation = std::max(out.max_deviation, rd.max_deviation);
-    if (rig.failed(r, st, step, r.touched)) break;
-    const double t = double(step) * dt;
-    const body::MotorState q = rig.motor_state();
-    const double d = rig.hand_point_distance();
-    if (d < gc.removal_distance || t >= gc.removal_timeout) remove_perturbation(t);
+    if (!ok) break;
+    const double t = loop.time();
+    if (rig.hand_point_distance() < gc.removal_distance || t >= gc.removal_timeout)
+      remove_perturbation();
     last = touch::tactile_reward(touch, cfg.reward);
     if (last.grade == touch::TouchGrade::opposition) out.opposition = true;
-    if (last.value > r.best_reward) {
-      r.best_reward = last.value;
-      r.best_joints = q.head<3>();
-      r.best_time = t;
-      r.best_total_touch = rd.total_touch;
-      out.grade = last.grade;
-    }
-    if (last.value > 0 && !r.touched) {
-      r.touched = true;
-      r.first_touch_time = t;
-    }
-    rig.track_closest(r, r.touched);
-    reflex.update(touch, dt, controller);
+    loop.score(last.value, [&] { out.grade = last.grade; });
+    reflex.update(touch, rig.dt(), controller);
     if (reflex.triggered()) {
       if (!out.reflex_triggered) {
         out.reflex_triggered = true;
@@ -151,15 +117,15 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
         if (!felt.empty())
           out.reflex_part =
               parts[std::size_t(std::max_element(felt.begin(), felt.end()) - felt.begin())];
-        remove_perturbation(t);  // the hand has arrived
+        remove_perturbation();  // the hand has arrived
         if (gc.arm_at_reflex == ArmAtReflex::stop) {
-          ramp = {q, q, t, 0.0};  // hold where it is
+          loop.hold();  // hold where it is
           arm_held = true;
         }
       }
       if (gc.arm_at_reflex == ArmAtReflex::until_palm && !arm_held && palm >= 0 &&
           rd.part_touch[std::size_t(palm)] > gc.reflex.threshold) {
-        ramp = {q, q, t, 0.0};  // seated: hold where it is
+        loop.hold();  // seated: hold where it is
         arm_held = true;
       }
       if (reflex.time_since_trigger() >= gc.close_time) {
@@ -168,15 +134,14 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
       }
       continue;
     }
-    const bool ok = !perturbing && ramp.done(t) && rig.arm_at_goal();
-    if (ok && !inside) inside_since = step;
-    inside = ok;
-    if (inside && step - inside_since >= hold_steps) {
+    if (loop.settled(!perturbing)) {
       r.end = TrialEnd::settled;
       break;
     }
   }
-  if (r.end != TrialEnd::failed && r.touched) r.end = TrialEnd::touched;
+  loop.finish();
+  std::uint64_t step = loop.steps();
+  const double dt = rig.dt();
 
   if (closed) {
     for (int p = 0; p < touch.pad_count(); ++p) {

@@ -9,7 +9,7 @@
 #include "graspling/body/hand_arm.hpp"
 #include "graspling/experiment/hand_gap.hpp"
 #include "graspling/physics/errors.hpp"
-#include "trial_rig.hpp"
+#include "reach_loop.hpp"
 
 namespace graspling::experiment {
 
@@ -135,86 +135,29 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
     r.wall_time = seconds_since(t0);
     return r;
   }
-  r.goal = goal_of(r.retina_location);
-  control::ArmController& controller = rig.controller();
-  body::MotorState goal = rig.rest();
-  goal.head<3>() = r.goal;
-  controller.set_goal_clamped(goal);
-  r.goal = controller.goal().head<3>();
-  // Carried on past the goal along the line from rest through it (goal_extension).
-  controller.set_goal_clamped(
-      detail::extended_goal(rig.rest(), controller.goal(), cfg.goal_extension));
-  r.reach_goal = controller.goal().head<3>();
-  // The PID's goal along the way: a minimum-jerk blend from rest to the goal over reach_time.
-  const detail::GoalRamp ramp{rig.rest(), controller.goal(), 0.0, cfg.reach_time};
-  controller.set_goal(ramp.at(0));
-
-  const double dt = rig.dt();
-  const std::uint64_t max_steps = detail::steps_for(cfg.timeout, dt);
-  const std::uint64_t hold_steps = detail::steps_for(cfg.settle_hold, dt);
-  const std::uint64_t window_steps = detail::steps_for(cfg.touch_window, dt);
-  const std::uint64_t ramp_steps = detail::steps_for(cfg.reach_time, dt);
-  physics::Pose best_target;  // the target in the best frame
-  double filtered = 0;        // the low-passed reward (reward_time_constant)
-  const double filter_gain =
-      cfg.reward_time_constant > 0 ? 1.0 - std::exp(-rig.dt() / cfg.reward_time_constant) : 1.0;
-  std::uint64_t inside_since = 0, first_touch = 0;
-  bool inside = false, touched = false;
-  r.end = TrialEnd::timeout;
-  std::uint64_t step = 0;
-  while (step < max_steps) {
-    // set_goal_clamped: the ramp can round an ulp past a joint's end (goal_ramp.hpp).
-    if (step < ramp_steps) controller.set_goal_clamped(ramp.at(double(step + 1) * dt));
-    const StepStatus st = rig.step();
-    ++step;
-    const auto& rd = rig.touch().readings();
-    if (rig.failed(r, st, step, touched)) break;
-    const body::MotorState q = rig.motor_state();
+  detail::ReachLoop loop(rig, r);
+  // Carried on past the goal along the line from rest through it (goal_extension); the PID's
+  // goal moves there along a minimum-jerk ramp from rest over reach_time.
+  loop.ramp_to(loop.aim(goal_of(r.retina_location)));
+  while (!loop.out_of_time()) {
+    if (!loop.step()) break;
     // Stage 1's reward: the touch of the whole hand, every part summed (paper §5), graded
     // as a touch (no opposition bonus: the fingers do not move).
-    const double raw =
-        touch::tactile_reward(rd.total_touch, 0.0, 0.0, cfg.touch.contact_threshold, cfg.reward)
-            .value;
-    // Low-passed (reward_time_constant): the touch felt builds up over a sustained press.
-    filtered += filter_gain * (raw - filtered);
-    const double reward = raw > 0 ? (cfg.reward_time_constant > 0 ? filtered : raw) : 0.0;
-    if (reward > r.best_reward) {
-      r.best_reward = reward;
-      r.best_joints = q.head<3>();
-      r.best_time = double(step) * dt;
-      r.best_total_touch = rd.total_touch;
-      best_target = rig.target_pose();
-    }
-    if (reward > 0 && !touched) {
-      touched = true;
-      first_touch = step;
-      r.first_touch_time = double(step) * dt;
-    }
-    rig.track_closest(r, touched);
-    if (touched) {
-      if (step - first_touch >= window_steps) {
-        r.end = TrialEnd::touched;
-        break;
-      }
+    const double raw = touch::tactile_reward(rig.touch().readings().total_touch, 0.0, 0.0,
+                                             cfg.touch.contact_threshold, cfg.reward)
+                           .value;
+    loop.score(raw, [] {});
+    if (loop.touched()) {
+      if (loop.touch_window_over()) break;
       continue;
     }
-    const bool ok = rig.arm_at_goal() && step >= ramp_steps;  // settled only at the goal
-    if (ok && !inside) inside_since = step;
-    inside = ok;
-    if (inside && step - inside_since >= hold_steps) {
+    if (loop.settled(true)) {
       r.end = TrialEnd::settled;
       break;
     }
   }
-  if (touched && r.end != TrialEnd::failed) r.end = TrialEnd::touched;
-  r.touched = touched && r.end != TrialEnd::failed;
-  if (r.end == TrialEnd::failed) r.best_reward = 0;  // never learnt from
-  if (r.best_reward > 0) {
-    r.best_target_position = best_target.position;
-    // Where the retina would see the target in that frame (as presented if out of view).
-    r.best_retina_location = rig.look_at(best_target).value_or(r.retina_location);
-  }
-  rig.finish(r, step, t0);
+  loop.finish();
+  rig.finish(r, loop.steps(), t0);
   return r;
 }
 

@@ -65,6 +65,7 @@ class TrialRig {
   TrialRig(const TrialRig&) = delete;
   TrialRig& operator=(const TrialRig&) = delete;
 
+  const TrialConfig& config() const { return setup_.config; }
   physics::World& world() { return *world_; }
   const body::HandArm& arm() const { return arm_; }
   body::FingerPads& pads() { return pads_; }

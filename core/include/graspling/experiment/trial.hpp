@@ -56,7 +56,10 @@ struct TrialConfig {
   /// PID strike the target at metres per second, which tears the finger pads.
   double reach_time = 1.0;
   /// s of frames still read after the first touch, for the best frame (the hand usually
-  /// presses on for a few tens of ms after first contact); then the trial ends.
+  /// presses on for a few tens of ms after first contact); then the trial ends. Stage 1's
+  /// end: a Stage 2 trial ends on its grasp reflex instead (GraspTrialConfig::close_time after
+  /// it triggers), since the first touch there is often a digit's back on the way in (a third
+  /// of a ceiling study's grasps closed more than 0.1 s after it, docs/experiment.md).
   double touch_window = 0.1;
   /// m: the closest-approach point, in the palm frame: the sampler's touch point (where a
   /// held cylinder's axis lies in the open hand), so 0 means the target is exactly in hand.
