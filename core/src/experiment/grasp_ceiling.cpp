@@ -55,6 +55,8 @@ const char* to_string(GraspFailure f) {
       return "grasped";
     case GraspFailure::missed:
       return "missed";
+    case GraspFailure::pushed_off:
+      return "pushed_off";
     case GraspFailure::shoved_away:
       return "shoved_away";
     case GraspFailure::no_opposition:
@@ -82,7 +84,7 @@ GraspFailure grasp_failure(const GraspTrialResult& r) {
     if (!r.test.contact_kept) return GraspFailure::lost_contact;
     return GraspFailure::slipped;
   }
-  if (!r.reflex_triggered) return GraspFailure::missed;
+  if (!r.reflex_triggered) return r.reach.touched ? GraspFailure::pushed_off : GraspFailure::missed;
   if (r.hand_to_axis_closed > kShoved) return GraspFailure::shoved_away;
   return GraspFailure::no_opposition;
 }

@@ -44,6 +44,8 @@ TEST_CASE("a bad ceiling config is refused naming the field", "[experiment]") {
 TEST_CASE("a grasp trial's failure is named by the first thing that went wrong", "[experiment]") {
   GraspTrialResult r;
   CHECK(grasp_failure(r) == GraspFailure::missed);
+  r.reach.touched = true;  // by the back of a digit: no reflex
+  CHECK(grasp_failure(r) == GraspFailure::pushed_off);
   r.reflex_triggered = true;
   CHECK(grasp_failure(r) == GraspFailure::no_opposition);
   r.target_shift_closed = 0.10;  // carried along in the hand: not shoved

@@ -47,7 +47,10 @@ std::vector<Eigen::Vector3d> ceiling_candidates(const GraspCeilingConfig& config
 /// thing that went wrong.
 enum class GraspFailure {
   none,            ///< a stable grasp
-  missed,          ///< the reflex never triggered: nothing touched the palm or a pad
+  missed,          ///< the reflex never triggered and the hand never touched the target
+  /// the reflex never triggered, but the hand touched the target: only with parts that do not
+  /// trigger it (the backs of the digits, the arm), which pushed it off
+  pushed_off,
   shoved_away,     ///< the reflex closed without opposition on a target > 3 cm out of the hand
   no_opposition,   ///< the reflex closed without the thumb and a finger pad on the target
   dropped,         ///< the target left the hand once the presenter let go (or in the lift)
@@ -56,7 +59,7 @@ enum class GraspFailure {
   pad_torn,        ///< a pad lattice tore (cube too far from rest): never learnt from
   engine_failure,  ///< the engine reported a non-finite or runaway state
 };
-inline constexpr int kGraspFailures = 9;
+inline constexpr int kGraspFailures = 10;
 const char* to_string(GraspFailure failure);
 /// The cause of `result` (none for a stable grasp).
 GraspFailure grasp_failure(const GraspTrialResult& result);
