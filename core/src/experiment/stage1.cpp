@@ -75,6 +75,19 @@ TrialConfig Stage1Config::default_trial() {
   // what the network learnt stops at the contact boundary; carried on 0.2 rad it touched
   // 80 / 76 % (Bullet / ODE, mean of seeds 1-5) against 65 / 67 % (docs/experiment.md).
   t.goal_extension = 0.2;
+  // Pad cubes four times heavier on springs four times stiffer and more damped than PadSpec's:
+  // the same lattice frequencies, a quarter of the deformation, a 50 : 1 target-to-cube mass
+  // ratio instead of 200 : 1. The soft pad tore in 26 of 288 grasp trials on Bullet, this one
+  // in none, on either engine (docs/results/2026-12-17-stiffer-pads.md).
+  t.pads.cube_mass = 4 * t.pads.cube_mass;
+  for (body::PadSpringSpec* s : {&t.pads.anchor, &t.pads.neighbour}) {
+    s->stiffness *= 4;
+    s->damping *= 4;
+  }
+  // m/s: above the creep floor of holds known to be good (1.1-1.4 cm/s peaks of the low-passed
+  // slip on ODE with the target moving < 0.5 mm in the hand); a 2 cm/s slip sustained through
+  // the lift would still carry the target past the test's 1 cm drift limit.
+  t.touch.slip_threshold = 0.02;
   return t;
 }
 
@@ -82,6 +95,15 @@ body::ArmSpec Stage1Config::default_arm() {
   body::ArmSpec a;
   for (auto& d : a.digits)
     if (d.is_thumb) d.max_flexion = 0.6;  // at 1.2 it curled round the 4 cm target and tore its pad
+  // The start of every reach: the upper arm forward and a little down, the elbow folded, the
+  // hand raised by the shoulder (an infant's hand near its face), so that a reach unfolds the
+  // elbow and the palm comes at the target; from ArmSpec's rest (hand low, elbow at 1.6) the
+  // hand rose into targets above it back first (docs/results/2026-12-17-stiffer-pads.md).
+  a.rest = (body::MotorState() << 0.0, 0.2, 2.4, 0.0, 0.0).finished();
+  // N m: the closure's torque, so the digits close by a limited force: about 1.8 N at a
+  // fingertip, some 3.5 times the squeeze a 0.1 kg target needs at mu = 1 (the tuned gains'
+  // 0.15 N m cap gave 3 N and slips on Bullet).
+  a.max_torque[int(body::Dof::closure)] = 0.08;
   return a;
 }
 

@@ -17,8 +17,13 @@ using detail::stream_seed;
 
 learn::PerturbationNetworkConfig Stage2Config::default_network() {
   learn::PerturbationNetworkConfig c;
-  c.perturbation_min = {-1.0, -1.0, -1.0};
-  c.perturbation_max = {1.0, 1.0, 1.0};
+  // rad: shoulder yaw +-0.3, pitch and elbow +-1. The target lies across the open hand, so a
+  // yaw perturbation slides the approach along its axis rather than turning it; over +-1 rad the
+  // network learnt scattered yaw swings of 0.7-1 rad that grasped less than none (Bullet seed 2:
+  // 27.9 against 30.6 % of the grid), over +-0.3 rad 49.0 against 27.9 %
+  // (docs/results/2026-12-17-stiffer-pads.md).
+  c.perturbation_min = {-0.3, -1.0, -1.0};
+  c.perturbation_max = {0.3, 1.0, 1.0};
   c.bank_size = 41;
   return c;
 }

@@ -40,11 +40,14 @@ const char* to_string(ItemLocation where);
 struct Stage1Config {
   int trials = 300;        ///< training trials (paper §5: 300)
   std::uint64_t seed = 1;  ///< the run's seed: targets, initial weights, noise, training order
-  /// How each trial runs; its hand point is the sampler's touch point and its goal is carried
-  /// on 0.2 rad past the network's (goal_extension; default_trial()).
+  /// How each trial runs; its hand point is the sampler's touch point, its goal is carried on
+  /// 0.2 rad past the network's (goal_extension), its pads are four times stiffer and heavier
+  /// than PadSpec's and slip is judged at 2 cm/s (default_trial()).
   TrialConfig trial = default_trial();
   /// The hand/arm: ArmSpec{} but the thumb flexes 0.6 rad per joint at full closure, not
-  /// 1.2, so it stops at the experiment's target instead of curling round it (default_arm()).
+  /// 1.2, so it stops at the experiment's target instead of curling round it; every reach
+  /// starts from the folded rest (0, 0.2, 2.4) rad with the hand raised; the closure's torque
+  /// is 0.08 N m (default_arm()).
   body::ArmSpec arm = default_arm();
   /// Where targets appear (mean 0.40 m from the hand), touched 3 cm under the palm.
   scene::TargetSamplerConfig sampler = default_sampler();

@@ -29,7 +29,8 @@ struct Stage2Config {
   int trials = 300;        ///< training trials (the paper gives no number; chosen, measured)
   GraspTrialConfig trial;  ///< perturbation removal, reflex, grasp test
   /// The perturbation network; its goal input ranges are set at creation from the arm's
-  /// joint ranges. Perturbations span ±0.6 rad per joint in 25 units (0.05 rad apart).
+  /// joint ranges. Perturbations span ±0.3 rad of shoulder yaw and ±1 rad of pitch and elbow,
+  /// 41 units per bank (default_network()).
   learn::PerturbationNetworkConfig network = default_network();
   /// Activity-units sd of the noise on the banks (PerturbationNetwork::sample): exponential
   /// 1.0 -> 0.05, time constant 100 trials; 1.0 picks nearly uniformly at first.
@@ -37,9 +38,13 @@ struct Stage2Config {
   /// rad sd per joint on the reach network's goal during training trials (0.03: the reach
   /// network keeps learning from the grasps' arm states, near what it already knows).
   double reach_noise = 0.03;
-  /// Smallest trial reward that logs training items: 1, the opposition grade (paper §6: only
-  /// grasp-like touches — opposition or a stable grasp — are learnt from in Stage 2).
-  double min_reward = 1.0;
+  /// Smallest trial reward that logs training items: 3, a stable grasp. The paper (§6) learns
+  /// from opposition touches (reward >= 1) as well; measured from the raised start, opposition
+  /// touches that did not hold taught the network perturbations worse than none (Bullet seed
+  /// 2: 12.9 % of the grid grasped with them against 26.5 % from stable grasps only), and
+  /// about one training trial in five ends in a stable grasp, enough to learn from those alone
+  /// (docs/results/2026-12-17-grasp-ceiling.md). 1 restores the paper's rule.
+  double min_reward = 3.0;
   /// Smallest trial reward from which the reach network keeps learning in Stage 2 (its best
   /// frame's arm state for what the retina saw). By default the stable-grasp reward
   /// (touch::TactileRewardConfig::stable_reward, 3; every opposition touch scores below 2):
