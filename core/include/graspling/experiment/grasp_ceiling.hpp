@@ -48,9 +48,7 @@ std::vector<Eigen::Vector3d> ceiling_candidates(const GraspCeilingConfig& config
 enum class GraspFailure {
   none,            ///< a stable grasp
   missed,          ///< the reflex never triggered and the hand never touched the target
-  /// the reflex never triggered, but the hand touched the target: only with parts that do not
-  /// trigger it (the backs of the digits, the arm), which pushed it off
-  pushed_off,
+  pushed_off,      ///< no reflex, but touched by parts that do not trigger it: digit backs, arm
   shoved_away,     ///< the reflex closed without opposition on a target > 3 cm out of the hand
   no_opposition,   ///< the reflex closed without the thumb and a finger pad on the target
   dropped,         ///< the target left the hand once the presenter let go (or in the lift)
