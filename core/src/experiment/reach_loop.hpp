@@ -73,9 +73,9 @@ class ReachLoop {
 
   // Scores this frame with its `raw` reward: the low-pass (reward_time_constant, 0 for no
   // frame touching), the best frame (`on_best` called when it is this one), the first touch,
-  // the closest approach. Returns the frame's scored reward.
+  // the closest approach.
   template <class OnBest>
-  double score(double raw, OnBest&& on_best) {
+  void score(double raw, OnBest&& on_best) {
     filtered_ += filter_gain_ * (raw - filtered_);
     const double reward = raw > 0 ? (cfg_.reward_time_constant > 0 ? filtered_ : raw) : 0.0;
     if (reward > r_.best_reward) {
@@ -92,7 +92,6 @@ class ReachLoop {
       r_.first_touch_time = time();
     }
     rig_.track_closest(r_, touched_);
-    return reward;
   }
 
   bool touched() const { return touched_; }
@@ -126,7 +125,8 @@ class ReachLoop {
   void follow(double t) {
     control::ArmController& c = rig_.controller();
     body::MotorState g = ramp_.at(t);
-    g[4] = c.goal()[4];
+    constexpr int closure = int(body::Dof::closure);
+    g[closure] = c.goal()[closure];
     c.set_goal_clamped(g);
   }
 
