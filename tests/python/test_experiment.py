@@ -205,6 +205,8 @@ def test_resume_from_an_older_checkpoint_format_is_refused_by_name(tiny, tmp_pat
     (lambda c: c["stage1"].update(no_such_field=1), "no_such_field"),          # unknown nested key
     (lambda c: c["stage1"].update(trials="many"), "stage1.trials"),            # wrong type
     (lambda c: c["stage1"].update(trials=-3), "stage1.trials"),                # out of range
+    (lambda c: c["stage2"].update(perturbation_rule="guess"), "stage2.perturbation_rule"),
+    (lambda c: c["stage2"].update(ceiling_points=[1, 0, 3]), "stage2.ceiling_points"),
 ])
 def test_bad_config_exits_2_naming_the_key_and_writes_nothing(edit, key, tmp_path, capsys):
     cfg = tiny_config()
@@ -213,6 +215,30 @@ def test_bad_config_exits_2_naming_the_key_and_writes_nothing(edit, key, tmp_pat
     assert experiment(g.default_backend(), write_config(tmp_path, cfg), out) == 2
     assert key in capsys.readouterr().err
     assert not out.exists()
+
+
+def test_the_ceiling_phase_searches_the_points_neither_evaluation_grasped(backend, tmp_path, capsys):
+    cfg = tiny_config()
+    cfg["stage2"].update(ceiling=True, ceiling_points=[1, 1, 3], perturbation_rule="outcomes")
+    out = tmp_path / "run"
+    assert experiment(backend, write_config(tmp_path, cfg), out) == 0
+    r = json.loads((out / "report.json").read_text())
+    s2 = r["stage2"]
+    c = s2["ceiling"]
+    n = GRID[0] * GRID[1] * GRID[2]
+    with_, without = s2["eval"]["points"], s2["eval"]["without_perturbation"]["points"]
+    either = sum(a["grasped"] or b["grasped"] for a, b in zip(with_, without))
+    assert c["n"] == n and c["grasped_either"] == either and c["searched"] == n - either
+    assert c["candidates"] == 3 and len(c["points"]) == c["searched"] >= 1  # tiny runs seldom grasp
+    assert {p["index"] for p in c["points"]} == {i for i in range(n) if not (with_[i]["grasped"] or without[i]["grasped"])}
+    assert c["graspable"] == either + c["found"] == either + sum(p["graspable"] for p in c["points"])
+    assert c["ceiling"] == pytest.approx(c["graspable"] / n)
+    # Every searched point ran until its first grasp or all 3 candidates; each trial has a cause.
+    assert c["trials"] == sum(p["tried"] for p in c["points"]) == sum(c["causes"].values()) + c["found"]
+    assert all(p["tried"] == 3 or p["graspable"] for p in c["points"])
+    assert "grasp ceiling" in (out / "report.md").read_text()
+    # The outcome rule trains after every trial that ran, grasped or not.
+    assert r["networks"]["perturbation_final"] != r["networks"]["perturbation_initial"]
 
 
 def test_unknown_backend_exits_2(tiny, tmp_path, capsys):

@@ -126,6 +126,7 @@ from ._graspling import (  # noqa: F401  (experiment: issue 6)
     GraspTrialConfig,
     ItemLocation,
     OutputError,
+    PerturbationRule,
     Progress,
     RunOptions,
     Stage1,

@@ -85,6 +85,7 @@ METRICS = (
            "stage2.grasp_success_rate"),
     Metric("Stage 2 grasp success, without perturbation",
            "stage2.eval.without_perturbation.grasp_success_rate", "rate"),
+    Metric("Stage 2 grasp ceiling (some perturbation grasps)", "stage2.ceiling.ceiling", "rate"),
     Metric("Stage 2 opposition touches, with perturbation", "stage2.eval.opposition_touch_rate", "rate"),
     Metric("Stage 2 opposition touches, without perturbation",
            "stage2.eval.without_perturbation.opposition_touch_rate", "rate"),

@@ -222,6 +222,11 @@ void expose_experiment(py::module_& m) {
       .def_property_readonly("failure",
                              [](const GraspTrialResult& r) { return to_string(grasp_failure(r)); });
 
+  py::enum_<PerturbationRule>(m, "PerturbationRule",
+                              "What the perturbation network learns from (Stage2Config).")
+      .value("rewarded_choices", PerturbationRule::rewarded_choices)
+      .value("outcomes", PerturbationRule::outcomes);
+
   py::class_<Stage2Config>(m, "Stage2Config", "Every number of Stage 2 (docs/experiment.md).")
       .def(py::init<>())
       .def_readwrite("trials", &Stage2Config::trials)
@@ -231,6 +236,7 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("reach_noise", &Stage2Config::reach_noise)
       .def_readwrite("min_reward", &Stage2Config::min_reward)
       .def_readwrite("reach_min_reward", &Stage2Config::reach_min_reward)
+      .def_readwrite("perturbation_rule", &Stage2Config::perturbation_rule)
       .def_readwrite("curve_interval", &Stage2Config::curve_interval)
       .def_readwrite("buffer", &Stage2Config::buffer)
       .def_readwrite("train", &Stage2Config::train)

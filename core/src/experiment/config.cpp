@@ -461,8 +461,14 @@ void bind(Binder& b, Stage2Config& s) {
   b.number("reach_noise", s.reach_noise, at_least(0, "rad"));
   b.number("min_reward", s.min_reward, above(0));
   b.number("reach_min_reward", s.reach_min_reward, at_least(0));
+  b.choice<PerturbationRule>("perturbation_rule", s.perturbation_rule,
+                             {{"rewarded_choices", PerturbationRule::rewarded_choices},
+                              {"outcomes", PerturbationRule::outcomes}});
   b.number("curve_interval", s.curve_interval, between(0, 1e6, "trials"));
   b.ints("grid", s.grid, between(1, 100, "points"), 3, 3);
+  b.flag("ceiling", s.ceiling);
+  b.ints("ceiling_points", s.ceiling_points, between(1, 41, "points"), 3, 3);
+  b.numbers("ceiling_span", s.ceiling_span, 3, between(0, 2, "rad"));
   b.section("perturbation_noise", [&] { bind(b, s.perturbation_noise, "activity"); });
   b.section("train", [&] { bind(b, s.train); });
   b.section("buffer", [&] { bind(b, s.buffer); });

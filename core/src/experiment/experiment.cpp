@@ -10,6 +10,7 @@
 
 #include "../learn/binary_io.hpp"
 #include "detail.hpp"
+#include "graspling/experiment/grasp_ceiling.hpp"
 
 namespace graspling::experiment {
 
@@ -30,7 +31,8 @@ enum Phase : std::uint32_t {
   stage2_training = 2,
   stage2_eval = 3,
   stage2_eval_unperturbed = 4,
-  done = 5,
+  stage2_ceiling = 5,
+  done = 6,
 };
 
 constexpr const char* kCsvHeader =
@@ -57,6 +59,7 @@ struct Record {
   Json curve = Json::array();       // Stage 1's learning curve points
   Json stage1_eval;                 // null until done
   Json stage2_eval, stage2_eval_u;  // null until done
+  Json stage2_ceiling;              // null until done (or when Stage2Config::ceiling is off)
   std::string csv;                  // rows, header excluded
   std::string stage2_outcomes;  // per Stage 2 training trial: '.', 'o' (opposition), 'G' (grasp)
   std::uint64_t sim_steps = 0;
@@ -141,6 +144,59 @@ Json stage2_eval_json(const GraspEvaluation& e) {
           {"wall_s", e.wall_time}};
 }
 
+// The grasp ceiling of Stage 2's final reach network (Stage2Config::ceiling): the points
+// either evaluation grasped are graspable (their perturbation, learnt or none, is the
+// witness); the others are searched.
+Json stage2_ceiling_json(const Stage2& s2, const std::vector<scene::TargetSample>& grid,
+                         const Json& with, const Json& without) {
+  const Stage2Config& c2 = s2.config();
+  GraspCeilingConfig cc;
+  cc.points = c2.ceiling_points;
+  cc.span = c2.ceiling_span;
+  cc.threads = c2.threads;
+  cc.stop_at_first = true;
+  int learnt = 0, plain = 0, either = 0;
+  std::vector<std::size_t> left;
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const bool a = with["points"][i]["grasped"].get<bool>();
+    const bool b = without["points"][i]["grasped"].get<bool>();
+    learnt += a;
+    plain += b;
+    either += a || b;
+    if (!a && !b) left.push_back(i);
+  }
+  std::vector<scene::TargetSample> searched;
+  for (std::size_t i : left) searched.push_back(grid[i]);
+  CeilingReport r;
+  if (!searched.empty()) r = grasp_ceiling(s2.setup(), c2.trial, searched, s2.reach_network(), cc);
+  Json causes = Json::object();
+  for (int k = 1; k < kGraspFailures; ++k)
+    causes[to_string(GraspFailure(k))] = r.causes[std::size_t(k)];
+  Json points = Json::array();
+  for (std::size_t k = 0; k < r.points.size(); ++k)
+    points.push_back({{"index", left[k]},
+                      {"graspable", r.points[k].graspable},
+                      {"best", vec(r.points[k].best)},
+                      {"tried", r.points[k].tried}});
+  const int graspable = either + r.graspable;
+  const int n = int(grid.size());
+  return {{"ceiling", n ? double(graspable) / n : 0.0},
+          {"graspable", graspable},
+          {"n", n},
+          {"grasped_learnt", learnt},
+          {"grasped_plain", plain},
+          {"grasped_either", either},
+          {"searched", int(searched.size())},
+          {"found", r.graspable},
+          {"trials", r.trials},
+          {"candidates", int(ceiling_candidates(cc).size())},
+          {"points_per_dof", c2.ceiling_points},
+          {"span", c2.ceiling_span},
+          {"causes", causes},
+          {"points", points},
+          {"wall_s", r.wall_time}};
+}
+
 // Stage 2's learning curve: the opposition and grasp rates of each block of `interval`
 // training trials (the last block may be shorter; `trials` says how many it holds).
 Json stage2_curve(const std::string& outcomes, int interval) {
@@ -164,7 +220,7 @@ Json stage2_curve(const std::string& outcomes, int interval) {
 // ---- the checkpoint file ----
 
 // 2: the Stage 2 training outcomes (for its learning curve) follow the trial rows.
-constexpr std::uint32_t kCheckpointVersion = 2;
+constexpr std::uint32_t kCheckpointVersion = 3;
 
 struct Checkpoint {
   std::string config_json;
@@ -188,6 +244,7 @@ std::string to_bytes(const Checkpoint& c) {
   blob(c.record.stage1_eval.dump());
   blob(c.record.stage2_eval.dump());
   blob(c.record.stage2_eval_u.dump());
+  blob(c.record.stage2_ceiling.dump());
   blob(c.record.csv);
   blob(c.record.stage2_outcomes);
   w.u64(c.record.sim_steps);
@@ -216,6 +273,7 @@ Checkpoint checkpoint_from_bytes(std::string_view bytes, const std::string& sour
     c.record.stage1_eval = Json::parse(blob("stage 1 evaluation"));
     c.record.stage2_eval = Json::parse(blob("stage 2 evaluation"));
     c.record.stage2_eval_u = Json::parse(blob("stage 2 evaluation without perturbation"));
+    c.record.stage2_ceiling = Json::parse(blob("stage 2 grasp ceiling"));
   } catch (const Json::exception& e) {
     r.fail(std::string("a stored evaluation does not parse: ") + e.what());
   }
@@ -372,6 +430,7 @@ std::string run_experiment(const ExperimentConfig& config_given,
         if (!rec.stage2_eval_u.is_null()) e["without_perturbation"] = rec.stage2_eval_u;
         st2["eval"] = e;
       }
+      if (!rec.stage2_ceiling.is_null()) st2["ceiling"] = rec.stage2_ceiling;
       st2["wall_s"] = rec.stage2_wall;
       j["stage2"] = st2;
     }
@@ -483,9 +542,20 @@ std::string run_experiment(const ExperimentConfig& config_given,
     add_stage2_rows(rec, perturbed ? "eval" : "eval_noperturb", e);
     (perturbed ? rec.stage2_eval : rec.stage2_eval_u) = stage2_eval_json(e);
     rec.stage2_wall += seconds_since(t1);
-    rec.phase = perturbed ? stage2_eval_unperturbed : done;
+    rec.phase = perturbed ? stage2_eval_unperturbed : stage2_ceiling;
     save();
     notify(phase, int(grid.size()), int(grid.size()));
+  }
+  if (rec.phase == stage2_ceiling) {
+    if (c2.ceiling) {
+      const auto t1 = std::chrono::steady_clock::now();
+      notify("stage2-ceiling", 0, int(grid.size()));
+      rec.stage2_ceiling = stage2_ceiling_json(*s2, grid, rec.stage2_eval, rec.stage2_eval_u);
+      rec.stage2_wall += seconds_since(t1);
+      notify("stage2-ceiling", int(grid.size()), int(grid.size()));
+    }
+    rec.phase = done;
+    save();
   }
   const std::string text = report(true);
   write_text(dir / "report.json", text);

@@ -43,6 +43,16 @@ learn::TrainConfig Stage2Config::default_train() {
   return t;
 }
 
+const char* to_string(PerturbationRule rule) {
+  switch (rule) {
+    case PerturbationRule::rewarded_choices:
+      return "rewarded_choices";
+    case PerturbationRule::outcomes:
+      return "outcomes";
+  }
+  return "?";
+}
+
 void validate(const Stage2Config& c) {
   if (c.trials < 0)
     throw ConfigError("Stage2Config.trials", "must be >= 0, got " + std::to_string(c.trials));
@@ -67,6 +77,14 @@ void validate(const Stage2Config& c) {
                         "each count must be in [1, 100], got " + std::to_string(c.grid[k]));
   if (c.buffer.input_size != 3 || c.buffer.target_size != 3)
     throw ConfigError("Stage2Config.buffer", "items must be 3 -> 3 (goal -> perturbation)");
+  for (int k = 0; k < 3; ++k) {
+    if (c.ceiling_points[k] < 1 || c.ceiling_points[k] > 41)
+      throw ConfigError("Stage2Config.ceiling_points", "each count must be in [1, 41], got " +
+                                                           std::to_string(c.ceiling_points[k]));
+    if (!(c.ceiling_span[k] >= 0 && c.ceiling_span[k] <= 2))
+      throw ConfigError("Stage2Config.ceiling_span",
+                        "each must be in [0, 2] rad, got " + std::to_string(c.ceiling_span[k]));
+  }
   validate(c.trial);
   (void)learn::AnnealingSchedule::create(c.perturbation_noise);
 }
@@ -134,8 +152,14 @@ GraspTrialResult Stage2::run_trial() {
   if (r.reach.end == TrialEnd::failed) ++failed_;
   if (r.opposition) ++opposition_;
   if (r.grasped) ++stable_;
-  if (r.reward >= config_.min_reward) {
-    ++rewarded_;
+  if (r.reward >= config_.min_reward) ++rewarded_;
+  if (config_.perturbation_rule == PerturbationRule::outcomes) {
+    // Every reach that ran, grasped or not (a blown-up trial says nothing of the perturbation).
+    if (r.reach.end != TrialEnd::failed && r.reach.end != TrialEnd::unseen) {
+      perturb_buffer_.log(r.reach.goal, r.perturbation, r.reward);
+      perturb_.train_outcomes(perturb_buffer_, config_.train, config_.min_reward, train_rng_);
+    }
+  } else if (r.reward >= config_.min_reward) {
     // The perturbation that led to the grasp-like touch, for the goal it perturbed...
     perturb_buffer_.log(r.reach.goal, r.perturbation, r.reward);
     perturb_.train(perturb_buffer_, config_.train, train_rng_);

@@ -113,7 +113,18 @@ double Mlp::loss(const Eigen::VectorXd& input, const Eigen::VectorXd& target) co
 
 double Mlp::gradient(const Eigen::VectorXd& input, const Eigen::VectorXd& target, MlpWorkspace& ws,
                      MlpGradient& out) const {
+  return backward(input, target, nullptr, ws, out);
+}
+
+double Mlp::gradient(const Eigen::VectorXd& input, const Eigen::VectorXd& target,
+                     const Eigen::VectorXd& weight, MlpWorkspace& ws, MlpGradient& out) const {
+  return backward(input, target, &weight, ws, out);
+}
+
+double Mlp::backward(const Eigen::VectorXd& input, const Eigen::VectorXd& target,
+                     const Eigen::VectorXd* weight, MlpWorkspace& ws, MlpGradient& out) const {
   assert(target.size() == output_size());
+  assert(!weight || weight->size() == output_size());
   const std::size_t layers = weights_.size();
   const Eigen::VectorXd& y = forward(input, ws);
   ws.delta.resize(layers);
@@ -122,7 +133,13 @@ double Mlp::gradient(const Eigen::VectorXd& input, const Eigen::VectorXd& target
   // Output layer: dL/dz = (y - t) * f'(z).
   Eigen::VectorXd& top = ws.delta[layers - 1];
   top = y - target;
-  const double loss = 0.5 * top.squaredNorm();
+  double loss = 0;
+  if (weight) {
+    loss = 0.5 * (top.array().square() * weight->array()).sum();
+    top.array() *= weight->array();
+  } else {
+    loss = 0.5 * top.squaredNorm();
+  }
   for (std::size_t l = layers; l-- > 0;) {
     activation_derivative(config_.activations[l], ws.net[l], ws.activation[l + 1], ws.derivative);
     ws.delta[l].array() *= ws.derivative.array();
@@ -135,7 +152,7 @@ double Mlp::gradient(const Eigen::VectorXd& input, const Eigen::VectorXd& target
 
 double Mlp::train_item(const Eigen::VectorXd& input, const Eigen::VectorXd& target,
                        double step_size, MlpWorkspace& ws, MlpGradient& scratch,
-                       MlpGradient* applied) {
+                       MlpGradient* applied, const Eigen::VectorXd* weight) {
   if (step_size == 0.0) {
     // Nothing to learn: no gradient, and the weights stay bit-for-bit as they are.
     if (applied) {
@@ -146,9 +163,11 @@ double Mlp::train_item(const Eigen::VectorXd& input, const Eigen::VectorXd& targ
         applied->biases[k].setZero(biases_[k].size());
       }
     }
-    return 0.5 * (forward(input, ws) - target).squaredNorm();
+    const Eigen::VectorXd& y = forward(input, ws);
+    if (weight) return 0.5 * ((y - target).array().square() * weight->array()).sum();
+    return 0.5 * (y - target).squaredNorm();
   }
-  const double l = gradient(input, target, ws, scratch);
+  const double l = backward(input, target, weight, ws, scratch);
   const double scale = -step_size;
   // step = scale * gradient, then parameters += step: the step is computed once, so doubling
   // step_size doubles it exactly (a multiplication by 2 is exact in binary floating point).

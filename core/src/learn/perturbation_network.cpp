@@ -116,8 +116,9 @@ PerturbationSample PerturbationNetwork::best(const Eigen::Vector3d& goal) const 
   return run(goal, 0.0, nullptr);
 }
 
-std::array<TrainReport, 3> PerturbationNetwork::train(const TrainingBuffer& buffer,
-                                                      const TrainConfig& config, Rng& rng) {
+std::array<TrainReport, 3> PerturbationNetwork::train_banks(const TrainingBuffer& buffer,
+                                                            const TrainConfig& config, Rng& rng,
+                                                            const ItemMaker& make) {
   validate(config);
   if (buffer.config().input_size != 3 || buffer.config().target_size != 3)
     throw ConfigError("TrainingBufferConfig.input_size",
@@ -130,15 +131,37 @@ std::array<TrainReport, 3> PerturbationNetwork::train(const TrainingBuffer& buff
   for (int i = 0; i < 3; ++i) {
     for (std::size_t k = 0; k < buffer.size(); ++k) {
       const TrainingItem& raw = buffer[k];
-      const Eigen::Vector3d goal = raw.input;
       const Eigen::Vector3d applied = raw.target;
-      items[k].input = subnetwork_input(i, goal, applied);
-      items[k].target = banks_[i].encode(applied[i]);
-      items[k].reward = raw.reward;
+      items[k].input = subnetwork_input(i, raw.input, applied);
+      make(i, applied[i], raw.reward, items[k]);
     }
     reports[i] = train_items(nets_[i], items, config, rng);
   }
   return reports;
+}
+
+std::array<TrainReport, 3> PerturbationNetwork::train(const TrainingBuffer& buffer,
+                                                      const TrainConfig& config, Rng& rng) {
+  return train_banks(buffer, config, rng,
+                     [&](int i, double applied, double reward, ScaledItem& item) {
+                       item.target = banks_[i].encode(applied);
+                       item.reward = reward;
+                     });
+}
+
+std::array<TrainReport, 3> PerturbationNetwork::train_outcomes(const TrainingBuffer& buffer,
+                                                               const TrainConfig& config,
+                                                               double success_reward, Rng& rng) {
+  if (!(success_reward > 0.0) || !std::isfinite(success_reward))
+    throw ConfigError("PerturbationNetwork::train_outcomes.success_reward",
+                      "must be finite and > 0, got " + std::to_string(success_reward));
+  const int n = config_.bank_size;
+  return train_banks(buffer, config, rng,
+                     [&](int i, double applied, double reward, ScaledItem& item) {
+                       item.target = Eigen::VectorXd::Constant(n, reward >= success_reward);
+                       item.weight = banks_[i].encode(applied);  // the chosen value's units
+                       item.reward = 1.0;
+                     });
 }
 
 std::string PerturbationNetwork::to_bytes() const {

@@ -33,6 +33,12 @@ TrainReport train_items(Mlp& net, const std::vector<ScaledItem>& items, const Tr
           "item " + std::to_string(i) + " has " + std::to_string(items[i].input.size()) + " -> " +
               std::to_string(items[i].target.size()) + " values, the network takes " +
               std::to_string(net.input_size()) + " -> " + std::to_string(net.output_size()));
+    if (items[i].weight.size() != 0 &&
+        (items[i].weight.size() != net.output_size() || !items[i].weight.allFinite() ||
+         (items[i].weight.array() < 0.0).any()))
+      throw ConfigError("ScaledItem.weight", "item " + std::to_string(i) +
+                                                 " needs one finite weight >= 0 per output (" +
+                                                 std::to_string(net.output_size()) + ")");
     if (!std::isfinite(items[i].reward) || items[i].reward < 0.0)
       throw ConfigError("ScaledItem.reward", "item " + std::to_string(i) + " has reward " +
                                                  std::to_string(items[i].reward) +
@@ -50,11 +56,14 @@ TrainReport train_items(Mlp& net, const std::vector<ScaledItem>& items, const Tr
     for (std::size_t i : order) {
       const ScaledItem& item = items[i];
       const double step = config.learning_rate * std::min(item.reward, config.max_reward);
+      const Eigen::VectorXd* weight = item.weight.size() ? &item.weight : nullptr;
       if (step == 0.0) {
-        loss_sum += 0.5 * (net.forward(item.input, ws) - item.target).squaredNorm();
+        const Eigen::VectorXd& y = net.forward(item.input, ws);
+        loss_sum += weight ? 0.5 * ((y - item.target).array().square() * weight->array()).sum()
+                           : 0.5 * (y - item.target).squaredNorm();
         continue;
       }
-      loss_sum += net.train_item(item.input, item.target, step, ws, scratch);
+      loss_sum += net.train_item(item.input, item.target, step, ws, scratch, nullptr, weight);
       ++report.steps;
     }
     const double mean = loss_sum / static_cast<double>(items.size());

@@ -35,6 +35,24 @@ MlpConfig config_of(Activation f) {
   return c;
 }
 
+// Central finite differences of `loss` (of the network's current parameters) per parameter.
+Eigen::VectorXd numeric_gradient(Mlp& net, const std::function<double()>& loss) {
+  const Eigen::VectorXd p = net.parameters();
+  const double h = 1e-6;
+  Eigen::VectorXd numeric(p.size());
+  for (Eigen::Index i = 0; i < p.size(); ++i) {
+    Eigen::VectorXd q = p;
+    q[i] = p[i] + h;
+    net.set_parameters(q);
+    const double up = loss();
+    q[i] = p[i] - h;
+    net.set_parameters(q);
+    numeric[i] = (up - loss()) / (2 * h);
+  }
+  net.set_parameters(p);
+  return numeric;
+}
+
 std::string field_of(const std::function<void()>& f) {
   try {
     f();
@@ -63,24 +81,58 @@ TEST_CASE("back-propagation matches central finite differences", "[learn][mlp]")
   net.gradient(x, t, ws, g);
   const Eigen::VectorXd analytic = g.flat();
 
-  const double h = 1e-6;
-  Eigen::VectorXd numeric(p.size());
-  for (Eigen::Index i = 0; i < p.size(); ++i) {
-    Eigen::VectorXd q = p;
-    q[i] = p[i] + h;
-    net.set_parameters(q);
-    const double up = net.loss(x, t);
-    q[i] = p[i] - h;
-    net.set_parameters(q);
-    const double down = net.loss(x, t);
-    numeric[i] = (up - down) / (2 * h);
-  }
-  net.set_parameters(p);
+  const Eigen::VectorXd numeric = numeric_gradient(net, [&] { return net.loss(x, t); });
   const double rel = (analytic - numeric).norm() / std::max(analytic.norm(), numeric.norm());
   std::cout << "gradient check " << activation_name(f) << ": relative error " << rel << " over "
             << p.size() << " parameters (|g| = " << analytic.norm() << ")\n";
   REQUIRE(analytic.norm() > 1e-3);  // the check is not vacuous
   REQUIRE(rel < 1e-6);
+}
+
+TEST_CASE("the weighted loss's gradient matches finite differences and ignores weight-0 outputs",
+          "[learn][mlp]") {
+  Rng rng(77);
+  Mlp net = Mlp::create(config_of(Activation::Sigmoid), rng);
+  const Eigen::VectorXd x = random_vector(4, rng);
+  Eigen::VectorXd t = random_vector(3, rng, 0.0, 1.0);
+  const Eigen::Vector3d w(0.8, 0.0, 0.3);
+  const auto weighted_loss = [&](const Eigen::VectorXd& target) {
+    const Eigen::VectorXd y = net.forward(x);
+    return 0.5 * ((y - target).array().square() * w.array()).sum();
+  };
+  MlpWorkspace ws;
+  MlpGradient g;
+  const double loss = net.gradient(x, t, w, ws, g);
+  CHECK(loss == Approx(weighted_loss(t)));
+  const Eigen::VectorXd analytic = g.flat();
+  const Eigen::VectorXd numeric = numeric_gradient(net, [&] { return weighted_loss(t); });
+  const double rel = (analytic - numeric).norm() / std::max(analytic.norm(), numeric.norm());
+  REQUIRE(analytic.norm() > 1e-3);
+  REQUIRE(rel < 1e-6);
+  // Output 1 weighs 0: its target cannot change the step.
+  Eigen::VectorXd t2 = t;
+  t2[1] = 1.0 - t[1];
+  MlpGradient g2;
+  net.gradient(x, t2, w, ws, g2);
+  CHECK((g.flat().array() == g2.flat().array()).all());  // equal values (signs of 0 aside)
+  // Through the trainer: a ScaledItem's weight is the same loss, and a bad one is refused.
+  Mlp a = net, b = net;
+  MlpGradient scratch;
+  const Eigen::VectorXd wx = w;
+  a.train_item(x, t, 0.1, ws, scratch, nullptr, &wx);
+  std::vector<ScaledItem> items(1);
+  items[0].input = x;
+  items[0].target = t;
+  items[0].weight = w;
+  TrainConfig tc;
+  tc.epochs = 1;
+  tc.learning_rate = 0.1;
+  train_items(b, items, tc, rng);
+  CHECK(bit_equal(a.parameters(), b.parameters()));
+  items[0].weight = Eigen::Vector2d(1, 1);
+  CHECK(field_of([&] { train_items(b, items, tc, rng); }) == "ScaledItem.weight");
+  items[0].weight = Eigen::Vector3d(1, -1, 1);
+  CHECK(field_of([&] { train_items(b, items, tc, rng); }) == "ScaledItem.weight");
 }
 
 TEST_CASE("an item with reward 0 leaves the weights unchanged", "[learn][mlp][reward]") {

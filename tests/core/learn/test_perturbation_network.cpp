@@ -115,6 +115,45 @@ TEST_CASE("trained on a bimodal reward the perturbation network keeps both modes
   }
 }
 
+TEST_CASE("the outcome rule picks the likeliest choice, the paper's rule the most rewarded one",
+          "[learn][perturbation]") {
+  // Exploration tried A eight times in eleven and it grasped 3 of 8; B 3 times, grasping 2.
+  // The paper's rule logs the 3 + 2 grasps and its WTA follows the more often rewarded A; the
+  // outcome rule logs every trial and picks B, the choice that succeeds more often.
+  const Eigen::Vector3d a(-0.3, -0.3, -0.3), b(0.3, 0.3, 0.3);
+  const std::array<int, 11> choice{0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 0};  // 1: B
+  const std::array<int, 11> grasp{1, 0, 1, 0, 1, 0, 0, 0, 1, 1, 0};
+  Rng rng_paper(5), rng_outcome(5);
+  PerturbationNetwork paper = PerturbationNetwork::create({}, rng_paper);
+  PerturbationNetwork outcome = PerturbationNetwork::create({}, rng_outcome);
+  auto rewarded = TrainingBuffer::create({});
+  auto every = TrainingBuffer::create({});
+  for (int trial = 0; trial < 220; ++trial) {
+    const int k = trial % 11;
+    const Eigen::Vector3d& applied = choice[k] ? b : a;
+    const double reward = grasp[k] ? 3.0 : 0.5;
+    if (reward >= 3.0) {
+      rewarded.log(kGoal, applied, reward);
+      paper.train(rewarded, TrainConfig{}, rng_paper);
+    }
+    every.log(kGoal, applied, reward);
+    outcome.train_outcomes(every, TrainConfig{}, 3.0, rng_outcome);
+  }
+  const PerturbationSample p = paper.best(kGoal), o = outcome.best(kGoal);
+  std::cout << "paper rule picks " << p.perturbation.transpose() << ", outcome rule "
+            << o.perturbation.transpose() << "\n";
+  CHECK(near(p.perturbation, a, 0.05));
+  // B's neighbours learn its outcome too (their weights are its bump), so WTA may land a unit
+  // or two beside it: 0.1 rad, against the 0.6 rad between A and B.
+  CHECK(near(o.perturbation, b, 0.1));
+  // The outcome rule's units at A and B estimate the two success rates (3/8 and 2/3).
+  const int ua = 4, ub = 16;  // units preferring -0.3 and +0.3 rad
+  CHECK(o.activity[0][ua] == Approx(3.0 / 8).margin(0.1));
+  CHECK(o.activity[0][ub] == Approx(2.0 / 3).margin(0.1));
+  Rng r(1);
+  CHECK_THROWS_AS(outcome.train_outcomes(every, TrainConfig{}, 0.0, r), graspling::ConfigError);
+}
+
 TEST_CASE("large exploration noise samples the whole perturbation range", "[learn][perturbation]") {
   Rng rng(2);
   const PerturbationNetwork net = PerturbationNetwork::create({}, rng);

@@ -24,6 +24,20 @@
 
 namespace graspling::experiment {
 
+/// What the perturbation network learns from (Stage2Config::perturbation_rule).
+enum class PerturbationRule {
+  /// The paper's rule (§6): only trials whose reward reaches min_reward log an item, and each
+  /// bank learns the bump of the value chosen (PerturbationNetwork::train), so it estimates
+  /// where the rewarded choices lay: the density of exploration times how often it succeeds.
+  rewarded_choices,
+  /// Every trial logs an item, and each bank learns, at the chosen value's units, whether it
+  /// reached min_reward (PerturbationNetwork::train_outcomes): its units estimate each
+  /// value's success rate, so failures teach as well and the choice does not follow where
+  /// the exploration happened to sample most.
+  outcomes,
+};
+const char* to_string(PerturbationRule rule);
+
 /// Every number of Stage 2. docs/experiment.md gives each default's reason.
 struct Stage2Config {
   int trials = 300;        ///< training trials (the paper gives no number; chosen, measured)
@@ -45,6 +59,8 @@ struct Stage2Config {
   /// about one training trial in five ends in a stable grasp, enough to learn from those alone
   /// (docs/results/2026-12-17-grasp-ceiling.md). 1 restores the paper's rule.
   double min_reward = 3.0;
+  /// How the perturbation network learns (PerturbationRule).
+  PerturbationRule perturbation_rule = PerturbationRule::rewarded_choices;
   /// Smallest trial reward from which the reach network keeps learning in Stage 2 (its best
   /// frame's arm state for what the retina saw). By default the stable-grasp reward
   /// (touch::TactileRewardConfig::stable_reward, 3; every opposition touch scores below 2):
@@ -64,6 +80,14 @@ struct Stage2Config {
   /// stage2.learning_curve: the opposition and stable-grasp rates of each block of training
   /// trials, exploration noise included); 0 turns it off.
   int curve_interval = 50;
+  /// After the grid evaluations, the grasp ceiling of the final reach network's goals
+  /// (grasp_ceiling.hpp), for the report to judge the learnt rate against: every grid point
+  /// grasped with the learnt perturbation or without one is graspable already; at each other
+  /// point the search tries ceiling_points' perturbations (over +-ceiling_span rad, smallest
+  /// first) until one grasps. Off by default: it adds up to 25 grasp trials per point left.
+  bool ceiling = false;
+  std::array<int, 3> ceiling_points{{1, 5, 5}};         ///< candidates per DOF (yaw, pitch, elbow)
+  std::array<double, 3> ceiling_span{{0.4, 0.6, 0.6}};  ///< rad, the largest tried per DOF
 
   static learn::PerturbationNetworkConfig default_network();
   static learn::AnnealingConfig default_perturbation_noise();

@@ -82,13 +82,19 @@ class Mlp {
   /// Back-propagation: writes dLoss/dparameters for one item into `out` and returns the loss.
   double gradient(const Eigen::VectorXd& input, const Eigen::VectorXd& target, MlpWorkspace& ws,
                   MlpGradient& out) const;
+  /// The same for the weighted loss 0.5 * sum_k weight_k (y_k - target_k)^2 (weight: one value
+  /// >= 0 per output; an output of weight 0 teaches nothing).
+  double gradient(const Eigen::VectorXd& input, const Eigen::VectorXd& target,
+                  const Eigen::VectorXd& weight, MlpWorkspace& ws, MlpGradient& out) const;
 
   /// One plain gradient step on one item: parameters += -step_size * dLoss/dparameters, where
   /// step_size = learning rate x the item's reward scale. A step_size of 0 leaves the network
   /// untouched bit for bit. If `applied` is given, the step that was added is written to it.
-  /// Returns the item's loss before the step.
+  /// Returns the item's loss before the step. With `weight`, the loss is the weighted one
+  /// (see gradient).
   double train_item(const Eigen::VectorXd& input, const Eigen::VectorXd& target, double step_size,
-                    MlpWorkspace& ws, MlpGradient& scratch, MlpGradient* applied = nullptr);
+                    MlpWorkspace& ws, MlpGradient& scratch, MlpGradient* applied = nullptr,
+                    const Eigen::VectorXd* weight = nullptr);
 
   /// Adds `scale * step` to every parameter.
   void add_scaled(const MlpGradient& step, double scale);
@@ -121,6 +127,8 @@ class Mlp {
 
  private:
   Mlp() = default;
+  double backward(const Eigen::VectorXd& input, const Eigen::VectorXd& target,
+                  const Eigen::VectorXd* weight, MlpWorkspace& ws, MlpGradient& out) const;
 
   MlpConfig config_;
   std::vector<Eigen::MatrixXd> weights_;

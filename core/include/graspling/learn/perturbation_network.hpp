@@ -7,6 +7,7 @@
 
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -84,6 +85,18 @@ class PerturbationNetwork {
   std::array<TrainReport, 3> train(const TrainingBuffer& buffer, const TrainConfig& config,
                                    Rng& rng);
 
+  /// The outcome rule, an alternative to train(): every reach is an item, grasped or not
+  /// (input: the goal, rad; target: the perturbation applied, rad; reward: the trial's). Ni
+  /// learns the item's outcome, 1 when its reward is >= `success_reward` and 0 otherwise, at
+  /// the units tuned near the applied value only (the loss of each unit weighted by its
+  /// response to that value, PopulationCode::encode), its input as in train(). Each bank then
+  /// estimates, per preferred value, how often that choice succeeded for the goal (and the
+  /// earlier dimensions' choices), whatever the exploration's density of choices, and WTA
+  /// picks the likeliest. Every step has size config.learning_rate (rewards only decide the
+  /// outcome). Throws ConfigError as train() does, and when success_reward is not > 0.
+  std::array<TrainReport, 3> train_outcomes(const TrainingBuffer& buffer, const TrainConfig& config,
+                                            double success_reward, Rng& rng);
+
   /// Subnetwork Ni for i = 0, 1, 2 (input 3 + i normalised values, output bank_size units).
   const Mlp& subnetwork(int i) const { return nets_.at(static_cast<std::size_t>(i)); }
   /// Subnetwork Ni, mutable.
@@ -111,6 +124,11 @@ class PerturbationNetwork {
   PerturbationNetwork(PerturbationNetworkConfig config, Scaling goal,
                       std::array<PopulationCode, 3> banks, std::array<Mlp, 3> nets);
   PerturbationSample run(const Eigen::Vector3d& goal, double noise_level, Rng* rng) const;
+  /// Trains N1..N3 in turn on the buffer's items; `make(i, applied value of dimension i,
+  /// reward, item)` sets the item's target, weight and reward (its input is already set).
+  using ItemMaker = std::function<void(int, double, double, ScaledItem&)>;
+  std::array<TrainReport, 3> train_banks(const TrainingBuffer& buffer, const TrainConfig& config,
+                                         Rng& rng, const ItemMaker& make);
 
   PerturbationNetworkConfig config_;
   Scaling goal_scaling_;

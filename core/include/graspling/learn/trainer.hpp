@@ -45,6 +45,9 @@ struct ScaledItem {
   Eigen::VectorXd input;   ///< Network input, size Mlp::input_size().
   Eigen::VectorXd target;  ///< Network target, size Mlp::output_size().
   double reward = 1.0;     ///< Reward magnitude (>= 0), the item's learning-rate scale.
+  /// Per-output loss weights (each >= 0, size Mlp::output_size()), for a loss on some outputs
+  /// only: 0.5 * sum_k weight_k (y_k - target_k)^2. Empty: every output weighs 1.
+  Eigen::VectorXd weight = Eigen::VectorXd();
 };
 
 /// What a training call did, for learning curves.
