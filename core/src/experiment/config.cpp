@@ -464,6 +464,7 @@ void bind(Binder& b, Stage2Config& s) {
   b.choice<PerturbationRule>("perturbation_rule", s.perturbation_rule,
                              {{"rewarded_choices", PerturbationRule::rewarded_choices},
                               {"outcomes", PerturbationRule::outcomes}});
+  b.number("outcome_spread", s.outcome_spread, between(0, 1, "loss weight"));
   b.number("curve_interval", s.curve_interval, between(0, 1e6, "trials"));
   b.ints("grid", s.grid, between(1, 100, "points"), 3, 3);
   b.flag("ceiling", s.ceiling);

@@ -68,6 +68,9 @@ void validate(const Stage2Config& c) {
   if (!(c.reach_min_reward >= 0) || !std::isfinite(c.reach_min_reward))
     throw ConfigError("Stage2Config.reach_min_reward",
                       "must be >= 0, got " + std::to_string(c.reach_min_reward));
+  if (!(c.outcome_spread >= 0 && c.outcome_spread <= 1))
+    throw ConfigError("Stage2Config.outcome_spread",
+                      "must be in [0, 1], got " + std::to_string(c.outcome_spread));
   if (!(c.min_reward > 0) || !std::isfinite(c.min_reward))
     throw ConfigError("Stage2Config.min_reward",
                       "must be > 0, got " + std::to_string(c.min_reward));
@@ -157,7 +160,8 @@ GraspTrialResult Stage2::run_trial() {
     // Every reach that ran, grasped or not (a blown-up trial says nothing of the perturbation).
     if (r.reach.end != TrialEnd::failed && r.reach.end != TrialEnd::unseen) {
       perturb_buffer_.log(r.reach.goal, r.perturbation, r.reward);
-      perturb_.train_outcomes(perturb_buffer_, config_.train, config_.min_reward, train_rng_);
+      perturb_.train_outcomes(perturb_buffer_, config_.train, config_.min_reward, train_rng_,
+                              config_.outcome_spread);
     }
   } else if (r.reward >= config_.min_reward) {
     // The perturbation that led to the grasp-like touch, for the goal it perturbed...

@@ -151,15 +151,20 @@ std::array<TrainReport, 3> PerturbationNetwork::train(const TrainingBuffer& buff
 
 std::array<TrainReport, 3> PerturbationNetwork::train_outcomes(const TrainingBuffer& buffer,
                                                                const TrainConfig& config,
-                                                               double success_reward, Rng& rng) {
+                                                               double success_reward, Rng& rng,
+                                                               double spread) {
   if (!(success_reward > 0.0) || !std::isfinite(success_reward))
     throw ConfigError("PerturbationNetwork::train_outcomes.success_reward",
                       "must be finite and > 0, got " + std::to_string(success_reward));
+  if (!(spread >= 0.0 && spread <= 1.0))
+    throw ConfigError("PerturbationNetwork::train_outcomes.spread",
+                      "must be in [0, 1], got " + std::to_string(spread));
   const int n = config_.bank_size;
   return train_banks(buffer, config, rng,
                      [&](int i, double applied, double reward, ScaledItem& item) {
                        item.target = Eigen::VectorXd::Constant(n, reward >= success_reward);
                        item.weight = banks_[i].encode(applied);  // the chosen value's units
+                       if (spread > 0.0) item.weight.array() = item.weight.array().max(spread);
                        item.reward = 1.0;
                      });
 }

@@ -154,6 +154,23 @@ TEST_CASE("the outcome rule picks the likeliest choice, the paper's rule the mos
   CHECK_THROWS_AS(outcome.train_outcomes(every, TrainConfig{}, 0.0, r), graspling::ConfigError);
 }
 
+TEST_CASE("with a spread the outcome rule's untried values drift to the goal's success rate",
+          "[learn][perturbation]") {
+  // Only A is ever tried, and it grasps one time in five: with spread 0.1 every unit learns a
+  // little of every outcome, so B's units, never tried, estimate about 0.2 as well.
+  const Eigen::Vector3d a(-0.3, -0.3, -0.3);
+  Rng rng(9);
+  PerturbationNetwork net = PerturbationNetwork::create({}, rng);
+  auto every = TrainingBuffer::create({});
+  for (int trial = 0; trial < 200; ++trial) {
+    every.log(kGoal, a, trial % 5 == 0 ? 3.0 : 0.0);
+    net.train_outcomes(every, TrainConfig{}, 3.0, rng, 0.1);
+  }
+  const PerturbationSample s = net.best(kGoal);
+  for (int unit : {4, 10, 16}) CHECK(s.activity[0][unit] == Approx(0.2).margin(0.1));
+  CHECK_THROWS_AS(net.train_outcomes(every, TrainConfig{}, 3.0, rng, 1.5), graspling::ConfigError);
+}
+
 TEST_CASE("large exploration noise samples the whole perturbation range", "[learn][perturbation]") {
   Rng rng(2);
   const PerturbationNetwork net = PerturbationNetwork::create({}, rng);

@@ -61,6 +61,9 @@ struct Stage2Config {
   double min_reward = 3.0;
   /// How the perturbation network learns (PerturbationRule).
   PerturbationRule perturbation_rule = PerturbationRule::rewarded_choices;
+  /// With the outcome rule: the smallest loss weight of any bank unit (PerturbationNetwork::
+  /// train_outcomes' spread); 0 teaches the chosen value's units only.
+  double outcome_spread = 0.0;
   /// Smallest trial reward from which the reach network keeps learning in Stage 2 (its best
   /// frame's arm state for what the retina saw). By default the stable-grasp reward
   /// (touch::TactileRewardConfig::stable_reward, 3; every opposition touch scores below 2):

@@ -93,9 +93,12 @@ class PerturbationNetwork {
   /// estimates, per preferred value, how often that choice succeeded for the goal (and the
   /// earlier dimensions' choices), whatever the exploration's density of choices, and WTA
   /// picks the likeliest. Every step has size config.learning_rate (rewards only decide the
-  /// outcome). Throws ConfigError as train() does, and when success_reward is not > 0.
+  /// outcome). `spread` (>= 0) is a loss weight every other unit gets as well, so values never
+  /// tried for a goal drift to the goal's overall success rate instead of keeping their initial
+  /// activity (about 0.5, more than most values' rate). Throws ConfigError as train() does,
+  /// and when success_reward is not > 0 or spread not in [0, 1].
   std::array<TrainReport, 3> train_outcomes(const TrainingBuffer& buffer, const TrainConfig& config,
-                                            double success_reward, Rng& rng);
+                                            double success_reward, Rng& rng, double spread = 0.0);
 
   /// Subnetwork Ni for i = 0, 1, 2 (input 3 + i normalised values, output bank_size units).
   const Mlp& subnetwork(int i) const { return nets_.at(static_cast<std::size_t>(i)); }
