@@ -148,7 +148,7 @@ Json stage2_eval_json(const GraspEvaluation& e) {
 // either evaluation grasped are graspable (their perturbation, learnt or none, is the
 // witness); the others are searched.
 Json stage2_ceiling_json(const Stage2& s2, const std::vector<scene::TargetSample>& grid,
-                         const Json& with, const Json& without) {
+                         const Json& with, const Json& without, std::uint64_t& sim_steps) {
   const Stage2Config& c2 = s2.config();
   GraspCeilingConfig cc;
   cc.points = c2.ceiling_points;
@@ -172,6 +172,8 @@ Json stage2_ceiling_json(const Stage2& s2, const std::vector<scene::TargetSample
   Json causes = Json::object();
   for (int k = 1; k < kGraspFailures; ++k)
     causes[to_string(GraspFailure(k))] = r.causes[std::size_t(k)];
+  for (const CeilingPoint& p : r.points)
+    for (const GraspTrialResult& t : p.trials) sim_steps += t.reach.steps;
   Json points = Json::array();
   for (std::size_t k = 0; k < r.points.size(); ++k)
     points.push_back({{"index", left[k]},
@@ -550,7 +552,8 @@ std::string run_experiment(const ExperimentConfig& config_given,
     if (c2.ceiling) {
       const auto t1 = std::chrono::steady_clock::now();
       notify("stage2-ceiling", 0, int(grid.size()));
-      rec.stage2_ceiling = stage2_ceiling_json(*s2, grid, rec.stage2_eval, rec.stage2_eval_u);
+      rec.stage2_ceiling =
+          stage2_ceiling_json(*s2, grid, rec.stage2_eval, rec.stage2_eval_u, rec.sim_steps);
       rec.stage2_wall += seconds_since(t1);
       notify("stage2-ceiling", int(grid.size()), int(grid.size()));
     }
