@@ -189,14 +189,14 @@ def test_resume_from_an_older_checkpoint_format_is_refused_by_name(tiny, tmp_pat
     assert experiment(backend, tiny, out, "--stop-after", "1") == 0
     cp = out / "checkpoint.bin"
     body = bytearray(cp.read_bytes()[:-8])
-    assert body[:8] == b"GRSPEXP1" and struct.unpack("<I", body[8:12])[0] == 2
-    body[8:12] = struct.pack("<I", 1)  # the format before the Stage 2 learning curve
+    assert body[:8] == b"GRSPEXP1" and struct.unpack("<I", body[8:12])[0] == 3
+    body[8:12] = struct.pack("<I", 2)  # the format before the grasp-ceiling phase
     cp.write_bytes(bytes(body) + struct.pack("<Q", _fnv1a64(bytes(body))))
     capsys.readouterr()
     before = snapshot(out)
     assert experiment(backend, tiny, out, "--resume") == 2
     err = capsys.readouterr().err
-    assert "checkpoint format 1" in err and "--force" in err
+    assert "checkpoint format 2" in err and "--force" in err
     assert snapshot(out) == before  # nothing rewritten
 
 
