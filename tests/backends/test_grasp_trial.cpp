@@ -9,6 +9,8 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <tuple>
+#include <vector>
 
 #include "support/backends.hpp"
 
@@ -223,4 +225,59 @@ TEST_CASE("Stage 2 training changes both networks and its state round-trips",
   CHECK(a.reach.goal == b.reach.goal);
   CHECK(a.reach.steps == b.reach.steps);
   CHECK(s2.state_bytes() == copy.state_bytes());
+}
+
+TEST_CASE("Stage 2 batches learn in trial order and give the same numbers on any thread count",
+          "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  Stage1 s1 = untrained_stage1_near(backend);
+  Stage2Config c2;
+  c2.trials = 5;
+  c2.min_reward = 1e-6;     // any touch trains, so the batch's learning shows
+  c2.reach_min_reward = 0;  // the reach network too
+  c2.reach_noise = 0.25;
+  c2.trial.removal_timeout = 0.5;
+  auto run = [&](int batch, int threads, bool resume_after_first) {
+    Stage2Config c = c2;
+    c.batch = batch;
+    c.threads = threads;
+    Stage2 s = Stage2::create(c, s1);
+    std::vector<GraspTrialResult> all;
+    std::vector<std::size_t> sizes;
+    while (s.trials_done() < c.trials) {
+      const auto b = s.run_batch();
+      sizes.push_back(b.size());
+      all.insert(all.end(), b.begin(), b.end());
+      if (resume_after_first && sizes.size() == 1) {
+        Stage2 copy = Stage2::create(c, s1);
+        copy.restore(s.state_bytes(), "memory");
+        s = std::move(copy);
+      }
+    }
+    return std::make_tuple(all, sizes, s.state_bytes());
+  };
+  const auto [one, one_sizes, one_state] = run(1, 1, false);
+  const auto [b1, b1_sizes, b1_state] = run(2, 1, false);
+  const auto [b2, b2_sizes, b2_state] = run(2, 2, true);
+  INFO(backend);
+  CHECK(one_sizes == std::vector<std::size_t>{1, 1, 1, 1, 1});
+  CHECK(b1_sizes == std::vector<std::size_t>{2, 2, 1});
+  CHECK(b2_sizes == b1_sizes);
+  // Threads and a resume change nothing.
+  CHECK(b1_state == b2_state);
+  REQUIRE(b1.size() == 5);
+  for (std::size_t i = 0; i < 5; ++i) {
+    CHECK(b1[i].perturbation == b2[i].perturbation);
+    CHECK(b1[i].reach.steps == b2[i].reach.steps);
+  }
+  // A batch's first trial is the same as learning after every trial; its second has not
+  // learnt from the first, so once a trial has taught something the runs part.
+  CHECK(b1[0].perturbation == one[0].perturbation);
+  CHECK(b1[0].reach.steps == one[0].reach.steps);
+  const bool taught = one[0].reward > 0;
+  if (taught) CHECK(b1_state != one_state);
+  // Batch size 1 through run_batch is run_trial.
+  Stage2 s = Stage2::create(c2, s1);
+  for (int i = 0; i < c2.trials; ++i) s.run_trial();
+  CHECK(s.state_bytes() == one_state);
 }

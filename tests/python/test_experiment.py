@@ -159,6 +159,27 @@ def test_resumed_run_matches_an_uninterrupted_one(backend, tiny, tmp_path, capsy
     assert f"{backend} (n=2" in table and "touch success" in table
 
 
+def test_batched_stage2_gives_the_same_run_on_any_threads_and_when_resumed(backend, tmp_path):
+    cfg = tiny_config()
+    cfg["stage2"]["batch"] = 4  # 6 trials: batches of 4 and 2
+    cfg["threads"] = 2
+    whole = tmp_path / "whole"
+    assert experiment(backend, write_config(tmp_path, cfg, "two.json"), whole) == 0
+    cfg["threads"] = 1
+    one = write_config(tmp_path, cfg, "one.json")
+    parts = tmp_path / "parts"
+    # Stopped after Stage 2's first trial is due: the first batch runs whole, then it stops.
+    assert experiment(backend, one, parts, "--stop-after", str(STAGE1["trials"] + 1)) == 0
+    partial = json.loads((parts / "report.json").read_text())
+    assert partial["status"] == "partial" and partial["stage2"]["trials"] == 4
+    assert experiment(backend, one, parts, "--resume") == 0
+    a, b = (json.loads((d / "report.json").read_text()) for d in (whole, parts))
+    for r in (a, b):
+        r["config"].pop("threads")
+    assert without_timing(b) == without_timing(a)
+    assert trials_rows(parts) == trials_rows(whole)
+
+
 def test_rerun_into_the_same_folder_refuses_and_leaves_it_untouched(backend, tiny, tmp_path, capsys):
     out = tmp_path / "run"
     assert experiment(backend, tiny, out) == 0
@@ -207,6 +228,7 @@ def test_resume_from_an_older_checkpoint_format_is_refused_by_name(tiny, tmp_pat
     (lambda c: c["stage1"].update(trials=-3), "stage1.trials"),                # out of range
     (lambda c: c["stage2"].update(perturbation_rule="guess"), "stage2.perturbation_rule"),
     (lambda c: c["stage2"].update(ceiling_points=[1, 0, 3]), "stage2.ceiling_points"),
+    (lambda c: c["stage2"].update(batch=0), "stage2.batch"),
 ])
 def test_bad_config_exits_2_naming_the_key_and_writes_nothing(edit, key, tmp_path, capsys):
     cfg = tiny_config()

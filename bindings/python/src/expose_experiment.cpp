@@ -238,6 +238,7 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("reach_min_reward", &Stage2Config::reach_min_reward)
       .def_readwrite("perturbation_rule", &Stage2Config::perturbation_rule)
       .def_readwrite("outcome_spread", &Stage2Config::outcome_spread)
+      .def_readwrite("batch", &Stage2Config::batch)
       .def_readwrite("curve_interval", &Stage2Config::curve_interval)
       .def_readwrite("buffer", &Stage2Config::buffer)
       .def_readwrite("train", &Stage2Config::train)

@@ -458,6 +458,7 @@ void bind(Binder& b, Stage1Config& s) {
 
 void bind(Binder& b, Stage2Config& s) {
   b.number("trials", s.trials, between(0, 1e6, "trials"));
+  b.number("batch", s.batch, between(1, 64, "trials"));
   b.number("reach_noise", s.reach_noise, at_least(0, "rad"));
   b.number("min_reward", s.min_reward, above(0));
   b.number("reach_min_reward", s.reach_min_reward, at_least(0));

@@ -521,12 +521,15 @@ std::string run_experiment(const ExperimentConfig& config_given,
         rec.stage2_wall = before + seconds_since(t1);
         return stop();
       }
-      const int i = s2->trials_done();
-      const scene::TargetSample where = s2->training_target(i);
-      const GraspTrialResult r = s2->run_trial();
-      add_row(rec, 2, "train", i, where, r.reach, r.perturbation, outcome(r), r.opposition,
-              r.grasped);
-      rec.stage2_outcomes += r.grasped ? 'G' : r.opposition ? 'o' : '.';
+      const int first = s2->trials_done();
+      const std::vector<GraspTrialResult> batch = s2->run_batch();
+      for (std::size_t k = 0; k < batch.size(); ++k) {
+        const GraspTrialResult& r = batch[k];
+        const int i = first + int(k);
+        add_row(rec, 2, "train", i, s2->training_target(i), r.reach, r.perturbation, outcome(r),
+                r.opposition, r.grasped);
+        rec.stage2_outcomes += r.grasped ? 'G' : r.opposition ? 'o' : '.';
+      }
       rec.stage2_wall = before + seconds_since(t1);
       save();
       notify("stage2", s2->trials_done(), c2.trials);

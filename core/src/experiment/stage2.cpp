@@ -62,6 +62,9 @@ void validate(const Stage2Config& c) {
   if (!(c.reach_noise >= 0) || !std::isfinite(c.reach_noise))
     throw ConfigError("Stage2Config.reach_noise",
                       "must be >= 0 rad, got " + std::to_string(c.reach_noise));
+  if (c.batch < 1 || c.batch > 64)
+    throw ConfigError("Stage2Config.batch",
+                      "must be in [1, 64] trials, got " + std::to_string(c.batch));
   if (c.curve_interval < 0)
     throw ConfigError("Stage2Config.curve_interval",
                       "must be >= 0 trials, got " + std::to_string(c.curve_interval));
@@ -138,19 +141,20 @@ std::vector<scene::TargetSample> Stage2::grid() const {
   return sampler_->grid(config_.grid);
 }
 
-GraspTrialResult Stage2::run_trial() {
-  const int i = trials_done_;
-  const scene::TargetSample where = training_target(i);
+GraspTrialResult Stage2::attempt(int i, const scene::TargetSample& where) const {
   // Trial i's noise (reach goal and perturbation) from its own generator.
   learn::Rng rng(stream_seed(seed_, Stream::stage2_noise, std::uint64_t(i)));
   const double level = noise_.value(i);
   const learn::ReachNetwork& reach = reach_;
   const learn::PerturbationNetwork& perturb = perturb_;
   const double reach_sd = config_.reach_noise;
-  GraspTrialResult r = run_grasp_trial(
+  return run_grasp_trial(
       *setup_, config_.trial, where,
       [&](const Eigen::Vector3d& loc) { return reach.noisy_goal(loc, reach_sd, rng); },
       [&](const Eigen::Vector3d& goal) { return perturb.sample(goal, level, rng).perturbation; });
+}
+
+void Stage2::learn_from(const GraspTrialResult& r) {
   ++trials_done_;
   if (r.reach.end == TrialEnd::failed) ++failed_;
   if (r.opposition) ++opposition_;
@@ -174,7 +178,27 @@ GraspTrialResult Stage2::run_trial() {
     reach_buffer_.log(r.reach.retina_location, r.reach.best_joints, r.reward);
     reach_.train(reach_buffer_, reach_train_, train_rng_);
   }
+}
+
+GraspTrialResult Stage2::run_trial() {
+  const int i = trials_done_;
+  GraspTrialResult r = attempt(i, training_target(i));
+  learn_from(r);
   return r;
+}
+
+std::vector<GraspTrialResult> Stage2::run_batch() {
+  const int first = trials_done_;
+  const int b = config_.batch;
+  const int n = std::min(b - first % b, config_.trials - first);
+  if (n <= 0) return {};
+  std::vector<scene::TargetSample> where;
+  for (int k = 0; k < n; ++k) where.push_back(training_target(first + k));
+  std::vector<GraspTrialResult> results(std::size_t(n), GraspTrialResult{});
+  detail::parallel_for(std::size_t(n), config_.threads,
+                       [&](std::size_t k) { results[k] = attempt(first + int(k), where[k]); });
+  for (const auto& r : results) learn_from(r);
+  return results;
 }
 
 GraspEvaluation summarise(std::vector<GraspTrialResult> results, bool perturbed) {

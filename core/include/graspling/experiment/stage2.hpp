@@ -78,7 +78,14 @@ struct Stage2Config {
   /// locations over the reachable space (paper §6: "a grid of locations unseen in training"),
   /// three pitch levels so the low and high reaches count as much as the middle ones.
   std::array<int, 3> grid{{7, 3, 7}};
-  int threads = 2;  ///< threads for the grid evaluation
+  int threads = 2;  ///< threads for the grid evaluation and for a batch's trials
+  /// Training trials per batch: the trials of a batch run side by side (on `threads`
+  /// threads), all with the networks as the batch found them; then each, in trial order,
+  /// logs its items and trains the networks. 1 learns after every trial, as the paper does;
+  /// 2 lets two cores share the training, each trial learning from all but the one beside
+  /// it. Batches start at trial indices divisible by `batch`, so a run gives the same numbers
+  /// on any number of threads and when resumed from any checkpoint.
+  int batch = 1;
   /// Training trials per point of the Stage 2 learning curve (the report's
   /// stage2.learning_curve: the opposition and stable-grasp rates of each block of training
   /// trials, exploration noise included); 0 turns it off.
@@ -144,6 +151,10 @@ class Stage2 {
 
   /// Runs the next training trial; never throws for engine trouble.
   GraspTrialResult run_trial();
+  /// Runs the rest of the next batch (Stage2Config::batch; fewer trials at the end), its
+  /// trials side by side on config().threads threads with the networks as they are, then
+  /// learns from each result in trial order; returns the results in trial order.
+  std::vector<GraspTrialResult> run_batch();
   /// Noise-free grasp trials at `targets` on `threads` threads, with the network's
   /// perturbation or none. Changes nothing.
   GraspEvaluation evaluate(const std::vector<scene::TargetSample>& targets, bool perturbed,
@@ -160,6 +171,10 @@ class Stage2 {
          learn::TrainingBuffer reach_buffer, learn::TrainConfig reach_train,
          learn::PerturbationNetwork perturb, learn::TrainingBuffer perturb_buffer,
          learn::AnnealingSchedule noise);
+  /// Trial i from the networks as they are (no learning, no counters): thread-safe.
+  GraspTrialResult attempt(int i, const scene::TargetSample& where) const;
+  /// Counts trial i's result and learns from it.
+  void learn_from(const GraspTrialResult& r);
   Stage2Config config_;
   std::uint64_t seed_;
   std::shared_ptr<const TrialSetup> setup_;
