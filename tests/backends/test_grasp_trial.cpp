@@ -152,17 +152,20 @@ namespace {
 
 // An untrained Stage 1 whose targets lie in a small region around the untrained network's
 // goals, so Stage 2 trials from it touch often, some with opposition.
-Stage1 untrained_stage1_near(const std::string& backend) {
+Stage1 untrained_stage1_near(const std::string& backend, double goal_extension = -1,
+                             double elbow_rest_offset = 0) {
   Stage1Config c1;
+  if (goal_extension >= 0) c1.trial.goal_extension = goal_extension;
   c1.trials = 0;
   c1.seed = 3;
   c1.eval_targets = 1;
   c1.curve_interval = 0;
   c1.arm.rest = body::ArmSpec{}.rest;  // the region lies around this start's reaches
+  c1.arm.rest[2] += elbow_rest_offset;
   c1.sampler.motor_ranges = {{{-0.15, 0.15}, {0.55, 0.85}, {1.15, 1.45}, {0.0, 0.0}}};
   c1.sampler.min_distance = 0.05;
   c1.sampler.arm_clearance = 0.05;
-  c1.sampler.mean_distance = 0.11;
+  c1.sampler.mean_distance = elbow_rest_offset == 0 ? 0.11 : 0.16;  // further from that start
   return Stage1::create(c1, default_registry(), backend);
 }
 
@@ -280,4 +283,41 @@ TEST_CASE("Stage 2 batches learn in trial order and give the same numbers on any
   Stage2 s = Stage2::create(c2, s1);
   for (int i = 0; i < c2.trials; ++i) s.run_trial();
   CHECK(s.state_bytes() == one_state);
+}
+
+TEST_CASE("Stage 2's reach network learns the held state, or the goal that extends to it",
+          "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  // A start 0.3 rad of elbow away, so the touches come on the way, away from rest.
+  Stage1 s1 = untrained_stage1_near(backend, -1, 0.3);
+  Stage2Config c2;
+  c2.trials = 12;
+  c2.reach_min_reward = 0;  // every touch trains the reach network
+  c2.reach_noise = 0.25;
+  c2.trial.removal_timeout = 0.5;
+  const double e = s1.setup().config.goal_extension;
+  REQUIRE(e > 0);
+  const Eigen::Vector3d rest = s1.setup().arm->spec().rest.head<3>();
+  for (const ReachTarget target : {ReachTarget::held, ReachTarget::unextended}) {
+    c2.reach_target = target;
+    Stage2 s2 = Stage2::create(c2, s1);
+    const std::size_t before = s2.reach_buffer().size();
+    GraspTrialResult r;
+    while (s2.trials_done() < c2.trials && s2.reach_buffer().size() == before) r = s2.run_trial();
+    INFO(backend << ", " << to_string(target) << ": " << s2.trials_done() << " trials");
+    REQUIRE(s2.reach_buffer().size() == before + 1);
+    const learn::TrainingItem& item = s2.reach_buffer()[s2.reach_buffer().size() - 1];
+    CHECK(item.input == r.reach.retina_location);
+    const Eigen::Vector3d q = r.reach.best_joints;
+    INFO("held state " << (q - rest).norm() << " rad from rest");
+    REQUIRE((q - rest).norm() > e);
+    if (target == ReachTarget::held) {
+      CHECK(item.target == q);
+    } else {
+      // Back along the line from rest by the extension: extended again, it is the held state.
+      const Eigen::Vector3d g = item.target;
+      CHECK((g - (q - e * (q - rest).normalized())).norm() < 1e-12);
+      CHECK((g + e * (g - rest).normalized() - q).norm() < 1e-9);
+    }
+  }
 }

@@ -127,6 +127,7 @@ from ._graspling import (  # noqa: F401  (experiment: issue 6)
     ItemLocation,
     OutputError,
     PerturbationRule,
+    ReachTarget,
     Progress,
     RunOptions,
     Stage1,

@@ -226,6 +226,10 @@ void expose_experiment(py::module_& m) {
                               "What the perturbation network learns from (Stage2Config).")
       .value("rewarded_choices", PerturbationRule::rewarded_choices)
       .value("outcomes", PerturbationRule::outcomes);
+  py::enum_<ReachTarget>(m, "ReachTarget",
+                         "What the reach network learns from a Stage 2 grasp (Stage2Config).")
+      .value("held", ReachTarget::held)
+      .value("unextended", ReachTarget::unextended);
 
   py::class_<Stage2Config>(m, "Stage2Config", "Every number of Stage 2 (docs/experiment.md).")
       .def(py::init<>())
@@ -239,6 +243,7 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("perturbation_rule", &Stage2Config::perturbation_rule)
       .def_readwrite("outcome_spread", &Stage2Config::outcome_spread)
       .def_readwrite("batch", &Stage2Config::batch)
+      .def_readwrite("reach_target", &Stage2Config::reach_target)
       .def_readwrite("curve_interval", &Stage2Config::curve_interval)
       .def_readwrite("buffer", &Stage2Config::buffer)
       .def_readwrite("train", &Stage2Config::train)

@@ -462,6 +462,8 @@ void bind(Binder& b, Stage2Config& s) {
   b.number("reach_noise", s.reach_noise, at_least(0, "rad"));
   b.number("min_reward", s.min_reward, above(0));
   b.number("reach_min_reward", s.reach_min_reward, at_least(0));
+  b.choice<ReachTarget>("reach_target", s.reach_target,
+                        {{"held", ReachTarget::held}, {"unextended", ReachTarget::unextended}});
   b.choice<PerturbationRule>("perturbation_rule", s.perturbation_rule,
                              {{"rewarded_choices", PerturbationRule::rewarded_choices},
                               {"outcomes", PerturbationRule::outcomes}});

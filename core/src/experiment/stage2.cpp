@@ -53,6 +53,16 @@ const char* to_string(PerturbationRule rule) {
   return "?";
 }
 
+const char* to_string(ReachTarget target) {
+  switch (target) {
+    case ReachTarget::held:
+      return "held";
+    case ReachTarget::unextended:
+      return "unextended";
+  }
+  return "?";
+}
+
 void validate(const Stage2Config& c) {
   if (c.trials < 0)
     throw ConfigError("Stage2Config.trials", "must be >= 0, got " + std::to_string(c.trials));
@@ -175,7 +185,14 @@ void Stage2::learn_from(const GraspTrialResult& r) {
   // The arm state of the best frame for what the retina saw: the reach network keeps
   // learning (issue 6), its goals drawn towards the states of the best-rewarded touches.
   if (r.reward > 0 && r.reward >= config_.reach_min_reward) {
-    reach_buffer_.log(r.reach.retina_location, r.reach.best_joints, r.reward);
+    Eigen::Vector3d target = r.reach.best_joints;
+    if (config_.reach_target == ReachTarget::unextended) {
+      // The inverse of extended_goal: back along the line from rest by goal_extension.
+      const Eigen::Vector3d from_rest = target - setup_->arm->spec().rest.head<3>();
+      const double e = setup_->config.goal_extension;
+      if (from_rest.norm() > e) target -= e * from_rest.normalized();
+    }
+    reach_buffer_.log(r.reach.retina_location, target, r.reward);
     reach_.train(reach_buffer_, reach_train_, train_rng_);
   }
 }

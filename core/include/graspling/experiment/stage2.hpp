@@ -38,6 +38,20 @@ enum class PerturbationRule {
 };
 const char* to_string(PerturbationRule rule);
 
+/// What the reach network learns from a Stage 2 grasp (Stage2Config::reach_target).
+enum class ReachTarget {
+  /// The arm state that held the target (paper §6: "a state achieving a stable grasp"). The
+  /// next reach carries that goal on by TrialConfig::goal_extension, pushes the held target
+  /// further and holds it further on, so over many grasps the goals creep along the
+  /// extension (measured: +0.07 rad of pitch and -0.08 rad of elbow per 200 trials).
+  held,
+  /// The goal whose extension is the held state (the held state less goal_extension along
+  /// the line from rest), so the next reach's carried-on goal is the held state itself. A
+  /// held state within goal_extension of rest, which no goal extends to, is learnt as it is.
+  unextended,
+};
+const char* to_string(ReachTarget target);
+
 /// Every number of Stage 2. docs/experiment.md gives each default's reason.
 struct Stage2Config {
   int trials = 300;        ///< training trials (the paper gives no number; chosen, measured)
@@ -72,6 +86,8 @@ struct Stage2Config {
   /// achieving a stable grasp on the target, rather than just a touch"). 1 adds opposition
   /// touches, 0 any touch, as in Stage 1. Only trials with a reward > 0 ever train it.
   double reach_min_reward = touch::TactileRewardConfig{}.stable_reward;
+  /// What the reach network learns from such a trial (ReachTarget).
+  ReachTarget reach_target = ReachTarget::held;
   learn::TrainingBufferConfig buffer;          ///< perturbation items, 175 of 3 -> 3
   learn::TrainConfig train = default_train();  ///< the perturbation network, per rewarded trial
   /// Evaluation grid in motor space (TargetSampler::grid): 7 yaw x 3 pitch x 7 elbow = 147
