@@ -169,6 +169,18 @@ Stage1 untrained_stage1_near(const std::string& backend, double goal_extension =
   return Stage1::create(c1, default_registry(), backend);
 }
 
+// A Stage 2 in which any touch trains both networks, with noisy, short reaches that touch
+// often in the region above.
+Stage2Config learning_stage2(int trials) {
+  Stage2Config c2;
+  c2.trials = trials;
+  c2.min_reward = 1e-6;
+  c2.reach_min_reward = 0;
+  c2.reach_noise = 0.25;
+  c2.trial.removal_timeout = 0.5;
+  return c2;
+}
+
 }  // namespace
 
 TEST_CASE("by default the reach network learns in Stage 2 from stable grasps only",
@@ -204,12 +216,7 @@ TEST_CASE("Stage 2 training changes both networks and its state round-trips",
           "[backend][experiment]") {
   const std::string backend = GENERATE(from_range(backends_under_test()));
   Stage1 s1 = untrained_stage1_near(backend);
-  Stage2Config c2;
-  c2.trials = 16;
-  c2.min_reward = 1e-6;     // any touch trains here, so a few trials surely learn
-  c2.reach_min_reward = 0;  // the reach network too
-  c2.reach_noise = 0.25;
-  c2.trial.removal_timeout = 0.5;
+  const Stage2Config c2 = learning_stage2(16);  // a few trials surely learn
   Stage2 s2 = Stage2::create(c2, s1);
   const std::string reach0 = s2.reach_network().to_bytes();
   const std::string perturb0 = s2.perturbation_network().to_bytes();
@@ -234,12 +241,7 @@ TEST_CASE("Stage 2 batches learn in trial order and give the same numbers on any
           "[backend][experiment]") {
   const std::string backend = GENERATE(from_range(backends_under_test()));
   Stage1 s1 = untrained_stage1_near(backend);
-  Stage2Config c2;
-  c2.trials = 5;
-  c2.min_reward = 1e-6;     // any touch trains, so the batch's learning shows
-  c2.reach_min_reward = 0;  // the reach network too
-  c2.reach_noise = 0.25;
-  c2.trial.removal_timeout = 0.5;
+  const Stage2Config c2 = learning_stage2(5);  // the batch's learning shows
   auto run = [&](int batch, int threads, bool resume_after_first) {
     Stage2Config c = c2;
     c.batch = batch;
@@ -290,11 +292,7 @@ TEST_CASE("Stage 2's reach network learns the held state, or the goal that exten
   const std::string backend = GENERATE(from_range(backends_under_test()));
   // A start 0.3 rad of elbow away, so the touches come on the way, away from rest.
   Stage1 s1 = untrained_stage1_near(backend, -1, 0.3);
-  Stage2Config c2;
-  c2.trials = 12;
-  c2.reach_min_reward = 0;  // every touch trains the reach network
-  c2.reach_noise = 0.25;
-  c2.trial.removal_timeout = 0.5;
+  Stage2Config c2 = learning_stage2(12);  // every touch trains the reach network
   const double e = s1.setup().config.goal_extension;
   REQUIRE(e > 0);
   const Eigen::Vector3d rest = s1.setup().arm->spec().rest.head<3>();
