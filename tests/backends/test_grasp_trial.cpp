@@ -279,8 +279,9 @@ TEST_CASE("Stage 2 batches learn in trial order and give the same numbers on any
   // learnt from the first, so once a trial has taught something the runs part.
   CHECK(b1[0].perturbation == one[0].perturbation);
   CHECK(b1[0].reach.steps == one[0].reach.steps);
-  const bool taught = one[0].reward > 0;
-  if (taught) CHECK(b1_state != one_state);
+  // Trials 0 and 2 open a batch of two; one of them touched, so its partner differs.
+  REQUIRE((one[0].reward > 0 || one[2].reward > 0));
+  CHECK(b1_state != one_state);
   // Batch size 1 through run_batch is run_trial.
   Stage2 s = Stage2::create(c2, s1);
   for (int i = 0; i < c2.trials; ++i) s.run_trial();

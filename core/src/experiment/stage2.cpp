@@ -7,6 +7,7 @@
 #include "../learn/binary_io.hpp"
 #include "detail.hpp"
 #include "graspling/physics/errors.hpp"
+#include "trial_rig.hpp"
 
 namespace graspling::experiment {
 
@@ -185,13 +186,11 @@ void Stage2::learn_from(const GraspTrialResult& r) {
   // The arm state of the best frame for what the retina saw: the reach network keeps
   // learning (issue 6), its goals drawn towards the states of the best-rewarded touches.
   if (r.reward > 0 && r.reward >= config_.reach_min_reward) {
-    Eigen::Vector3d target = r.reach.best_joints;
-    if (config_.reach_target == ReachTarget::unextended) {
-      // The inverse of extended_goal: back along the line from rest by goal_extension.
-      const Eigen::Vector3d from_rest = target - setup_->arm->spec().rest.head<3>();
-      const double e = setup_->config.goal_extension;
-      if (from_rest.norm() > e) target -= e * from_rest.normalized();
-    }
+    const Eigen::Vector3d target =
+        config_.reach_target == ReachTarget::unextended
+            ? detail::unextended_goal(setup_->arm->spec().rest, r.reach.best_joints,
+                                      setup_->config.goal_extension)
+            : Eigen::Vector3d(r.reach.best_joints);
     reach_buffer_.log(r.reach.retina_location, target, r.reward);
     reach_.train(reach_buffer_, reach_train_, train_rng_);
   }

@@ -32,6 +32,16 @@ inline body::MotorState extended_goal(const body::MotorState& rest, body::MotorS
   return goal;
 }
 
+// The inverse of extended_goal for the arm DOFs: the goal whose extension is `arm` (shoulder
+// yaw, pitch, elbow), `extension` rad back along the line from `rest`; `arm` itself when it
+// lies within `extension` of rest, where no goal extends to it.
+inline Eigen::Vector3d unextended_goal(const body::MotorState& rest, Eigen::Vector3d arm,
+                                       double extension) {
+  const Eigen::Vector3d from_rest = arm - rest.head<3>();
+  if (extension > 0 && from_rest.norm() > extension) arm -= extension * from_rest.normalized();
+  return arm;
+}
+
 // One trial's world and everything in it. Not movable: the touch system and the controller
 // refer to the arm and pads it owns.
 class TrialRig {

@@ -189,7 +189,7 @@ class Stage2 {
          learn::AnnealingSchedule noise);
   /// Trial i from the networks as they are (no learning, no counters): thread-safe.
   GraspTrialResult attempt(int i, const scene::TargetSample& where) const;
-  /// Counts trial i's result and learns from it.
+  /// Counts the next trial's result and learns from it.
   void learn_from(const GraspTrialResult& r);
   Stage2Config config_;
   std::uint64_t seed_;
