@@ -53,6 +53,10 @@ def test_the_command_refuses_a_bad_override_before_anything_runs(tmp_path, capsy
     assert rc == 2
     assert "stage2.gird" in capsys.readouterr().err
     assert not out.exists()
+    rc = main(["study", "ceiling", "--center", "0,3,0", "--out", str(out)])
+    assert rc == 2
+    assert "--center" in capsys.readouterr().err
+    assert not out.exists()
 
 
 def test_the_ceiling_study_searches_a_tiny_grid_and_reruns_from_its_cache(tmp_path, capsys):
@@ -67,6 +71,7 @@ def test_the_ceiling_study_searches_a_tiny_grid_and_reruns_from_its_cache(tmp_pa
     assert 0 <= r["graspable"] <= 2 and r["ceiling"] == pytest.approx(r["graspable"] / 2)
     assert sum(r["causes"].values()) == r["trials"]
     saved = json.loads(next(out.glob("ceiling-*.json")).read_text())
+    assert saved["center"] == [0, 0, 0]
     assert [len(p["trials"]) for p in saved["points"]] == [p["tried"] for p in saved["points"]]
     assert (out / "summary.md").read_text().startswith("# Grasp ceiling")
     assert (out / "ceiling.csv").read_text().count("\n") == 3  # header + 2 points

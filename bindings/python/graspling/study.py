@@ -223,6 +223,7 @@ def _ceiling_job(job: dict) -> dict:
     backend, start = job["backend"], job["start"]
     cc = g.GraspCeilingConfig()
     cc.points, cc.span, cc.stop_at_first, cc.threads = job["points"], job["span"], job["stop_at_first"], job["threads"]
+    cc.center = job["center"]
     t0 = time.perf_counter()
     stage1 = (trained_stage1(cfg, backend, Path(job["cache_dir"])) if start == "network"
               else g.Stage1(cfg.resolved_stage1(), backend))
@@ -241,6 +242,7 @@ def _ceiling_job(job: dict) -> dict:
     return {
         "kind": "ceiling", "backend": backend, "seed": cfg.seed, "start": start,
         "grid": list(cfg.stage2.grid), "points_per_dof": list(cc.points), "span": list(cc.span),
+        "center": list(cc.center),
         "stop_at_first": cc.stop_at_first,
         "ceiling": rep.ceiling, "graspable": rep.graspable, "locations": len(rep.points),
         "unperturbed_grasps": rep.unperturbed_grasps, "trials": rep.trials,
@@ -293,7 +295,7 @@ def ceiling_summary(results: list[dict], command: str) -> str:
         seeds = ",".join(str(r["seed"]) for r in rs) if start == "network" else "—"
         n = rs[0]["locations"]
         cnt = " ".join(f"{r['graspable']}" for r in rs)
-        unp = " ".join(f"{r['unperturbed_grasps']}" for r in rs)
+        unp = " ".join(f"{r['unperturbed_grasps']}" if not any(r.get("center", [0, 0, 0])) else "—" for r in rs)
         tot = {c: sum(r["causes"][c] for r in rs) for c in causes}
         lines.append(f"| {backend} | {start} | {seeds} | {fmt_pct([r['ceiling'] for r in rs])} ({cnt} of {n}) | "
                      f"{unp} | {sum(r['trials'] for r in rs)} | " + " | ".join(str(tot[c]) for c in causes) + " |")
@@ -324,15 +326,21 @@ def _cmd_ceiling(args: argparse.Namespace) -> int:
     seeds = parse_seeds(args.seeds) if args.start == "network" else [cfg.seed]
     points = parse_triple(args.points, int, "--points")
     span = parse_triple(args.span, float, "--span")
+    center = parse_triple(args.center, float, "--center")
     cc = g.GraspCeilingConfig()
-    cc.points, cc.span = points, span  # validated here, before anything runs
-    g.ceiling_candidates(cc)
+    cc.points, cc.span, cc.center = points, span, center  # validated here, before anything runs
+    try:
+        g.ceiling_candidates(cc)
+    except g.ConfigError as e:
+        field = str(e).split(":", 1)[0].rsplit(".", 1)[-1]  # "GraspCeilingConfig.span: ..."
+        raise StudyError(f"--{field}: {e}") from None
     out = Path(args.out or "studies/ceiling")
     build = build_key()
     jobs = []
     for backend, seed, text in runs(cfg, backends, seeds):
-        key = cache_key(text, backend, args.start, str(points), str(span), str(not args.all), build)
+        key = cache_key(text, backend, args.start, str(points), str(span), str(center), str(not args.all), build)
         jobs.append({"config": text, "backend": backend, "start": args.start, "points": points, "span": span,
+                     "center": center,
                      "stop_at_first": not args.all, "threads": args.threads, "cache_dir": str(out / "cache"),
                      "file": f"ceiling-{backend}-{args.start}-seed{seed}.json", "key": key,
                      "overrides": list(args.set)})
@@ -482,6 +490,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                         "network's goal (default: %(default)s; --seeds only matters for network)")
     c.add_argument("--points", default="1,5,5", help="candidates per DOF yaw,pitch,elbow (default: %(default)s)")
     c.add_argument("--span", default="0.4,0.6,0.6", help="largest perturbation per DOF, rad (default: %(default)s)")
+    c.add_argument("--center", default="0,0,0",
+                   help="the perturbation the candidates are spread around, rad (default: %(default)s)")
     c.add_argument("--all", action="store_true", help="try every candidate, not only up to the first grasp")
     c.add_argument("--threads", type=int, default=2, help="trials at once per search (default: %(default)s)")
     c.set_defaults(func=_cmd_ceiling)

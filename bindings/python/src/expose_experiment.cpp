@@ -303,12 +303,14 @@ void expose_experiment(py::module_& m) {
       py::arg("config"), py::arg("backend"), py::arg("options"), py::arg("progress") = py::none(),
       "Runs (or resumes) both stages into options.out_dir; returns report.json's text.");
   // ---- the grasp ceiling (grasp_ceiling.hpp) ----
-  py::class_<GraspCeilingConfig>(m, "GraspCeilingConfig",
-                                 "How the grasp-ceiling search runs: candidates per arm DOF "
-                                 "over [-span, span] rad, tried by size, 0 first.")
+  py::class_<GraspCeilingConfig>(
+      m, "GraspCeilingConfig",
+      "How the grasp-ceiling search runs: candidates per arm DOF "
+      "over [-span, span] rad around center, tried by distance from it, center first.")
       .def(py::init<>())
       .def_readwrite("points", &GraspCeilingConfig::points)
       .def_readwrite("span", &GraspCeilingConfig::span)
+      .def_readwrite("center", &GraspCeilingConfig::center)
       .def_readwrite("stop_at_first", &GraspCeilingConfig::stop_at_first)
       .def_readwrite("threads", &GraspCeilingConfig::threads);
   py::enum_<CeilingStart>(m, "CeilingStart")

@@ -24,6 +24,9 @@ void validate(const GraspCeilingConfig& c) {
     if (!(c.span[k] >= 0 && c.span[k] <= 2))
       throw ConfigError("GraspCeilingConfig.span",
                         "each must be in [0, 2] rad, got " + std::to_string(c.span[k]));
+    if (!(std::abs(c.center[k]) <= 2))
+      throw ConfigError("GraspCeilingConfig.center",
+                        "each must be in [-2, 2] rad, got " + std::to_string(c.center[k]));
   }
   if (c.threads < 1 || c.threads > 64)
     throw ConfigError("GraspCeilingConfig.threads",
@@ -46,6 +49,8 @@ std::vector<Eigen::Vector3d> ceiling_candidates(const GraspCeilingConfig& c) {
   std::stable_sort(out.begin(), out.end(), [](const Eigen::Vector3d& x, const Eigen::Vector3d& y) {
     return x.squaredNorm() < y.squaredNorm() - 1e-12;
   });
+  const Eigen::Vector3d center(c.center[0], c.center[1], c.center[2]);
+  for (auto& v : out) v += center;
   return out;
 }
 

@@ -29,6 +29,21 @@ TEST_CASE("ceiling candidates span the grid, none first, then by size", "[experi
   CHECK(std::abs(w[0][0]) == Approx(0.4));
 }
 
+TEST_CASE("ceiling candidates around a center start at it and keep their spacing", "[experiment]") {
+  GraspCeilingConfig c;
+  c.points = {1, 3, 3};
+  c.span = {0.0, 0.02, 0.02};
+  const auto around_zero = ceiling_candidates(c);
+  c.center = {0.1, -0.6, 0.4};
+  const auto v = ceiling_candidates(c);
+  REQUIRE(v.size() == around_zero.size());
+  const Eigen::Vector3d center(0.1, -0.6, 0.4);
+  CHECK(v[0].isApprox(center));
+  for (std::size_t i = 0; i < v.size(); ++i) CHECK((v[i] - center - around_zero[i]).norm() < 1e-12);
+  for (std::size_t i = 1; i < v.size(); ++i)
+    CHECK((v[i] - center).norm() >= (v[i - 1] - center).norm() - 1e-12);
+}
+
 TEST_CASE("a bad ceiling config is refused naming the field", "[experiment]") {
   GraspCeilingConfig c;
   c.points = {1, 0, 5};
@@ -36,6 +51,9 @@ TEST_CASE("a bad ceiling config is refused naming the field", "[experiment]") {
   c = {};
   c.span[2] = -0.1;
   CHECK_THROWS_WITH(validate(c), Catch::Contains("GraspCeilingConfig.span"));
+  c = {};
+  c.center[1] = 2.5;
+  CHECK_THROWS_WITH(validate(c), Catch::Contains("GraspCeilingConfig.center"));
   c = {};
   c.threads = 0;
   CHECK_THROWS_WITH(validate(c), Catch::Contains("GraspCeilingConfig.threads"));

@@ -30,6 +30,10 @@ struct GraspCeilingConfig {
   /// rad, the largest perturbation tried per DOF (the network's range is +-1 rad; the
   /// grasping perturbations measured lie within +-0.6).
   std::array<double, 3> span{{0.4, 0.6, 0.6}};
+  /// rad, the perturbation the candidates are spread around (yaw, pitch, elbow): 0 searches
+  /// around the plain goal; a learnt or suspected perturbation with a small span measures how
+  /// much its outcome changes when it is a little off.
+  std::array<double, 3> center{{0.0, 0.0, 0.0}};
   /// Stop searching a point at its first stable grasp (the ceiling needs one); false tries
   /// every candidate, for the map of which perturbations grasp.
   bool stop_at_first = true;
@@ -39,8 +43,9 @@ struct GraspCeilingConfig {
 /// ConfigError naming e.g. "GraspCeilingConfig.points".
 void validate(const GraspCeilingConfig& config);
 
-/// The candidate perturbations of a search, in the order they are tried: by size, 0 first
-/// (ties in grid order), so the nearest grasping perturbation is the one found.
+/// The candidate perturbations of a search, in the order they are tried: by distance from
+/// `center`, the center first (ties in grid order), so the nearest grasping perturbation is
+/// the one found.
 std::vector<Eigen::Vector3d> ceiling_candidates(const GraspCeilingConfig& config);
 
 /// Why a grasp trial did not end in a stable grasp. The order is the trial's own: the first
