@@ -73,10 +73,32 @@ def test_the_ceiling_study_searches_a_tiny_grid_and_reruns_from_its_cache(tmp_pa
     saved = json.loads(next(out.glob("ceiling-*.json")).read_text())
     assert saved["center"] == [0, 0, 0]
     assert [len(p["trials"]) for p in saved["points"]] == [p["tried"] for p in saved["points"]]
-    assert (out / "summary.md").read_text().startswith("# Grasp ceiling")
+    summary = (out / "summary.md").read_text()
+    assert summary.startswith("# Grasp ceiling")
+    assert "Each perturbation on its own" not in summary  # the search stopped at first grasps
     assert (out / "ceiling.csv").read_text().count("\n") == 3  # header + 2 points
     # Rerun: nothing is searched again, the same numbers come back from the cache.
     assert main(args) == 0
     captured = capsys.readouterr()
     assert "cached" in captured.err
     assert json.loads(captured.out)[0]["causes"] == r["causes"]
+
+
+def test_a_full_ceiling_map_tabulates_each_perturbation_on_its_own(tmp_path, capsys):
+    out = tmp_path / "map"
+    args = ["study", "ceiling", "--backends", g.available_backends()[0], "--set", "stage2.grid=[2,1,1]",
+            "--points", "1,2,1", "--span", "0,0.3,0", "--all", "--threads", "1", "--out", str(out), "--json"]
+    assert main(args) == 0
+    r = json.loads(capsys.readouterr().out)[0]
+    assert r["trials"] == 4  # 2 points x 2 candidates, none skipped
+    saved = json.loads(next(out.glob("ceiling-*.json")).read_text())
+    per = {}
+    for p in saved["points"]:
+        for t in p["trials"]:
+            per[tuple(t["perturbation"])] = per.get(tuple(t["perturbation"]), 0) + (t["failure"] == "grasped")
+    summary = (out / "summary.md").read_text()
+    assert "## Each perturbation on its own" in summary
+    rows = [line for line in summary.splitlines() if line.count("|") == 6 and "of 2" in line]
+    assert len(rows) == 2
+    counts = sorted((int(row.split("|")[4].split()[0]) for row in rows), reverse=True)
+    assert counts == sorted(per.values(), reverse=True)

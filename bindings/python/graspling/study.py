@@ -302,7 +302,36 @@ def ceiling_summary(results: list[dict], command: str) -> str:
     lines.append("")
     lines.append("Causes count every trial of the search by the first thing that went wrong "
                  "(docs/study.md).")
+    lines += perturbation_table(results)
     return "\n".join(lines) + "\n"
+
+
+def perturbation_table(results: list[dict]) -> list[str]:
+    """With every candidate tried (``--all``): per backend and start, the grid points each
+    perturbation grasped on its own, best first. The top row is the best single perturbation,
+    what a network that learnt one value for the whole grid would reach."""
+    full = [r for r in results if not r["stop_at_first"]]
+    if not full:
+        return []
+    lines = ["", "## Each perturbation on its own", "",
+             "| backend | start | perturbation (yaw, pitch, elbow) rad | grid points grasped | rate |",
+             "|---|---|---|---|---|"]
+    groups: dict[tuple, list[dict]] = {}
+    for r in full:
+        groups.setdefault((r["backend"], r["start"]), []).append(r)
+    for (backend, start), rs in groups.items():
+        counts: dict[tuple, int] = {}
+        n = 0
+        for r in rs:
+            n += len(r["points"])
+            for p in r["points"]:
+                for t in p["trials"]:
+                    key = tuple(round(x, 4) for x in t["perturbation"])
+                    counts[key] = counts.get(key, 0) + (t["failure"] == "grasped")
+        for key, c in sorted(counts.items(), key=lambda kv: -kv[1]):
+            lines.append(f"| {backend} | {start} | ({', '.join(f'{x:+.2f}' for x in key)}) | {c} of {n} | "
+                         f"{100.0 * c / max(1, n):.1f} % |")
+    return lines
 
 
 def write_ceiling_csv(results: list[dict], path: Path) -> None:
