@@ -102,3 +102,7 @@ def test_a_full_ceiling_map_tabulates_each_perturbation_on_its_own(tmp_path, cap
     assert len(rows) == 2
     counts = sorted((int(row.split("|")[4].split()[0]) for row in rows), reverse=True)
     assert counts == sorted(per.values(), reverse=True)
+    # The neighbour choice: each of the two points takes the other's best perturbation.
+    assert "How smooth the map is" in summary
+    hits = study.neighbour_choice(saved["points"])
+    assert 0 <= hits <= 2 and f"{hits} of 2" in summary.split("How smooth")[1]

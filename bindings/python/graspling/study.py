@@ -331,7 +331,33 @@ def perturbation_table(results: list[dict]) -> list[str]:
         for key, c in sorted(counts.items(), key=lambda kv: -kv[1]):
             lines.append(f"| {backend} | {start} | ({', '.join(f'{x:+.2f}' for x in key)}) | {c} of {n} | "
                          f"{100.0 * c / max(1, n):.1f} % |")
+    lines += ["", "How smooth the map is over the grid: at each point, the perturbation that grasped at "
+              "most of its neighbours (the other points within one grid step in every DOF, ties to the "
+              "smaller perturbation) tried there. A learner that generalises from nearby targets can "
+              "reach about this; the ceiling needs the right value at every point.", ""]
+    for (backend, start), rs in groups.items():
+        hits = sum(neighbour_choice(r["points"]) for r in rs)
+        n = sum(len(r["points"]) for r in rs)
+        lines.append(f"- {backend}, from {start}: {hits} of {n} ({100.0 * hits / max(1, n):.1f} %)")
     return lines
+
+
+def neighbour_choice(points: list[dict]) -> int:
+    """Grid points whose neighbours' best perturbation (see perturbation_table) grasps there."""
+    def index(d: int) -> list[int]:
+        values = sorted({round(p["motor_state"][d], 6) for p in points})
+        return [values.index(round(p["motor_state"][d], 6)) for p in points]
+    idx = list(zip(index(0), index(1), index(2)))
+    outcome = [[t["failure"] == "grasped" for t in p["trials"]] for p in points]
+    hits = 0
+    for i, p in enumerate(points):
+        score = [0] * len(outcome[i])
+        for j in range(len(points)):
+            if j != i and max(abs(a - b) for a, b in zip(idx[i], idx[j])) <= 1 and len(outcome[j]) == len(score):
+                score = [s + o for s, o in zip(score, outcome[j])]
+        if score:
+            hits += outcome[i][score.index(max(score))]
+    return hits
 
 
 def write_ceiling_csv(results: list[dict], path: Path) -> None:
