@@ -179,3 +179,22 @@ def test_find_reports_accepts_run_folders_and_folders_of_runs(tmp_path):
     assert report.load(tmp_path / "runs" / "ode-seed1")["backend"] == "bullet"
     with pytest.raises(FileNotFoundError, match="nowhere"):
         report.find_reports([tmp_path / "nowhere"])
+
+
+def test_markdown_shows_how_far_the_grid_goals_are_from_the_targets_own_states(tmp_path):
+    r = make_report(grid=(3, 1, 3))
+    offsets = [(0.1, -0.2, 0.3), (0.3, 0.0, 0.1)]  # alternate between two offsets
+    for i, p in enumerate(r["stage2"]["eval"]["points"]):
+        p["goal"] = [m + o for m, o in zip(p["motor"], offsets[i % 2])]
+    err = report.goal_error(r["stage2"]["eval"]["points"])
+    n_a, n_b = 5, 4  # 9 points: offsets a at even indices, b at odd
+    mean_yaw = (0.1 * n_a + 0.3 * n_b) / 9
+    assert err[0][0] == pytest.approx(mean_yaw)
+    assert err[0][1] == pytest.approx(statistics.pstdev([0.1] * n_a + [0.3] * n_b))
+    assert err[2][0] == pytest.approx((0.3 * n_a + 0.1 * n_b) / 9)
+    md = report.write_markdown(r, tmp_path, []).read_text()
+    assert "## Reach goals at the grid" in md
+    assert f"| mean (rad) | {mean_yaw:+.3f} |" in md
+    # A report without Stage 2 has no such section.
+    md1 = report.write_markdown(make_report(stage2=False), tmp_path / "s1", []).read_text()
+    assert "Reach goals at the grid" not in md1

@@ -373,6 +373,37 @@ def _thin(rows: list, most: int = _MAX_CURVE_ROWS) -> list:
     return [rows[round(i * step)] for i in range(most)]
 
 
+def goal_error(points: list[dict]) -> list[tuple[float, float]] | None:
+    """(mean, SD) of goal − the target's own motor state (rad) per arm DOF over grid points that
+    have both, or None. The SD is the population SD over the grid, not over seeds."""
+    diffs = [[g - m for g, m in zip(p["goal"][:3], p["motor"][:3])] for p in points
+             if len(p.get("goal") or []) >= 3 and len(p.get("motor") or []) >= 3]
+    if not diffs:
+        return None
+    out = []
+    for d in range(3):
+        col = [x[d] for x in diffs]
+        mean = sum(col) / len(col)
+        out.append((mean, (sum((x - mean) ** 2 for x in col) / len(col)) ** 0.5))
+    return out
+
+
+def goal_error_section(s2: dict) -> list[str]:
+    """How far the final reach network aims from each grid target's own motor state."""
+    err = goal_error(get(s2, "eval.points") or [])
+    if err is None:
+        return []
+    L = ["", "## Reach goals at the grid", "",
+         "The reach network's goal at each grid point, less the target's own motor state (where "
+         "the target lies in the open hand), over the grid: a perturbation learnt for one target "
+         "is only right for the next if these are alike.", ""]
+    L += _table(("", "shoulder yaw", "shoulder pitch", "elbow"), [
+        ("mean (rad)", *[f"{m:+.3f}" for m, _ in err]),
+        ("SD over the grid (rad)", *[f"{sd:.3f}" for _, sd in err]),
+    ])
+    return L
+
+
 def write_markdown(report: dict, out_dir: str | Path, figures: Iterable[str | Path]) -> Path:
     """Write ``out_dir/report.md``: the run, our numbers beside the paper's, the learning
     curves, timing, the figures (relative links) and how to rerun. Returns its path."""
@@ -421,6 +452,8 @@ def write_markdown(report: dict, out_dir: str | Path, figures: Iterable[str | Pa
         L += _table(("trial", "grasp success", "opposition touches"), [
             (p.get("trial"), fmt(p.get("grasp_success_rate"), "rate"), fmt(p.get("opposition_touch_rate"), "rate"))
             for p in _thin(curve2)])
+
+    L += goal_error_section(s2)
 
     L += ["", "## Timing", ""]
     L += _table(("", ""), [
