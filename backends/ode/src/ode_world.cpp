@@ -139,6 +139,9 @@ void OdeWorld::do_add_body(std::uint32_t slot, const physics::BodyDesc& d, const
   b.motion = d.motion;
   b.mass = build.mass;
   b.inertia = build.inertia;
+  // The Frobenius norm bounds the spectral norm: a cheap upper bound of the angular
+  // acceleration per N m.
+  if (d.motion == MotionType::dynamic) b.inverse_inertia_bound = build.inertia.inverse().norm();
   b.friction = d.friction;
   b.restitution = d.restitution;
   b.group = d.collision_group;

@@ -58,6 +58,7 @@ class OdeWorld final : public physics::World {
     std::unique_ptr<GeomData> geom_data;     // arrays a convex geom points into
     double mass = 0;
     Mat3 inertia = Mat3::Zero();
+    double inverse_inertia_bound = 0;  // >= |I^-1| (1/(kg m^2)), for the overflow guard
     double friction = 0, restitution = 0;
     std::uint32_t group = 0, mask = 0;
   };
@@ -103,6 +104,10 @@ class OdeWorld final : public physics::World {
     int connections = 0;
   };
 
+  // ode_step.cpp
+  /// A non_finite status naming the first body that this step could overflow (see
+  /// ode_step.cpp), or ok; the loads are dropped when it is not ok.
+  physics::StepStatus overflow_guard();
   // ode_world.cpp
   Pose pose_of(std::uint32_t slot) const;
   Vec3 point_velocity(std::uint32_t slot, const Vec3& p) const;

@@ -39,6 +39,7 @@ void validate(const PadSleepConfig& c) {
 
 FingerPads FingerPads::build(World& world, const HandArm& arm, const PadSpec& spec,
                              const PadSleepConfig& sleep) {
+  arm.check_world(world, "FingerPads::build");  // else the pads join another world's bodies
   const ArmModel& m = arm.model();
   std::vector<PadMount> mounts;
   for (int link : m.distal_phalanges()) {

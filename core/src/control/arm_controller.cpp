@@ -1,6 +1,8 @@
 #include "graspling/control/arm_controller.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "graspling/physics/errors.hpp"
 
@@ -64,10 +66,38 @@ namespace {
 constexpr double kAtStop = 0.01;
 }  // namespace
 
+void ArmController::set_state(const ArmControllerState& s) {
+  if (s.integral.size() != state_.integral.size())
+    throw ConfigError("ArmControllerState.integral", "needs one entry per hinge of the arm (" +
+                                                         std::to_string(state_.integral.size()) +
+                                                         "), got " +
+                                                         std::to_string(s.integral.size()));
+  for (double v : s.integral)
+    if (!std::isfinite(v)) throw ConfigError("ArmControllerState.integral", "must be finite");
+  state_ = s;
+}
+
 void ArmController::update(const physics::JointStates& js, double dt, std::span<double> torques) {
   const auto& joints = arm_->joints();
   const auto& links = arm_->model().links();
   const auto& jl = arm_->model().jointed_links();
+  // Everything checked before anything is written: a bad input must not reach the torques.
+  if (!(std::isfinite(dt) && dt > 0))
+    throw ConfigError("ArmController.update.dt",
+                      "must be finite and > 0 s, got " + std::to_string(dt));
+  arm_->check_readout(js, "ArmController.update.joint_states");
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const std::uint32_t s = joints[j].index;
+    if (s >= torques.size())
+      throw ConfigError("ArmController.update.torques",
+                        "has " + std::to_string(torques.size()) +
+                            " entries, too few for the arm's joint slots (size it to the "
+                            "world's joint_slot_count)");
+    if (!std::isfinite(js.angle[s]) || !std::isfinite(js.velocity[s]))
+      throw ConfigError("ArmController.update.joint_states",
+                        "the angle or rate of hinge '" + links[std::size_t(jl[j])].name +
+                            "' (joint slot " + std::to_string(s) + ") is not finite");
+  }
   for (std::size_t j = 0; j < joints.size(); ++j) {
     const std::uint32_t s = joints[j].index;
     const double angle = js.angle[s];

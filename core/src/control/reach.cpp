@@ -11,16 +11,28 @@ using namespace physics;
 using body::kDofs;
 
 void validate(const ReachOptions& o) {
-  if (!(o.timeout > 0)) throw ConfigError("ReachOptions.timeout", "must be > 0 s");
-  if (!(o.tolerance > 0)) throw ConfigError("ReachOptions.tolerance", "must be > 0 rad");
-  if (!(o.velocity_tolerance > 0))
-    throw ConfigError("ReachOptions.velocity_tolerance", "must be > 0 rad/s");
-  if (!(o.hold_time >= 0)) throw ConfigError("ReachOptions.hold_time", "must be >= 0 s");
+  // Finite, and few enough steps to count (a 1e19 s timeout overflowed the step count).
+  if (!(o.timeout > 0 && o.timeout <= 1e9))
+    throw ConfigError("ReachOptions.timeout", "must be in (0, 1e9] s");
+  if (!(o.tolerance > 0 && std::isfinite(o.tolerance)))
+    throw ConfigError("ReachOptions.tolerance", "must be finite and > 0 rad");
+  if (!(o.velocity_tolerance > 0 && std::isfinite(o.velocity_tolerance)))
+    throw ConfigError("ReachOptions.velocity_tolerance", "must be finite and > 0 rad/s");
+  if (!(o.hold_time >= 0 && o.hold_time <= 1e9))
+    throw ConfigError("ReachOptions.hold_time", "must be in [0, 1e9] s");
 }
 
 ReachResult run_reach(World& world, const body::HandArm& arm, ArmController& controller,
                       const body::MotorState& goal, const ReachOptions& options) {
   validate(options);
+  // The whole reach holds the world: another thread's call meanwhile is refused
+  // (ConcurrentUseError), and this one is refused when another thread holds it.
+  const World::Claim claim(world, "run_reach");
+  arm.check_world(world, "run_reach");
+  if (!controller.arm().same_arm(arm))
+    throw ConfigError(
+        "run_reach.controller",
+        "the controller drives another arm than the one given (build it on this arm)");
   controller.set_goal(goal);
   ReachResult r;
   r.goal = goal;

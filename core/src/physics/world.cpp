@@ -1,5 +1,6 @@
 #include "graspling/physics/world.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 
@@ -58,8 +59,33 @@ void validate(const WorldConfig& c) {
   if (!(c.max_angular_speed > 0)) throw ConfigError("WorldConfig.max_angular_speed", "must be > 0");
 }
 
-World::World(const WorldConfig& config) : config_(config) {
+namespace {
+std::uint64_t next_world_serial() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace
+
+World::World(const WorldConfig& config) : config_(config), serial_(next_world_serial()) {
   validate(config_);
+}
+
+World::Claim::Claim(const World& world, const char* what) {
+  const std::thread::id me = std::this_thread::get_id();
+  // Only this thread ever stores its own id, so a relaxed load seeing it is exact: nested.
+  if (world.owner_.load(std::memory_order_relaxed) == me) return;
+  std::thread::id none{};
+  if (!world.owner_.compare_exchange_strong(none, me, std::memory_order_acquire,
+                                            std::memory_order_relaxed))
+    throw ConcurrentUseError(
+        std::string("World.") + what + ": this " + std::string(world.backend_name()) +
+        " world is in use by another thread; a World may be used by one thread at a time "
+        "(give each thread its own world, or serialise the calls)");
+  world_ = &world;
+}
+
+World::Claim::~Claim() {
+  if (world_) world_->owner_.store(std::thread::id{}, std::memory_order_release);
 }
 
 template <class Slots>
@@ -99,19 +125,23 @@ std::uint32_t World::check(SpringId id, const char* what) const {
 }
 
 bool World::is_valid(BodyId id) const {
+  const Claim claim(*this, "is_valid");
   return !id.is_null() && id.index < bodies_.size() && bodies_[id.index].alive &&
          bodies_[id.index].generation == id.generation;
 }
 bool World::is_valid(JointId id) const {
+  const Claim claim(*this, "is_valid");
   return !id.is_null() && id.index < joints_.size() && joints_[id.index].alive &&
          joints_[id.index].generation == id.generation;
 }
 bool World::is_valid(SpringId id) const {
+  const Claim claim(*this, "is_valid");
   return !id.is_null() && id.index < springs_.size() && springs_[id.index].alive &&
          springs_[id.index].generation == id.generation;
 }
 
 BodyId World::add_body(const BodyDesc& desc) {
+  const Claim claim(*this, "add_body");
   const std::string f = "BodyDesc(" + desc.name + ")";
   validate_shape(desc.shape, f + ".shape");
   check_frame(desc.pose, f + ".pose");
@@ -165,6 +195,7 @@ BodyId World::add_body(const BodyDesc& desc) {
 }
 
 JointId World::add_hinge(const HingeDesc& desc) {
+  const Claim claim(*this, "add_hinge");
   const std::string f = "HingeDesc(" + desc.name + ")";
   std::uint32_t p = check(desc.parent, (f + ".parent").c_str());
   std::uint32_t c = check(desc.child, (f + ".child").c_str());
@@ -188,6 +219,7 @@ JointId World::add_hinge(const HingeDesc& desc) {
 }
 
 JointId World::add_fixed_joint(const FixedJointDesc& desc) {
+  const Claim claim(*this, "add_fixed_joint");
   const std::string f = "FixedJointDesc(" + desc.name + ")";
   std::uint32_t p = check(desc.parent, (f + ".parent").c_str());
   std::uint32_t c = check(desc.child, (f + ".child").c_str());
@@ -205,6 +237,7 @@ JointId World::add_fixed_joint(const FixedJointDesc& desc) {
 }
 
 SpringId World::add_spring(const SpringDesc& desc) {
+  const Claim claim(*this, "add_spring");
   const std::string f = "SpringDesc(" + desc.name + ")";
   std::uint32_t a = check(desc.a, (f + ".a").c_str());
   std::uint32_t b = check(desc.b, (f + ".b").c_str());
@@ -230,6 +263,7 @@ SpringId World::add_spring(const SpringDesc& desc) {
 }
 
 void World::remove_joint(JointId id) {
+  const Claim claim(*this, "remove_joint");
   std::uint32_t slot = check(id, "remove_joint");
   do_remove_joint(slot);
   JointSlot& s = joints_[slot];
@@ -239,6 +273,7 @@ void World::remove_joint(JointId id) {
 }
 
 void World::remove_spring(SpringId id) {
+  const Claim claim(*this, "remove_spring");
   std::uint32_t slot = check(id, "remove_spring");
   do_remove_spring(slot);
   SpringSlot& s = springs_[slot];
@@ -248,6 +283,7 @@ void World::remove_spring(SpringId id) {
 }
 
 void World::remove_body(BodyId id) {
+  const Claim claim(*this, "remove_body");
   std::uint32_t slot = check(id, "remove_body");
   for (std::uint32_t j = 0; j < joints_.size(); ++j)
     if (joints_[j].alive && (joints_[j].parent == slot || joints_[j].child == slot))
@@ -264,12 +300,14 @@ void World::remove_body(BodyId id) {
 }
 
 void World::set_body_pose(BodyId id, const Pose& pose) {
+  const Claim claim(*this, "set_body_pose");
   std::uint32_t slot = check(id, "set_body_pose");
   check_frame(pose, "set_body_pose.pose");
   do_set_body_pose(slot, pose);
 }
 
 void World::set_body_velocity(BodyId id, const Vec3& linear, const Vec3& angular) {
+  const Claim claim(*this, "set_body_velocity");
   std::uint32_t slot = check(id, "set_body_velocity");
   if (!finite(linear) || !finite(angular))
     throw ConfigError("set_body_velocity", "velocities must be finite");
@@ -277,12 +315,14 @@ void World::set_body_velocity(BodyId id, const Vec3& linear, const Vec3& angular
 }
 
 void World::apply_force(BodyId id, const Vec3& force, const Vec3& point) {
+  const Claim claim(*this, "apply_force");
   std::uint32_t slot = check(id, "apply_force");
   if (!finite(force) || !finite(point)) throw ConfigError("apply_force", "must be finite");
   do_apply_force(slot, force, point);
 }
 
 void World::set_body_motion(BodyId id, MotionType motion) {
+  const Claim claim(*this, "set_body_motion");
   std::uint32_t slot = check(id, "set_body_motion");
   BodySlot& s = bodies_[slot];
   if (s.motion == motion) return;
@@ -300,6 +340,7 @@ void World::set_body_motion(BodyId id, MotionType motion) {
 }
 
 void World::set_pair_collision(BodyId a, BodyId b, bool enabled) {
+  const Claim claim(*this, "set_pair_collision");
   std::uint32_t sa = check(a, "set_pair_collision");
   std::uint32_t sb = check(b, "set_pair_collision");
   if (sa == sb) return;
@@ -307,56 +348,73 @@ void World::set_pair_collision(BodyId a, BodyId b, bool enabled) {
 }
 
 void World::set_joint_torques(std::span<const double> torques) {
+  const Claim claim(*this, "set_joint_torques");
   // Programmer error rather than user error: the caller sizes the array from this world.
   if (torques.size() != joints_.size())
     throw ConfigError("set_joint_torques", "expected " + std::to_string(joints_.size()) +
                                                " torques (one per joint slot), got " +
                                                std::to_string(torques.size()));
+  // A NaN or infinite torque is the caller's error (a controller fed a non-finite state or
+  // step), refused here so no engine sees it: ODE would abort the process in its step.
+  for (std::size_t i = 0; i < torques.size(); ++i)
+    if (!std::isfinite(torques[i]))
+      throw ConfigError("set_joint_torques", "the torque of joint slot " + std::to_string(i) +
+                                                 " is " + std::to_string(torques[i]) +
+                                                 "; torques must be finite");
   do_set_joint_torques(torques);
 }
 
 StepStatus World::step() {
+  const Claim claim(*this, "step");
   StepStatus s = do_step();
   ++steps_;
   return s;
 }
 
 void World::read_joint_states(JointStates& out) const {
+  const Claim claim(*this, "read_joint_states");
   if (out.angle.size() != joints_.size() || out.velocity.size() != joints_.size())
     out.resize(joints_.size());
   do_read_joint_states(out);
 }
 
 void World::read_body_states(BodyStates& out) const {
+  const Claim claim(*this, "read_body_states");
   if (out.size() != bodies_.size() || out.orientation.size() != 4 * bodies_.size())
     out.resize(bodies_.size());
   do_read_body_states(out);
 }
 
 void World::read_contacts(std::vector<Contact>& out) const {
+  const Claim claim(*this, "read_contacts");
   out.clear();
   do_read_contacts(out);
 }
 
 BodyId World::body_at(std::uint32_t slot) const {
+  const Claim claim(*this, "body_at");
   if (slot >= bodies_.size() || !bodies_[slot].alive) return {};
   return {slot, bodies_[slot].generation};
 }
 
 JointId World::joint_at(std::uint32_t slot) const {
+  const Claim claim(*this, "joint_at");
   if (slot >= joints_.size() || !joints_[slot].alive) return {};
   return {slot, joints_[slot].generation};
 }
 
 const std::string& World::body_name(BodyId id) const {
+  const Claim claim(*this, "body_name");
   return bodies_[check(id, "body_name")].name;
 }
 
 double World::body_mass(BodyId id) const {
+  const Claim claim(*this, "body_mass");
   return bodies_[check(id, "body_mass")].mass;
 }
 
 MotionType World::body_motion(BodyId id) const {
+  const Claim claim(*this, "body_motion");
   return bodies_[check(id, "body_motion")].motion;
 }
 

@@ -44,14 +44,19 @@ class ArmController {
   const std::vector<double>& joint_goals() const { return joint_goals_; }
   /// Computes this arm's joint torques (N m) from the world's joint readout, writing them at
   /// the arm's joint slots of `torques` (sized World::joint_slot_count()); other entries are
-  /// left as they are.
+  /// left as they are. ConfigError, before anything is written, for a `dt` that is not finite
+  /// and > 0, a readout or a torque array too short for the arm's joint slots, or a NaN or
+  /// infinite angle or rate of one of the arm's joints.
   void update(const physics::JointStates& js, double dt, std::span<double> torques);
   /// Zeroes the integrators.
   void reset();
 
   const ArmControllerConfig& config() const { return config_; }
   const ArmControllerState& state() const { return state_; }
-  void set_state(const ArmControllerState& s) { state_ = s; }
+  /// ConfigError unless `s` has one finite integral per hinge of the arm.
+  void set_state(const ArmControllerState& s);
+  /// The arm this controller drives.
+  const body::HandArm& arm() const { return *arm_; }
 
  private:
   const body::HandArm* arm_;

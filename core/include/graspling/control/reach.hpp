@@ -41,8 +41,9 @@ struct ReachResult {
   physics::StepStatus status;  ///< the first non-ok step, if any (the reach stops there)
 };
 
-/// Runs one reach. `torques` is the world's torque array (sized joint_slot_count); the
-/// controller writes the arm's entries each step.
+/// Runs one reach, holding the world for its whole duration (World::Claim). StaleIdError when
+/// `arm` was not built in `world` or lost a body or joint there; ConfigError when
+/// `controller` drives another arm; ConcurrentUseError when another thread uses `world`.
 ReachResult run_reach(physics::World& world, const body::HandArm& arm, ArmController& controller,
                       const body::MotorState& goal, const ReachOptions& options = {});
 

@@ -36,6 +36,13 @@ class BackendError : public Error {
   using Error::Error;
 };
 
+/// A World used by a second thread while another thread is inside one of its functions: a
+/// world belongs to one thread at a time (docs/backends.md, "Threads").
+class ConcurrentUseError : public Error {
+ public:
+  using Error::Error;
+};
+
 /// A feature the chosen backend does not support (see Capabilities).
 class UnsupportedError : public Error {
  public:

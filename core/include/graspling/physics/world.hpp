@@ -4,10 +4,12 @@
 /// every backend refuses bad input with the same error; the protected `do_*` functions are
 /// what a backend implements, addressed by dense slot numbers.
 
+#include <atomic>
 #include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "graspling/physics/capabilities.hpp"
@@ -18,6 +20,14 @@
 namespace graspling::physics {
 
 /// A physics world on some engine. Not copyable; create one through a BackendRegistry.
+///
+/// Threads: a world belongs to one thread at a time. Every public function that reads or
+/// changes the world's objects (building, removing, setting, stepping, reading, id lookups)
+/// claims the world for the calling thread while it runs; a call from a second thread in
+/// the meantime throws ConcurrentUseError naming the rule and leaves the engine untouched.
+/// The inline counters (body_slot_count(), step_count(), ...) are not checked. Different
+/// worlds may be used from different threads at once. A `Claim` holds the world for a
+/// longer sequence of calls (run_reach holds one for the whole reach).
 class World {
  public:
   virtual ~World() = default;
@@ -29,6 +39,25 @@ class World {
   virtual std::string_view backend_name() const = 0;
   virtual Capabilities capabilities() const = 0;
   const WorldConfig& config() const { return config_; }
+  /// A number naming this world, unique in the process and never reused: a HandArm
+  /// remembers by it which world it was built in.
+  std::uint64_t serial() const { return serial_; }
+
+  // --- threads --------------------------------------------------------------------------
+  /// Holds the world for the constructing thread until destroyed: the same thread's calls
+  /// (and nested claims) pass, another thread's throw ConcurrentUseError. Throws
+  /// ConcurrentUseError itself when another thread holds the world; `what` names the call in
+  /// that message.
+  class Claim {
+   public:
+    Claim(const World& world, const char* what);
+    ~Claim();
+    Claim(const Claim&) = delete;
+    Claim& operator=(const Claim&) = delete;
+
+   private:
+    const World* world_ = nullptr;  // null for a nested claim, which releases nothing
+  };
 
   // --- building (not in the per-step path) ----------------------------------------------
   /// Adds a body; throws ConfigError for a bad description, UnsupportedError for a shape or
@@ -61,9 +90,12 @@ class World {
   // --- per step: one call each --------------------------------------------------------------
   /// Sets the motor torque (N m) of every joint slot, applied at each following step until
   /// changed; size must equal joint_slot_count(). Entries of fixed joints and dead slots
-  /// must be 0.
+  /// must be 0. ConfigError for a wrong size or a NaN or infinite torque (naming the slot).
   void set_joint_torques(std::span<const double> torques);
-  /// Advances the world by config().time_step; never throws.
+  /// Advances the world by config().time_step. Never throws for what happens in the engine:
+  /// a non-finite state or a runaway speed is the returned StepStatus (a finite but huge
+  /// load that would overflow the engine is reported as non_finite too, see
+  /// docs/backends.md). Only ConcurrentUseError, when another thread is using the world.
   StepStatus step();
   /// Joint angles and rates, resized to joint_slot_count().
   void read_joint_states(JointStates& out) const;
@@ -114,7 +146,8 @@ class World {
   /// `torques` has joint_slot_count() entries.
   virtual void do_set_joint_torques(std::span<const double> torques) = 0;
   /// One step; the backend reports the first body whose state is non-finite or beyond the
-  /// speed limits (see check_body_state).
+  /// speed limits (see check_body_state). It must not crash or abort on finite torques and
+  /// forces of any size: where the engine cannot take them, report non_finite instead.
   virtual StepStatus do_step() = 0;
   /// Fill `out`, already resized, for live slots.
   virtual void do_read_joint_states(JointStates& out) const = 0;
@@ -159,6 +192,9 @@ class World {
   static std::uint32_t take_slot(Slots& slots, std::vector<std::uint32_t>& free);
 
   WorldConfig config_;
+  std::uint64_t serial_;
+  // The thread inside this world's functions (or holding a Claim); none when free.
+  mutable std::atomic<std::thread::id> owner_{};
   std::vector<BodySlot> bodies_;
   std::vector<JointSlot> joints_;
   std::vector<SpringSlot> springs_;
