@@ -17,6 +17,7 @@ from ._graspling import (  # noqa: F401
     BodyStates,
     Box,
     Capsule,
+    ConcurrentUseError,
     ConfigError,
     Contact,
     ConvexHull,

@@ -10,6 +10,9 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <unordered_map>
+#include <vector>
+
 #include "graspling/physics/math.hpp"
 
 namespace py = pybind11;
@@ -25,10 +28,55 @@ inline physics::Quat quat_from_array(const Eigen::Vector4d& a) {
 }
 
 /// A NumPy view of a std::vector<double> owned by `owner`, shaped (rows, cols) or (rows,).
+/// For storage that is never reallocated while `owner` lives (sized once at construction).
 inline py::array_t<double> view(std::vector<double>& v, py::handle owner, std::size_t cols = 0) {
   if (cols == 0) return py::array_t<double>({v.size()}, {sizeof(double)}, v.data(), owner);
   return py::array_t<double>({v.size() / cols, cols}, {cols * sizeof(double), sizeof(double)},
                              v.data(), owner);
+}
+
+/// How many tracked views (below) of each C++ object are alive, by the object's address. Only
+/// used with the GIL held.
+inline std::unordered_map<const void*, std::size_t>& live_views() {
+  static auto* counts = new std::unordered_map<const void*, std::size_t>();  // never destroyed
+  return *counts;
+}
+inline bool has_live_views(const void* key) {
+  return live_views().count(key) != 0;
+}
+
+/// As view(), for storage that a later call may reallocate (the readouts World.read_*_states
+/// refill): the view keeps `owner` alive and is counted under `key` until NumPy frees it, so
+/// the call that would reallocate can refuse while one lives (see has_live_views).
+inline py::array_t<double> tracked_view(std::vector<double>& v, py::handle owner, const void* key,
+                                        std::size_t cols = 0) {
+  struct Base {
+    const void* key;
+    PyObject* owner;
+  };
+  auto* b = new Base{key, owner.inc_ref().ptr()};
+  ++live_views()[key];
+  py::capsule base(b, [](void* p) {
+    auto* b = static_cast<Base*>(p);
+    auto it = live_views().find(b->key);
+    if (it != live_views().end() && --it->second == 0) live_views().erase(it);
+    Py_XDECREF(b->owner);
+    delete b;
+  });
+  if (cols == 0) return py::array_t<double>({v.size()}, {sizeof(double)}, v.data(), base);
+  return py::array_t<double>({v.size() / cols, cols}, {cols * sizeof(double), sizeof(double)},
+                             v.data(), base);
+}
+
+/// Returns `value` as a Python object that keeps `patient` alive: py::keep_alive<0, N> made by
+/// hand. pybind11 3.0 runs a keep_alive<0, N> post-call hook even when the arguments did not
+/// convert, and a call with a wrong argument crashes instead of raising TypeError
+/// (pybind/pybind11#6154).
+template <class T, class P>
+py::object keeping_alive(T&& value, P& patient) {
+  py::object r = py::cast(std::forward<T>(value), py::return_value_policy::move);
+  py::detail::keep_alive_impl(r, py::cast(&patient, py::return_value_policy::reference));
+  return r;
 }
 
 void expose_physics(py::module_& m);

@@ -2,6 +2,7 @@
 #include "common.hpp"
 
 #include "graspling/body/hand_arm.hpp"
+#include "graspling/physics/errors.hpp"
 
 namespace graspling::python {
 
@@ -85,12 +86,21 @@ void expose_body(py::module_& m) {
   py::class_<HandArm>(m, "HandArm", "An ArmModel built into a world.")
       .def_static(
           "build",
-          [](physics::World& w, const ArmSpec& spec, std::optional<MotorState> start) {
+          [](physics::World& w, const ArmSpec& spec, std::optional<Eigen::VectorXd> start) {
+            if (start && start->size() != kDofs)
+              throw ConfigError("HandArm.build.start",
+                                "needs " + std::to_string(kDofs) +
+                                    " motor values (shoulder_yaw, shoulder_pitch, elbow, "
+                                    "forearm_twist, closure), got " +
+                                    std::to_string(start->size()));
             auto model = std::make_shared<const ArmModel>(ArmModel::create(spec));
-            return HandArm::build(w, model, start ? *start : spec.rest);
+            const MotorState q = start ? MotorState(*start) : spec.rest;
+            // The arm keeps its world alive.
+            return keeping_alive(HandArm::build(w, model, q), w);
           },
           py::arg("world"), py::arg("spec") = ArmSpec{}, py::arg("start") = py::none(),
-          py::keep_alive<0, 1>())
+          "Builds the arm in `world` at `start` (default: the spec's rest pose). The arm "
+          "remembers its world: using it with another is a StaleIdError.")
       .def_property_readonly("bodies", &HandArm::bodies)
       .def_property_readonly("joints", &HandArm::joints)
       .def_property_readonly("palm_body", &HandArm::palm_body)
@@ -99,7 +109,10 @@ void expose_body(py::module_& m) {
       .def("hand_position", &HandArm::hand_position, py::arg("body_states"))
       .def("fk_hand_position",
            [](const HandArm& a, const MotorState& q) { return a.model().hand_position(q); })
-      .def("teleport", &HandArm::teleport, py::arg("world"), py::arg("motor_state"));
+      .def("teleport", &HandArm::teleport, py::arg("world"), py::arg("motor_state"))
+      .def("check_world", &HandArm::check_world, py::arg("world"),
+           py::arg("what") = "HandArm.check_world",
+           "StaleIdError unless the arm was built in `world` and all its parts are alive.");
 }
 
 }  // namespace graspling::python

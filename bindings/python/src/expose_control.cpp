@@ -4,6 +4,7 @@
 #include "graspling/backends.hpp"
 #include "graspling/control/pid_tuning.hpp"
 #include "graspling/control/reach.hpp"
+#include "graspling/physics/errors.hpp"
 
 namespace graspling::python {
 
@@ -39,13 +40,25 @@ void expose_control(py::module_& m) {
       .def("reset", &ArmController::reset)
       .def(
           "update",
-          [](ArmController& c, const physics::JointStates& js, double dt,
-             py::array_t<double> torques) {
-            auto t = torques.mutable_unchecked<1>();
-            c.update(js, dt, std::span<double>(t.mutable_data(0), std::size_t(t.shape(0))));
+          [](ArmController& c, const physics::JointStates& js, double dt, py::array torques) {
+            // Written in place, so only the array itself will do: a converted copy (another
+            // dtype, strided) would take the torques and drop them.
+            if (!py::isinstance<py::array_t<double, py::array::c_style>>(torques) ||
+                torques.ndim() != 1 || !torques.writeable())
+              throw ConfigError("ArmController.update.torques",
+                                "must be a writable, contiguous, 1-D float64 NumPy array "
+                                "(np.zeros(world.joint_slot_count)), got " +
+                                    std::string(py::str(torques.dtype())) + " with " +
+                                    std::to_string(torques.ndim()) + " dimension(s)");
+            c.update(js, dt,
+                     std::span<double>(static_cast<double*>(torques.mutable_data()),
+                                       std::size_t(torques.shape(0))));
           },
           py::arg("joint_states"), py::arg("dt"), py::arg("torques"),
-          "Writes the arm's joint torques into the (writable, float64) torques array.");
+          "Writes the arm's joint torques into `torques` (a writable float64 array of "
+          "world.joint_slot_count entries). ConfigError, with nothing written, for a dt that is "
+          "not finite and > 0, a readout or torque array too short for the arm, or a "
+          "non-finite joint state.");
 
   py::class_<ReachOptions>(m, "ReachOptions")
       .def(py::init<>())
@@ -71,7 +84,9 @@ void expose_control(py::module_& m) {
   m.def("run_reach", &run_reach, py::arg("world"), py::arg("arm"), py::arg("controller"),
         py::arg("goal"), py::arg("options") = ReachOptions{},
         py::call_guard<py::gil_scoped_release>(),
-        "Drives the arm to `goal` with the PID until it settles or times out.");
+        "Drives the arm to `goal` with the PID until it settles or times out. StaleIdError "
+        "when the arm is not (or no longer wholly) in `world`, ConfigError when the controller "
+        "drives another arm, ConcurrentUseError when another thread uses `world`.");
 
   py::class_<NelderMeadOptions>(m, "NelderMeadOptions")
       .def(py::init<>())

@@ -136,31 +136,53 @@ void expose_physics(py::module_& m) {
       .def_readonly("deterministic", &Capabilities::deterministic)
       .def_readonly("precision", &Capabilities::precision);
 
-  py::class_<JointStates>(m, "JointStates",
-                          "Joint angles (rad) and rates (rad/s) per joint slot; the arrays are "
-                          "views onto C++ memory, refreshed in place by World.read_joint_states.")
+  // The readouts' arrays are zero-copy views. A view keeps its readout alive, and a read that
+  // would change the readout's size (and so reallocate its storage) is refused while a view
+  // of it lives: a view never reads freed memory.
+  constexpr const char* kViewRule =
+      " The arrays are zero-copy views onto C++ memory, refreshed in place by each read into "
+      "this object; a view keeps the object alive. While a view lives, a read that would change "
+      "the number of slots (after bodies or joints were added) raises BufferError rather than "
+      "reallocate under it: drop the views (del) or read into a new object. np.array(view) "
+      "copies.";
+  py::class_<JointStates>(
+      m, "JointStates",
+      (std::string("Joint angles (rad) and rates (rad/s) per joint slot.") + kViewRule).c_str())
       .def(py::init<>())
-      .def_property_readonly(
-          "angle", [](py::object self) { return view(self.cast<JointStates&>().angle, self); })
+      .def("__len__", [](const JointStates& s) { return s.angle.size(); })
+      .def_property_readonly("angle",
+                             [](py::object self) {
+                               auto& s = self.cast<JointStates&>();
+                               return tracked_view(s.angle, self, &s);
+                             })
       .def_property_readonly("velocity", [](py::object self) {
-        return view(self.cast<JointStates&>().velocity, self);
+        auto& s = self.cast<JointStates&>();
+        return tracked_view(s.velocity, self, &s);
       });
 
-  py::class_<BodyStates>(m, "BodyStates",
-                         "Body poses and velocities per body slot, as NumPy views (n x 3, n x 4).")
+  py::class_<BodyStates>(
+      m, "BodyStates",
+      (std::string("Body poses and velocities per body slot (n x 3, n x 4).") + kViewRule).c_str())
       .def(py::init<>())
       .def("__len__", &BodyStates::size)
-      .def_property_readonly(
-          "position",
-          [](py::object self) { return view(self.cast<BodyStates&>().position, self, 3); })
-      .def_property_readonly(
-          "orientation",
-          [](py::object self) { return view(self.cast<BodyStates&>().orientation, self, 4); })
-      .def_property_readonly(
-          "linear_velocity",
-          [](py::object self) { return view(self.cast<BodyStates&>().linear_velocity, self, 3); })
+      .def_property_readonly("position",
+                             [](py::object self) {
+                               auto& s = self.cast<BodyStates&>();
+                               return tracked_view(s.position, self, &s, 3);
+                             })
+      .def_property_readonly("orientation",
+                             [](py::object self) {
+                               auto& s = self.cast<BodyStates&>();
+                               return tracked_view(s.orientation, self, &s, 4);
+                             })
+      .def_property_readonly("linear_velocity",
+                             [](py::object self) {
+                               auto& s = self.cast<BodyStates&>();
+                               return tracked_view(s.linear_velocity, self, &s, 3);
+                             })
       .def_property_readonly("angular_velocity", [](py::object self) {
-        return view(self.cast<BodyStates&>().angular_velocity, self, 3);
+        auto& s = self.cast<BodyStates&>();
+        return tracked_view(s.angular_velocity, self, &s, 3);
       });
 
   py::class_<Contact>(
@@ -188,6 +210,8 @@ void expose_physics(py::module_& m) {
                              [](const World& w) { return std::string(w.backend_name()); })
       .def_property_readonly("capabilities", &World::capabilities)
       .def_property_readonly("config", &World::config)
+      .def_property_readonly("serial", &World::serial,
+                             "A number naming this world, unique in the process.")
       .def("add_body", &World::add_body, py::arg("desc"))
       .def("add_hinge", &World::add_hinge, py::arg("desc"))
       .def("add_fixed_joint", &World::add_fixed_joint, py::arg("desc"))
@@ -208,26 +232,57 @@ void expose_physics(py::module_& m) {
           [](World& w, py::array_t<double, py::array::c_style | py::array::forcecast> t) {
             w.set_joint_torques(std::span<const double>(t.data(), std::size_t(t.size())));
           },
-          py::arg("torques"), "One torque (N m) per joint slot.")
+          py::arg("torques"),
+          "One finite torque (N m) per joint slot (ConfigError for a wrong size, NaN or inf).")
       .def("step", &World::step, py::call_guard<py::gil_scoped_release>(),
-           "Advances one time step; returns a StepStatus (never raises).")
+           "Advances one time step; returns a StepStatus (a blow-up is a status, not an "
+           "exception). Raises ConcurrentUseError only when another thread is using this "
+           "world: a World is used by one thread at a time.")
       .def(
           "step_n",
           [](World& w, int n) {
+            const World::Claim claim(w, "step_n");  // the whole loop, not each step
             StepStatus s;
             for (int i = 0; i < n && s.ok(); ++i) s = w.step();
             return s;
           },
           py::arg("n"), py::call_guard<py::gil_scoped_release>(),
           "Advances n steps (stopping at the first failing one).")
-      .def("read_joint_states", [](const World& w, JointStates& out) { w.read_joint_states(out); })
+      .def(
+          "read_joint_states",
+          [](const World& w, JointStates& out) {
+            const std::size_t n = w.joint_slot_count();
+            if ((out.angle.size() != n || out.velocity.size() != n) && has_live_views(&out))
+              throw py::buffer_error(
+                  "read_joint_states: this JointStates has live NumPy views and would change "
+                  "from " +
+                  std::to_string(out.angle.size()) + " to " + std::to_string(n) +
+                  " joint slots, which reallocates their memory; drop the views (del) or read "
+                  "into a new JointStates");
+            w.read_joint_states(out);
+          },
+          py::arg("out"), "Refills `out` in place (BufferError: see JointStates).")
       .def("read_joint_states",
            [](const World& w) {
              JointStates s;
              w.read_joint_states(s);
              return s;
            })
-      .def("read_body_states", [](const World& w, BodyStates& out) { w.read_body_states(out); })
+      .def(
+          "read_body_states",
+          [](const World& w, BodyStates& out) {
+            const std::size_t n = w.body_slot_count();
+            if ((out.position.size() != 3 * n || out.orientation.size() != 4 * n ||
+                 out.linear_velocity.size() != 3 * n || out.angular_velocity.size() != 3 * n) &&
+                has_live_views(&out))
+              throw py::buffer_error(
+                  "read_body_states: this BodyStates has live NumPy views and would change from " +
+                  std::to_string(out.size()) + " to " + std::to_string(n) +
+                  " body slots, which reallocates their memory; drop the views (del) or read "
+                  "into a new BodyStates");
+            w.read_body_states(out);
+          },
+          py::arg("out"), "Refills `out` in place (BufferError: see BodyStates).")
       .def("read_body_states",
            [](const World& w) {
              BodyStates s;

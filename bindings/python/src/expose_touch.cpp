@@ -89,10 +89,13 @@ void expose_touch(py::module_& m) {
               for (const auto& s : p.warnings())
                 warn(s, py::module_::import("builtins").attr("RuntimeWarning"));
             }
-            return p;
+            // The pads keep the world and the arm alive (by hand: see keeping_alive).
+            py::object r = keeping_alive(std::move(p), w);
+            py::detail::keep_alive_impl(r, py::cast(&arm, py::return_value_policy::reference));
+            return r;
           },
           py::arg("world"), py::arg("arm"), py::arg("spec") = PadSpec{},
-          py::arg("sleep") = PadSleepConfig{}, py::keep_alive<0, 1>(), py::keep_alive<0, 2>())
+          py::arg("sleep") = PadSleepConfig{})
       .def_property_readonly("spec", &FingerPads::spec)
       .def_property_readonly("warnings", &FingerPads::warnings)
       .def_property_readonly("awake_count", &FingerPads::awake_count)

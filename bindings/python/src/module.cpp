@@ -14,6 +14,7 @@ PYBIND11_MODULE(_graspling, m) {
   py::register_exception<graspling::StaleIdError>(m, "StaleIdError", base.ptr());
   py::register_exception<graspling::BackendError>(m, "BackendError", PyExc_LookupError);
   py::register_exception<graspling::UnsupportedError>(m, "UnsupportedError", base.ptr());
+  py::register_exception<graspling::ConcurrentUseError>(m, "ConcurrentUseError", base.ptr());
   py::register_exception<graspling::learn::FormatError>(m, "FormatError", PyExc_ValueError);
   py::register_exception<graspling::experiment::OutputError>(m, "OutputError", base.ptr());
 
