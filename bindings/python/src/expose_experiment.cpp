@@ -269,7 +269,10 @@ void expose_experiment(py::module_& m) {
       .def("resolved_stage2", &ExperimentConfig::resolved_stage2,
            "Stage 2's config with the run's threads applied.")
       .def("to_json", [](const ExperimentConfig& c) { return to_json(c); })
-      .def("validate", [](const ExperimentConfig& c) { validate(c); });
+      .def(
+          "validate", [](const ExperimentConfig& c) { validate(c); },
+          "Checks every key, and every check the stages' components make when built.");
+  m.attr("MAX_CONFIG_BYTES") = kMaxConfigBytes;
 
   py::class_<Progress>(m, "Progress", "One progress event of run_experiment.")
       .def_readonly("phase", &Progress::phase)

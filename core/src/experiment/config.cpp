@@ -2,9 +2,11 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -114,7 +116,7 @@ class Binder {
       if (!j->is_number_integer() && !j->is_number_unsigned())
         fail(path(key), "must be a whole number, got " + j->dump());
       if constexpr (std::is_unsigned_v<T>) {
-        if (j->is_number_integer() && j->get<std::int64_t>() < 0)
+        if (!j->is_number_unsigned() && j->get<std::int64_t>() < 0)
           fail(path(key), "must be >= 0, got " + j->dump());
         const auto u = j->get<std::uint64_t>();
         if (!range.contains(double(u))) fail(path(key), range.describe() + ", got " + j->dump());
@@ -535,19 +537,155 @@ Stage2Config ExperimentConfig::resolved_stage2() const {
   return s;
 }
 
+namespace {
+
+// A component's field ("TargetSamplerConfig.min_distance") as the config key it comes from
+// ("stage1.sampler.min_distance"), for errors found by the stages' and components' own checks.
+std::string config_key(const std::string& field, int stage) {
+  struct Prefix {
+    const char* field;
+    const char* key;
+  };
+  static const Prefix common[] = {
+      {"Stage1Config.threads", "threads"}, {"Stage2Config.threads", "threads"},
+      {"Stage1Config.seed", "seed"},       {"Stage1Config.", "stage1."},
+      {"Stage2Config.", "stage2."},
+  };
+  static const Prefix stage1[] = {
+      {"ReachNetworkConfig.output_max", "stage1.goal_margin"},  // the goal range it bounds
+      {"ReachNetworkConfig.", "stage1.network."},
+      {"MlpConfig.", "stage1.network.hidden_layers"},
+      {"TrialConfig.", "stage1.trial."},
+      {"WorldConfig.", "stage1.trial.world."},
+      {"PresenterConfig.", "stage1.trial.presenter."},
+      {"PadSpec.", "stage1.trial.pads."},
+      {"PadSleepConfig.", "stage1.trial.pad_sleep."},
+      {"TouchConfig.", "stage1.trial.touch."},
+      {"TactileRewardConfig.", "stage1.trial.reward."},
+      {"TargetSamplerConfig.", "stage1.sampler."},
+      {"TargetSpec.cylinder.", "stage1.target."},
+      {"TargetSpec.", "stage1.target."},
+      {"ArmSpec.", "stage1.arm."},
+      {"TrainingBufferConfig.", "stage1.buffer."},
+      {"AnnealingConfig.", "stage1.noise."},
+      {"TrainConfig.", "stage1.train."},
+  };
+  static const Prefix stage2[] = {
+      {"PerturbationNetworkConfig.", "stage2.network."},
+      {"PopulationCodeConfig.", "stage2.network."},
+      {"MlpConfig.", "stage2.network.hidden_layers"},
+      {"GraspTrialConfig.", "stage2.trial."},
+      {"PresenterConfig.", "stage2.trial.presenter."},
+      {"GraspReflexConfig.", "stage2.trial.reflex."},
+      {"GraspTestConfig.", "stage2.trial.test."},
+      {"TrainingBufferConfig.", "stage2.buffer."},
+      {"AnnealingConfig.", "stage2.perturbation_noise."},
+      {"TrainConfig.", "stage2.train."},
+  };
+  auto match = [&](const auto& table) -> std::optional<std::string> {
+    for (const Prefix& p : table) {
+      const std::string_view f(p.field);
+      if (field.compare(0, f.size(), f) != 0) continue;
+      const std::string key = p.key;
+      return key.back() == '.' ? key + field.substr(f.size()) : key;
+    }
+    return std::nullopt;
+  };
+  if (auto k = match(common)) return *k;
+  if (auto k = stage == 1 ? match(stage1) : match(stage2)) return *k;
+  return (stage == 1 ? "stage1: " : "stage2: ") + field;
+}
+
+// Runs `check`, naming a ConfigError it throws by its config key (and `where`, when given).
+template <class F>
+void as_config_keys(int stage, const std::string& where, F&& check) {
+  try {
+    check();
+  } catch (const ConfigError& e) {
+    const std::string& f = e.field();
+    std::string what = e.what();
+    if (what.compare(0, f.size() + 2, f + ": ") == 0) what = what.substr(f.size() + 2);
+    throw ConfigError(config_key(f, stage), what + where);
+  }
+}
+
+constexpr int kMaxConfigDepth = 64;
+
+// Bytes of `text` that are not UTF-8 as \xNN, so that a message quoting them is text.
+std::string printable(std::string_view text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::size_t n = c < 0x80           ? 1
+                    : (c >> 5) == 0x6  ? 2
+                    : (c >> 4) == 0xE  ? 3
+                    : (c >> 3) == 0x1E ? 4
+                                       : 0;
+    bool ok = n > 0 && i + n <= text.size() && !(c < 0x20 && c != '\n' && c != '\t');
+    for (std::size_t k = 1; ok && k < n; ++k)
+      ok = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
+    if (ok && n > 1 && c < 0xC2) ok = false;  // overlong
+    if (ok) {
+      out.append(text.substr(i, n));
+      i += n;
+    } else {
+      char b[5];
+      std::snprintf(b, sizeof b, "\\x%02X", unsigned(c));
+      out += b;
+      ++i;
+    }
+  }
+  return out;
+}
+
+// Refuses text nested deeper than kMaxConfigDepth arrays and objects (a config file's
+// deepest key is 5 levels down), before the parser recurses into it.
+void check_depth(std::string_view text, const std::string& source) {
+  int depth = 0;
+  bool in_string = false, escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    if (in_string) {
+      if (escaped)
+        escaped = false;
+      else if (ch == '\\')
+        escaped = true;
+      else if (ch == '"')
+        in_string = false;
+    } else if (ch == '"') {
+      in_string = true;
+    } else if (ch == '[' || ch == '{') {
+      if (++depth > kMaxConfigDepth)
+        throw ConfigError("config", "nests lists and objects deeper than " +
+                                        std::to_string(kMaxConfigDepth) + " levels (at byte " +
+                                        std::to_string(i) + "; in " + source + ")");
+    } else if (ch == ']' || ch == '}') {
+      --depth;
+    }
+  }
+}
+
+}  // namespace
+
 void validate(const ExperimentConfig& c) {
   if (c.threads < 1 || c.threads > 64)
     throw ConfigError("threads", "must be in [1, 64], got " + std::to_string(c.threads));
-  validate(c.resolved_stage1());
-  validate(c.resolved_stage2());
+  const Stage1Config s1 = c.resolved_stage1();
+  as_config_keys(1, "", [&] { Stage1::check(s1); });
+  as_config_keys(2, "", [&] { Stage2::check(c.resolved_stage2(), s1); });
 }
 
-ExperimentConfig config_from_json(std::string_view text, const std::string& source) {
+ExperimentConfig config_from_json(std::string_view text, const std::string& source_given) {
+  const std::string source = printable(source_given);
+  if (text.size() > kMaxConfigBytes)
+    throw ConfigError("config", "is larger than " + std::to_string(kMaxConfigBytes) +
+                                    " bytes, the most a config file may have (in " + source + ")");
+  check_depth(text, source);
   Json root;
   try {
     root = Json::parse(text.begin(), text.end());
-  } catch (const Json::parse_error& e) {
-    throw ConfigError("config", std::string("is not valid JSON (in ") + source + "): " + e.what());
+  } catch (const Json::exception& e) {  // parse_error, or out_of_range for a number like 1e309
+    throw ConfigError("config", "is not valid JSON (in " + source + "): " + printable(e.what()));
   }
   if (!root.is_object())
     throw ConfigError("config", "must be a JSON object of keys (in " + source + ")");
@@ -555,16 +693,28 @@ ExperimentConfig config_from_json(std::string_view text, const std::string& sour
   Binder b(Binder::Mode::read, &root, source);
   bind(b, c);
   b.finish();
-  validate(c);
+  if (c.threads < 1 || c.threads > 64)
+    throw ConfigError("threads", "must be in [1, 64], got " + std::to_string(c.threads));
+  const std::string where = " (in " + source + ")";
+  const Stage1Config s1 = c.resolved_stage1();
+  as_config_keys(1, where, [&] { Stage1::check(s1); });
+  as_config_keys(2, where, [&] { Stage2::check(c.resolved_stage2(), s1); });
   return c;
 }
 
 ExperimentConfig load_config(const std::filesystem::path& path) {
+  const std::string name = printable(path.string());
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ConfigError("config", "cannot read " + name + ": it is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError("config", "cannot read the file " + path.string());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return config_from_json(s.str(), path.string());
+  if (!in) throw ConfigError("config", "cannot read the file " + name);
+  // At most one byte past the limit: a larger file (or /dev/zero) is refused unread.
+  std::string text(kMaxConfigBytes + 1, '\0');
+  in.read(text.data(), std::streamsize(text.size()));
+  if (in.bad()) throw ConfigError("config", "reading the file " + name + " failed");
+  text.resize(std::size_t(in.gcount()));
+  return config_from_json(text, path.string());
 }
 
 std::string to_json(const ExperimentConfig& config) {

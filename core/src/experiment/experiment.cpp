@@ -302,6 +302,11 @@ void prepare_folder(const fs::path& dir, const RunOptions& o) {
   std::vector<fs::path> present;
   for (const char* f : kRunFiles)
     if (fs::exists(dir / f, ec)) present.push_back(dir / f);
+  for (const auto& p : present)
+    if (!fs::is_regular_file(p, ec))
+      throw OutputError(p.string() +
+                        " is a folder or another non-file where a run's file belongs; "
+                        "remove it (nothing was changed)");
   if (!present.empty() && !o.force)
     throw OutputError(dir.string() + " holds another run's results (" +
                       present.front().filename().string() +

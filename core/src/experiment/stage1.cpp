@@ -182,11 +182,12 @@ Stage1::Stage1(Stage1Config config, std::shared_ptr<const TrialSetup> setup,
       train_targets_(std::move(train_targets)),
       train_rng_(std::move(train_rng)) {}
 
-Stage1 Stage1::create(const Stage1Config& config, const BackendRegistry& registry,
-                      const std::string& backend) {
-  validate(config);
+namespace {
+
+// The config with the reach network's output ranges set from the arm's joints and the
+// sampler's motor ranges.
+Stage1Config with_goal_ranges(const Stage1Config& config) {
   Stage1Config cfg = config;
-  auto arm = std::make_shared<const body::ArmModel>(body::ArmModel::create(cfg.arm));
   for (int k = 0; k < 3; ++k) {
     const auto& joint = cfg.arm.ranges[k];
     const auto& space = cfg.sampler.motor_ranges[k];
@@ -195,20 +196,46 @@ Stage1 Stage1::create(const Stage1Config& config, const BackendRegistry& registr
     cfg.network.output_max[k] =
         std::min(joint.upper - cfg.goal_margin, space.upper + cfg.goal_widening);
   }
+  return cfg;
+}
+
+}  // namespace
+
+Stage1 Stage1::create(const Stage1Config& config, const BackendRegistry& registry,
+                      const std::string& backend) {
+  validate(config);
+  Stage1Config cfg = with_goal_ranges(config);
+  auto arm = std::make_shared<const body::ArmModel>(body::ArmModel::create(cfg.arm));
   auto setup = std::make_shared<const TrialSetup>(
       TrialSetup::create(registry, backend, arm, cfg.target, cfg.retina, cfg.trial));
+  return assemble(std::move(cfg), std::move(arm), std::move(setup));
+}
+
+void Stage1::check(const Stage1Config& config) {
+  validate(config);
+  Stage1Config cfg = with_goal_ranges(config);
+  auto arm = std::make_shared<const body::ArmModel>(body::ArmModel::create(cfg.arm));
+  (void)scene::Target::create(cfg.target);
+  (void)vision::Retina::create(cfg.retina);
+  (void)assemble(std::move(cfg), std::move(arm), nullptr);
+}
+
+Stage1 Stage1::assemble(Stage1Config cfg, std::shared_ptr<const body::ArmModel> arm,
+                        std::shared_ptr<const TrialSetup> setup) {
   auto sampler =
       std::make_shared<const scene::TargetSampler>(scene::TargetSampler::create(arm, cfg.sampler));
   learn::Rng weights(stream_seed(cfg.seed, Stream::weights));
   learn::ReachNetwork net = learn::ReachNetwork::create(cfg.network, weights);
-  Stage1 s(cfg, std::move(setup), std::move(sampler), std::move(net),
-           learn::TrainingBuffer::create(cfg.buffer), learn::AnnealingSchedule::create(cfg.noise),
-           scene::TargetStream::training(cfg.seed),
-           learn::Rng(stream_seed(cfg.seed, Stream::training)));
+  learn::TrainingBuffer buffer = learn::TrainingBuffer::create(cfg.buffer);
+  learn::AnnealingSchedule noise = learn::AnnealingSchedule::create(cfg.noise);
+  const std::uint64_t seed = cfg.seed;
+  Stage1 s(std::move(cfg), std::move(setup), std::move(sampler), std::move(net), std::move(buffer),
+           std::move(noise), scene::TargetStream::training(seed),
+           learn::Rng(stream_seed(seed, Stream::training)));
   // The curriculum's narrowest radius is trial 0's: if a target lies within it, every later
   // (wider) radius has one too, so a start radius no target meets is refused here, before
   // any trial runs.
-  if (cfg.curriculum_trials > 0) s.training_target(0);
+  if (s.config_.curriculum_trials > 0) s.training_target(0);
   return s;
 }
 

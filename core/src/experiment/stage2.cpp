@@ -124,14 +124,35 @@ Stage2::Stage2(Stage2Config config, std::uint64_t seed, std::shared_ptr<const Tr
       train_targets_(scene::TargetStream::training(stream_seed(seed, Stream::stage2_targets))),
       train_rng_(stream_seed(seed, Stream::stage2_training)) {}
 
+namespace {
+
+// The perturbation network's config with its goal ranges the arm's joint ranges.
+learn::PerturbationNetworkConfig network_config(const Stage2Config& config,
+                                                const body::ArmSpec& arm) {
+  learn::PerturbationNetworkConfig n = config.network;
+  for (int k = 0; k < 3; ++k) {
+    n.goal_min[k] = arm.ranges[k].lower;
+    n.goal_max[k] = arm.ranges[k].upper;
+  }
+  return n;
+}
+
+// The grasp test runs its settle, lift and hold phases as whole numbers of Stage 1's steps.
+void check_test_steps(const Stage2Config& c, double time_step) {
+  const touch::GraspTestConfig& t = c.trial.test;
+  const std::pair<double, const char*> phases[] = {{t.settle_time, "GraspTestConfig.settle_time"},
+                                                   {t.lift_time, "GraspTestConfig.lift_time"},
+                                                   {t.hold_time, "GraspTestConfig.hold_time"}};
+  for (const auto& [seconds, field] : phases) require_steps(seconds, time_step, field);
+}
+
+}  // namespace
+
 Stage2 Stage2::create(const Stage2Config& config, const Stage1& stage1) {
   validate(config);
+  check_test_steps(config, stage1.config().trial.world.time_step);
   Stage2Config cfg = config;
-  const body::ArmSpec& arm = stage1.config().arm;
-  for (int k = 0; k < 3; ++k) {
-    cfg.network.goal_min[k] = arm.ranges[k].lower;
-    cfg.network.goal_max[k] = arm.ranges[k].upper;
-  }
+  cfg.network = network_config(config, stage1.config().arm);
   const std::uint64_t seed = stage1.config().seed;
   learn::Rng weights(stream_seed(seed, Stream::stage2_weights));
   learn::PerturbationNetwork net = learn::PerturbationNetwork::create(cfg.network, weights);
@@ -140,6 +161,15 @@ Stage2 Stage2::create(const Stage2Config& config, const Stage1& stage1) {
   return Stage2(cfg, seed, std::move(setup), std::move(sampler), stage1.network(), stage1.buffer(),
                 stage1.config().train, std::move(net), learn::TrainingBuffer::create(cfg.buffer),
                 learn::AnnealingSchedule::create(cfg.perturbation_noise));
+}
+
+void Stage2::check(const Stage2Config& config, const Stage1Config& stage1) {
+  validate(config);
+  check_test_steps(config, stage1.trial.world.time_step);
+  learn::Rng weights(0);
+  (void)learn::PerturbationNetwork::create(network_config(config, stage1.arm), weights);
+  (void)learn::TrainingBuffer::create(config.buffer);
+  (void)learn::AnnealingSchedule::create(config.perturbation_noise);
 }
 
 const scene::TargetSample& Stage2::training_target(int i) {

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <vector>
 
 #include "graspling/body/hand_arm.hpp"
@@ -24,6 +25,15 @@ void require_positive(double v, const char* field, const char* unit) {
 }
 
 }  // namespace
+
+void require_steps(double seconds, double time_step, const char* field) {
+  if (!(seconds / time_step <= kMaxTrialSteps)) {
+    std::ostringstream o;
+    o << "must be at most " << kMaxTrialSteps << " time steps of " << time_step
+      << " s (world.time_step), got " << seconds << " s";
+    throw ConfigError(field, o.str());
+  }
+}
 
 const char* to_string(TrialEnd end) {
   switch (end) {
@@ -79,6 +89,9 @@ void validate(const TrialConfig& c) {
                       "must be >= 0 s, got " + std::to_string(c.touch_window));
   if (!c.hand_point.allFinite())
     throw ConfigError("TrialConfig.hand_point", "must be finite (m, palm frame)");
+  require_steps(c.timeout, c.world.time_step, "TrialConfig.timeout");
+  require_steps(c.settle_hold, c.world.time_step, "TrialConfig.settle_hold");
+  require_steps(c.touch_window, c.world.time_step, "TrialConfig.touch_window");
   scene::validate(c.presenter);
   body::validate(c.pads);
   body::validate(c.pad_sleep);

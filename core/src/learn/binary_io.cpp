@@ -212,11 +212,18 @@ void atomic_write_file(const std::filesystem::path& path, std::string_view bytes
 }
 
 std::string read_whole_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw FormatError(path.string(), "is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FormatError(path.string(), "cannot open the file for reading");
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw FormatError(path.string(), "reading the file failed");
-  return data;
+  try {
+    std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) throw FormatError(path.string(), "reading the file failed");
+    return data;
+  } catch (const std::ios_base::failure& e) {  // libstdc++'s filebuf throws on a read error
+    throw FormatError(path.string(), std::string("reading the file failed: ") + e.what());
+  }
 }
 
 }  // namespace graspling::learn::detail

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "graspling/physics/errors.hpp"
 
@@ -33,6 +35,15 @@ GraspTestResult run_grasp_test(World& world, const body::HandArm& arm,
   validate(cfg);
   GraspTestResult r;
   const double dt = world.config().time_step;
+  // Whole numbers of steps below 2^31 for the phases (10^9 each at most).
+  const std::pair<double, const char*> phases[] = {{cfg.settle_time, "GraspTestConfig.settle_time"},
+                                                   {cfg.lift_time, "GraspTestConfig.lift_time"},
+                                                   {cfg.hold_time, "GraspTestConfig.hold_time"}};
+  for (const auto& [seconds, field] : phases)
+    if (!(seconds / dt <= 1e9))
+      throw ConfigError(field, "must be at most 1e9 time steps of the world's " +
+                                   std::to_string(dt) + " s, got " + std::to_string(seconds) +
+                                   " s");
   JointStates js;
   std::vector<double> torques(world.joint_slot_count(), 0.0);
   if (release) release();

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -127,4 +128,94 @@ TEST_CASE("a file that is not a JSON object, or not there, is refused", "[experi
   } catch (const ConfigError& e) {
     CHECK_THAT(e.what(), Catch::Contains(missing.string()));
   }
+}
+
+// ---- issue 18: limits, the components' own checks by key, steps, seeds ----
+
+TEST_CASE("a config nested deeper than 64 levels or over 1 MiB is refused by name",
+          "[experiment]") {
+  auto nested = [](int depth) {
+    return R"({"stage1": {"network": {"hidden_layers": )" + std::string(std::size_t(depth), '[') +
+           std::string(std::size_t(depth), ']') + "}}}";
+  };
+  auto [field, what] = refusal(nested(100000));
+  CHECK(field == "config");
+  CHECK_THAT(what, Catch::Contains("64 levels") && Catch::Contains("test.json"));
+  CHECK(refusal(nested(61)).first == "stage1.network.hidden_layers");  // 64 levels: read
+  // Brackets inside strings do not count.
+  CHECK(refusal(R"({"x": ")" + std::string(100, '[') + R"("})").first == "x");
+  const std::string defaults = to_json(ExperimentConfig{});
+  CHECK(refusal(defaults + std::string(kMaxConfigBytes - defaults.size(), ' ')).first.empty());
+  auto [big, message] = refusal(defaults + std::string(kMaxConfigBytes - defaults.size() + 1, ' '));
+  CHECK(big == "config");
+  CHECK_THAT(message, Catch::Contains("1048576 bytes"));
+}
+
+TEST_CASE("an endless file is refused after the size limit", "[experiment]") {
+  if (!std::filesystem::exists("/dev/zero")) return;
+  try {
+    load_config("/dev/zero");
+    FAIL("no error");
+  } catch (const ConfigError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("/dev/zero") && Catch::Contains("larger than"));
+  }
+}
+
+TEST_CASE("a number out of double's range and bytes that are not UTF-8 are refused as text",
+          "[experiment]") {
+  auto [field, what] = refusal(R"({"stage1": {"trial": {"timeout": 1e309}}})");
+  CHECK(field == "config");
+  CHECK_THAT(what, Catch::Contains("not valid JSON"));
+  auto [f2, w2] = refusal("{\"stage1\": \xff}");
+  CHECK(f2 == "config");
+  CHECK_THAT(w2, Catch::Contains("\\xFF"));
+  CHECK(w2.find('\xff') == std::string::npos);
+}
+
+TEST_CASE("what the components refuse is named by its config key", "[experiment]") {
+  CHECK(refusal(R"({"stage1": {"network": {"input_min": [0, 0, 0], "input_max": [0, 1, 1]}}})")
+            .first == "stage1.network.input_max");
+  CHECK(
+      refusal(
+          R"({"stage2": {"network": {"perturbation_min": [0.3, 0, 0], "perturbation_max": [0.1, 0.3, 0.3]}}})")
+          .first.rfind("stage2.network.perturbation_", 0) == 0);
+  auto [field, what] = refusal(R"({"stage1": {"sampler": {"min_distance": 100}}})");
+  CHECK(field == "stage1.sampler.min_distance");
+  CHECK_THAT(what, Catch::Contains("(in test.json)"));
+  CHECK(refusal(R"({"stage1": {"sampler": {"motor_ranges": [[0, 0], [0, 0], [0, 0], [0, 0]]}}})")
+            .first.rfind("stage1.sampler.", 0) == 0);
+  // validate() itself, for a config built in code.
+  ExperimentConfig c;
+  c.stage1.sampler.min_distance = 100;
+  try {
+    validate(c);
+    FAIL("no error");
+  } catch (const ConfigError& e) {
+    CHECK(e.field() == "stage1.sampler.min_distance");
+  }
+}
+
+TEST_CASE("a duration of more than 1e9 time steps is refused", "[experiment]") {
+  auto [field, what] = refusal(R"({"stage1": {"trial": {"timeout": 1e19}}})");
+  CHECK(field == "stage1.trial.timeout");
+  CHECK_THAT(what, Catch::Contains("time steps"));
+  CHECK(refusal(R"({"stage1": {"trial": {"timeout": 1e5}}})").first == "");  // 1e8 steps
+  CHECK(
+      refusal(R"({"stage1": {"trial": {"timeout": 1e6, "world": {"time_step": 0.0001}}}})").first ==
+      "stage1.trial.timeout");
+  CHECK(refusal(R"({"stage1": {"trial": {"touch_window": 1e12}}})").first ==
+        "stage1.trial.touch_window");
+  CHECK(refusal(R"({"stage2": {"trial": {"test": {"lift_time": 1e19}}}})").first ==
+        "stage2.trial.test.lift_time");
+}
+
+TEST_CASE("a seed anywhere from 0 to 2^64 - 1 reads back from the file it writes", "[experiment]") {
+  for (const std::uint64_t seed :
+       {std::uint64_t(1) << 63, (std::uint64_t(1) << 63) + 12345, ~std::uint64_t(0)}) {
+    ExperimentConfig c;
+    c.seed = seed;
+    CHECK(config_from_json(to_json(c)).seed == seed);
+  }
+  CHECK(refusal(R"({"seed": -1})").first == "seed");
+  CHECK(refusal(R"({"seed": 18446744073709551616})").first != "");
 }

@@ -7,6 +7,7 @@
 /// path ("stage1.trial.timeout: must be > 0 s, got -1"), before anything runs.
 /// docs/experiment.md lists every key with its unit and default.
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -30,12 +31,20 @@ struct ExperimentConfig {
   Stage2Config resolved_stage2() const;
 };
 
-/// Checks every field (ConfigError naming it).
+/// Checks every field, and every check the stages and their components make when built
+/// (Stage1::check, Stage2::check): ConfigError naming the config key ("stage1.sampler.
+/// min_distance"), so a run refuses a config before it writes anything.
 void validate(const ExperimentConfig& config);
 
-/// Parses a config file's text; `source` names it in errors. Keys absent keep the defaults.
+/// The most bytes a config file may have (1 MiB; the defaults are some 6 KB).
+inline constexpr std::size_t kMaxConfigBytes = std::size_t(1) << 20;
+
+/// Parses a config file's text and validates it; `source` names it in errors. Keys absent
+/// keep the defaults. Text over kMaxConfigBytes, or nesting lists and objects more than 64
+/// deep, is refused before parsing.
 ExperimentConfig config_from_json(std::string_view text, const std::string& source = "<string>");
-/// Reads and parses a config file (ConfigError naming the file when it cannot be read).
+/// Reads and parses a config file (ConfigError naming the file when it cannot be read, is a
+/// folder, or holds more than kMaxConfigBytes: at most that many bytes are read).
 ExperimentConfig load_config(const std::filesystem::path& path);
 /// Every key with its value, as an indented JSON object: a complete config file.
 std::string to_json(const ExperimentConfig& config);

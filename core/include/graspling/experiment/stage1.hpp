@@ -178,6 +178,10 @@ class Stage1 {
   /// Validates the config and builds the setup; `backend` must be in `registry`.
   static Stage1 create(const Stage1Config& config, const physics::BackendRegistry& registry,
                        const std::string& backend);
+  /// Every check create() makes that needs no backend: validates the config, then builds and
+  /// discards the arm model, target, retina, sampler, reach network, buffer and noise
+  /// schedule (and the curriculum's first target). ConfigError naming the component's field.
+  static void check(const Stage1Config& config);
 
   const Stage1Config& config() const { return config_; }
   const TrialSetup& setup() const { return *setup_; }
@@ -230,6 +234,9 @@ class Stage1 {
          std::shared_ptr<const scene::TargetSampler> sampler, learn::ReachNetwork network,
          learn::TrainingBuffer buffer, learn::AnnealingSchedule noise,
          scene::TargetStream train_targets, learn::Rng train_rng);
+  // Everything after the trial setup; `setup` may be null for check().
+  static Stage1 assemble(Stage1Config config, std::shared_ptr<const body::ArmModel> arm,
+                         std::shared_ptr<const TrialSetup> setup);
   Stage1Config config_;
   std::shared_ptr<const TrialSetup> setup_;
   std::shared_ptr<const scene::TargetSampler> sampler_;

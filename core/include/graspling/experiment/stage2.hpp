@@ -146,6 +146,10 @@ class Stage2 {
   /// Continues from a finished (or any) Stage 1: takes copies of its setup, sampler, reach
   /// network and reach buffer. Validates the config.
   static Stage2 create(const Stage2Config& config, const Stage1& stage1);
+  /// Every check create() makes, for a Stage 1 of config `stage1` (not yet built): validates
+  /// the config, its grasp test's durations against Stage 1's time step, and builds and
+  /// discards the perturbation network, its buffer and noise schedule.
+  static void check(const Stage2Config& config, const Stage1Config& stage1);
 
   const Stage2Config& config() const { return config_; }
   const TrialSetup& setup() const { return *setup_; }

@@ -86,8 +86,15 @@ struct TrialConfig {
   static physics::WorldConfig default_world();  ///< WorldConfig{} with solver_iterations 0
 };
 
-/// Checks every field; throws ConfigError naming it ("TrialConfig.timeout", ...).
+/// Checks every field; throws ConfigError naming it ("TrialConfig.timeout", ...). A duration
+/// a trial counts in steps (timeout, settle_hold, touch_window) must be at most
+/// kMaxTrialSteps steps of world.time_step: a longer one is no step count a run can reach.
 void validate(const TrialConfig& config);
+
+/// The most steps of a trial phase: 10^9 (some 11.6 days simulated at the default 1 ms step).
+inline constexpr double kMaxTrialSteps = 1e9;
+/// ConfigError naming `field` unless `seconds` is at most kMaxTrialSteps steps of `time_step`.
+void require_steps(double seconds, double time_step, const char* field);
 
 /// What every trial of a run shares: immutable after creation, so trials may run on several
 /// threads at once.
