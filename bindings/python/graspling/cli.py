@@ -12,6 +12,7 @@ from . import experiment_cmd
 from . import touch_demo
 from . import study
 from .reach import reach
+from ._util import LockedError, nonempty
 
 DEFAULT_GOAL = [0.4, 0.6, 1.2, 0.3, 0.5]
 
@@ -52,7 +53,7 @@ def build_parser() -> argparse.ArgumentParser:
     b.set_defaults(func=_cmd_backends)
 
     r = sub.add_parser("reach", help="drive the hand/arm from rest to a goal motor state with the PID")
-    r.add_argument("--backend", default=None, help="physics backend (default: %s)" % g.default_backend())
+    r.add_argument("--backend", type=nonempty("a backend"), default=None, help="physics backend (default: %s)" % g.default_backend())
     r.add_argument("--goal", type=float, nargs=5, default=DEFAULT_GOAL,
                    metavar=("YAW", "PITCH", "ELBOW", "TWIST", "CLOSURE"),
                    help="goal motor state: four angles in rad and the closure in [0, 1] (default: %(default)s)")
@@ -74,7 +75,7 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
-    except (g.ConfigError, g.BackendError, g.UnsupportedError, study.StudyError) as e:
+    except (g.ConfigError, g.BackendError, g.UnsupportedError, study.StudyError, LockedError) as e:
         print(f"graspling: error: {e}", file=sys.stderr)
         return 2
 

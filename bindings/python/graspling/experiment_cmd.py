@@ -4,8 +4,10 @@
 (``_graspling.run_experiment``), which writes report.json, trials.csv, config.json and
 checkpoint.bin into the output folder; then this command draws the paper's figures (Fig. 4a,
 4b, 5a, 5b) and writes report.md from report.json (``graspling.report``), and prints the
-headline numbers. The config is loaded and validated before any trial, so a bad file costs
-nothing and writes nothing. An interrupted run continues with ``--resume``.
+headline numbers. The config is loaded and validated (with every check the stages' components
+make) before the output folder is touched, so a bad file costs nothing and writes nothing. A
+run holds an exclusive lock on its folder (``.graspling.lock``) while it runs: a second run
+into the same folder is refused at once. An interrupted run continues with ``--resume``.
 
 ``compare`` prints a markdown table of the headline numbers over several run folders, mean ±
 SD per backend (e.g. ``graspling compare runs/*``). docs/experiment_report.md describes every
@@ -16,17 +18,22 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from pathlib import Path
 
 from . import _graspling as g
 from . import report as rep
+from ._util import LockedError, folder_lock, nonempty
 
 # The errors a user can cause (a bad config, an output folder holding another run, a missing
 # checkpoint, an unknown backend): reported in one line, exit code 2. OutputError is looked up
 # by name so this module also loads against a build that predates it.
 USER_ERRORS = tuple(getattr(g, n) for n in ("ConfigError", "OutputError", "BackendError", "UnsupportedError")
                     if hasattr(g, n))
+
+
+MAX_SEED = 2**64 - 1  # ExperimentConfig.seed: a whole number in [0, 2^64 - 1]
 
 
 def _error(message: str) -> int:
@@ -45,10 +52,9 @@ def load_config(args: argparse.Namespace, backend: str) -> "g.ExperimentConfig":
         own = out / "config.json"
         cfg = g.ExperimentConfig.load(str(own)) if args.resume and own.exists() else g.ExperimentConfig()
     if args.seed is not None:
-        try:
-            cfg.seed = args.seed
-        except (TypeError, ValueError) as e:  # e.g. a negative seed for an unsigned field
-            raise g.ConfigError(f"--seed {args.seed}: not a valid seed ({e})") from None
+        if not 0 <= args.seed <= MAX_SEED:
+            raise g.ConfigError(f"--seed {args.seed}: must be a whole number in [0, 2^64 - 1]")
+        cfg.seed = args.seed
     return cfg
 
 
@@ -117,44 +123,68 @@ def print_summary(report: dict, out_dir: Path, figures: list[Path], markdown: Pa
         print(f"  the run is not complete: continue it with --resume --out {out_dir}")
 
 
+def _replaced_outputs(out_dir: Path) -> list[Path]:
+    """What this command wrote beside a run's data (figures, report.md): --force removes them
+    with the run, so no figure of the replaced run is left beside the new one."""
+    return [out_dir / n for n in (*rep.FIGURES, "report.md")]
+
+
 def run(args: argparse.Namespace) -> int:
-    backend = args.backend or g.default_backend()
+    backend = args.backend if args.backend is not None else g.default_backend()
     if backend not in g.available_backends():
         return _error(f"unknown backend '{backend}' (this build has: {', '.join(g.available_backends())})")
     if args.resume and args.force:
         return _error("--resume and --force exclude each other (continue the run, or start it afresh)")
     try:
         cfg = load_config(args, backend)  # before any trial and before anything is written
+        cfg.validate()  # the components' own checks too, with --seed applied
     except USER_ERRORS as e:
         return _error(str(e))
     except OSError as e:
         return _error(f"{args.config}: {e.strerror or e}")
+    except UnicodeError:  # a path that is not text in the file system's encoding
+        return _error(f"--config {os.fsencode(args.config)!r}: not a usable file name")
     if args.print_config:
         print(cfg.to_json(), end="")
         return 0
     out_dir = Path(args.out) if args.out else Path("runs") / f"{backend}-seed{cfg.seed}"
+    try:
+        out_text = str(out_dir)
+        out_text.encode("utf-8")
+    except UnicodeError:
+        return _error(f"--out {os.fsencode(out_dir)!r}: not a usable folder name (not UTF-8)")
+    if args.resume and not (out_dir / "checkpoint.bin").exists():
+        return _error(f"nothing to resume in {out_dir}: no checkpoint.bin")
 
     opts = g.RunOptions()
-    opts.out_dir = str(out_dir)
+    opts.out_dir = out_text
     opts.resume = args.resume
     opts.force = args.force
     opts.stop_after = args.stop_after
     progress = Progress(args.quiet)
     try:
-        text = g.run_experiment(cfg, backend, opts, progress)
+        with folder_lock(out_dir, "run"):  # held until the figures and report.md are written
+            if args.force:
+                for p in _replaced_outputs(out_dir):
+                    p.unlink(missing_ok=True)
+            try:
+                text = g.run_experiment(cfg, backend, opts, progress)
+            finally:
+                progress.close()
+            report = json.loads(text)
+            figures, markdown = write_outputs(report, out_dir)
+    except LockedError as e:
+        return _error(str(e))
     except USER_ERRORS as e:
         message = str(e)
         if isinstance(e, getattr(g, "OutputError", ())) and not (args.resume or args.force):
             message += " (--resume continues that run, --force replaces it)"
         return _error(message)
+    except OSError as e:
+        return _error(f"{out_dir}: {e.strerror or e}")
     except KeyboardInterrupt:
         print(f"\ngraspling: interrupted; continue with --resume --out {out_dir}", file=sys.stderr)
         return 130
-    finally:
-        progress.close()
-
-    report = json.loads(text)
-    figures, markdown = write_outputs(report, out_dir)
     print_summary(report, out_dir, figures, markdown)
     return 0
 
@@ -162,7 +192,7 @@ def run(args: argparse.Namespace) -> int:
 def run_compare(args: argparse.Namespace) -> int:
     try:
         reports = [rep.load(p) for p in rep.find_reports(args.dirs)]
-    except (OSError, json.JSONDecodeError) as e:
+    except (OSError, ValueError, RecursionError) as e:  # ValueError: not JSON, or not UTF-8
         return _error(str(e))
     print(rep.compare(reports), end="")
     return 0
@@ -173,11 +203,14 @@ def add_parser(sub) -> None:
                        description="Run Stage 1 (reach-to-touch) and Stage 2 (reach-to-grasp), then draw the "
                        "paper's Fig. 4a, 4b, 5a, 5b and write report.md into the output folder. The config is "
                        "validated before any trial; an interrupted run continues with --resume.")
-    p.add_argument("--backend", default=None, help="physics backend (default: %s)" % g.default_backend())
-    p.add_argument("--config", type=Path, default=None,
+    p.add_argument("--backend", type=nonempty("a backend"), default=None,
+                   help="physics backend (default: %s)" % g.default_backend())
+    p.add_argument("--config", type=nonempty("a config file", Path), default=None,
                    help="experiment config (JSON; e.g. a run's config.json); default: the paper's experiment")
-    p.add_argument("--seed", type=int, default=None, help="the run's seed, overriding the config's")
-    p.add_argument("--out", default=None, help="output folder (default: runs/<backend>-seed<N>)")
+    p.add_argument("--seed", type=int, default=None,
+                   help="the run's seed, overriding the config's: a whole number in [0, 2^64 - 1]")
+    p.add_argument("--out", type=nonempty("a folder"), default=None,
+                   help="output folder (default: runs/<backend>-seed<N>)")
     p.add_argument("--resume", action="store_true", help="continue the interrupted run in --out from its checkpoint")
     p.add_argument("--force", action="store_true", help="replace the results already in --out")
     p.add_argument("--quiet", action="store_true", help="no progress bars")

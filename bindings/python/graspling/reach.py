@@ -20,7 +20,7 @@ def reach(
     shoulder pitch, elbow, forearm twist in rad; closure in [0, 1]) and returns the result
     as a dict of plain numbers. Raises ConfigError for a goal outside its range and
     BackendError for an unknown backend."""
-    backend = backend or g.default_backend()
+    backend = backend if backend is not None else g.default_backend()
     goal = np.asarray(goal, dtype=float)
     if goal.shape != (5,):
         raise g.ConfigError(f"goal: expected 5 values (one per DOF: {', '.join(g.DOF_NAMES)}), got {goal.size}")

@@ -18,6 +18,7 @@ import zlib
 import numpy as np
 
 from . import _graspling as g
+from ._util import int_in, nonempty
 
 
 def write_png(path: str, rgb: np.ndarray) -> None:
@@ -59,7 +60,7 @@ def look(backend: str | None, position, mesh: str | None = None, scale: float = 
          steps: int = 10) -> tuple["g.RetinaFrame", "g.Retina", dict]:
     """Presents the target at `position` (m) on `backend` and looks at it; returns the frame,
     the retina and a summary dict."""
-    backend = backend or g.default_backend()
+    backend = backend if backend is not None else g.default_backend()
     world = g.create_world(backend)
     target = g.Target.from_mesh(mesh, scale) if mesh else g.Target()
     presenter = g.Presenter()
@@ -112,12 +113,12 @@ def _cmd_retina(args: argparse.Namespace) -> int:
 def add_parser(subparsers) -> None:
     """Registers ``graspling retina`` on the CLI's subparsers."""
     r = subparsers.add_parser("retina", help="present a target and write the retina image with its centroid")
-    r.add_argument("--backend", default=None, help="physics backend (default: %s)" % g.default_backend())
+    r.add_argument("--backend", type=nonempty("a backend"), default=None, help="physics backend (default: %s)" % g.default_backend())
     r.add_argument("--target", type=float, nargs=3, default=[0.4, 0.0, -0.1], metavar=("X", "Y", "Z"),
                    help="target position in m, world frame (default: %(default)s)")
-    r.add_argument("--mesh", default=None, help="a mesh file as the target (default: the cylinder)")
+    r.add_argument("--mesh", type=nonempty("a mesh file"), default=None, help="a mesh file as the target (default: the cylinder)")
     r.add_argument("--scale", type=float, default=1.0, help="m per mesh file unit (default: 1)")
-    r.add_argument("--png", default=None, help="write the retina image to this PNG file")
-    r.add_argument("--zoom", type=int, default=4, help="enlargement of the PNG (default: 4)")
+    r.add_argument("--png", type=nonempty("a PNG file"), default=None, help="write the retina image to this PNG file")
+    r.add_argument("--zoom", type=int_in(1, 64), default=4, help="enlargement of the PNG, 1 to 64 (default: 4)")
     r.add_argument("--json", action="store_true", help="print the result as JSON")
     r.set_defaults(func=_cmd_retina)

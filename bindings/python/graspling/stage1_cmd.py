@@ -14,6 +14,7 @@ import sys
 import time
 
 from . import _graspling as g
+from ._util import nonempty
 
 
 def report_to_dict(rep: "g.Stage1Report", config: "g.Stage1Config", wall_s: float) -> dict:
@@ -43,7 +44,7 @@ def report_to_dict(rep: "g.Stage1Report", config: "g.Stage1Config", wall_s: floa
 
 
 def run(args: argparse.Namespace) -> int:
-    backend = args.backend or g.default_backend()
+    backend = args.backend if args.backend is not None else g.default_backend()
     c = g.Stage1Config()
     c.trials = args.trials
     c.seed = args.seed
@@ -83,7 +84,7 @@ def run(args: argparse.Namespace) -> int:
 
 def add_parser(sub) -> None:
     p = sub.add_parser("stage1", help="Stage 1: learn to reach to touch, then evaluate on held-out targets")
-    p.add_argument("--backend", default=None, help="physics backend (default: %s)" % g.default_backend())
+    p.add_argument("--backend", type=nonempty("a backend"), default=None, help="physics backend (default: %s)" % g.default_backend())
     p.add_argument("--trials", type=int, default=300, help="training trials (default: %(default)s, paper §5)")
     p.add_argument("--seed", type=int, default=1, help="the run's seed (default: %(default)s)")
     p.add_argument("--eval-targets", type=int, default=100, help="held-out targets at the end (default: %(default)s)")

@@ -14,7 +14,8 @@ does not parse, a string. Every override is checked against the config's schema 
 anything runs: an unknown path (with a did-you-mean), a wrong type or an out-of-range value
 stops the command with exit code 2, naming the path.
 
-Results go to ``--out`` (default ``studies/<kind>``): one JSON file per (backend, seed, start),
+Results go to ``--out`` (default ``studies/<kind>``), which the study locks while it runs (a
+second study into the same folder is refused): one JSON file per (backend, seed, start),
 a CSV with one row per grid point or run, and ``summary.md`` with mean ± SD over the seeds.
 Finished results are cached there, keyed on the resolved config and the build: a study that
 is interrupted and rerun continues where it stopped, and nothing already written is lost.
@@ -37,6 +38,7 @@ from pathlib import Path
 from typing import Any, Iterable
 
 from . import _graspling as g
+from ._util import folder_lock, nonempty
 
 
 class StudyError(ValueError):
@@ -51,6 +53,8 @@ def _parse_value(text: str) -> Any:
         return json.loads(text)
     except json.JSONDecodeError:
         return text
+    except RecursionError:  # nested too deep for Python's parser (the config allows 64 levels)
+        raise StudyError(f"--set value {text[:40]!r}...: nested too deep") from None
 
 
 def apply_overrides(config_json: str, sets: Iterable[str], source: str = "--set") -> "g.ExperimentConfig":
@@ -87,6 +91,9 @@ def load_study_config(config: str | None, sets: Iterable[str]) -> "g.ExperimentC
     return apply_overrides(base.to_json(), list(sets), "--set" if not config else f"--set on {config}")
 
 
+MAX_SEED = 2**64 - 1  # a seed is a whole number in [0, 2^64 - 1], as ExperimentConfig.seed
+
+
 def parse_seeds(text: str) -> list[int]:
     """``"1-5"``, ``"1,3,7"`` or ``"2"`` as a list of seeds."""
     seeds: list[int] = []
@@ -103,8 +110,8 @@ def parse_seeds(text: str) -> list[int]:
                 seeds.append(int(part))
     except ValueError:
         raise StudyError(f"--seeds {text!r}: must be seeds like 1-5 or 1,3,7") from None
-    if not seeds or any(s < 0 for s in seeds):
-        raise StudyError(f"--seeds {text!r}: must name at least one seed >= 0")
+    if not seeds or any(s < 0 or s > MAX_SEED for s in seeds):
+        raise StudyError(f"--seeds {text!r}: must name at least one seed, each in [0, 2^64 - 1]")
     return sorted(dict.fromkeys(seeds))
 
 
@@ -335,6 +342,11 @@ def _cmd_ceiling(args: argparse.Namespace) -> int:
         field = str(e).split(":", 1)[0].rsplit(".", 1)[-1]  # "GraspCeilingConfig.span: ..."
         raise StudyError(f"--{field}: {e}") from None
     out = Path(args.out or "studies/ceiling")
+    with folder_lock(out, "study"):
+        return _ceiling_locked(args, cfg, backends, seeds, points, span, center, out)
+
+
+def _ceiling_locked(args, cfg, backends, seeds, points, span, center, out: Path) -> int:
     build = build_key()
     jobs = []
     for backend, seed, text in runs(cfg, backends, seeds):
@@ -446,6 +458,11 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
     backends = parse_backends(args.backends)
     seeds = parse_seeds(args.seeds)
     out = Path(args.out or "studies/experiment")
+    with folder_lock(out, "study"):
+        return _experiment_locked(args, cfg, backends, seeds, out)
+
+
+def _experiment_locked(args, cfg, backends, seeds, out: Path) -> int:
     build = build_key()
     jobs = []
     for backend, seed, text in runs(cfg, backends, seeds):
@@ -477,10 +494,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     def common(q: argparse.ArgumentParser, out: str) -> None:
         q.add_argument("--backends", default=g.default_backend(), help="comma-separated (default: %(default)s)")
         q.add_argument("--seeds", default="1", help="e.g. 1-5 or 1,3 (default: %(default)s)")
-        q.add_argument("--config", default=None, help="an experiment config file (default: the defaults)")
+        q.add_argument("--config", type=nonempty("a config file"), default=None, help="an experiment config file (default: the defaults)")
         q.add_argument("--set", action="append", default=[], metavar="PATH=VALUE",
                        help="override one config key by its dotted path (repeatable)")
-        q.add_argument("--out", default=None, help=f"the study's folder (default: {out})")
+        q.add_argument("--out", type=nonempty("a folder"), default=None, help=f"the study's folder (default: {out})")
         q.add_argument("--json", action="store_true", help="print the results as JSON")
 
     c = kinds.add_parser("ceiling", help="search each grid point for a perturbation that grasps (the grasp ceiling)")

@@ -13,6 +13,7 @@ import os
 from pathlib import Path
 
 from . import _graspling as g
+from ._util import nonempty
 
 LIGHT_DEPTH = 0.0003  # m below the rest surface: a touch that hardly deforms the skin
 FIRM_DEPTH = 0.003  # m: a firm press, about 1.5 N
@@ -84,7 +85,7 @@ def run(backend: str, out_dir: str) -> dict:
 
 
 def _cmd(args: argparse.Namespace) -> int:
-    backend = args.backend or g.default_backend()
+    backend = args.backend if args.backend is not None else g.default_backend()
     r = run(backend, args.out)
     for name, p in r["presses"].items():
         print(f"{name} press on {backend}: {p['force_n']:.4f} N, mean Meissner {p['mean_meissner_n']:.4f} N, "
@@ -96,6 +97,6 @@ def _cmd(args: argparse.Namespace) -> int:
 
 def add_parser(sub) -> None:
     p = sub.add_parser("touch-demo", help="press one pad lightly and firmly; PNGs + JSON (paper Fig. 2)")
-    p.add_argument("--backend", default=None, help="physics backend (default: %s)" % g.default_backend())
-    p.add_argument("--out", default="touch-demo", help="output directory")
+    p.add_argument("--backend", type=nonempty("a backend"), default=None, help="physics backend (default: %s)" % g.default_backend())
+    p.add_argument("--out", type=nonempty("a folder"), default="touch-demo", help="output directory")
     p.set_defaults(func=_cmd)

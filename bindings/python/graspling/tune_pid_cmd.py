@@ -10,6 +10,7 @@ import tempfile
 import time
 
 from . import _graspling as g
+from ._util import nonempty
 
 
 def gains_to_dict(config: "g.ArmControllerConfig") -> dict:
@@ -47,7 +48,7 @@ def write_json_atomically(path: str, data: dict) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    backend = args.backend or g.default_backend()
+    backend = args.backend if args.backend is not None else g.default_backend()
     cfg = g.PidTuningConfig()
     if args.goals < 1:
         raise g.ConfigError(f"--goals: must be >= 1, got {args.goals}")
@@ -96,11 +97,11 @@ def run(args: argparse.Namespace) -> int:
 
 def add_parser(subparsers) -> None:
     p = subparsers.add_parser("tune-pid", help="optimise the PID gains for reach speed and accuracy")
-    p.add_argument("--backend", default=None, help="physics backend (default: the default backend)")
+    p.add_argument("--backend", type=nonempty("a backend"), default=None, help="physics backend (default: the default backend)")
     p.add_argument("--evaluations", type=int, default=120, help="budget of the Nelder-Mead search")
     p.add_argument("--goals", type=int, default=10, help="random goal motor states per evaluation")
     p.add_argument("--seed", type=int, default=4, help="seed of the goal stream")
     p.add_argument("--from-tuned", action="store_true", help="start from the backend's tuned gains, not the defaults")
-    p.add_argument("--out", default=None, help="write the result and the gains as JSON to this file")
+    p.add_argument("--out", type=nonempty("a file"), default=None, help="write the result and the gains as JSON to this file")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.set_defaults(func=run)
