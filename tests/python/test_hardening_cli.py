@@ -104,6 +104,7 @@ def test_a_config_the_components_refuse_writes_nothing_and_names_key_and_file(ed
     assert experiment(g.default_backend(), path, out) == 2
     err = capsys.readouterr().err
     assert one_line_error(err) and err.startswith("graspling: error: " + key) and str(path) in err
+    assert "Config." not in err  # no C++ struct's name
     assert not out.exists()
     # ... nor with --force over an earlier run: its files stay as they were.
     before = fake_run(out)

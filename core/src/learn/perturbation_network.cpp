@@ -41,7 +41,9 @@ PopulationCode make_bank(const PerturbationNetworkConfig& c, int i) {
         f == "PopulationCodeConfig.size"           ? "PerturbationNetworkConfig.bank_size"
         : f == "PopulationCodeConfig.tuning_width" ? "PerturbationNetworkConfig.tuning_width"
                                                    : "PerturbationNetworkConfig.perturbation_max";
-    throw ConfigError(field, std::string("dimension ") + kDimension[i] + ": " + e.what());
+    std::string what = e.what();  // without the bank's own field name
+    if (what.rfind(f + ": ", 0) == 0) what.erase(0, f.size() + 2);
+    throw ConfigError(field, std::string("dimension ") + kDimension[i] + ": " + what);
   }
 }
 

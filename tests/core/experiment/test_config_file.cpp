@@ -179,6 +179,11 @@ TEST_CASE("what the components refuse is named by its config key", "[experiment]
       refusal(
           R"({"stage2": {"network": {"perturbation_min": [0.3, 0, 0], "perturbation_max": [0.1, 0.3, 0.3]}}})")
           .first.rfind("stage2.network.perturbation_", 0) == 0);
+  CHECK_THAT(
+      refusal(
+          R"({"stage2": {"network": {"perturbation_min": [0.3, 0, 0], "perturbation_max": [0.1, 0.3, 0.3]}}})")
+          .second,
+      !Catch::Contains("Config."));
   auto [field, what] = refusal(R"({"stage1": {"sampler": {"min_distance": 100}}})");
   CHECK(field == "stage1.sampler.min_distance");
   CHECK_THAT(what, Catch::Contains("(in test.json)"));
