@@ -106,3 +106,16 @@ def test_a_full_ceiling_map_tabulates_each_perturbation_on_its_own(tmp_path, cap
     assert "How smooth the map is" in summary
     hits = study.neighbour_choice(saved["points"])
     assert 0 <= hits <= 2 and f"{hits} of 2" in summary.split("How smooth")[1]
+
+
+def test_the_neighbour_choice_takes_the_neighbours_best_and_breaks_ties_to_the_first_tried():
+    def point(yaw, outcomes):
+        return {"motor_state": [yaw, 0.7, 1.0],
+                "trials": [{"failure": "grasped" if ok else "dropped"} for ok in outcomes]}
+    # Candidates in the order tried: A, B. Three points in a row along yaw.
+    points = [point(0.0, [False, True]),   # neighbours' best is B (from the next): B grasps here, a hit
+              point(0.3, [False, True]),   # A and B tie over both neighbours: A, which fails here
+              point(0.6, [True, False])]   # neighbours' best is B: it fails here
+    assert study.neighbour_choice(points) == 1
+    points[1]["trials"][0]["failure"] = "grasped"  # now A grasps at the middle point
+    assert study.neighbour_choice(points) == 2
