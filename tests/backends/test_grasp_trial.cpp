@@ -320,3 +320,48 @@ TEST_CASE("Stage 2's reach network learns the held state, or the goal that exten
     }
   }
 }
+
+TEST_CASE("Stage 2's reach network learns the frame it is told: held, reflex or seated",
+          "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  Stage1 s1 = untrained_stage1_near(backend, -1, 0.3);
+  Stage2Config c2 = learning_stage2(16);  // every touch trains the reach network
+  // The first trial is the same under every frame (the networks are as created); each frame
+  // learns its own state of it.
+  std::map<ReachFrame, Eigen::Vector3d> learnt;
+  for (const ReachFrame frame : {ReachFrame::held, ReachFrame::reflex, ReachFrame::seated}) {
+    c2.reach_frame = frame;
+    Stage2 s2 = Stage2::create(c2, s1);
+    const GraspTrialResult r = s2.run_trial();
+    INFO(backend << ", " << to_string(frame) << ": " << outcome(r) << ", seated " << r.seated);
+    REQUIRE((r.reward > 0 && r.reflex_triggered && r.seated));
+    REQUIRE(s2.reach_buffer().size() == 1);
+    learnt[frame] = s2.reach_buffer()[0].target;
+    CHECK(r.seated_time >= 0);
+    if (frame == ReachFrame::held) CHECK(learnt[frame] == r.reach.best_joints);
+    if (frame == ReachFrame::reflex) CHECK(learnt[frame] == r.reflex_joints);
+    if (frame == ReachFrame::seated) CHECK(learnt[frame] == r.seated_joints);
+  }
+  INFO(backend);
+  CHECK(learnt[ReachFrame::held] != learnt[ReachFrame::reflex]);
+  CHECK(learnt[ReachFrame::held] != learnt[ReachFrame::seated]);
+
+  // With the seated frame, a touch whose palm never felt the target teaches the reach nothing.
+  c2.reach_frame = ReachFrame::seated;
+  Stage2 s2 = Stage2::create(c2, s1);
+  int unseated = 0, seated = 0;
+  while (s2.trials_done() < c2.trials) {
+    const std::size_t before = s2.reach_buffer().size();
+    const GraspTrialResult r = s2.run_trial();
+    INFO(backend << " trial " << s2.trials_done() - 1 << ": " << outcome(r) << ", seated "
+                 << r.seated);
+    if (!r.reflex_triggered) CHECK(r.reflex_joints.isZero());
+    if (!r.seated) CHECK((r.seated_joints.isZero() && r.seated_time == -1));
+    if (r.reward <= 0) continue;
+    CHECK(s2.reach_buffer().size() == before + (r.seated ? 1 : 0));
+    ++(r.seated ? seated : unseated);
+  }
+  INFO(backend << ": " << seated << " seated touches, " << unseated << " not");
+  CHECK(seated > 0);
+  CHECK(unseated > 0);
+}

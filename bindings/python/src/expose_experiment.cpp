@@ -208,6 +208,10 @@ void expose_experiment(py::module_& m) {
       .def_readonly("reflex_triggered", &GraspTrialResult::reflex_triggered)
       .def_readonly("reflex_time", &GraspTrialResult::reflex_time)
       .def_readonly("reflex_part", &GraspTrialResult::reflex_part)
+      .def_readonly("reflex_joints", &GraspTrialResult::reflex_joints)
+      .def_readonly("seated", &GraspTrialResult::seated)
+      .def_readonly("seated_time", &GraspTrialResult::seated_time)
+      .def_readonly("seated_joints", &GraspTrialResult::seated_joints)
       .def_readonly("opposition", &GraspTrialResult::opposition)
       .def_readonly("tested", &GraspTrialResult::tested)
       .def_readonly("thumb_touch_closed", &GraspTrialResult::thumb_touch_closed)
@@ -230,6 +234,11 @@ void expose_experiment(py::module_& m) {
                          "What the reach network learns from a Stage 2 grasp (Stage2Config).")
       .value("held", ReachTarget::held)
       .value("unextended", ReachTarget::unextended);
+  py::enum_<ReachFrame>(m, "ReachFrame",
+                        "Which frame of a Stage 2 grasp the reach network learns (Stage2Config).")
+      .value("held", ReachFrame::held)
+      .value("seated", ReachFrame::seated)
+      .value("reflex", ReachFrame::reflex);
 
   py::class_<Stage2Config>(m, "Stage2Config", "Every number of Stage 2 (docs/experiment.md).")
       .def(py::init<>())
@@ -244,6 +253,7 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("outcome_spread", &Stage2Config::outcome_spread)
       .def_readwrite("batch", &Stage2Config::batch)
       .def_readwrite("reach_target", &Stage2Config::reach_target)
+      .def_readwrite("reach_frame", &Stage2Config::reach_frame)
       .def_readwrite("curve_interval", &Stage2Config::curve_interval)
       .def_readwrite("buffer", &Stage2Config::buffer)
       .def_readwrite("train", &Stage2Config::train)

@@ -466,6 +466,9 @@ void bind(Binder& b, Stage2Config& s) {
   b.number("reach_min_reward", s.reach_min_reward, at_least(0));
   b.choice<ReachTarget>("reach_target", s.reach_target,
                         {{"held", ReachTarget::held}, {"unextended", ReachTarget::unextended}});
+  b.choice<ReachFrame>(
+      "reach_frame", s.reach_frame,
+      {{"held", ReachFrame::held}, {"seated", ReachFrame::seated}, {"reflex", ReachFrame::reflex}});
   b.choice<PerturbationRule>("perturbation_rule", s.perturbation_rule,
                              {{"rewarded_choices", PerturbationRule::rewarded_choices},
                               {"outcomes", PerturbationRule::outcomes}});

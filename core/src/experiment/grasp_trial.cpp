@@ -91,7 +91,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
   bool closed = false;
   touch::TactileReward last;
   touch::GraspReflex reflex(gc.reflex);
-  // The palm's hand part, for ArmAtReflex::until_palm (-1: the hand has none).
+  // The palm's hand part, for the seated frame and ArmAtReflex::until_palm (-1: none).
   const auto& parts = touch.part_names();
   const auto palm_it = std::find(parts.begin(), parts.end(), "palm");
   const int palm = palm_it == parts.end() ? -1 : int(palm_it - parts.begin());
@@ -105,6 +105,11 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
     const double t = loop.time();
     if (rig.hand_point_distance() < gc.removal_distance || t >= gc.removal_timeout)
       remove_perturbation();
+    if (!out.seated && palm >= 0 && rd.part_touch[std::size_t(palm)] > gc.reflex.threshold) {
+      out.seated = true;
+      out.seated_time = t;
+      out.seated_joints = rig.motor_state().head<3>();
+    }
     last = touch::tactile_reward(touch, cfg.reward);
     if (last.grade == touch::TouchGrade::opposition) out.opposition = true;
     loop.score(last.value, [&] { out.grade = last.grade; });
@@ -113,6 +118,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
       if (!out.reflex_triggered) {
         out.reflex_triggered = true;
         out.reflex_time = t;
+        out.reflex_joints = rig.motor_state().head<3>();
         const auto& felt = rd.part_touch;
         if (!felt.empty())
           out.reflex_part =

@@ -64,6 +64,18 @@ const char* to_string(ReachTarget target) {
   return "?";
 }
 
+const char* to_string(ReachFrame frame) {
+  switch (frame) {
+    case ReachFrame::held:
+      return "held";
+    case ReachFrame::seated:
+      return "seated";
+    case ReachFrame::reflex:
+      return "reflex";
+  }
+  return "?";
+}
+
 void validate(const Stage2Config& c) {
   if (c.trials < 0)
     throw ConfigError("Stage2Config.trials", "must be >= 0, got " + std::to_string(c.trials));
@@ -215,12 +227,16 @@ void Stage2::learn_from(const GraspTrialResult& r) {
   }
   // The arm state of the best frame for what the retina saw: the reach network keeps
   // learning (issue 6), its goals drawn towards the states of the best-rewarded touches.
-  if (r.reward > 0 && r.reward >= config_.reach_min_reward) {
-    const Eigen::Vector3d target =
-        config_.reach_target == ReachTarget::unextended
-            ? detail::unextended_goal(setup_->arm->spec().rest, r.reach.best_joints,
-                                      setup_->config.goal_extension)
-            : Eigen::Vector3d(r.reach.best_joints);
+  const bool framed = config_.reach_frame != ReachFrame::seated || r.seated;
+  if (r.reward > 0 && r.reward >= config_.reach_min_reward && framed) {
+    const Eigen::Vector3d state = config_.reach_frame == ReachFrame::seated ? r.seated_joints
+                                  : config_.reach_frame == ReachFrame::reflex && r.reflex_triggered
+                                      ? r.reflex_joints
+                                      : Eigen::Vector3d(r.reach.best_joints);
+    const Eigen::Vector3d target = config_.reach_target == ReachTarget::unextended
+                                       ? detail::unextended_goal(setup_->arm->spec().rest, state,
+                                                                 setup_->config.goal_extension)
+                                       : state;
     reach_buffer_.log(r.reach.retina_location, target, r.reward);
     reach_.train(reach_buffer_, reach_train_, train_rng_);
   }

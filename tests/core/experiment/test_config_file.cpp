@@ -44,7 +44,7 @@ TEST_CASE("a config file sets what it names and keeps the rest", "[experiment]")
           "noise_bound": "reflect", "item_location": "best_frame",
           "sampler": {"touch_point": [0.01, 0, -0.03]},
           "arm": {"digits": {"thumb": {"max_flexion": 0.6}}}},
-          "stage2": {"grid": [3, 2, 4], "reach_min_reward": 0,
+          "stage2": {"grid": [3, 2, 4], "reach_min_reward": 0, "reach_frame": "seated",
                      "trial": {"arm_at_reflex": "stop",
                                "reflex": {"palm_triggers": false, "pads_trigger": false}}}})");
   CHECK(c.seed == 7);
@@ -61,6 +61,8 @@ TEST_CASE("a config file sets what it names and keeps the rest", "[experiment]")
   CHECK(c.stage1.trial.world.solver_iterations == 40);
   CHECK(c.stage2.trial.arm_at_reflex == ArmAtReflex::stop);
   CHECK(c.stage2.reach_min_reward == 0);
+  CHECK(c.stage2.reach_frame == ReachFrame::seated);
+  CHECK(ExperimentConfig{}.stage2.reach_frame == ReachFrame::held);
   CHECK(c.stage1.sampler.touch_point.z() == -0.03);
   const ExperimentConfig d;
   for (std::size_t i = 0; i < d.stage1.arm.digits.size(); ++i)
@@ -92,6 +94,7 @@ TEST_CASE("a wrong type is refused with its path", "[experiment]") {
   CHECK(refusal(R"({"stage1": {"noise_bound": "wrap"}})").first == "stage1.noise_bound");
   CHECK(refusal(R"({"stage2": {"trial": {"arm_at_reflex": true}}})").first ==
         "stage2.trial.arm_at_reflex");
+  CHECK(refusal(R"({"stage2": {"reach_frame": "palm"}})").first == "stage2.reach_frame");
   CHECK(refusal(R"({"seed": -1})").first == "seed");
 }
 
@@ -221,6 +224,7 @@ TEST_CASE("a seed anywhere from 0 to 2^64 - 1 reads back from the file it writes
     c.seed = seed;
     CHECK(config_from_json(to_json(c)).seed == seed);
   }
+  CHECK(refusal(R"({"stage2": {"reach_frame": "palm"}})").first == "stage2.reach_frame");
   CHECK(refusal(R"({"seed": -1})").first == "seed");
   CHECK(refusal(R"({"seed": 18446744073709551616})").first != "");
 }

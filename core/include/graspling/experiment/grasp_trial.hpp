@@ -72,6 +72,16 @@ struct GraspTrialResult {
   /// The hand part that pressed hardest when the reflex triggered (TouchSystem::part_names():
   /// a pad, "palm", a phalanx's back...); empty when it never triggered.
   std::string reflex_part;
+  /// rad, the arm's three DOFs when the reflex triggered (the hand had just arrived); zero
+  /// when it never triggered.
+  Eigen::Vector3d reflex_joints = Eigen::Vector3d::Zero();
+  /// The palm felt the target (its touch above the reflex threshold) at some frame of the
+  /// reach or the closing: the target was seated in the hand.
+  bool seated = false;
+  double seated_time = -1;  ///< s, the first such frame (-1: never)
+  /// rad, the arm's three DOFs at that first frame: where the arm was with the target, still
+  /// near where it was presented, against the palm. Zero when never seated.
+  Eigen::Vector3d seated_joints = Eigen::Vector3d::Zero();
   bool opposition = false;  ///< some frame had an opposition touch
   bool tested = false;      ///< the stable-grasp test ran (opposition held after closing)
   /// N, when the hand had closed (close_time after the reflex): the thumb pad's touch and

@@ -52,6 +52,23 @@ enum class ReachTarget {
 };
 const char* to_string(ReachTarget target);
 
+/// Which frame of a Stage 2 grasp gives the arm state the reach network learns
+/// (Stage2Config::reach_frame).
+enum class ReachFrame {
+  /// When the hand had closed on the target (close_time after the reflex): the state that
+  /// held it. The arm reaches on while the hand closes, carrying the target towards the goal,
+  /// so this state lies near the goal that produced it, wherever the target was.
+  held,
+  /// The first frame the palm felt the target (GraspTrialResult::seated_joints): the target,
+  /// still about where it was presented, lay in the palm. A grasp whose palm never felt the
+  /// target teaches the reach nothing.
+  seated,
+  /// When the grasp reflex triggered (GraspTrialResult::reflex_joints): the hand had just
+  /// arrived at the target.
+  reflex,
+};
+const char* to_string(ReachFrame frame);
+
 /// Every number of Stage 2. docs/experiment.md gives each default's reason.
 struct Stage2Config {
   int trials = 300;        ///< training trials (the paper gives no number; chosen, measured)
@@ -88,6 +105,8 @@ struct Stage2Config {
   double reach_min_reward = touch::TactileRewardConfig{}.stable_reward;
   /// What the reach network learns from such a trial (ReachTarget).
   ReachTarget reach_target = ReachTarget::held;
+  /// Which of the trial's frames gives that arm state (ReachFrame).
+  ReachFrame reach_frame = ReachFrame::held;
   learn::TrainingBufferConfig buffer;          ///< perturbation items, 175 of 3 -> 3
   learn::TrainConfig train = default_train();  ///< the perturbation network, per rewarded trial
   /// Evaluation grid in motor space (TargetSampler::grid): 7 yaw x 3 pitch x 7 elbow = 147
