@@ -365,3 +365,32 @@ TEST_CASE("Stage 2's reach network learns the frame it is told: held, reflex or 
   CHECK(seated > 0);
   CHECK(unseated > 0);
 }
+
+TEST_CASE("Stage 2 from the targets' own motor states: the reach network neither acts nor learns",
+          "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  Stage1 s1 = untrained_stage1_near(backend);
+  Stage2Config c2 = learning_stage2(4);  // every touch would train the reach network
+  c2.goal_source = GoalSource::own;
+  c2.reach_noise = 0;
+  Stage2 s2 = Stage2::create(c2, s1);
+  const std::string reach0 = s2.reach_network().to_bytes();
+  const std::size_t items0 = s2.reach_buffer().size();
+  int touched = 0;
+  for (int i = 0; i < c2.trials; ++i) {
+    const scene::TargetSample where = s2.training_target(i);
+    const GraspTrialResult r = s2.run_trial();
+    INFO(backend << " trial " << i << ": " << outcome(r));
+    // The goal is the target's own state (clamped into the arm's range as any goal is).
+    CHECK((r.reach.goal - where.motor_state.head<3>()).norm() < 1e-12);
+    touched += r.reward > 0;
+  }
+  INFO(backend << ": " << touched << " of " << c2.trials << " touched");
+  CHECK(touched > 0);
+  CHECK(s2.reach_network().to_bytes() == reach0);
+  CHECK(s2.reach_buffer().size() == items0);
+  // The grid too.
+  const auto grid = s2.grid();
+  const GraspEvaluation e = s2.evaluate({grid.front()}, false, 1);
+  CHECK((e.results.front().reach.goal - grid.front().motor_state.head<3>()).norm() < 1e-12);
+}

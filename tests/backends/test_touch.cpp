@@ -344,3 +344,35 @@ TEST_CASE("the grasp reflex closes the fingers when the pads feel contact", "[ba
   std::printf("[%s] closure after the reflex: %.3f\n", backend.c_str(), closure);
   CHECK(closure > 0.2);
 }
+
+TEST_CASE("the whole-hand touch weighs the digits' backs by back_weight", "[backend][touch]") {
+  const std::string backend = GENERATE(from_range(test::backends_under_test()));
+  INFO("backend " << backend);
+  GraspScenario s = GraspScenario::create(test::world_on(backend), GraspScenarioConfig{});
+  const auto& names = s.touch->part_names();
+  TouchReadings& rd = s.touch->mutable_readings();
+  // The backs and the palm touched, the pads not (so the grade is a plain touch).
+  double backs = 0, others = 0;
+  int back_parts = 0;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const bool back = names[i].size() > 5 && names[i].substr(names[i].size() - 5) == "_back";
+    CHECK(s.touch->is_back_part(int(i)) == back);
+    const bool pad = int(i) < s.touch->pad_count();
+    rd.part_touch[i] = pad ? 0.0 : 0.1 * double(i + 1);
+    (back ? backs : others) += rd.part_touch[i];
+    back_parts += back;
+  }
+  rd.total_touch = backs + others;
+  CHECK(back_parts == int(s.arm->model().spec().digits.size()));
+  REQUIRE((backs > 0 && others > 0));  // the palm
+  TactileRewardConfig c;
+  CHECK(whole_hand_touch(*s.touch, c) == rd.total_touch);  // the paper's plain sum
+  c.back_weight = 0.25;
+  CHECK(whole_hand_touch(*s.touch, c) == Approx(others + 0.25 * backs));
+  const double t = others + 0.25 * backs;
+  const TactileReward r = tactile_reward(*s.touch, c);
+  CHECK(r.grade == TouchGrade::touch);
+  CHECK(r.value == Approx(t / (t + c.touch_scale)));
+  c.back_weight = 0;
+  CHECK(whole_hand_touch(*s.touch, c) == Approx(others));
+}

@@ -128,6 +128,7 @@ from ._graspling import (  # noqa: F401  (experiment: issue 6)
     ItemLocation,
     OutputError,
     PerturbationRule,
+    GoalSource,
     ReachFrame,
     ReachTarget,
     Progress,

@@ -239,6 +239,9 @@ void expose_experiment(py::module_& m) {
       .value("held", ReachFrame::held)
       .value("seated", ReachFrame::seated)
       .value("reflex", ReachFrame::reflex);
+  py::enum_<GoalSource>(m, "GoalSource", "Where a Stage 2 trial's goal comes from (Stage2Config).")
+      .value("network", GoalSource::network)
+      .value("own", GoalSource::own);
 
   py::class_<Stage2Config>(m, "Stage2Config", "Every number of Stage 2 (docs/experiment.md).")
       .def(py::init<>())
@@ -254,6 +257,7 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("batch", &Stage2Config::batch)
       .def_readwrite("reach_target", &Stage2Config::reach_target)
       .def_readwrite("reach_frame", &Stage2Config::reach_frame)
+      .def_readwrite("goal_source", &Stage2Config::goal_source)
       .def_readwrite("curve_interval", &Stage2Config::curve_interval)
       .def_readwrite("buffer", &Stage2Config::buffer)
       .def_readwrite("train", &Stage2Config::train)

@@ -202,6 +202,7 @@ void expose_touch(py::module_& m) {
       .def_readwrite("touch_scale", &TactileRewardConfig::touch_scale)
       .def_readwrite("opposition_threshold", &TactileRewardConfig::opposition_threshold)
       .def_readwrite("opposition_scale", &TactileRewardConfig::opposition_scale)
+      .def_readwrite("back_weight", &TactileRewardConfig::back_weight)
       .def_readwrite("stable_reward", &TactileRewardConfig::stable_reward);
 
   py::class_<TactileReward>(m, "TactileReward")

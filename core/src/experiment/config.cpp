@@ -395,6 +395,7 @@ void bind(Binder& b, TrialConfig& t) {
     b.number("touch_scale", t.reward.touch_scale, above(0, "N"));
     b.number("opposition_threshold", t.reward.opposition_threshold, at_least(0, "N"));
     b.number("opposition_scale", t.reward.opposition_scale, above(0, "N"));
+    b.number("back_weight", t.reward.back_weight, between(0, 1, "weight"));
     b.number("stable_reward", t.reward.stable_reward, above(2));
   });
 }
@@ -469,6 +470,8 @@ void bind(Binder& b, Stage2Config& s) {
   b.choice<ReachFrame>(
       "reach_frame", s.reach_frame,
       {{"held", ReachFrame::held}, {"seated", ReachFrame::seated}, {"reflex", ReachFrame::reflex}});
+  b.choice<GoalSource>("goal_source", s.goal_source,
+                       {{"network", GoalSource::network}, {"own", GoalSource::own}});
   b.choice<PerturbationRule>("perturbation_rule", s.perturbation_rule,
                              {{"rewarded_choices", PerturbationRule::rewarded_choices},
                               {"outcomes", PerturbationRule::outcomes}});

@@ -76,6 +76,16 @@ const char* to_string(ReachFrame frame) {
   return "?";
 }
 
+const char* to_string(GoalSource source) {
+  switch (source) {
+    case GoalSource::network:
+      return "network";
+    case GoalSource::own:
+      return "own";
+  }
+  return "?";
+}
+
 void validate(const Stage2Config& c) {
   if (c.trials < 0)
     throw ConfigError("Stage2Config.trials", "must be >= 0, got " + std::to_string(c.trials));
@@ -201,9 +211,15 @@ GraspTrialResult Stage2::attempt(int i, const scene::TargetSample& where) const 
   const learn::ReachNetwork& reach = reach_;
   const learn::PerturbationNetwork& perturb = perturb_;
   const double reach_sd = config_.reach_noise;
+  const bool own = config_.goal_source == GoalSource::own;
   return run_grasp_trial(
       *setup_, config_.trial, where,
-      [&](const Eigen::Vector3d& loc) { return reach.noisy_goal(loc, reach_sd, rng); },
+      [&](const Eigen::Vector3d& loc) -> Eigen::Vector3d {
+        if (!own) return reach.noisy_goal(loc, reach_sd, rng);
+        Eigen::Vector3d q = where.motor_state.head<3>();
+        for (int k = 0; k < 3; ++k) q[k] += reach_sd * learn::standard_normal(rng);
+        return q;
+      },
       [&](const Eigen::Vector3d& goal) { return perturb.sample(goal, level, rng).perturbation; });
 }
 
@@ -228,7 +244,8 @@ void Stage2::learn_from(const GraspTrialResult& r) {
   // The arm state of the best frame for what the retina saw: the reach network keeps
   // learning (issue 6), its goals drawn towards the states of the best-rewarded touches.
   const bool framed = config_.reach_frame != ReachFrame::seated || r.seated;
-  if (r.reward > 0 && r.reward >= config_.reach_min_reward && framed) {
+  const bool reaching = config_.goal_source == GoalSource::network;
+  if (reaching && r.reward > 0 && r.reward >= config_.reach_min_reward && framed) {
     const Eigen::Vector3d state = config_.reach_frame == ReachFrame::seated ? r.seated_joints
                                   : config_.reach_frame == ReachFrame::reflex && r.reflex_triggered
                                       ? r.reflex_joints
@@ -291,9 +308,14 @@ GraspEvaluation Stage2::evaluate(const std::vector<scene::TargetSample>& targets
   const learn::PerturbationNetwork& perturb = perturb_;
   const TrialSetup& setup = *setup_;
   const GraspTrialConfig& gc = config_.trial;
+  const bool own = config_.goal_source == GoalSource::own;
   detail::parallel_for(targets.size(), threads, [&](std::size_t i) {
     results[i] = run_grasp_trial(
-        setup, gc, targets[i], [&](const Eigen::Vector3d& loc) { return reach.goal(loc); },
+        setup, gc, targets[i],
+        [&](const Eigen::Vector3d& loc) -> Eigen::Vector3d {
+          if (own) return targets[i].motor_state.head<3>();
+          return reach.goal(loc);
+        },
         [&](const Eigen::Vector3d& goal) -> Eigen::Vector3d {
           if (!perturbed) return Eigen::Vector3d::Zero();
           return perturb.best(goal).perturbation;

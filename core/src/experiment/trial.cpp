@@ -154,10 +154,11 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
   loop.ramp_to(loop.aim(goal_of(r.retina_location)));
   while (!loop.out_of_time()) {
     if (!loop.step()) break;
-    // Stage 1's reward: the touch of the whole hand, every part summed (paper §5), graded
-    // as a touch (no opposition bonus: the fingers do not move).
-    const double raw = touch::tactile_reward(rig.touch().readings().total_touch, 0.0, 0.0,
-                                             cfg.touch.contact_threshold, cfg.reward)
+    // Stage 1's reward: the touch of the whole hand, every part summed (paper §5; the backs
+    // weighted by TactileRewardConfig::back_weight), graded as a touch (no opposition bonus:
+    // the fingers do not move).
+    const double raw = touch::tactile_reward(touch::whole_hand_touch(rig.touch(), cfg.reward), 0.0,
+                                             0.0, cfg.touch.contact_threshold, cfg.reward)
                            .value;
     loop.score(raw, [] {});
     if (loop.touched()) {

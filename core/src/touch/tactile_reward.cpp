@@ -15,6 +15,8 @@ void validate(const TactileRewardConfig& c) {
   if (!(c.opposition_threshold >= 0 && std::isfinite(c.opposition_threshold)))
     throw ConfigError("TactileRewardConfig.opposition_threshold", "must be >= 0 N");
   positive(c.opposition_scale, "TactileRewardConfig.opposition_scale", "N");
+  if (!(c.back_weight >= 0 && c.back_weight <= 1))
+    throw ConfigError("TactileRewardConfig.back_weight", "must be in [0, 1]");
   if (!(c.stable_reward > 2 && std::isfinite(c.stable_reward)))
     throw ConfigError("TactileRewardConfig.stable_reward",
                       "must be > 2, above every opposition touch");
@@ -44,12 +46,21 @@ TactileReward tactile_reward(double total, double thumb, double finger, double c
   return {};
 }
 
+double whole_hand_touch(const TouchSystem& t, const TactileRewardConfig& c) {
+  if (c.back_weight == 1.0) return t.readings().total_touch;
+  const auto& parts = t.readings().part_touch;
+  double sum = 0;
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    sum += t.is_back_part(int(i)) ? c.back_weight * parts[i] : parts[i];
+  return sum;
+}
+
 TactileReward tactile_reward(const TouchSystem& t, const TactileRewardConfig& c, bool stable) {
   double thumb = 0, finger = 0;
   for (int p = 0; p < t.pad_count(); ++p)
     (t.is_thumb_pad(p) ? thumb : finger) =
         std::max(t.is_thumb_pad(p) ? thumb : finger, t.pad_touch(p));
-  return tactile_reward(t.readings().total_touch, thumb, finger, t.config().contact_threshold, c,
+  return tactile_reward(whole_hand_touch(t, c), thumb, finger, t.config().contact_threshold, c,
                         stable);
 }
 

@@ -53,6 +53,8 @@ TouchSystem::TouchSystem(const body::HandArm* arm, const body::FingerPads& pads,
     part_names_.push_back("palm");
   }
   readings_.part_touch.assign(part_names_.size(), 0.0);
+  for (const auto& name : part_names_)
+    back_part_.push_back(name.size() > 5 && name.compare(name.size() - 5, 5, "_back") == 0);
   contacts_.reserve(256);
 }
 

@@ -61,4 +61,11 @@ TEST_CASE("reward configs are validated", "[touch][reward]") {
   c = {};
   c.touch_scale = 0;
   CHECK_THROWS_WITH(validate(c), Catch::StartsWith("TactileRewardConfig.touch_scale"));
+  for (const double w : {-0.1, 1.5, std::nan("")}) {
+    c = {};
+    c.back_weight = w;
+    CHECK_THROWS_WITH(validate(c), Catch::StartsWith("TactileRewardConfig.back_weight"));
+  }
+  c.back_weight = 0;
+  CHECK_NOTHROW(validate(c));
 }

@@ -69,6 +69,17 @@ enum class ReachFrame {
 };
 const char* to_string(ReachFrame frame);
 
+/// Where a Stage 2 trial's goal arm state comes from (Stage2Config::goal_source).
+enum class GoalSource {
+  /// The reach network, from what the retina saw (paper §6).
+  network,
+  /// The target's own motor state (TargetSample::motor_state: the target lying in the open
+  /// hand), with the same reach noise in training; the reach network neither acts nor learns.
+  /// A study of the perturbation learner alone, given goals on target; never the paper's.
+  own,
+};
+const char* to_string(GoalSource source);
+
 /// Every number of Stage 2. docs/experiment.md gives each default's reason.
 struct Stage2Config {
   int trials = 300;        ///< training trials (the paper gives no number; chosen, measured)
@@ -107,6 +118,8 @@ struct Stage2Config {
   ReachTarget reach_target = ReachTarget::held;
   /// Which of the trial's frames gives that arm state (ReachFrame).
   ReachFrame reach_frame = ReachFrame::held;
+  /// Where the goals come from, in training and in the grid evaluations (GoalSource).
+  GoalSource goal_source = GoalSource::network;
   learn::TrainingBufferConfig buffer;          ///< perturbation items, 175 of 3 -> 3
   learn::TrainConfig train = default_train();  ///< the perturbation network, per rewarded trial
   /// Evaluation grid in motor space (TargetSampler::grid): 7 yaw x 3 pitch x 7 elbow = 147

@@ -23,7 +23,15 @@ struct TactileRewardConfig {
   double opposition_scale = 0.3;
   /// The reward of a stable grasp: 3, one grade above the best opposition touch.
   double stable_reward = 3.0;
+  /// Weight of the digits' backs and sides in the whole-hand touch T (the pads and the palm
+  /// weigh 1): 1 sums every part as it is (paper §5); below 1 the hairy skin of the backs,
+  /// with far fewer mechanoreceptors than the glabrous palm and pads, counts for less.
+  double back_weight = 1.0;
 };
+
+/// The whole-hand touch T (N): every hand part's touch, the digits' backs weighted by
+/// back_weight.
+double whole_hand_touch(const TouchSystem& touch, const TactileRewardConfig& config);
 
 /// ConfigError naming e.g. "TactileRewardConfig.touch_scale".
 void validate(const TactileRewardConfig& config);

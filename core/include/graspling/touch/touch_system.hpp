@@ -82,6 +82,8 @@ class TouchSystem {
 
   /// Names of the hand parts: "<digit>_pad" per pad, "<digit>_back" per digit, "palm".
   const std::vector<std::string>& part_names() const { return part_names_; }
+  /// Whether hand part i is the back (and sides) of a digit, hairy skin rather than glabrous.
+  bool is_back_part(int i) const { return back_part_[std::size_t(i)] != 0; }
   /// Touch (N) of pad p (the sum of its links' Meissner force).
   double pad_touch(int p) const { return readings_.part_touch[p]; }
   /// Whether pad p is on the thumb.
@@ -94,6 +96,7 @@ class TouchSystem {
   TouchReadings readings_;
   std::vector<std::string> part_names_;
   std::vector<char> pad_thumb_;
+  std::vector<char> back_part_;    // per hand part: a digit's back
   std::vector<int> part_of_slot_;  // hand part of a non-pad body slot, -1 for none
   std::vector<double> slip_weight_, slip_sum_, slip_plain_;
   std::vector<int> slip_count_;
