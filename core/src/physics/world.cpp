@@ -45,7 +45,11 @@ const char* to_string(StepStatus::Code code) {
 }
 
 void validate(const WorldConfig& c) {
-  if (!c.gravity.allFinite()) throw ConfigError("WorldConfig.gravity", "must be finite");
+  // 100 g: beyond it a step's velocity change at the largest step (0.05 s) outruns the
+  // runaway-speed check's meaning, and 1e300 overflows to infinity in the solvers.
+  if (!c.gravity.allFinite() || !(c.gravity.norm() <= kMaxGravity))
+    throw ConfigError("WorldConfig.gravity",
+                      "must be finite with |g| <= " + std::to_string(int(kMaxGravity)) + " m/s^2");
   if (!(c.time_step > 0 && c.time_step <= 0.05))
     throw ConfigError("WorldConfig.time_step",
                       "must be in (0, 0.05] s, got " + std::to_string(c.time_step));

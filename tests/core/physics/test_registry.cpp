@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "graspling/backends.hpp"
 #include "graspling/physics/errors.hpp"
 #include "graspling/physics/registry.hpp"
@@ -53,6 +55,14 @@ TEST_CASE("a bad world config is refused before any backend runs") {
   WorldConfig c;
   c.time_step = -1;
   CHECK_THROWS_WITH(r.create("x", c), Catch::Contains("WorldConfig.time_step"));
+  for (const double g : {1e300, -2000.0, std::nan("")}) {
+    c = {};
+    c.gravity = {0, 0, g};
+    CHECK_THROWS_WITH(r.create("x", c), Catch::Contains("WorldConfig.gravity"));
+  }
+  c = {};
+  c.gravity = {0, 0, -kMaxGravity};  // 100 g is still a world
+  CHECK_NOTHROW(validate(c));
   CHECK_FALSE(called);
 }
 

@@ -83,8 +83,11 @@ struct SpringDesc {
 };
 
 /// Engine-independent settings of a world.
+/// m/s^2: the largest gravity a world accepts (100 g).
+inline constexpr double kMaxGravity = 981.0;
+
 struct WorldConfig {
-  Vec3 gravity{0, 0, -9.81};  ///< m/s^2
+  Vec3 gravity{0, 0, -9.81};  ///< m/s^2, |g| at most kMaxGravity
   double time_step = 0.001;   ///< s per step()
   /// Iterations of the engine's iterative constraint solver per step. Part of the physics:
   /// spring and contact response depend on how far the solver converges (docs/engine_notes.md #2).
