@@ -63,6 +63,11 @@ TEST_CASE("a Stage 2 trial applies its perturbation, removes it, and a grasp can
         CHECK(r.opposition);
         CHECK(r.reward == setup.config.reward.stable_reward);
         CHECK(r.test.target_rise > 0.05);  // carried up with the hand
+        // The best frame is the hand closed on the target, which it had shoved a little: where
+        // the target then was, and where the retina saw it there.
+        CHECK(r.reach.best_target_position != where.position);
+        CHECK((r.reach.best_target_position - where.position).norm() < 0.15);
+        CHECK(r.reach.best_retina_location != r.reach.retina_location);
       }
       grasped += r.grasped;
     }
@@ -364,6 +369,38 @@ TEST_CASE("Stage 2's reach network learns the frame it is told: held, reflex or 
   INFO(backend << ": " << seated << " seated touches, " << unseated << " not");
   CHECK(seated > 0);
   CHECK(unseated > 0);
+}
+
+TEST_CASE("Stage 2's reach network pairs each frame's state with where the target was then",
+          "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  Stage1 s1 = untrained_stage1_near(backend, -1, 0.3);
+  Stage2Config c2 = learning_stage2(16);  // every touch trains the reach network
+  c2.reach_location = ReachLocation::at_frame;
+  for (const ReachFrame frame : {ReachFrame::held, ReachFrame::reflex, ReachFrame::seated}) {
+    c2.reach_frame = frame;
+    Stage2 s2 = Stage2::create(c2, s1);
+    const GraspTrialResult r = s2.run_trial();
+    INFO(backend << ", " << to_string(frame) << ": " << outcome(r));
+    REQUIRE((r.reward > 0 && r.reflex_triggered && r.seated));
+    REQUIRE(s2.reach_buffer().size() == 1);
+    const Eigen::Vector3d& learnt = s2.reach_buffer()[0].input;
+    const Eigen::Vector3d& seen = frame == ReachFrame::held     ? r.reach.best_retina_location
+                                  : frame == ReachFrame::reflex ? r.reflex_location
+                                                                : r.seated_location;
+    CHECK(learnt == seen);
+    // The hand had met (and, by the held frame, shoved) the softly held target: the retina saw
+    // it elsewhere than where it was presented, but not far.
+    CHECK(seen != r.reach.retina_location);
+    CHECK((seen - r.reach.retina_location).norm() < 0.2);
+  }
+  // The presented location (the default) whatever the frame.
+  c2.reach_location = ReachLocation::presented;
+  c2.reach_frame = ReachFrame::seated;
+  Stage2 s2 = Stage2::create(c2, s1);
+  const GraspTrialResult r = s2.run_trial();
+  REQUIRE(s2.reach_buffer().size() == 1);
+  CHECK(s2.reach_buffer()[0].input == r.reach.retina_location);
 }
 
 TEST_CASE("Stage 2 from the targets' own motor states: the reach network neither acts nor learns",

@@ -130,6 +130,7 @@ from ._graspling import (  # noqa: F401  (experiment: issue 6)
     PerturbationRule,
     GoalSource,
     ReachFrame,
+    ReachLocation,
     ReachTarget,
     Progress,
     RunOptions,

@@ -209,9 +209,11 @@ void expose_experiment(py::module_& m) {
       .def_readonly("reflex_time", &GraspTrialResult::reflex_time)
       .def_readonly("reflex_part", &GraspTrialResult::reflex_part)
       .def_readonly("reflex_joints", &GraspTrialResult::reflex_joints)
+      .def_readonly("reflex_location", &GraspTrialResult::reflex_location)
       .def_readonly("seated", &GraspTrialResult::seated)
       .def_readonly("seated_time", &GraspTrialResult::seated_time)
       .def_readonly("seated_joints", &GraspTrialResult::seated_joints)
+      .def_readonly("seated_location", &GraspTrialResult::seated_location)
       .def_readonly("opposition", &GraspTrialResult::opposition)
       .def_readonly("tested", &GraspTrialResult::tested)
       .def_readonly("thumb_touch_closed", &GraspTrialResult::thumb_touch_closed)
@@ -239,6 +241,11 @@ void expose_experiment(py::module_& m) {
       .value("held", ReachFrame::held)
       .value("seated", ReachFrame::seated)
       .value("reflex", ReachFrame::reflex);
+  py::enum_<ReachLocation>(m, "ReachLocation",
+                           "Which retina location Stage 2's reach network pairs with an arm state "
+                           "(Stage2Config).")
+      .value("presented", ReachLocation::presented)
+      .value("at_frame", ReachLocation::at_frame);
   py::enum_<GoalSource>(m, "GoalSource", "Where a Stage 2 trial's goal comes from (Stage2Config).")
       .value("network", GoalSource::network)
       .value("own", GoalSource::own);
@@ -257,6 +264,7 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("batch", &Stage2Config::batch)
       .def_readwrite("reach_target", &Stage2Config::reach_target)
       .def_readwrite("reach_frame", &Stage2Config::reach_frame)
+      .def_readwrite("reach_location", &Stage2Config::reach_location)
       .def_readwrite("goal_source", &Stage2Config::goal_source)
       .def_readwrite("curve_interval", &Stage2Config::curve_interval)
       .def_readwrite("buffer", &Stage2Config::buffer)

@@ -470,6 +470,9 @@ void bind(Binder& b, Stage2Config& s) {
   b.choice<ReachFrame>(
       "reach_frame", s.reach_frame,
       {{"held", ReachFrame::held}, {"seated", ReachFrame::seated}, {"reflex", ReachFrame::reflex}});
+  b.choice<ReachLocation>(
+      "reach_location", s.reach_location,
+      {{"presented", ReachLocation::presented}, {"at_frame", ReachLocation::at_frame}});
   b.choice<GoalSource>("goal_source", s.goal_source,
                        {{"network", GoalSource::network}, {"own", GoalSource::own}});
   b.choice<PerturbationRule>("perturbation_rule", s.perturbation_rule,

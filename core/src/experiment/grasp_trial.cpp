@@ -109,6 +109,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
       out.seated = true;
       out.seated_time = t;
       out.seated_joints = rig.motor_state().head<3>();
+      out.seated_location = rig.look().value_or(r.retina_location);
     }
     last = touch::tactile_reward(touch, cfg.reward);
     if (last.grade == touch::TouchGrade::opposition) out.opposition = true;
@@ -119,6 +120,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
         out.reflex_triggered = true;
         out.reflex_time = t;
         out.reflex_joints = rig.motor_state().head<3>();
+        out.reflex_location = rig.look().value_or(r.retina_location);
         const auto& felt = rd.part_touch;
         if (!felt.empty())
           out.reflex_part =
@@ -160,6 +162,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
   // The grasp: with the thumb and a finger pad on the target, let go of it and lift.
   if (closed && last.grade == touch::TouchGrade::opposition) {
     const body::MotorState q = rig.motor_state();
+    const physics::Pose held = rig.target_pose();
     out.tested = true;
     out.test = touch::run_grasp_test(
         rig.world(), rig.arm(), controller, rig.pads(), touch, rig.target(),
@@ -176,6 +179,8 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
       out.grade = touch::TouchGrade::stable;
       r.best_reward = cfg.reward.stable_reward;
       r.best_joints = q.head<3>();  // the arm state that holds the target
+      r.best_target_position = held.position;
+      r.best_retina_location = rig.look_at(held).value_or(r.retina_location);
       r.best_time = double(step) * dt;
     }
   }

@@ -64,6 +64,10 @@ const char* to_string(ReachTarget target) {
   return "?";
 }
 
+const char* to_string(ReachLocation location) {
+  return location == ReachLocation::at_frame ? "at_frame" : "presented";
+}
+
 const char* to_string(ReachFrame frame) {
   switch (frame) {
     case ReachFrame::held:
@@ -254,7 +258,13 @@ void Stage2::learn_from(const GraspTrialResult& r) {
                                        ? detail::unextended_goal(setup_->arm->spec().rest, state,
                                                                  setup_->config.goal_extension)
                                        : state;
-    reach_buffer_.log(r.reach.retina_location, target, r.reward);
+    const Eigen::Vector3d seen = config_.reach_frame == ReachFrame::seated ? r.seated_location
+                                 : config_.reach_frame == ReachFrame::reflex && r.reflex_triggered
+                                     ? r.reflex_location
+                                     : Eigen::Vector3d(r.reach.best_retina_location);
+    const Eigen::Vector3d location =
+        config_.reach_location == ReachLocation::at_frame ? seen : r.reach.retina_location;
+    reach_buffer_.log(location, target, r.reward);
     reach_.train(reach_buffer_, reach_train_, train_rng_);
   }
 }

@@ -62,8 +62,10 @@ void validate(const GraspTrialConfig& config);
 /// How a Stage 2 trial went (on top of the Stage 1 fields in `reach`).
 struct GraspTrialResult {
   /// The reach part: target, retina, goal (the unperturbed goal, clamped), end, the best
-  /// frame (highest graded reward: its joints are the reach network's training item), the
-  /// closest approach, steps (all of the trial, grasp test included), failure.
+  /// frame (highest graded reward: its joints are the reach network's training item; for a
+  /// stable grasp the frame in which the hand had closed on the target, with where the target
+  /// then was and where the retina saw it), the closest approach, steps (all of the trial,
+  /// grasp test included), failure.
   TrialResult reach;
   Eigen::Vector3d perturbation = Eigen::Vector3d::Zero();  ///< rad, as applied
   double removal_time = -1;  ///< s, when the perturbation was removed (-1: never applied)
@@ -75,6 +77,9 @@ struct GraspTrialResult {
   /// rad, the arm's three DOFs when the reflex triggered (the hand had just arrived); zero
   /// when it never triggered.
   Eigen::Vector3d reflex_joints = Eigen::Vector3d::Zero();
+  /// Where the retina saw the target in that frame (retina x, y and depth in m; the presented
+  /// location when the retina did not see it then); zero when the reflex never triggered.
+  Eigen::Vector3d reflex_location = Eigen::Vector3d::Zero();
   /// The palm felt the target (its touch above the reflex threshold) at some frame of the
   /// reach or the closing: the target was seated in the hand.
   bool seated = false;
@@ -82,6 +87,9 @@ struct GraspTrialResult {
   /// rad, the arm's three DOFs at that first frame: where the arm was with the target, still
   /// near where it was presented, against the palm. Zero when never seated.
   Eigen::Vector3d seated_joints = Eigen::Vector3d::Zero();
+  /// Where the retina saw the target in that frame (as reflex_location); zero when never
+  /// seated.
+  Eigen::Vector3d seated_location = Eigen::Vector3d::Zero();
   bool opposition = false;  ///< some frame had an opposition touch
   bool tested = false;      ///< the stable-grasp test ran (opposition held after closing)
   /// N, when the hand had closed (close_time after the reflex): the thumb pad's touch and

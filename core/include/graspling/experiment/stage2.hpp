@@ -69,6 +69,20 @@ enum class ReachFrame {
 };
 const char* to_string(ReachFrame frame);
 
+/// The retina location the reach network pairs with a Stage 2 trial's arm state
+/// (Stage2Config::reach_location).
+enum class ReachLocation {
+  /// Where the target was presented, as the retina saw it before the reach (paper §5's
+  /// "visually-derived location of the target", as in Stage 1).
+  presented,
+  /// Where the retina saw the target in the frame whose arm state is learnt (ReachFrame): the
+  /// arm state that held the target, paired with where the target then was. The hand shoves
+  /// and carries the softly held target, so the presented location is not where the state
+  /// held it; this pairs each state with the place it holds a target.
+  at_frame,
+};
+const char* to_string(ReachLocation location);
+
 /// Where a Stage 2 trial's goal arm state comes from (Stage2Config::goal_source).
 enum class GoalSource {
   /// The reach network, from what the retina saw (paper §6).
@@ -118,6 +132,8 @@ struct Stage2Config {
   ReachTarget reach_target = ReachTarget::held;
   /// Which of the trial's frames gives that arm state (ReachFrame).
   ReachFrame reach_frame = ReachFrame::held;
+  /// Which retina location that arm state is paired with (ReachLocation).
+  ReachLocation reach_location = ReachLocation::presented;
   /// Where the goals come from, in training and in the grid evaluations (GoalSource).
   GoalSource goal_source = GoalSource::network;
   learn::TrainingBufferConfig buffer;          ///< perturbation items, 175 of 3 -> 3
