@@ -15,6 +15,7 @@ DEB_PACKAGES=(
   libassimp-dev
   libbenchmark-dev
   nlohmann-json3-dev
+  clang libclang-rt-14-dev llvm-14
 )
 
 missing=()
@@ -32,9 +33,10 @@ fi
 PY=${PYTHON:-python3}
 PY_PACKAGES=(
   "pybind11>=2.12" "scikit-build-core>=0.8" "numpy>=1.24" "matplotlib>=3.6"
-  "pytest>=7" "tqdm>=4.60"
+  "pytest>=7" "tqdm>=4.60" "hypothesis>=6.0"
 )
-if ! "$PY" -c 'import pybind11, scikit_build_core, numpy, matplotlib, pytest, tqdm' 2>/dev/null; then
+if ! "$PY" -c 'import pybind11, scikit_build_core, numpy, matplotlib, pytest, tqdm, hypothesis' \
+    2>/dev/null; then
   echo "setup: installing Python packages"
   "$PY" -m pip install -q --disable-pip-version-check "${PY_PACKAGES[@]}"
 else
