@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../learn/binary_io.hpp"
+#include "checkpoint.hpp"
 #include "detail.hpp"
 #include "graspling/experiment/grasp_ceiling.hpp"
 
@@ -16,24 +17,16 @@ namespace graspling::experiment {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
+using detail::Checkpoint;
+using detail::Record;
 using detail::seconds_since;
+using enum detail::Phase;
 
 const char* version() {
   return "0.1.0";
 }
 
 namespace {
-
-// The run's phases, in order; a checkpoint records the one under way.
-enum Phase : std::uint32_t {
-  stage1_training = 0,
-  stage1_eval = 1,
-  stage2_training = 2,
-  stage2_eval = 3,
-  stage2_eval_unperturbed = 4,
-  stage2_ceiling = 5,
-  done = 6,
-};
 
 constexpr const char* kCsvHeader =
     "stage,phase,index,target_x,target_y,target_z,motor_yaw,motor_pitch,motor_elbow,goal_yaw,"
@@ -52,19 +45,6 @@ std::string num(double v) {
   std::snprintf(b, sizeof b, "%.17g", v);
   return b;
 }
-
-// Everything a run has done so far, apart from the stages' learning state.
-struct Record {
-  std::uint32_t phase = stage1_training;
-  Json curve = Json::array();       // Stage 1's learning curve points
-  Json stage1_eval;                 // null until done
-  Json stage2_eval, stage2_eval_u;  // null until done
-  Json stage2_ceiling;              // null until done (or when Stage2Config::ceiling is off)
-  std::string csv;                  // rows, header excluded
-  std::string stage2_outcomes;  // per Stage 2 training trial: '.', 'o' (opposition), 'G' (grasp)
-  std::uint64_t sim_steps = 0;
-  double stage1_wall = 0, stage2_wall = 0, total_wall = 0;  // s, summed over resumes
-};
 
 void add_row(Record& rec, int stage, const char* phase, int index, const scene::TargetSample& where,
              const TrialResult& r, const Eigen::Vector3d& perturbation, const std::string& end,
@@ -219,78 +199,6 @@ Json stage2_curve(const std::string& outcomes, int interval) {
   return curve;
 }
 
-// ---- the checkpoint file ----
-
-// 2: the Stage 2 training outcomes (for its learning curve) follow the trial rows.
-constexpr std::uint32_t kCheckpointVersion = 3;
-
-struct Checkpoint {
-  std::string config_json;
-  std::string backend;
-  Record record;
-  std::string stage1_state, stage2_state;  // stage2_state empty before Stage 2
-};
-
-std::string to_bytes(const Checkpoint& c) {
-  learn::detail::ByteWriter w;
-  w.bytes("GRSPEXP1");
-  w.u32(kCheckpointVersion);
-  auto blob = [&](const std::string& b) {
-    w.u64(b.size());
-    w.bytes(b);
-  };
-  blob(c.config_json);
-  blob(c.backend);
-  w.u32(c.record.phase);
-  blob(c.record.curve.dump());
-  blob(c.record.stage1_eval.dump());
-  blob(c.record.stage2_eval.dump());
-  blob(c.record.stage2_eval_u.dump());
-  blob(c.record.stage2_ceiling.dump());
-  blob(c.record.csv);
-  blob(c.record.stage2_outcomes);
-  w.u64(c.record.sim_steps);
-  w.f64(c.record.stage1_wall);
-  w.f64(c.record.stage2_wall);
-  w.f64(c.record.total_wall);
-  blob(c.stage1_state);
-  blob(c.stage2_state);
-  return w.finish();
-}
-
-Checkpoint checkpoint_from_bytes(std::string_view bytes, const std::string& source) {
-  learn::detail::ByteReader r(bytes, source);
-  const std::uint32_t version = r.begin("GRSPEXP1", "experiment checkpoint");
-  if (version != kCheckpointVersion)
-    r.fail("checkpoint format " + std::to_string(version) + ", this build reads format " +
-           std::to_string(kCheckpointVersion) + "; start the run afresh (--force)");
-  auto blob = [&](std::string_view what) { return std::string(r.bytes(r.u64(what), what)); };
-  Checkpoint c;
-  c.config_json = blob("config");
-  c.backend = blob("backend");
-  c.record.phase = r.u32("phase");
-  if (c.record.phase > done) r.fail("unknown phase " + std::to_string(c.record.phase));
-  try {
-    c.record.curve = Json::parse(blob("learning curve"));
-    c.record.stage1_eval = Json::parse(blob("stage 1 evaluation"));
-    c.record.stage2_eval = Json::parse(blob("stage 2 evaluation"));
-    c.record.stage2_eval_u = Json::parse(blob("stage 2 evaluation without perturbation"));
-    c.record.stage2_ceiling = Json::parse(blob("stage 2 grasp ceiling"));
-  } catch (const Json::exception& e) {
-    r.fail(std::string("a stored evaluation does not parse: ") + e.what());
-  }
-  c.record.csv = blob("trial rows");
-  c.record.stage2_outcomes = blob("stage 2 outcomes");
-  c.record.sim_steps = r.u64("sim steps");
-  c.record.stage1_wall = r.f64("stage 1 wall time");
-  c.record.stage2_wall = r.f64("stage 2 wall time");
-  c.record.total_wall = r.f64("wall time");
-  c.stage1_state = blob("stage 1 state");
-  c.stage2_state = blob("stage 2 state");
-  r.end();
-  return c;
-}
-
 // ---- the output folder ----
 
 void prepare_folder(const fs::path& dir, const RunOptions& o) {
@@ -377,7 +285,7 @@ std::string run_experiment(const ExperimentConfig& config_given,
       throw OutputError("nothing to resume in " + dir.string() + ": no checkpoint.bin");
     Checkpoint c;
     try {
-      c = checkpoint_from_bytes(learn::detail::read_whole_file(cp), cp.string());
+      c = detail::checkpoint_from_bytes(learn::detail::read_whole_file(cp), cp.string());
     } catch (const Error& e) {
       throw OutputError(std::string("cannot resume: ") + e.what());
     }
