@@ -1,6 +1,7 @@
 #include "checkpoint.hpp"
 
 #include "../learn/binary_io.hpp"
+#include "graspling/learn/format_error.hpp"
 
 namespace graspling::experiment::detail {
 
@@ -64,6 +65,37 @@ Checkpoint checkpoint_from_bytes(std::string_view bytes, const std::string& sour
   c.stage2_state = blob("stage 2 state");
   r.end();
   return c;
+}
+
+void check_record(const Record& rec, std::size_t grid_points, const std::string& source) {
+  auto fail = [&](const std::string& what) {
+    throw learn::FormatError(source, "the run's record " + what);
+  };
+  if (!rec.curve.is_array()) fail("holds a learning curve that is not a list");
+  for (const Json& point : rec.curve)
+    if (!point.is_object()) fail("holds a learning-curve point that is not an object");
+  // Each result is written when its phase ends, and only then.
+  auto result = [&](const Json& j, const char* what, bool done) {
+    if (done && !j.is_object()) fail(std::string("lacks the ") + what + " of a phase done");
+    if (!done && !j.is_null()) fail(std::string("holds a ") + what + " of a phase not done");
+  };
+  result(rec.stage1_eval, "Stage 1 evaluation", rec.phase > stage1_eval);
+  result(rec.stage2_eval, "Stage 2 evaluation", rec.phase > stage2_eval);
+  result(rec.stage2_eval_u, "Stage 2 evaluation without perturbation",
+         rec.phase > stage2_eval_unperturbed);
+  if (rec.phase == done ? !(rec.stage2_ceiling.is_null() || rec.stage2_ceiling.is_object())
+                        : !rec.stage2_ceiling.is_null())
+    fail("holds a grasp ceiling that is not an object, or one of a phase not done");
+  for (const Json* e : {&rec.stage2_eval, &rec.stage2_eval_u}) {
+    if (e->is_null()) continue;
+    const auto points = e->find("points");
+    if (points == e->end() || !points->is_array() || points->size() != grid_points)
+      fail("holds a Stage 2 evaluation without its " + std::to_string(grid_points) +
+           " grid points");
+    for (const Json& p : *points)
+      if (!p.is_object() || !p.contains("grasped") || !p["grasped"].is_boolean())
+        fail("holds a Stage 2 evaluation point without its outcome");
+  }
 }
 
 }  // namespace graspling::experiment::detail

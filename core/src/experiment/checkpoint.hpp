@@ -3,6 +3,7 @@
 // evaluations, trial rows, wall times) with the stages' learning state, and its byte form.
 // experiment.cpp writes and reads it; the fuzzers (fuzz/) read it.
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -52,5 +53,10 @@ std::string to_bytes(const Checkpoint& c);
 // Reads to_bytes()'s form back; FormatError naming `source` for anything else. The stages'
 // states are returned as bytes, for Stage1::restore and Stage2::restore.
 Checkpoint checkpoint_from_bytes(std::string_view bytes, const std::string& source);
+// Refuses (FormatError naming `source`) a record that a resumed run cannot use: learning
+// curve or evaluations of another kind than the run writes, results missing for a phase
+// marked done or present for one not yet done, or grid evaluations (objects whose "points"
+// hold a boolean "grasped" each) of other than `grid_points` points.
+void check_record(const Record& rec, std::size_t grid_points, const std::string& source);
 
 }  // namespace graspling::experiment::detail

@@ -297,6 +297,9 @@ std::string run_experiment(const ExperimentConfig& config_given,
                         ": its run has another config (see its config.json); resume with that "
                         "config, or start afresh with --force");
     try {
+      const auto& g = c2.grid;
+      detail::check_record(c.record, std::size_t(g[0]) * std::size_t(g[1]) * std::size_t(g[2]),
+                           cp.string());
       s1.restore(c.stage1_state, cp.string());
       if (!c.stage2_state.empty()) {
         make_stage2();
