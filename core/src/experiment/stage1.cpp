@@ -441,6 +441,9 @@ void Stage1::restore(std::string_view bytes, const std::string& source) {
   const auto done = r.u64("trials done"), rewarded = r.u64("rewarded"), failed = r.u64("failed");
   r.end();
   if (done > std::uint64_t(config_.trials)) r.fail("more trials done than the config's trials");
+  if (rewarded > done || failed > done)
+    r.fail("more rewarded or failed trials than trials done (" + std::to_string(rewarded) + ", " +
+           std::to_string(failed) + " of " + std::to_string(done) + ")");
   network_ = std::move(net);
   buffer_ = std::move(buf);
   train_rng_ = rng;

@@ -362,20 +362,27 @@ void Stage2::restore(std::string_view bytes, const std::string& source) {
   std::istringstream in{std::string(blob("training-order stream"))};
   in >> rng;
   if (!in) r.fail("the training-order stream does not parse");
-  int counts[5];
-  for (int& c : counts) c = int(r.u64("counters"));
+  // Trials done, then those rewarded, with an opposition touch, held stable, failed: each
+  // a subset of the trials done (read whole, so that no count wraps to a negative int).
+  std::uint64_t counts[5];
+  for (std::uint64_t& c : counts) c = r.u64("counters");
   r.end();
-  if (counts[0] > config_.trials) r.fail("more trials done than the config's trials");
+  if (counts[0] > std::uint64_t(config_.trials))
+    r.fail("more trials done than the config's trials");
+  for (int k = 1; k < 5; ++k)
+    if (counts[k] > counts[0])
+      r.fail("counter " + std::to_string(k) + " (" + std::to_string(counts[k]) +
+             ") exceeds the trials done (" + std::to_string(counts[0]) + ")");
   reach_ = std::move(reach);
   reach_buffer_ = std::move(reach_buffer);
   perturb_ = std::move(perturb);
   perturb_buffer_ = std::move(perturb_buffer);
   train_rng_ = rng;
-  trials_done_ = counts[0];
-  rewarded_ = counts[1];
-  opposition_ = counts[2];
-  stable_ = counts[3];
-  failed_ = counts[4];
+  trials_done_ = int(counts[0]);
+  rewarded_ = int(counts[1]);
+  opposition_ = int(counts[2]);
+  stable_ = int(counts[3]);
+  failed_ = int(counts[4]);
   drawn_.clear();
   train_targets_ = scene::TargetStream::training(stream_seed(seed_, Stream::stage2_targets));
 }
