@@ -144,8 +144,27 @@ std::vector<Pose> ArmModel::link_poses(const std::vector<double>& angles) const 
   return poses;
 }
 
+Pose ArmModel::link_pose(const MotorState& q, int link) const {
+  if (link < 0 || link >= int(links_.size()))
+    throw ConfigError("link", "must be in [0, " + std::to_string(links_.size()) + "), got " +
+                                  std::to_string(link));
+  int chain[64];  // the link and its ancestors, up to the base's child
+  int n = 0;
+  for (int i = link; i > 0; i = links_[i].parent) {
+    if (n == 64) throw ConfigError("link", "lies more than 64 joints from the base");
+    chain[n++] = i;
+  }
+  Pose pose{spec_.shoulder_position, Quat::Identity()};
+  for (int k = n - 1; k >= 0; --k) {  // as link_poses: parent * joint frame * rotation * ...
+    const Link& l = links_[chain[k]];
+    const Pose rot{Vec3::Zero(), axis_angle(Vec3::UnitZ(), l.coupling * q[l.dof])};
+    pose = pose * l.joint_in_parent * rot * l.joint_in_child.inverse();
+  }
+  return pose;
+}
+
 Vec3 ArmModel::hand_position(const MotorState& q) const {
-  return link_poses(q)[palm_].position;
+  return link_pose(q, palm_).position;
 }
 
 void ArmModel::check_in_range(const MotorState& q, const char* what) const {

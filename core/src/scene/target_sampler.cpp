@@ -96,7 +96,7 @@ MotorState TargetSampler::motor(double yaw, double pitch, double elbow, double t
 }
 
 TargetSample TargetSampler::make_sample(const MotorState& q) const {
-  const physics::Pose palm = arm_->link_poses(q)[arm_->palm()];
+  const physics::Pose palm = arm_->link_pose(q, arm_->palm());
   TargetSample t;
   t.motor_state = q;
   t.position = palm.transform_point(config_.touch_point);
@@ -107,7 +107,7 @@ TargetSample TargetSampler::make_sample(const MotorState& q) const {
 }
 
 Vec3 TargetSampler::touch_point(const MotorState& q) const {
-  return arm_->link_poses(q)[arm_->palm()].transform_point(config_.touch_point);
+  return arm_->link_pose(q, arm_->palm()).transform_point(config_.touch_point);
 }
 
 bool TargetSampler::in_set(const Vec3& p, TargetSet set) const {
@@ -231,7 +231,7 @@ TouchIkResult solve_touch_ik(const body::ArmModel& arm, const Vec3& touch_point,
                              const Vec3& location, int max_iterations) {
   const auto& R = arm.spec().ranges;
   auto fk = [&](const MotorState& q) {
-    return arm.link_poses(q)[arm.palm()].transform_point(touch_point);
+    return arm.link_pose(q, arm.palm()).transform_point(touch_point);
   };
   auto clamp = [&](MotorState& q) {
     for (int k = 0; k < 4; ++k) q[k] = R[k].clamp(q[k]);

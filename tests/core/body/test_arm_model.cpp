@@ -94,3 +94,20 @@ TEST_CASE("a goal outside its range is refused naming the DOF") {
   CHECK_THROWS_WITH(m.check_in_range(q(0, 0, 1, 0, 1.5)), Catch::Contains("closure"));
   CHECK_THROWS_AS(m.check_in_range(q(std::nan(""), 0, 1, 0, 0)), ConfigError);
 }
+
+TEST_CASE("one link's pose is that link's pose of the whole tree, to the bit") {
+  ArmModel m = ArmModel::create(ArmSpec{});
+  const auto& R = m.spec().ranges;
+  for (int k = 0; k < 50; ++k) {
+    MotorState s;
+    for (int d = 0; d < kDofs; ++d)
+      s[d] = R[d].lower + (R[d].upper - R[d].lower) * std::fmod(0.618034 * (k * kDofs + d), 1.0);
+    const std::vector<Pose> all = m.link_poses(s);
+    for (int i = 0; i < int(all.size()); ++i) {
+      const Pose one = m.link_pose(s, i);
+      for (int c = 0; c < 3; ++c) CHECK(one.position[c] == all[i].position[c]);
+      CHECK(one.orientation.coeffs() == all[i].orientation.coeffs());
+    }
+  }
+  CHECK_THROWS_AS(m.link_pose(q(0, 0, 0, 0, 0), int(m.links().size())), ConfigError);
+}

@@ -52,6 +52,9 @@ class ArmModel {
   std::vector<Pose> link_poses(const std::vector<double>& joint_angles) const;
   /// World pose of every link for a motor state.
   std::vector<Pose> link_poses(const MotorState& q) const { return link_poses(joint_angles(q)); }
+  /// World pose of one link for a motor state, from its own chain of joints only: the same
+  /// value as link_poses(q)[link], to the bit, at a fraction of the cost for the palm.
+  Pose link_pose(const MotorState& q, int link) const;
   /// World position of the palm centre (m) for a motor state.
   Vec3 hand_position(const MotorState& q) const;
   /// Throws ConfigError naming the DOF when a motor value is outside its range.
