@@ -1,7 +1,11 @@
 #include "graspling/scene/target_sampler.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <deque>
+#include <mutex>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <variant>
@@ -38,6 +42,51 @@ double tilted_mean(const std::vector<double>& d, double lambda) {
     swd += w * x;
   }
   return swd / sw;
+}
+
+// The calibration's outcome: the tilt and reference distance, or the ConfigError it raised.
+struct Calibration {
+  double tilt = 0, ref_distance = 0;
+  std::optional<std::pair<std::string, std::string>> error;  // field, message
+};
+
+// The calibration is a pure function of what it reads: the palm's chain of joints, the hand's
+// start, the resting arm's axes and the config. A run computes the same one several times
+// (reading the config file, validate(), Stage1::create) and the config fuzzer thousands of
+// times, so the last few are kept, keyed by the exact bits of everything it reads.
+class CalibrationCache {
+ public:
+  std::optional<Calibration> find(const std::string& key) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [k, c] : entries_)
+      if (k == key) return c;
+    return std::nullopt;
+  }
+  void add(std::string key, Calibration c) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    entries_.emplace_front(std::move(key), std::move(c));
+    if (entries_.size() > 8) entries_.pop_back();
+  }
+  static CalibrationCache& get() {
+    static CalibrationCache cache;
+    return cache;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::deque<std::pair<std::string, Calibration>> entries_;
+};
+
+void put(std::string& key, double v) {
+  const auto bits = std::bit_cast<std::uint64_t>(v);
+  key.append(reinterpret_cast<const char*>(&bits), sizeof bits);
+}
+void put(std::string& key, const Vec3& v) {
+  for (int k = 0; k < 3; ++k) put(key, v[k]);
+}
+void put(std::string& key, const physics::Pose& p) {
+  put(key, p.position);
+  for (int k = 0; k < 4; ++k) put(key, p.orientation.coeffs()[k]);
 }
 
 }  // namespace
@@ -155,33 +204,58 @@ TargetSampler TargetSampler::create(std::shared_ptr<const body::ArmModel> arm,
 
   // Tune an exponential tilt on distance so that uniform motor states, reweighted, have the
   // configured mean distance from the hand's start.
-  learn::Rng rng(splitmix(0xCA11B8A7Eull));
-  std::vector<double> d;
   const auto& r = config.motor_ranges;
-  for (int i = 0; i < config.calibration_samples; ++i) {
-    double v[4];
-    for (int k = 0; k < 4; ++k) v[k] = learn::uniform(rng, r[k].lower, r[k].upper);
-    const Vec3 p = s.touch_point(s.motor(v[0], v[1], v[2], v[3]));
-    if (s.admissible(p)) d.push_back((p - s.hand_start_).norm());
+  std::string key;
+  for (const auto& range : r) put(key, range.lower), put(key, range.upper);
+  put(key, config.touch_point);
+  put(key, config.mean_distance);
+  put(key, config.min_distance);
+  put(key, config.arm_clearance);
+  put(key, double(config.calibration_samples));
+  put(key, s.hand_start_);
+  for (const auto& [a, b] : s.rest_segments_) put(key, a), put(key, b);
+  put(key, s.arm_->spec().shoulder_position);
+  for (int i = s.arm_->palm(); i > 0; i = s.arm_->links()[i].parent) {
+    const body::Link& l = s.arm_->links()[i];
+    put(key, double(i)), put(key, double(l.parent)), put(key, double(l.dof));
+    put(key, l.coupling), put(key, l.joint_in_parent), put(key, l.joint_in_child);
   }
-  if (d.size() < 100)
-    throw ConfigError("TargetSamplerConfig.min_distance",
-                      "leaves almost no reachable location (" + std::to_string(d.size()) + " of " +
-                          std::to_string(config.calibration_samples) + ")");
-  const double want = config.mean_distance;
-  double lo = -200, hi = 200;  // 1/m
-  const double at_lo = tilted_mean(d, lo), at_hi = tilted_mean(d, hi);
-  if (!(want > at_lo && want < at_hi))
-    throw ConfigError("TargetSamplerConfig.mean_distance",
-                      "the reachable space gives mean distances in (" + num(at_lo) + ", " +
-                          num(at_hi) + ") m, got " + num(want));
-  for (int it = 0; it < 100; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (tilted_mean(d, mid) < want ? lo : hi) = mid;
+  std::optional<Calibration> cal = CalibrationCache::get().find(key);
+  if (!cal) {
+    cal.emplace();
+    learn::Rng rng(splitmix(0xCA11B8A7Eull));
+    std::vector<double> d;
+    for (int i = 0; i < config.calibration_samples; ++i) {
+      double v[4];
+      for (int k = 0; k < 4; ++k) v[k] = learn::uniform(rng, r[k].lower, r[k].upper);
+      const Vec3 p = s.touch_point(s.motor(v[0], v[1], v[2], v[3]));
+      if (s.admissible(p)) d.push_back((p - s.hand_start_).norm());
+    }
+    const double want = config.mean_distance;
+    double lo = -200, hi = 200;  // 1/m
+    if (d.size() < 100) {
+      cal->error.emplace("TargetSamplerConfig.min_distance",
+                         "leaves almost no reachable location (" + std::to_string(d.size()) +
+                             " of " + std::to_string(config.calibration_samples) + ")");
+    } else if (const double at_lo = tilted_mean(d, lo), at_hi = tilted_mean(d, hi);
+               !(want > at_lo && want < at_hi)) {
+      cal->error.emplace("TargetSamplerConfig.mean_distance",
+                         "the reachable space gives mean distances in (" + num(at_lo) + ", " +
+                             num(at_hi) + ") m, got " + num(want));
+    } else {
+      for (int it = 0; it < 100; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (tilted_mean(d, mid) < want ? lo : hi) = mid;
+      }
+      cal->tilt = 0.5 * (lo + hi);
+      const auto [mn, mx] = std::minmax_element(d.begin(), d.end());
+      cal->ref_distance = cal->tilt >= 0 ? *mx : *mn;
+    }
+    CalibrationCache::get().add(key, *cal);
   }
-  s.tilt_ = 0.5 * (lo + hi);
-  const auto [mn, mx] = std::minmax_element(d.begin(), d.end());
-  s.ref_distance_ = s.tilt_ >= 0 ? *mx : *mn;
+  if (cal->error) throw ConfigError(cal->error->first, cal->error->second);
+  s.tilt_ = cal->tilt;
+  s.ref_distance_ = cal->ref_distance;
   return s;
 }
 
