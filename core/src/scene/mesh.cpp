@@ -18,8 +18,13 @@ using physics::Vec3;
 
 namespace {
 
-void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent,
-             TriangleMesh& out) {
+// Deeper node trees than this are refused rather than recursed into.
+constexpr int kMaxNodeDepth = 256;
+
+void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, TriangleMesh& out,
+             const std::filesystem::path& path, int depth = 0) {
+  if (depth > kMaxNodeDepth)
+    throw MeshError(path, "nests its nodes deeper than " + std::to_string(kMaxNodeDepth));
   const aiMatrix4x4 m = parent * node->mTransformation;
   for (unsigned k = 0; k < node->mNumMeshes; ++k) {
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[k]];
@@ -35,7 +40,33 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
                                base + int(face.mIndices[2])});
     }
   }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], m, out);
+  for (unsigned c = 0; c < node->mNumChildren; ++c)
+    collect(scene, node->mChildren[c], m, out, path, depth + 1);
+}
+
+// Empty when every mesh of the scene is made of faces with 1 or more corners, each a vertex of
+// the mesh, and announces polygons (faces of more than 3 corners) only when it has one.
+std::string structure_problem(const aiScene& scene) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh* mesh = scene.mMeshes[m];
+    const std::string which = "mesh " + std::to_string(m);
+    if (!mesh || (mesh->mNumVertices > 0 && !mesh->mVertices) ||
+        (mesh->mNumFaces > 0 && !mesh->mFaces))
+      return which + " is malformed (no vertex or face storage)";
+    unsigned most = 0;
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices == 0 || !face.mIndices)
+        return which + " has a face without corners (face " + std::to_string(f) + ")";
+      for (unsigned k = 0; k < face.mNumIndices; ++k)
+        if (face.mIndices[k] >= mesh->mNumVertices)
+          return which + " has a face corner that is no vertex (face " + std::to_string(f) + ")";
+      most = std::max(most, face.mNumIndices);
+    }
+    if ((mesh->mPrimitiveTypes & aiPrimitiveType_POLYGON) && most <= 3)
+      return which + " announces polygons and has none";
+  }
+  return {};
 }
 
 struct KeyHash {
@@ -115,19 +146,37 @@ double signed_volume(const TriangleMesh& mesh) {
   return v / 6.0;
 }
 
+namespace {
+
+// Every triangle of every mesh in the file's scene, node transforms applied, in file units, as
+// assimp reads it. MeshError when it does not load.
+TriangleMesh read_with_assimp(const std::filesystem::path& path) {
+  Assimp::Importer importer;
+  // What the file's reader made is checked before any processing step runs on it: assimp's
+  // own check (aiProcess_ValidateDataStructure), then ours for what it lets through and its
+  // triangulation asserts on (aborting the process): a face without corners, polygons
+  // announced that are not there.
+  const aiScene* scene = importer.ReadFile(path.string(), aiProcess_ValidateDataStructure);
+  if (!scene || !scene->mRootNode)
+    throw MeshError(path, std::string("does not load: ") + importer.GetErrorString());
+  if (const std::string p = structure_problem(*scene); !p.empty()) throw MeshError(path, p);
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  if (!scene || !scene->mRootNode)
+    throw MeshError(path, std::string("does not load: ") + importer.GetErrorString());
+  TriangleMesh raw;
+  collect(scene, scene->mRootNode, aiMatrix4x4(), raw, path);
+  return raw;
+}
+
+}  // namespace
+
 TriangleMesh load_mesh(const std::filesystem::path& path, double scale) {
   if (!(scale > 0) || !std::isfinite(scale))
     throw MeshError(path, "scale must be > 0 m per unit, got " + std::to_string(scale));
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw MeshError(path, "no such file");
   if (std::filesystem::is_directory(path, ec)) throw MeshError(path, "is a directory");
-  Assimp::Importer importer;
-  const aiScene* scene =
-      importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-  if (!scene || !scene->mRootNode)
-    throw MeshError(path, std::string("does not load: ") + importer.GetErrorString());
-  TriangleMesh raw;
-  collect(scene, scene->mRootNode, aiMatrix4x4(), raw);
+  TriangleMesh raw = read_with_assimp(path);
   if (raw.triangles.empty()) throw MeshError(path, "holds no triangles (empty mesh)");
   for (auto& v : raw.vertices) {
     v *= scale;

@@ -103,6 +103,26 @@ TEST_CASE("bad mesh files give a MeshError naming the file and the problem", "[s
                     Catch::Contains("TargetSpec.mesh.scale"));
 }
 
+TEST_CASE("a file whose reader makes a face without corners is a MeshError, not an abort",
+          "[scene][mesh]") {
+  // Found by fuzz_mesh: assimp's OFF reader turns the last line into a face of no indices,
+  // and its triangulation then fails an internal assertion that aborts the process.
+  const auto off = temp_file("faceless.off",
+                             "OFF\n4 4 0\n0 0 0\n0.05 0 0\n0 0.05 0\n0 0 0.05\n"
+                             "3 0 2 1\n\x13 0 1 3\n3  3\n");
+  std::string msg = mesh_error([&] { load_mesh(off); });
+  CHECK_THAT(msg, Catch::Contains("faceless.off") && Catch::Contains("does not load"));
+  // Its PLY reader makes a face of no corners from a face of count 0, which assimp's own
+  // validation lets through.
+  const auto ply = temp_file("faceless.ply",
+                             "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+                             "property float y\nproperty float z\nelement face 2\n"
+                             "property list uchar int vertex_indices\nend_header\n"
+                             "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n0\n");
+  msg = mesh_error([&] { load_mesh(ply); });
+  CHECK_THAT(msg, Catch::Contains("faceless.ply") && Catch::Contains("a face without corners"));
+}
+
 TEST_CASE("the closed check counts edges not shared by exactly two triangles", "[scene][mesh]") {
   physics::TriangleMesh tet;
   tet.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
