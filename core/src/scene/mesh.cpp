@@ -4,12 +4,36 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <assimp/IOStream.hpp>
+#include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <sstream>
+#include <stdexcept>
 #include <system_error>
 #include <unordered_map>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#define GRASPLING_MESH_READER_PROCESS 1
+// In a sanitizer build, the sanitizer's (and libFuzzer's) handler of a fatal error; the reader
+// process clears it, so that assimp failing there is the reader's death alone.
+extern "C" void __sanitizer_set_death_callback(void (*callback)(void)) __attribute__((weak));
+#endif
 
 namespace graspling::scene {
 
@@ -17,6 +41,79 @@ using physics::TriangleMesh;
 using physics::Vec3;
 
 namespace {
+
+// The reads and seeks a file's reader may make: a few per byte of the files it opened, and a
+// million more. A reader caught in a loop by a malformed file (assimp 5.2.5's PLY reader seeks
+// forever on some) runs out and fails instead of hanging the process.
+struct ReadBudget {
+  std::uint64_t operations = 1'000'000, bytes = std::uint64_t(1) << 20;
+  void grant(std::uint64_t file_bytes) {
+    operations += 16 * file_bytes;
+    bytes += 64 * file_bytes;
+  }
+  void spend(std::uint64_t read) {
+    if (operations == 0 || read > bytes)
+      throw std::runtime_error(
+          "its reader went on reading far longer than the file warrants (a loop on malformed "
+          "content)");
+    --operations;
+    bytes -= read;
+  }
+};
+
+// A file in memory, read through the budget.
+class BudgetStream : public Assimp::IOStream {
+ public:
+  BudgetStream(std::string data, ReadBudget& budget) : data_(std::move(data)), budget_(budget) {}
+  size_t Read(void* out, size_t size, size_t count) override {
+    const size_t n = size == 0 ? 0 : std::min(count, (data_.size() - pos_) / size);
+    budget_.spend(n * size);
+    if (n > 0) std::memcpy(out, data_.data() + pos_, n * size);
+    pos_ += n * size;
+    return n;
+  }
+  size_t Write(const void*, size_t, size_t) override { return 0; }
+  aiReturn Seek(size_t offset, aiOrigin origin) override {
+    budget_.spend(0);
+    const size_t base = origin == aiOrigin_CUR ? pos_ : origin == aiOrigin_END ? data_.size() : 0;
+    const size_t to = base + offset;  // wraps as fseek's long offset does for a negative one
+    if (to > data_.size()) return aiReturn_FAILURE;
+    pos_ = to;
+    return aiReturn_SUCCESS;
+  }
+  size_t Tell() const override { return pos_; }
+  size_t FileSize() const override { return data_.size(); }
+  void Flush() override {}
+
+ private:
+  std::string data_;
+  size_t pos_ = 0;
+  ReadBudget& budget_;
+};
+
+// assimp opens the mesh file and any it names (an OBJ's materials, a glTF's buffers) through
+// this: regular files only, read whole into memory, every read and seek on the budget.
+class BudgetIO : public Assimp::IOSystem {
+ public:
+  bool Exists(const char* file) const override {
+    std::error_code ec;
+    return std::filesystem::is_regular_file(file, ec);
+  }
+  char getOsSeparator() const override { return '/'; }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    if (!Exists(file) || std::strchr(mode, 'w') || std::strchr(mode, 'a')) return nullptr;
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return nullptr;
+    std::string data{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (in.bad()) return nullptr;
+    budget_.grant(data.size());
+    return new BudgetStream(std::move(data), budget_);
+  }
+  void Close(Assimp::IOStream* file) override { delete file; }
+
+ private:
+  ReadBudget budget_;
+};
 
 // Deeper node trees than this are refused rather than recursed into.
 constexpr int kMaxNodeDepth = 256;
@@ -152,11 +249,17 @@ namespace {
 // assimp reads it. MeshError when it does not load.
 TriangleMesh read_with_assimp(const std::filesystem::path& path) {
   Assimp::Importer importer;
+  importer.SetIOHandler(new BudgetIO);  // the importer owns it
   // What the file's reader made is checked before any processing step runs on it: assimp's
   // own check (aiProcess_ValidateDataStructure), then ours for what it lets through and its
   // triangulation asserts on (aborting the process): a face without corners, polygons
   // announced that are not there.
-  const aiScene* scene = importer.ReadFile(path.string(), aiProcess_ValidateDataStructure);
+  const aiScene* scene = nullptr;
+  try {
+    scene = importer.ReadFile(path.string(), aiProcess_ValidateDataStructure);
+  } catch (const std::exception& e) {  // thrown where assimp does not catch (format detection)
+    throw MeshError(path, std::string("does not load: ") + e.what());
+  }
   if (!scene || !scene->mRootNode)
     throw MeshError(path, std::string("does not load: ") + importer.GetErrorString());
   if (const std::string p = structure_problem(*scene); !p.empty()) throw MeshError(path, p);
@@ -168,6 +271,193 @@ TriangleMesh read_with_assimp(const std::filesystem::path& path) {
   return raw;
 }
 
+#ifdef GRASPLING_MESH_READER_PROCESS
+
+// What read_with_assimp gives, as bytes: 'M', the vertex and triangle counts (u64) and their
+// values (f64, i32); or 'E' and the MeshError's problem.
+std::string answer_for(const std::filesystem::path& path) {
+  std::string a;
+  auto put = [&](const void* p, std::size_t n) { a.append(static_cast<const char*>(p), n); };
+  try {
+    const TriangleMesh raw = read_with_assimp(path);
+    const std::uint64_t counts[2] = {raw.vertices.size(), raw.triangles.size()};
+    a = "M";
+    put(counts, sizeof counts);
+    for (const Vec3& v : raw.vertices) {
+      const double xyz[3] = {v.x(), v.y(), v.z()};
+      put(xyz, sizeof xyz);
+    }
+    for (const auto& t : raw.triangles) put(t.data(), sizeof(int) * 3);
+  } catch (const MeshError& e) {
+    a = "E" + e.problem();
+  } catch (...) {
+    a = "Edoes not load: the mesh reader failed";
+  }
+  return a;
+}
+
+// The answer's mesh; MeshError for an 'E' answer or a malformed one.
+TriangleMesh mesh_of_answer(const std::filesystem::path& path, const std::string& a) {
+  if (!a.empty() && a[0] == 'E') throw MeshError(path, a.substr(1));
+  const auto malformed = [&] {
+    return MeshError(path, "does not load: the mesh reader's answer is malformed");
+  };
+  std::uint64_t counts[2];
+  if (a.empty() || a[0] != 'M' || a.size() < 1 + sizeof counts) throw malformed();
+  std::memcpy(counts, a.data() + 1, sizeof counts);
+  const std::uint64_t nv = counts[0], nt = counts[1];
+  if (nv > a.size() / 24 || nt > a.size() / 12 || a.size() != 1 + sizeof counts + 24 * nv + 12 * nt)
+    throw malformed();
+  TriangleMesh raw;
+  const char* p = a.data() + 1 + sizeof counts;
+  raw.vertices.resize(nv);
+  for (auto& v : raw.vertices) {
+    double xyz[3];
+    std::memcpy(xyz, p, sizeof xyz);
+    p += sizeof xyz;
+    v = Vec3(xyz[0], xyz[1], xyz[2]);
+  }
+  raw.triangles.resize(nt);
+  for (auto& t : raw.triangles) {
+    std::memcpy(t.data(), p, sizeof(int) * 3);
+    p += sizeof(int) * 3;
+    for (int k : t)
+      if (k < 0 || std::uint64_t(k) >= nv) throw malformed();
+  }
+  return raw;
+}
+
+bool send_all(int fd, const void* data, std::size_t n) {
+  const char* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t w = ::send(fd, p, n, MSG_NOSIGNAL);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    p += w;
+    n -= std::size_t(w);
+  }
+  return true;
+}
+
+bool recv_all(int fd, void* data, std::size_t n) {
+  char* p = static_cast<char*>(data);
+  while (n > 0) {
+    const ssize_t r = ::recv(fd, p, n, 0);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return false;
+    p += r;
+    n -= std::size_t(r);
+  }
+  return true;
+}
+
+// The reader process: answers each path it is sent (u64 length, bytes) with answer_for (u64
+// length, bytes), until its socket closes.
+[[noreturn]] void reader_main(int fd) {
+  // A crash is this process's alone: default actions, no core file, no sanitizer callback,
+  // nothing printed.
+  for (int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGILL, SIGFPE, SIGTRAP}) ::signal(sig, SIG_DFL);
+  sigset_t none;
+  sigemptyset(&none);
+  ::sigprocmask(SIG_SETMASK, &none, nullptr);
+  const rlimit no_core{0, 0};
+  ::setrlimit(RLIMIT_CORE, &no_core);
+  if (__sanitizer_set_death_callback) __sanitizer_set_death_callback(nullptr);
+  if (const int null = ::open("/dev/null", O_WRONLY); null >= 0) {
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+  }
+  for (;;) {
+    std::uint64_t n = 0;
+    if (!recv_all(fd, &n, sizeof n) || n > (std::uint64_t(1) << 20)) ::_exit(0);
+    std::string path(n, '\0');
+    if (!recv_all(fd, path.data(), n)) ::_exit(0);
+    const std::string a = answer_for(path);
+    const std::uint64_t len = a.size();
+    if (!send_all(fd, &len, sizeof len) || !send_all(fd, a.data(), a.size())) ::_exit(0);
+  }
+}
+
+// A reader process and the socket to it.
+class Reader {
+ public:
+  // Forks the reader; false when no process can be made.
+  bool start() {
+    int sv[2];
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) return false;
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+      ::close(sv[0]);
+      ::close(sv[1]);
+      return false;
+    }
+    if (pid == 0) {
+      ::close(sv[0]);
+      reader_main(sv[1]);
+    }
+    ::close(sv[1]);
+    pid_ = pid;
+    fd_ = sv[0];
+    return true;
+  }
+  bool running() const { return pid_ > 0; }
+  // The answer for `path`; MeshError naming how the reader died when it did (it is then
+  // stopped).
+  std::string ask(const std::filesystem::path& path) {
+    const std::string p = path.string();
+    const std::uint64_t n = p.size();
+    std::uint64_t len = 0;
+    std::string a;
+    if (send_all(fd_, &n, sizeof n) && send_all(fd_, p.data(), p.size()) &&
+        recv_all(fd_, &len, sizeof len) && len <= (std::uint64_t(1) << 40)) {
+      a.resize(len);
+      if (recv_all(fd_, a.data(), len)) return a;
+    }
+    const int status = stop();
+    if (WIFSIGNALED(status))
+      throw MeshError(path, "does not load: the mesh reader (assimp) crashed on it (signal " +
+                                std::to_string(WTERMSIG(status)) + ")");
+    throw MeshError(path, "does not load: the mesh reader (assimp) failed on it");
+  }
+  // Closes the socket (the reader then exits) and waits for it; its wait status.
+  int stop() {
+    int status = 0;
+    if (fd_ >= 0) ::close(fd_);
+    if (pid_ > 0)
+      while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+      }
+    fd_ = pid_ = -1;
+    return status;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int fd_ = -1;
+};
+
+// read_with_assimp in a process of its own (fork), so that a file that crashes one of
+// assimp's readers (assimp 5.2.5's PLY reader reads out of bounds on some) is a MeshError in
+// this one; in this process when no process can be made. A fuzz build keeps one reader for
+// every file (a fork under AddressSanitizer costs some 25 ms, more than the read itself);
+// otherwise each file has its own, gone when it is read.
+TriangleMesh read_in_reader_process(const std::filesystem::path& path) {
+#ifdef GRASPLING_FUZZ_BUILD
+  static std::mutex mutex;
+  static Reader reader;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (!reader.running() && !reader.start()) return read_with_assimp(path);
+  return mesh_of_answer(path, reader.ask(path));
+#else
+  Reader reader;
+  if (!reader.start()) return read_with_assimp(path);
+  const std::string a = reader.ask(path);  // MeshError when it died
+  reader.stop();
+  return mesh_of_answer(path, a);
+#endif
+}
+
+#endif
+
 }  // namespace
 
 TriangleMesh load_mesh(const std::filesystem::path& path, double scale) {
@@ -176,7 +466,11 @@ TriangleMesh load_mesh(const std::filesystem::path& path, double scale) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw MeshError(path, "no such file");
   if (std::filesystem::is_directory(path, ec)) throw MeshError(path, "is a directory");
+#ifdef GRASPLING_MESH_READER_PROCESS
+  TriangleMesh raw = read_in_reader_process(path);
+#else
   TriangleMesh raw = read_with_assimp(path);
+#endif
   if (raw.triangles.empty()) throw MeshError(path, "holds no triangles (empty mesh)");
   for (auto& v : raw.vertices) {
     v *= scale;

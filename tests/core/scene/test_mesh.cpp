@@ -22,6 +22,12 @@ std::filesystem::path temp_file(const std::string& name, const std::string& text
   std::ofstream(p) << text;
   return p;
 }
+template <std::size_t N>
+std::filesystem::path temp_bytes(const std::string& name, const char (&bytes)[N]) {
+  auto p = std::filesystem::temp_directory_path() / ("graspling_test_" + name);
+  std::ofstream(p, std::ios::binary).write(bytes, N - 1);  // without the literal's last '\0'
+  return p;
+}
 // The message of the MeshError that `f` throws.
 template <class F>
 std::string mesh_error(F&& f) {
@@ -121,6 +127,28 @@ TEST_CASE("a file whose reader makes a face without corners is a MeshError, not 
                              "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n0\n");
   msg = mesh_error([&] { load_mesh(ply); });
   CHECK_THAT(msg, Catch::Contains("faceless.ply") && Catch::Contains("a face without corners"));
+}
+
+TEST_CASE("a file that crashes or hangs assimp's reader is a MeshError", "[scene][mesh]") {
+  // Found by fuzz_mesh (fuzz/corpus/mesh/found_ply_segv.ply, found_ply_loop.ply): assimp
+  // 5.2.5's PLY reader reads out of bounds (SIGSEGV) on the first, and seeks forever on the
+  // second. The file is read in a process of its own, on a budget of reads and seeks.
+  const char segv[] =
+      "ply\nformat ascii 1.0\ncolment graspling icosphere r 0.03 m\001graspling hex prism r26 "
+      "h50 mm                      , 1 subdivision\nelement vertex 42\nproperty float x\nprope"
+      "rty flo      at y\nprop     e\016\000\000\000rty\000 f";
+  std::string msg = mesh_error([&] { load_mesh(temp_bytes("segv.ply", segv)); });
+  CHECK_THAT(msg, Catch::Contains("segv.ply") && Catch::Contains("does not load"));
+  const char loop[] =
+      "ply\nformat ascii 1.0\nc\000# graspling test mesh: box with its top faceomment grasplin"
+      "g icosphere r 0.03 m, 1 subdivision\nelement vertex 42\nproperty float x\nproperty floa"
+      "t y\npro~et mesh: box with its top face missing (not closed), metres\nv -0.03 -0.02 -0."
+      "015\nv 0.03 -0.0 missing (not closed), metres\nv -0.2 -0.rty float z\ne03 -0.02 -0.015"
+      "\nv 0.03 ";
+  msg = mesh_error([&] { load_mesh(temp_bytes("loop.ply", loop)); });
+  CHECK_THAT(msg, Catch::Contains("loop.ply") && Catch::Contains("does not load"));
+  // A mesh still loads after them, and the shipped meshes load as before.
+  CHECK(load_mesh(meshes() / "box.obj").triangles.size() == 12);
 }
 
 TEST_CASE("the closed check counts edges not shared by exactly two triangles", "[scene][mesh]") {
