@@ -31,6 +31,9 @@ option(GRASPLING_BUILD_PYTHON "Build the Python extension module" OFF)
 option(GRASPLING_BUILD_TESTS "Build the tests" ${GRASPLING_TOP_LEVEL})
 option(GRASPLING_BUILD_BENCHMARKS "Build the benchmarks" ${GRASPLING_TOP_LEVEL})
 option(GRASPLING_BUILD_EXAMPLES "Build the examples" ${GRASPLING_TOP_LEVEL})
+# The libFuzzer targets of fuzz/ (scripts/fuzz.sh builds and runs them). Clang only; it
+# instruments everything built here for the fuzzer and ASan + UBSan.
+option(GRASPLING_FUZZ "Build the fuzz targets in fuzz/ (clang; -fsanitize=fuzzer,address,undefined)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -38,6 +41,20 @@ include(CMakePackageConfigHelpers)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(GRASPLING_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GRASPLING_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
+                        "configure with -DCMAKE_CXX_COMPILER=clang++ (scripts/fuzz.sh does)")
+  endif()
+  # Coverage for the fuzzer in every graspling library; any undefined behaviour is fatal.
+  # -O1 and line tables only (as OSS-Fuzz builds): half the build time of -O2 -g, and the
+  # sanitizers' reports still name file and line. Asserts stay on (see above): they are
+  # findings too.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -O1 -gline-tables-only)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(GRASPLING_FUZZ_BUILD=1)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(backends)
@@ -52,6 +69,9 @@ if(GRASPLING_BUILD_TESTS)
 endif()
 if(GRASPLING_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(GRASPLING_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(GRASPLING_BUILD_EXAMPLES)
   add_subdirectory(examples)
