@@ -105,6 +105,10 @@ BAD_CALLS = {
     "update_with_zero_dt": ("ConfigError", "ctl.update(w.read_joint_states(), 0.0, np.zeros(w.joint_slot_count))", "dt"),
     "nan_torque": ("ConfigError", "t = np.zeros(w.joint_slot_count); t[0] = np.nan; w.set_joint_torques(t)", "finite"),
     "inf_torque": ("ConfigError", "t = np.zeros(w.joint_slot_count); t[3] = -np.inf; w.set_joint_torques(t)", "finite"),
+    # Found by test_property_api.py: these read past the array (SIGSEGV).
+    "winner_of_a_short_activity": ("ConfigError", "g.PopulationCode().winner(np.zeros(3))", "the bank has 21 units"),
+    "decode_of_an_empty_activity": ("ConfigError", "g.PopulationCode().decode([])", "has 0 values"),
+    "preferred_unit_out_of_range": ("ConfigError", "g.PopulationCode().preferred(21)", "must be in [0, 21)"),
 }
 
 

@@ -32,7 +32,9 @@ PopulationCode PopulationCode::create(const PopulationCodeConfig& config) {
 }
 
 double PopulationCode::preferred(int i) const {
-  assert(i >= 0 && i < config_.size);
+  if (i < 0 || i >= config_.size)
+    throw ConfigError("PopulationCode.unit", "must be in [0, " + std::to_string(config_.size) +
+                                                 "), got " + std::to_string(i));
   // The last unit sits exactly on max, not on min + (size-1)*spacing with rounding.
   if (i == config_.size - 1) return config_.max;
   return config_.min + i * spacing_;
@@ -55,7 +57,10 @@ Eigen::VectorXd PopulationCode::encode(std::span<const double> values) const {
 }
 
 int PopulationCode::winner(const Eigen::VectorXd& activity) const {
-  assert(activity.size() == config_.size);
+  if (activity.size() != config_.size)
+    throw ConfigError("PopulationCode.activity", "has " + std::to_string(activity.size()) +
+                                                     " values, the bank has " +
+                                                     std::to_string(config_.size) + " units");
   int best = 0;
   for (int i = 1; i < config_.size; ++i)
     if (activity[i] > activity[best]) best = i;

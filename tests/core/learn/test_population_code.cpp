@@ -113,3 +113,18 @@ TEST_CASE("bad population-code configs are refused naming the field",
   CHECK(field_of(5, -1, 1, 0) == "PopulationCodeConfig.tuning_width");
   CHECK(field_of(5, -1, 1, -2) == "PopulationCodeConfig.tuning_width");
 }
+
+TEST_CASE("an activity of another size or a unit out of range is refused, not read past",
+          "[learn][population]") {
+  // Found by the Python property test: PopulationCode.winner(np.zeros(3)) on a bank of 21
+  // units read past the array (an assert only, off in a release build: SIGSEGV).
+  const PopulationCode code = bank(21, -0.5, 0.5, 1.0);
+  for (int n : {0, 3, 20, 22}) {
+    CHECK_THROWS_AS(code.winner(Eigen::VectorXd::Zero(n)), graspling::ConfigError);
+    CHECK_THROWS_AS(code.decode(Eigen::VectorXd::Zero(n)), graspling::ConfigError);
+  }
+  CHECK_THROWS_WITH(code.winner(Eigen::VectorXd::Zero(3)),
+                    Catch::Contains("has 3 values, the bank has 21 units"));
+  for (int i : {-1, 21, 1 << 30}) CHECK_THROWS_AS(code.preferred(i), graspling::ConfigError);
+  CHECK(code.winner(code.encode(0.1)) == 12);
+}

@@ -42,7 +42,7 @@ class PopulationCode {
   double spacing() const { return spacing_; }
   /// Tuning-curve sd in value units (tuning_width x spacing()).
   double sigma() const { return sigma_; }
-  /// Preferred value of unit `i`.
+  /// Preferred value of unit `i` (ConfigError unless 0 <= i < size()).
   double preferred(int i) const;
 
   /// The bump for `value`: unit i's activity is exp(-(value - preferred(i))^2 / (2 sigma^2)),
@@ -52,7 +52,8 @@ class PopulationCode {
   /// peak height 1 and nearby bumps do not merge into a taller one between them.
   Eigen::VectorXd encode(std::span<const double> values) const;
 
-  /// Index of the most active unit (lowest index on an exact tie). `activity` has size() values.
+  /// Index of the most active unit (lowest index on an exact tie). `activity` has size() values
+  /// (ConfigError otherwise).
   int winner(const Eigen::VectorXd& activity) const;
   /// WTA decoding: the winner's preferred value, refined by a three-point fit over the winner and
   /// its two neighbours only. Interior winner: a parabola through the logs of the three
