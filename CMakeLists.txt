@@ -47,9 +47,10 @@ if(GRASPLING_FUZZ)
                         "configure with -DCMAKE_CXX_COMPILER=clang++ (scripts/fuzz.sh does)")
   endif()
   # Coverage for the fuzzer in every graspling library; any undefined behaviour is fatal.
-  # -O1 and line tables only (as OSS-Fuzz builds): half the build time of -O2 -g, and the
-  # sanitizers' reports still name file and line. Asserts stay on (see above): they are
-  # findings too.
+  # -O1 and line tables only, as OSS-Fuzz builds: less build time than -O2 -g, and the
+  # sanitizers' reports still name file and line (-O0 builds a third faster, but the
+  # config fuzzer's sampler calibrations are then too slow for a short run). Asserts stay on
+  # (see above): they are findings too.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -O1 -gline-tables-only)
   add_link_options(-fsanitize=address,undefined)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets everything up and runs every test: the C++ suites (ctest: core, the backend contract
-# suite on each backend, the hand/arm, the install consumer) and the Python package's tests.
+# suite on each backend, the hand/arm, the install consumer), the Python package's tests, and
+# a short run of each fuzzer (fuzz/README.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PY=${PYTHON:-python3}
@@ -14,3 +15,7 @@ ctest --test-dir build/cmake --output-on-failure -j "$jobs"
 
 bash scripts/install-python.sh
 "$PY" -m pytest -q tests/python
+
+# Each fuzzer for 10 s on its seed corpus, under ASan and UBSan (a clang build of the core in
+# build/fuzz); scripts/fuzz.sh --seconds S or --runs N for longer runs.
+bash scripts/fuzz.sh --seconds 10 --jobs "$jobs"
