@@ -5,10 +5,12 @@
 #   bash scripts/fuzz.sh                    # every target for 15 s
 #   bash scripts/fuzz.sh --seconds 600      # every target for 10 min
 #   bash scripts/fuzz.sh --runs 1000000 --targets config,mesh
+#   bash scripts/fuzz.sh --seconds 60 -- -max_len=512   # flags after -- go to every fuzzer
 #
 # Options: --seconds S (time per target; default 15, or no limit with --runs), --runs N
-# (executions per target; with --seconds, whichever comes first), --targets a,b (default: config,checkpoint,network,mesh),
-# --no-build (run what build/fuzz holds), --jobs J (build jobs; default: the cores).
+# (executions per target; with --seconds, whichever comes first), --targets a,b (default:
+# config,checkpoint,network,mesh), --no-build (run what build/fuzz holds), --jobs J (build
+# jobs; default: the cores), and after -- any libFuzzer flags.
 # New inputs that reach new code go to build/fuzz/corpus/<target> (the seeds in
 # fuzz/corpus/<target> are only read); a crashing input goes to build/fuzz/artifacts/<target>/,
 # the run's log to build/fuzz/logs/<target>.log. Exits 1 on any finding (a crash, sanitizer
@@ -22,6 +24,7 @@ runs=""
 targets="config,checkpoint,network,mesh"
 build=1
 jobs=$(nproc 2>/dev/null || echo 2)
+extra=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) seconds="$2"; shift 2 ;;
@@ -29,7 +32,8 @@ while [ $# -gt 0 ]; do
     --targets) targets="$2"; shift 2 ;;
     --no-build) build=0; shift ;;
     --jobs) jobs="$2"; shift 2 ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    --) shift; extra=("$@"); break ;;
+    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
     *) echo "fuzz.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -69,6 +73,7 @@ for t in "${list[@]}"; do
         -print_funcs=0 -artifact_prefix="$art")
   [ -n "$runs" ] && args+=(-runs="$runs")
   [ -f "fuzz/$t.dict" ] && args+=(-dict="fuzz/$t.dict")
+  args+=("${extra[@]}")
   t0=$(date +%s)
   set +e
   "$exe" "${args[@]}" "$work" "fuzz/corpus/$t" >"$log" 2>&1
@@ -83,7 +88,9 @@ for t in "${list[@]}"; do
   else
     failed=1
     input=$(sed -n 's/.*Test unit written to \(.*\)$/\1/p' "$log" | tail -1)
-    echo "fuzz.sh: FINDING in $t (exit $rc): input ${input:-(none written)}; log $log" >&2
+    seed=$(sed -n 's/^INFO: Seed: \([0-9]*\).*/\1/p' "$log" | head -1)
+    echo "fuzz.sh: FINDING in $t (exit $rc): input ${input:-(none written)}; log $log;" \
+      "libFuzzer seed ${seed:-?}" >&2
     grep -m1 -E "ERROR|FINDING|runtime error|Assertion|ai_assert" "$log" >&2 || true
     echo "fuzz.sh: reproduce with: $exe ${input:-<input>}" >&2
   fi
