@@ -42,11 +42,12 @@ using physics::Vec3;
 
 namespace {
 
-// The reads and seeks a file's reader may make: a few per byte of the files it opened, and a
-// million more. A reader caught in a loop by a malformed file (assimp 5.2.5's PLY reader seeks
-// forever on some) runs out and fails instead of hanging the process.
+// What a file's reader may do: 16 reads or seeks per byte of the files it opened and 100,000
+// more, and read 64 times their bytes and 1 MiB more. A reader caught in a loop by a malformed
+// file (assimp 5.2.5's PLY reader seeks forever on some) runs out and fails instead of hanging
+// the process; one reading byte by byte, or each file a few times over, does not.
 struct ReadBudget {
-  std::uint64_t operations = 1'000'000, bytes = std::uint64_t(1) << 20;
+  std::uint64_t operations = 100'000, bytes = std::uint64_t(1) << 20;
   void grant(std::uint64_t file_bytes) {
     operations += 16 * file_bytes;
     bytes += 64 * file_bytes;
@@ -248,8 +249,13 @@ namespace {
 // Every triangle of every mesh in the file's scene, node transforms applied, in file units, as
 // assimp reads it. MeshError when it does not load.
 TriangleMesh read_with_assimp(const std::filesystem::path& path) {
-  Assimp::Importer importer;
-  importer.SetIOHandler(new BudgetIO);  // the importer owns it
+  // One importer per thread, reused: making one makes every reader and processing step.
+  thread_local Assimp::Importer importer;
+  struct FreeScene {
+    Assimp::Importer& i;
+    ~FreeScene() { i.FreeScene(); }
+  } free_scene{importer};
+  importer.SetIOHandler(new BudgetIO);  // the importer owns it (and deletes the last one)
   // What the file's reader made is checked before any processing step runs on it: assimp's
   // own check (aiProcess_ValidateDataStructure), then ours for what it lets through and its
   // triangulation asserts on (aborting the process): a face without corners, polygons
@@ -438,15 +444,18 @@ class Reader {
 // read_with_assimp in a process of its own (fork), so that a file that crashes one of
 // assimp's readers (assimp 5.2.5's PLY reader reads out of bounds on some) is a MeshError in
 // this one; in this process when no process can be made. A fuzz build keeps one reader for
-// every file (a fork under AddressSanitizer costs some 25 ms, more than the read itself);
-// otherwise each file has its own, gone when it is read.
+// a thousand files (a fork under AddressSanitizer costs some 25 ms, more than the read
+// itself); otherwise each file has its own, gone when it is read.
 TriangleMesh read_in_reader_process(const std::filesystem::path& path) {
 #ifdef GRASPLING_FUZZ_BUILD
   static std::mutex mutex;
   static Reader reader;
+  static int served = 0;
   std::lock_guard<std::mutex> lock(mutex);
   if (!reader.running() && !reader.start()) return read_with_assimp(path);
-  return mesh_of_answer(path, reader.ask(path));
+  const std::string a = reader.ask(path);
+  if (++served % 1000 == 0) reader.stop();  // a fresh one now and then: assimp leaks
+  return mesh_of_answer(path, a);
 #else
   Reader reader;
   if (!reader.start()) return read_with_assimp(path);
