@@ -29,7 +29,7 @@ BACKEND = "bullet"  # set by main() in the subprocess
 T0 = time.monotonic()
 
 SETTINGS = settings(
-    max_examples=int(os.environ.get("GRASPLING_PROPERTY_EXAMPLES", "40")),
+    max_examples=int(os.environ.get("GRASPLING_PROPERTY_EXAMPLES", "100")),
     derandomize=True,
     deadline=None,
     database=None,
@@ -70,7 +70,8 @@ def arrays(draw, max_len=12):
     return a
 
 
-FOREIGN = [None, "x", "", b"\xff", 0, -1, 2**70, 1.5, float("nan"), [], [[1, 2], [3]], {}, {"a": 1}, object(), g, len]
+FOREIGN = [None, "x", "", b"\xff", 0, -1, 2**70, 1.5, float("nan"), [], [[1, 2], [3]], {}, {"a": 1}, object(), g, len,
+           g.JointStates(), g.BodyStates(), g.Pose(), g.BodyId(), g.ArmSpec()]
 
 
 def junk(max_len=12):
