@@ -8,7 +8,9 @@ is a failed test naming the property, not a dead test run; the subprocess prints
 before it makes it, and a failure shows the last ones. The examples are derandomized (the
 same on every run, as CI needs) and few enough for some 20-40 s in all.
 
-    python tests/python/test_property_api.py BACKEND PROPERTY   # one property, by hand
+    python tests/python/test_property_api.py BACKEND PROPERTY [EXAMPLES]   # by hand
+
+EXAMPLES (100 in the tests) runs a property longer by hand, e.g. 10000.
 """
 
 import os
@@ -28,8 +30,11 @@ import graspling as g
 BACKEND = "bullet"  # set by main() in the subprocess
 T0 = time.monotonic()
 
+# Examples per property: 100 in the tests, or the script's third argument.
+EXAMPLES = int(sys.argv[3]) if __name__ == "__main__" and len(sys.argv) > 3 else 100
+
 SETTINGS = settings(
-    max_examples=int(os.environ.get("GRASPLING_PROPERTY_EXAMPLES", "100")),
+    max_examples=EXAMPLES,
     derandomize=True,
     deadline=None,
     database=None,

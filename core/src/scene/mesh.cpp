@@ -25,6 +25,7 @@
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
+#include <sys/time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -387,6 +388,8 @@ bool recv_all(int fd, void* data, std::size_t n) {
 // A reader process and the socket to it.
 class Reader {
  public:
+  /// s for one file's answer: generous for any mesh a target would be made of.
+  static constexpr int kAnswerSeconds = 120;
   // Forks the reader; false when no process can be made.
   bool start() {
     int sv[2];
@@ -404,6 +407,10 @@ class Reader {
     ::close(sv[1]);
     pid_ = pid;
     fd_ = sv[0];
+    // The reader answers within kAnswerSeconds or is killed: it is forked from a process that
+    // may have other threads, and a lock one of them held at the fork stays held in the child.
+    const timeval limit{kAnswerSeconds, 0};
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &limit, sizeof limit);
     return true;
   }
   bool running() const { return pid_ > 0; }
@@ -418,6 +425,12 @@ class Reader {
         recv_all(fd_, &len, sizeof len) && len <= (std::uint64_t(1) << 40)) {
       a.resize(len);
       if (recv_all(fd_, a.data(), len)) return a;
+    }
+    if (errno == EAGAIN || errno == EWOULDBLOCK) {
+      ::kill(pid_, SIGKILL);
+      stop();
+      throw MeshError(path, "does not load: the mesh reader (assimp) gave no answer in " +
+                                std::to_string(kAnswerSeconds) + " s");
     }
     const int status = stop();
     if (WIFSIGNALED(status))
