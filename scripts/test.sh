@@ -16,6 +16,6 @@ ctest --test-dir build/cmake --output-on-failure -j "$jobs"
 bash scripts/install-python.sh
 "$PY" -m pytest -q tests/python
 
-# Each fuzzer for 10 s on its seed corpus, under ASan and UBSan (a clang build of the core in
+# Each fuzzer for 15 s on its seed corpus, under ASan and UBSan (a clang build of the core in
 # build/fuzz); scripts/fuzz.sh --seconds S or --runs N for longer runs.
-bash scripts/fuzz.sh --seconds 10 --jobs "$jobs"
+bash scripts/fuzz.sh --seconds 15 --jobs "$jobs"
