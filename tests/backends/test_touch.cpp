@@ -11,6 +11,7 @@
 #include "graspling/body/finger_pads.hpp"
 #include "graspling/body/hand_arm.hpp"
 #include "graspling/body/pad_spec.hpp"
+#include "graspling/physics/errors.hpp"
 #include "graspling/touch/grasp_reflex.hpp"
 #include "graspling/touch/grasp_scenario.hpp"
 #include "graspling/touch/press_scenario.hpp"
@@ -215,6 +216,26 @@ TEST_CASE("sleeping pads report what always-live pads report", "[backend][touch]
   CHECK(live.test.stable == opt.test.stable);
   CHECK(live.test.contact_kept == opt.test.contact_kept);
   CHECK(std::abs(live.test.target_rise - opt.test.target_rise) < 0.002);
+}
+
+TEST_CASE("the pads and the touch system refuse a world they were not built in",
+          "[backend][touch]") {
+  const std::string backend = GENERATE(from_range(test::backends_under_test()));
+  INFO("backend " << backend);
+  GraspScenario a = GraspScenario::create(test::world_on(backend), {});
+  GraspScenario b = GraspScenario::create(test::world_on(backend), {});
+  a.touch->read(*a.world);
+  const physics::BodyStates states = a.touch->body_states();
+  // World b has the same layout, so reading it as a's would quietly mix the two hands.
+  CHECK_THROWS_AS(a.touch->read(*b.world), graspling::StaleIdError);
+  CHECK_THROWS_AS(a.pads->update(*b.world, states, {}), graspling::StaleIdError);
+  CHECK_THROWS_AS(a.pads->wake_all(*b.world), graspling::StaleIdError);
+  CHECK_THROWS_AS(a.pads->set_sleep_enabled(*b.world, false), graspling::StaleIdError);
+  CHECK_THROWS_AS(a.touch->step(*b.world, *a.pads), graspling::StaleIdError);
+  CHECK_THROWS_AS(a.touch->step(*a.world, *b.pads), graspling::StaleIdError);
+  // Their own world still works, and nothing of b's was taken in.
+  CHECK(a.touch->step(*a.world, *a.pads).ok());
+  CHECK_NOTHROW(a.pads->update(*a.world, a.touch->body_states(), {}));
 }
 
 TEST_CASE("a long body wakes the pads by its bounding capsule, not its bounding sphere",

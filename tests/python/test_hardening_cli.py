@@ -143,6 +143,23 @@ def test_a_second_run_into_a_locked_folder_is_refused_and_loses_nothing(tiny, tm
     assert after == before
 
 
+def test_the_runner_itself_takes_the_lock(tmp_path):
+    # g.run_experiment (the C++ runner, no CLI around it) takes the folder's lock itself: a
+    # folder another run holds is an OutputError, and its files stay as they were.
+    out = tmp_path / "run"
+    before = fake_run(out)
+    cfg = g.ExperimentConfig.from_json(json.dumps(tiny_config()))
+    opts = g.RunOptions()
+    opts.out_dir = str(out)
+    opts.force = True
+    with folder_lock(out):
+        with pytest.raises(g.OutputError, match="in use by another run"):
+            g.run_experiment(cfg, g.default_backend(), opts)
+    after = snapshot(out)
+    del after[LOCK_FILE]
+    assert after == before
+
+
 def test_a_run_holds_the_lock_in_another_process(tiny, tmp_path):
     # The lock is the kernel's (flock): a process holding it refuses this one.
     out = tmp_path / "run"

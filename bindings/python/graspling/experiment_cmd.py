@@ -161,6 +161,7 @@ def run(args: argparse.Namespace) -> int:
     opts.resume = args.resume
     opts.force = args.force
     opts.stop_after = args.stop_after
+    opts.folder_locked = True  # folder_lock below, held until the figures are written too
     progress = Progress(args.quiet)
     try:
         with folder_lock(out_dir, "run"):  # held until the figures and report.md are written

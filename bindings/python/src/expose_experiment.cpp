@@ -310,7 +310,10 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("out_dir", &RunOptions::out_dir)
       .def_readwrite("resume", &RunOptions::resume)
       .def_readwrite("force", &RunOptions::force)
-      .def_readwrite("stop_after", &RunOptions::stop_after);
+      .def_readwrite("stop_after", &RunOptions::stop_after)
+      .def_readwrite("folder_locked", &RunOptions::folder_locked,
+                     "the caller holds out_dir's .graspling.lock already (otherwise the run "
+                     "takes it; a folder another run holds is an OutputError)");
 
   m.def(
       "run_experiment",

@@ -72,6 +72,7 @@ FingerPads FingerPads::build(World& world, const std::vector<PadMount>& mounts, 
       throw ConfigError(f + ".phalanx_half_extents", "must be > 0 m");
   }
   FingerPads fp;
+  fp.world_serial_ = world.serial();
   fp.spec_ = spec;
   fp.sleep_ = sleep;
   const double dt = world.config().time_step;
@@ -201,12 +202,21 @@ void FingerPads::unwatch(BodyId body) {
   std::erase_if(watched_, [&](const Watched& w) { return w.body == body; });
 }
 
+void FingerPads::check_world(const World& world, const char* what) const {
+  if (world.serial() != world_serial_)
+    throw StaleIdError(std::string(what) + ": the pads were built in another world (world #" +
+                       std::to_string(world_serial_) + "), not in this one (world #" +
+                       std::to_string(world.serial()) + ")");
+}
+
 void FingerPads::set_sleep_enabled(World& world, bool enabled) {
+  check_world(world, "FingerPads.set_sleep_enabled");
   sleep_.enabled = enabled;
   if (!enabled) wake_all(world);
 }
 
 void FingerPads::wake_all(World& world) {
+  check_world(world, "FingerPads.wake_all");
   BodyStates states;
   world.read_body_states(states);
   for (Pad& p : pads_)
@@ -258,6 +268,7 @@ void FingerPads::wake(World& world, Pad& pad, const BodyStates& states) {
 }
 
 void FingerPads::update(World& world, const BodyStates& states, std::span<const Contact> contacts) {
+  check_world(world, "FingerPads.update");
   std::fill(touched_.begin(), touched_.end(), 0);
   for (const Contact& c : contacts) {
     const int pa = pad_of_slot(c.body_a.index), pb = pad_of_slot(c.body_b.index);

@@ -6,6 +6,13 @@
 #include <sstream>
 #include <system_error>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
 #include <nlohmann/json.hpp>
 
 #include "../learn/binary_io.hpp"
@@ -201,6 +208,36 @@ Json stage2_curve(const std::string& outcomes, int interval) {
 
 // ---- the output folder ----
 
+// An exclusive flock on dir/.graspling.lock (creating dir) while it lives; OutputError at once
+// when another process (or another open of it in this one) holds it. The kernel releases it
+// however the process ends.
+class FolderLock {
+ public:
+  explicit FolderLock(const fs::path& dir) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec)
+      throw OutputError("cannot create the output folder " + dir.string() + ": " + ec.message());
+    const fs::path p = dir / kLockFile;
+    fd_ = ::open(p.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw OutputError("cannot open " + p.string() + ": " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      const int err = errno;
+      ::close(fd_);
+      if (err == EWOULDBLOCK)
+        throw OutputError(dir.string() + " is in use by another run (it holds " + p.string() +
+                          "); wait for it to end, or choose another folder");
+      throw OutputError("cannot lock " + p.string() + ": " + std::strerror(err));
+    }
+  }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+  ~FolderLock() { ::close(fd_); }
+
+ private:
+  int fd_ = -1;
+};
+
 void prepare_folder(const fs::path& dir, const RunOptions& o) {
   std::error_code ec;
   if (o.resume && o.force)
@@ -256,6 +293,8 @@ std::string run_experiment(const ExperimentConfig& config_given,
     config.stage1.trial.world.solver_iterations = default_solver_iterations(backend);
   const fs::path dir = options.out_dir;
   const std::string config_json = to_json(config);
+  std::optional<FolderLock> lock;
+  if (!options.folder_locked) lock.emplace(dir);
   prepare_folder(dir, options);
 
   const Stage1Config c1 = config.resolved_stage1();

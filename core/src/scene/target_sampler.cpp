@@ -103,6 +103,12 @@ void validate(const TargetSamplerConfig& c, const body::ArmSpec& arm) {
                                num(arm.ranges[k].upper) + "] rad, got [" + num(r.lower) + ", " +
                                num(r.upper) + "]");
   }
+  if (c.motor_ranges[0].lower == c.motor_ranges[0].upper &&
+      c.motor_ranges[1].lower == c.motor_ranges[1].upper &&
+      c.motor_ranges[2].lower == c.motor_ranges[2].upper)
+    throw ConfigError("TargetSamplerConfig.motor_ranges",
+                      "the shoulder yaw, shoulder pitch and elbow ranges are all single points: "
+                      "every target would lie at one place");
   if (!c.touch_point.allFinite())
     throw ConfigError("TargetSamplerConfig.touch_point", "must be finite");
   if (!(c.mean_distance > 0) || !std::isfinite(c.mean_distance))
@@ -237,6 +243,11 @@ TargetSampler TargetSampler::create(std::shared_ptr<const body::ArmModel> arm,
       cal->error.emplace("TargetSamplerConfig.min_distance",
                          "leaves almost no reachable location (" + std::to_string(d.size()) +
                              " of " + std::to_string(config.calibration_samples) + ")");
+    } else if (const auto [near, far] = std::minmax_element(d.begin(), d.end());
+               !(*far - *near > 1e-6)) {
+      cal->error.emplace("TargetSamplerConfig.motor_ranges",
+                         "put every reachable target at one distance from the hand's start (" +
+                             num(*near) + " m): no mean distance can be tuned");
     } else if (const double at_lo = tilted_mean(d, lo), at_hi = tilted_mean(d, hi);
                !(want > at_lo && want < at_hi)) {
       cal->error.emplace("TargetSamplerConfig.mean_distance",

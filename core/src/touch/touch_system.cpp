@@ -59,6 +59,7 @@ TouchSystem::TouchSystem(const body::HandArm* arm, const body::FingerPads& pads,
 }
 
 void TouchSystem::read(const World& world) {
+  pads_->check_world(world, "TouchSystem.read");
   world.read_body_states(states_);
   world.read_contacts(contacts_);
   TouchReadings& r = readings_;

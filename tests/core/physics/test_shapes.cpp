@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <map>
+#include <random>
+
 #include "graspling/physics/convex_hull.hpp"
 #include "graspling/physics/errors.hpp"
 #include "graspling/physics/shapes.hpp"
@@ -42,6 +45,49 @@ TEST_CASE("the convex hull of a cube's points has the cube's mass properties") {
   CHECK(hull.volume == Approx(box.volume));
   CHECK(hull.center_of_mass.norm() < 1e-12);
   CHECK((hull.inertia_per_mass - box.inertia_per_mass).norm() < 1e-12);
+}
+
+TEST_CASE("the hull of many points is closed, outward, holds every point and its volume") {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  for (const bool on_sphere : {true, false}) {
+    std::vector<Vec3> pts;
+    for (int i = 0; i < 5000; ++i)
+      pts.push_back(on_sphere ? Vec3(Vec3(normal(rng), normal(rng), normal(rng)).normalized())
+                              : Vec3(uniform(rng), uniform(rng), uniform(rng)));
+    // A grid's coplanar points and repeats, which rounding makes hard.
+    for (int i = 0; i < 200; ++i) pts.push_back(pts[std::size_t(i)]);
+    const TriangleMesh m = convex_hull(pts);
+    INFO((on_sphere ? "sphere" : "cube") << ": " << m.vertices.size() << " vertices");
+    // Closed: every directed edge once, and its reverse once.
+    std::map<std::pair<int, int>, int> edges;
+    for (const auto& t : m.triangles)
+      for (int k = 0; k < 3; ++k) ++edges[{t[k], t[(k + 1) % 3]}];
+    bool closed = true;
+    for (const auto& [e, count] : edges)
+      closed = closed && count == 1 && edges.count({e.second, e.first}) == 1;
+    CHECK(closed);
+    CHECK(m.triangles.size() == 2 * m.vertices.size() - 4);  // Euler, triangulated sphere
+    // Every point inside or on every face's plane (outward normals).
+    double worst = -1;
+    for (const auto& t : m.triangles) {
+      const Vec3 a = m.vertices[t[0]];
+      const Vec3 n = (m.vertices[t[1]] - a).cross(m.vertices[t[2]] - a).normalized();
+      for (const auto& q : pts) worst = std::max(worst, n.dot(q - a));
+    }
+    CHECK(worst < 1e-9);
+    double volume;
+    Vec3 centroid;
+    Mat3 inertia;
+    mesh_mass_properties(m, volume, centroid, inertia);
+    if (on_sphere) {
+      CHECK(m.vertices.size() == 5000);  // every point of a sphere is on its hull
+      CHECK(volume == Approx(4.0 / 3.0 * 3.14159265358979).epsilon(0.01));
+    } else {
+      CHECK(volume == Approx(8.0).epsilon(0.05));  // 5,000 points fill most of the cube
+    }
+  }
 }
 
 TEST_CASE("centered_hull moves the centroid of volume to the origin") {

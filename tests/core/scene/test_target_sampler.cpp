@@ -113,6 +113,12 @@ TEST_CASE("bad sampler configs name the field", "[scene][sampler]") {
   CHECK_THROWS_WITH(TargetSampler::create(default_arm(), c),
                     Catch::StartsWith("TargetSamplerConfig.mean_distance"));
   c = {};
+  // Every range a single point (all zero, as a config file might leave them): one place.
+  for (auto& r : c.motor_ranges) r = {0.0, 0.0};
+  CHECK_THROWS_WITH(TargetSampler::create(default_arm(), c),
+                    Catch::StartsWith("TargetSamplerConfig.motor_ranges:"));
+  CHECK_THROWS_WITH(validate(c, body::ArmSpec{}), Catch::Contains("are all single points"));
+  c = {};
   c.split_margin = 0.02;
   CHECK_THROWS_WITH(TargetSampler::create(default_arm(), c),
                     Catch::StartsWith("TargetSamplerConfig.split_margin"));

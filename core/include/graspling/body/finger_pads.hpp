@@ -100,6 +100,12 @@ class FingerPads {
   /// The same with a bounding capsule as well (WatchBounds).
   void watch(physics::BodyId body, const WatchBounds& bounds);
   void unwatch(physics::BodyId body);
+  /// World::serial() of the world the pads were built in.
+  std::uint64_t world_serial() const { return world_serial_; }
+  /// StaleIdError naming `what` unless `world` is the world the pads were built in. Every
+  /// call below that takes a world checks it.
+  void check_world(const physics::World& world, const char* what) const;
+
   /// Turns sleeping on or off; off wakes every pad now.
   void set_sleep_enabled(physics::World& world, bool enabled);
   bool sleep_enabled() const { return sleep_.enabled; }
@@ -107,7 +113,8 @@ class FingerPads {
 
   /// Per step, before World::step: wakes pads that a watched body approaches or that have a
   /// contact in `contacts` (the last step's), puts far, settled pads to sleep, and carries
-  /// sleeping lattices with their phalanx. `states` is the last readout. Never throws.
+  /// sleeping lattices with their phalanx. `states` is the last readout. Throws only
+  /// StaleIdError, for another world than the pads'.
   void update(physics::World& world, const physics::BodyStates& states,
               std::span<const physics::Contact> contacts);
   /// Number of pads awake now.
@@ -125,6 +132,7 @@ class FingerPads {
   void wake(physics::World& world, Pad& pad, const physics::BodyStates& states);
   void carry(physics::World& world, const Pad& pad, const physics::BodyStates& states);
 
+  std::uint64_t world_serial_ = 0;
   PadSpec spec_;
   PadSleepConfig sleep_;
   std::vector<Pad> pads_;

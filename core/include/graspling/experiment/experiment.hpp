@@ -37,6 +37,9 @@ struct Progress {
   int total = 0;
 };
 
+/// The lock file a run holds in its folder (an exclusive flock, released when the run ends).
+inline constexpr const char* kLockFile = ".graspling.lock";
+
 struct RunOptions {
   std::filesystem::path out_dir = "runs/default";
   /// Continue the run in out_dir from its checkpoint (its config and backend must match).
@@ -47,6 +50,9 @@ struct RunOptions {
   /// invocation's and those before a resume) are done; -1 runs to the end. For tests and
   /// for splitting a long run; the report is written with status "partial".
   long stop_after = -1;
+  /// The caller holds out_dir's lock (kLockFile, an flock) already. Otherwise the run takes
+  /// it for as long as it runs, and a folder another run holds is an OutputError.
+  bool folder_locked = false;
   /// Called after every trial and evaluation (may be empty); runs on the caller's thread.
   std::function<void(const Progress&)> progress;
 };

@@ -69,7 +69,8 @@ class TouchSystem {
 
   const TouchConfig& config() const { return config_; }
   /// Reads the world's body states and contacts (one batched call each) into the readings.
-  /// Never throws; allocation-free after the first call.
+  /// Allocation-free after the first call; throws only StaleIdError, for another world than
+  /// the pads' (FingerPads::check_world).
   void read(const physics::World& world);
   /// pads.update(...), world.step(), read(world): one step of a hand with pads.
   physics::StepStatus step(physics::World& world, body::FingerPads& pads);
