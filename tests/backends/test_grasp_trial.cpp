@@ -403,6 +403,32 @@ TEST_CASE("Stage 2's reach network pairs each frame's state with where the targe
   CHECK(s2.reach_buffer()[0].input == r.reach.retina_location);
 }
 
+TEST_CASE("Stage 2's perturbation items follow the reach network's goals when told to",
+          "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  Stage1 s1 = untrained_stage1_near(backend, -1, 0.3);
+  Stage2Config c2 = learning_stage2(6);  // every touch trains both networks
+  // The same trials under both inputs: the first trial is the same (networks as created).
+  Stage2 logged = Stage2::create(c2, s1);
+  c2.perturbation_input = PerturbationInput::current_goal;
+  Stage2 current = Stage2::create(c2, s1);
+  const GraspTrialResult a = logged.run_trial();
+  const GraspTrialResult b = current.run_trial();
+  INFO(backend << ": " << outcome(a) << ", reward " << a.reward);
+  REQUIRE(a.reward > 0);
+  REQUIRE(b.reward == a.reward);
+  REQUIRE(logged.perturbation_buffer().size() == 1);
+  REQUIRE(current.perturbation_buffer().size() == 1);
+  // By default the item is the trial's goal; with current_goal, where its target was seen...
+  CHECK(logged.perturbation_buffer()[0].input == a.reach.goal);
+  CHECK(current.perturbation_buffer()[0].input == b.reach.retina_location);
+  CHECK(current.perturbation_buffer()[0].target == logged.perturbation_buffer()[0].target);
+  // ...which the network learns for the goal the reach network, having learnt from this
+  // trial too, now gives there: another goal than the trial's, so other weights.
+  REQUIRE(current.reach_network().goal(b.reach.retina_location) != b.reach.goal);
+  CHECK(current.perturbation_network().to_bytes() != logged.perturbation_network().to_bytes());
+}
+
 TEST_CASE("Stage 2 from the targets' own motor states: the reach network neither acts nor learns",
           "[backend][experiment]") {
   const std::string backend = GENERATE(from_range(backends_under_test()));

@@ -131,6 +131,7 @@ from ._graspling import (  # noqa: F401  (experiment: issue 6)
     GoalSource,
     ReachFrame,
     ReachLocation,
+    PerturbationInput,
     ReachTarget,
     Progress,
     RunOptions,

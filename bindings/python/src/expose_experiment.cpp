@@ -246,6 +246,11 @@ void expose_experiment(py::module_& m) {
                            "(Stage2Config).")
       .value("presented", ReachLocation::presented)
       .value("at_frame", ReachLocation::at_frame);
+  py::enum_<PerturbationInput>(m, "PerturbationInput",
+                               "What the perturbation network takes as the input of the items "
+                               "it learns (Stage2Config).")
+      .value("logged_goal", PerturbationInput::logged_goal)
+      .value("current_goal", PerturbationInput::current_goal);
   py::enum_<GoalSource>(m, "GoalSource", "Where a Stage 2 trial's goal comes from (Stage2Config).")
       .value("network", GoalSource::network)
       .value("own", GoalSource::own);
@@ -266,6 +271,7 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("reach_frame", &Stage2Config::reach_frame)
       .def_readwrite("reach_location", &Stage2Config::reach_location)
       .def_readwrite("goal_source", &Stage2Config::goal_source)
+      .def_readwrite("perturbation_input", &Stage2Config::perturbation_input)
       .def_readwrite("curve_interval", &Stage2Config::curve_interval)
       .def_readwrite("buffer", &Stage2Config::buffer)
       .def_readwrite("train", &Stage2Config::train)

@@ -478,6 +478,9 @@ void bind(Binder& b, Stage2Config& s) {
   b.choice<PerturbationRule>("perturbation_rule", s.perturbation_rule,
                              {{"rewarded_choices", PerturbationRule::rewarded_choices},
                               {"outcomes", PerturbationRule::outcomes}});
+  b.choice<PerturbationInput>("perturbation_input", s.perturbation_input,
+                              {{"logged_goal", PerturbationInput::logged_goal},
+                               {"current_goal", PerturbationInput::current_goal}});
   b.number("outcome_spread", s.outcome_spread, between(0, 1, "loss weight"));
   b.number("curve_interval", s.curve_interval, between(0, 1e6, "trials"));
   b.ints("grid", s.grid, between(1, 100, "points"), 3, 3);

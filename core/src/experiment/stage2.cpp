@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "../learn/binary_io.hpp"
@@ -62,6 +63,10 @@ const char* to_string(ReachTarget target) {
       return "unextended";
   }
   return "?";
+}
+
+const char* to_string(PerturbationInput input) {
+  return input == PerturbationInput::current_goal ? "current_goal" : "logged_goal";
 }
 
 const char* to_string(ReachLocation location) {
@@ -233,22 +238,27 @@ void Stage2::learn_from(const GraspTrialResult& r) {
   if (r.opposition) ++opposition_;
   if (r.grasped) ++stable_;
   if (r.reward >= config_.min_reward) ++rewarded_;
+  // With current_goal the items are keyed by where the target was seen, and the network
+  // learns once the reach network has learnt from this trial too.
+  const bool reaching = config_.goal_source == GoalSource::network;
+  const bool current = reaching && config_.perturbation_input == PerturbationInput::current_goal;
+  const Eigen::Vector3d key = current ? r.reach.retina_location : r.reach.goal;
+  bool perturbation_logged = false;
   if (config_.perturbation_rule == PerturbationRule::outcomes) {
     // Every reach that ran, grasped or not (a blown-up trial says nothing of the perturbation).
     if (r.reach.end != TrialEnd::failed && r.reach.end != TrialEnd::unseen) {
-      perturb_buffer_.log(r.reach.goal, r.perturbation, r.reward);
-      perturb_.train_outcomes(perturb_buffer_, config_.train, config_.min_reward, train_rng_,
-                              config_.outcome_spread);
+      perturb_buffer_.log(key, r.perturbation, r.reward);
+      perturbation_logged = true;
     }
   } else if (r.reward >= config_.min_reward) {
     // The perturbation that led to the grasp-like touch, for the goal it perturbed...
-    perturb_buffer_.log(r.reach.goal, r.perturbation, r.reward);
-    perturb_.train(perturb_buffer_, config_.train, train_rng_);
+    perturb_buffer_.log(key, r.perturbation, r.reward);
+    perturbation_logged = true;
   }
+  if (perturbation_logged && !current) train_perturbation();
   // The arm state of the best frame for what the retina saw: the reach network keeps
   // learning (issue 6), its goals drawn towards the states of the best-rewarded touches.
   const bool framed = config_.reach_frame != ReachFrame::seated || r.seated;
-  const bool reaching = config_.goal_source == GoalSource::network;
   if (reaching && r.reward > 0 && r.reward >= config_.reach_min_reward && framed) {
     const Eigen::Vector3d state = config_.reach_frame == ReachFrame::seated ? r.seated_joints
                                   : config_.reach_frame == ReachFrame::reflex && r.reflex_triggered
@@ -267,6 +277,26 @@ void Stage2::learn_from(const GraspTrialResult& r) {
     reach_buffer_.log(location, target, r.reward);
     reach_.train(reach_buffer_, reach_train_, train_rng_);
   }
+  if (perturbation_logged && current) train_perturbation();
+}
+
+void Stage2::train_perturbation() {
+  std::optional<learn::TrainingBuffer> mapped;
+  if (config_.goal_source == GoalSource::network &&
+      config_.perturbation_input == PerturbationInput::current_goal) {
+    // Each item's retina location through the reach network as it is now.
+    mapped.emplace(learn::TrainingBuffer::create(perturb_buffer_.config()));
+    for (std::size_t i = 0; i < perturb_buffer_.size(); ++i) {
+      const learn::TrainingItem& item = perturb_buffer_[i];
+      mapped->log(reach_.goal(item.input), item.target, item.reward);
+    }
+  }
+  const learn::TrainingBuffer& items = mapped ? *mapped : perturb_buffer_;
+  if (config_.perturbation_rule == PerturbationRule::outcomes)
+    perturb_.train_outcomes(items, config_.train, config_.min_reward, train_rng_,
+                            config_.outcome_spread);
+  else
+    perturb_.train(items, config_.train, train_rng_);
 }
 
 GraspTrialResult Stage2::run_trial() {

@@ -45,7 +45,7 @@ TEST_CASE("a config file sets what it names and keeps the rest", "[experiment]")
           "sampler": {"touch_point": [0.01, 0, -0.03]},
           "arm": {"digits": {"thumb": {"max_flexion": 0.6}}}},
           "stage2": {"grid": [3, 2, 4], "reach_min_reward": 0, "reach_frame": "seated",
-                     "reach_location": "at_frame",
+                     "reach_location": "at_frame", "perturbation_input": "current_goal",
                      "trial": {"arm_at_reflex": "stop",
                                "reflex": {"palm_triggers": false, "pads_trigger": false}}}})");
   CHECK(c.seed == 7);
@@ -66,6 +66,8 @@ TEST_CASE("a config file sets what it names and keeps the rest", "[experiment]")
   CHECK(ExperimentConfig{}.stage2.reach_frame == ReachFrame::held);
   CHECK(c.stage2.reach_location == ReachLocation::at_frame);
   CHECK(ExperimentConfig{}.stage2.reach_location == ReachLocation::presented);
+  CHECK(c.stage2.perturbation_input == PerturbationInput::current_goal);
+  CHECK(ExperimentConfig{}.stage2.perturbation_input == PerturbationInput::logged_goal);
   CHECK(c.stage1.sampler.touch_point.z() == -0.03);
   const ExperimentConfig d;
   for (std::size_t i = 0; i < d.stage1.arm.digits.size(); ++i)
@@ -99,6 +101,8 @@ TEST_CASE("a wrong type is refused with its path", "[experiment]") {
         "stage2.trial.arm_at_reflex");
   CHECK(refusal(R"({"stage2": {"reach_frame": "palm"}})").first == "stage2.reach_frame");
   CHECK(refusal(R"({"stage2": {"reach_location": "seen"}})").first == "stage2.reach_location");
+  CHECK(refusal(R"({"stage2": {"perturbation_input": "goal"}})").first ==
+        "stage2.perturbation_input");
   CHECK(refusal(R"({"seed": -1})").first == "seed");
 }
 

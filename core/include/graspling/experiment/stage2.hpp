@@ -83,6 +83,21 @@ enum class ReachLocation {
 };
 const char* to_string(ReachLocation location);
 
+/// What the perturbation network is trained to take as its input for a logged perturbation
+/// (Stage2Config::perturbation_input).
+enum class PerturbationInput {
+  /// The goal arm state of the trial that logged it (paper §6: the network maps a goal to a
+  /// perturbation of it).
+  logged_goal,
+  /// The goal the reach network gives now for where that trial's target was seen. The reach
+  /// network keeps learning in Stage 2 and its goals move; an item logged for a goal the reach
+  /// no longer gives for that target teaches a perturbation for another place. The network
+  /// still maps a goal to a perturbation of it; its items follow the reach. The buffer then
+  /// holds the retina locations as the items' inputs.
+  current_goal,
+};
+const char* to_string(PerturbationInput input);
+
 /// Where a Stage 2 trial's goal arm state comes from (Stage2Config::goal_source).
 enum class GoalSource {
   /// The reach network, from what the retina saw (paper §6).
@@ -117,6 +132,8 @@ struct Stage2Config {
   double min_reward = 3.0;
   /// How the perturbation network learns (PerturbationRule).
   PerturbationRule perturbation_rule = PerturbationRule::rewarded_choices;
+  /// What the perturbation network takes as its input for the items it learns (PerturbationInput).
+  PerturbationInput perturbation_input = PerturbationInput::logged_goal;
   /// With the outcome rule: the smallest loss weight of any bank unit (PerturbationNetwork::
   /// train_outcomes' spread); 0 teaches the chosen value's units only.
   double outcome_spread = 0.0;
@@ -243,6 +260,9 @@ class Stage2 {
   GraspTrialResult attempt(int i, const scene::TargetSample& where) const;
   /// Counts the next trial's result and learns from it.
   void learn_from(const GraspTrialResult& r);
+  // Trains the perturbation network on its buffer by the config's rule, the items' inputs
+  // mapped through the reach network for PerturbationInput::current_goal.
+  void train_perturbation();
   Stage2Config config_;
   std::uint64_t seed_;
   std::shared_ptr<const TrialSetup> setup_;
