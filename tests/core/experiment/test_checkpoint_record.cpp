@@ -13,6 +13,7 @@
 #include "graspling/experiment/experiment.hpp"
 #include "graspling/experiment/trial.hpp"
 #include "graspling/learn/format_error.hpp"
+#include "support/stub_backend.hpp"
 
 using namespace graspling;
 using namespace graspling::experiment;
@@ -20,14 +21,7 @@ using Json = detail::Record::Json;
 
 namespace {
 
-physics::BackendRegistry stub_registry() {
-  physics::BackendRegistry r;
-  r.add({"stub", "makes no worlds",
-         [](const physics::WorldConfig&) -> std::unique_ptr<physics::World> {
-           throw Error("the stub backend makes no worlds");
-         }});
-  return r;
-}
+using graspling::test::stub_registry;
 
 Json points(std::size_t n) {
   Json p = Json::array();

@@ -13,20 +13,14 @@
 #include "graspling/experiment/config.hpp"
 #include "graspling/learn/format_error.hpp"
 #include "graspling/physics/registry.hpp"
+#include "support/stub_backend.hpp"
 
 using namespace graspling;
 using namespace graspling::experiment;
 
 namespace {
 
-physics::BackendRegistry stub_registry() {
-  physics::BackendRegistry r;
-  r.add({"stub", "makes no worlds",
-         [](const physics::WorldConfig&) -> std::unique_ptr<physics::World> {
-           throw Error("the stub backend makes no worlds");
-         }});
-  return r;
-}
+using graspling::test::stub_registry;
 
 // `state` with the u64 `at` bytes before its checksum set to `value`, checksum recomputed.
 std::string with_counter(std::string state, std::size_t at, std::uint64_t value) {
