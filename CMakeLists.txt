@@ -25,12 +25,22 @@ if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
   set(GRASPLING_TOP_LEVEL ON)
 endif()
 
+# The C++ library, both backends and the test suites under AddressSanitizer (with
+# LeakSanitizer) and UndefinedBehaviorSanitizer (scripts/sanitize.sh builds build/asan with it
+# and runs ctest; docs/testing.md). GCC or clang. Benchmarks and examples are off by default
+# in such a build (they are not tests), and the Python module cannot be built with it.
+option(GRASPLING_SANITIZE "Build with -fsanitize=address,undefined (scripts/sanitize.sh)" OFF)
+set(GRASPLING_BUILD_EXTRAS_DEFAULT ${GRASPLING_TOP_LEVEL})
+if(GRASPLING_SANITIZE)
+  set(GRASPLING_BUILD_EXTRAS_DEFAULT OFF)
+endif()
+
 option(GRASPLING_WITH_BULLET "Build the Bullet backend (double precision)" ON)
 option(GRASPLING_WITH_ODE "Build the ODE backend" ON)
 option(GRASPLING_BUILD_PYTHON "Build the Python extension module" OFF)
 option(GRASPLING_BUILD_TESTS "Build the tests" ${GRASPLING_TOP_LEVEL})
-option(GRASPLING_BUILD_BENCHMARKS "Build the benchmarks" ${GRASPLING_TOP_LEVEL})
-option(GRASPLING_BUILD_EXAMPLES "Build the examples" ${GRASPLING_TOP_LEVEL})
+option(GRASPLING_BUILD_BENCHMARKS "Build the benchmarks" ${GRASPLING_BUILD_EXTRAS_DEFAULT})
+option(GRASPLING_BUILD_EXAMPLES "Build the examples" ${GRASPLING_BUILD_EXTRAS_DEFAULT})
 # The libFuzzer targets of fuzz/ (scripts/fuzz.sh builds and runs them). Clang only; it
 # instruments everything built here for the fuzzer and ASan + UBSan.
 option(GRASPLING_FUZZ "Build the fuzz targets in fuzz/ (clang; -fsanitize=fuzzer,address,undefined)" OFF)
@@ -55,6 +65,27 @@ if(GRASPLING_FUZZ)
                       -fno-omit-frame-pointer -O1 -gline-tables-only)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(GRASPLING_FUZZ_BUILD=1)
+endif()
+if(GRASPLING_SANITIZE)
+  if(GRASPLING_FUZZ)
+    message(FATAL_ERROR "GRASPLING_SANITIZE and GRASPLING_FUZZ are separate builds: pick one "
+                        "(scripts/sanitize.sh, scripts/fuzz.sh)")
+  endif()
+  if(GRASPLING_BUILD_PYTHON)
+    # The extension would need libasan preloaded into the Python interpreter.
+    message(FATAL_ERROR "GRASPLING_SANITIZE builds the C++ library and tests only: "
+                        "configure with -DGRASPLING_BUILD_PYTHON=OFF")
+  endif()
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    message(FATAL_ERROR "GRASPLING_SANITIZE needs GCC or clang, not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  # Every graspling object, the backend plugins and the test executables; recoverable (the
+  # sanitizers' *_OPTIONS decide what halts: scripts/sanitize.sh makes every report fatal).
+  # Asserts stay on in RelWithDebInfo (see above). The engines' own libraries (Debian's
+  # libbullet, libode) are not instrumented: ASan sees their heap but not their accesses.
+  string(STRIP "${CMAKE_CXX_FLAGS} -fsanitize=address,undefined -fno-omit-frame-pointer"
+         CMAKE_CXX_FLAGS)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 add_subdirectory(core)

@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# Builds the C++ library, both backends and the test suites under AddressSanitizer (with
+# LeakSanitizer) and UndefinedBehaviorSanitizer in build/asan (CMake option
+# GRASPLING_SANITIZE; RelWithDebInfo, asserts on, no Python module, benchmarks or examples)
+# and runs the whole ctest suite there (docs/testing.md).
+#
+#   bash scripts/sanitize.sh                  # configure, build, run every suite
+#   bash scripts/sanitize.sh -- -R backends   # flags after -- go to ctest
+#   bash scripts/sanitize.sh --no-build       # run what build/asan holds
+#
+# Options: --jobs J (build and test jobs; default: the cores), --no-build, --build-dir DIR
+# (default build/asan), and after -- any ctest flags.
+# Every sanitizer report is fatal (the process aborts, so its test fails) and printed with its
+# stack; each report also goes to DIR/sanitizer/<tool>.<pid>, which catches reports from
+# processes whose output no test shows (the mesh reader's child process). Reports from the
+# engines' own code that are known and not graspling's are suppressed, each named with why, in
+# scripts/sanitizer/ (lsan.supp, ubsan.supp). Exits 1 if any test failed or any report was
+# written, 2 on a configure or build error. install_consumer does not run here: it builds an
+# outside project against the installed libraries without -fsanitize, which cannot link.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+
+B=build/asan
+build=1
+jobs=$(nproc 2>/dev/null || echo 2)
+extra=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --jobs) jobs="$2"; shift 2 ;;
+    --no-build) build=0; shift ;;
+    --build-dir) B="$2"; shift 2 ;;
+    --) shift; extra=("$@"); break ;;
+    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    *) echo "sanitize.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+
+t_start=$(date +%s)
+if [ "$build" = 1 ]; then
+  generator=()
+  command -v ninja >/dev/null && [ ! -f "$B/CMakeCache.txt" ] && generator=(-G Ninja)
+  cmake -S . -B "$B" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRASPLING_SANITIZE=ON \
+    -DGRASPLING_BUILD_TESTS=ON -DGRASPLING_BUILD_PYTHON=OFF -DGRASPLING_BUILD_BENCHMARKS=OFF \
+    -DGRASPLING_BUILD_EXAMPLES=OFF >"$B.configure.log" 2>&1 \
+    || { cat "$B.configure.log" >&2; exit 2; }
+  grep -E "graspling: (Bullet|ODE) backend" "$B.configure.log" || true
+  cmake --build "$B" -j "$jobs" || exit 2
+  echo "sanitize.sh: built in $(( $(date +%s) - t_start )) s"
+fi
+[ -f "$B/CTestTestfile.cmake" ] || { echo "sanitize.sh: no build in $B" >&2; exit 2; }
+
+reports="$(cd "$B" && pwd)/sanitizer"
+rm -rf "$reports"
+mkdir -p "$reports"
+supp="$root/scripts/sanitizer"
+symbolizer=$(command -v llvm-symbolizer || ls /usr/lib/llvm-*/bin/llvm-symbolizer 2>/dev/null | head -1 || true)
+[ -n "$symbolizer" ] && export ASAN_SYMBOLIZER_PATH="$symbolizer"
+# halt_on_error + abort_on_error: the first report ends the process with SIGABRT (a failed
+# test, whatever the test's own exit handling); log_path: also into a file per process.
+export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1:check_initialization_order=1:strict_init_order=1:log_path=$reports/asan${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:abort_on_error=1:suppressions=$supp/ubsan.supp:log_path=$reports/ubsan${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
+
+t_test=$(date +%s)
+set +e
+ctest --test-dir "$B" --output-on-failure -j "$jobs" --timeout 3600 -E '^install_consumer$' \
+  "${extra[@]}"
+rc=$?
+set -e
+echo "sanitize.sh: ctest took $(( $(date +%s) - t_test )) s (exit $rc); all $(( $(date +%s) - t_start )) s"
+
+found=$(find "$reports" -type f | sort)
+if [ -n "$found" ]; then
+  echo "sanitize.sh: sanitizer reports ($(echo "$found" | wc -l) files in $reports):" >&2
+  for f in $found; do
+    echo "---- $f" >&2
+    cat "$f" >&2
+  done
+  exit 1
+fi
+[ "$rc" = 0 ] || exit 1
+echo "sanitize.sh: every suite passed, no sanitizer report"
