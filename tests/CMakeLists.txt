@@ -48,6 +48,14 @@ foreach(area ${areas})
 endforeach()
 graspling_add_test_folder(backends ${CMAKE_CURRENT_SOURCE_DIR}/backends ON)
 
+# A lint of the Bullet backend's sources: no default-constructed Bullet math value, which is
+# uninitialised (tests/lint/bullet_default_constructed.cmake says why).
+if(GRASPLING_WITH_BULLET_FOUND OR TARGET graspling_bullet)
+  add_test(NAME lint.bullet_default_constructed
+    COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_SOURCE_DIR}/backends/bullet
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/lint/bullet_default_constructed.cmake)
+endif()
+
 # The consumer test: a tiny outside project finds the installed package with find_package.
 add_test(NAME install_consumer
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}

@@ -1,6 +1,7 @@
 #include "bullet_world.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "bullet_convert.hpp"
@@ -121,9 +122,15 @@ void BulletWorld::do_add_body(std::uint32_t slot, const physics::BodyDesc& desc,
   b.mask = int(desc.collision_mask);
 
   const bool dynamic = desc.motion == MotionType::dynamic;
+  // A fixed or kinematic body gets mass 0 and inertia 0 (Bullet: zero inverse mass and
+  // inertia). Written out: btVector3() is not zero but uninitialised (Bullet's default
+  // constructor is empty), and btRigidBody::setMassProps inverts each nonzero component even
+  // at mass 0. With stack garbage there (denormals in the sanitizer build) a static body had
+  // an infinite inverse inertia, every constraint row to it an effective mass of 0, and its
+  // joints no effect at all (docs/testing.md, the sanitizer build).
+  const btVector3 inertia = dynamic ? b.shape.principal_inertia : btVector3(0, 0, 0);
   btRigidBody::btRigidBodyConstructionInfo info(dynamic ? build.mass : 0.0, nullptr,
-                                                b.shape.shape.get(),
-                                                dynamic ? b.shape.principal_inertia : btVector3());
+                                                b.shape.shape.get(), inertia);
   info.m_startWorldTransform = to_bullet_pose(slot, desc.pose);
   info.m_friction = desc.friction;
   info.m_restitution = desc.restitution;
@@ -132,6 +139,7 @@ void BulletWorld::do_add_body(std::uint32_t slot, const physics::BodyDesc& desc,
   info.m_linearDamping = bullet_damping(desc.linear_damping);
   info.m_angularDamping = bullet_damping(desc.angular_damping);
   b.rigid = std::make_unique<btRigidBody>(info);
+  assert(dynamic || (b.rigid->getInvMass() == 0 && b.rigid->getInvInertiaDiagLocal().isZero()));
   b.rigid->setUserIndex(int(slot));
 
   if (desc.motion == MotionType::kinematic) {
