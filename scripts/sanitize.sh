@@ -10,16 +10,16 @@
 #
 # Options: --jobs J (build and test jobs; default: the cores), --no-build, --build-dir DIR
 # (default build/asan), and after -- any ctest flags.
-# Every sanitizer report is fatal (the process aborts, so its test fails) and printed with its
-# stack; each report also goes to DIR/sanitizer/<tool>.<pid>, which catches reports from
-# processes whose output no test shows (the mesh reader's child process). Reports from the
-# engines' own code that are known and not graspling's are suppressed, each named with why, in
-# scripts/sanitizer/ (lsan.supp, ubsan.supp). Exits 1 if any test failed or any report was
-# written, 2 on a configure or build error. install_consumer does not run here: it builds an
-# outside project against the installed libraries without -fsanitize, which cannot link.
+# Every sanitizer report is fatal (the process aborts, so its test fails) and goes with its
+# stack to DIR/sanitizer/<tool>.<pid>, which also catches reports from processes whose output
+# no test shows (the mesh reader's child process); the script prints them after the tests.
+# Reports from the engines' own code that are known and not graspling's are suppressed, each
+# named with why, in scripts/sanitizer/ (lsan.supp, ubsan.supp). Exits 1 if any test failed
+# or any report was written, 2 on a configure or build error. install_consumer does not run
+# here: it builds an outside project against the installed libraries without -fsanitize,
+# which cannot link.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-root=$(pwd)
 
 B=build/asan
 build=1
@@ -53,7 +53,7 @@ fi
 reports="$(cd "$B" && pwd)/sanitizer"
 rm -rf "$reports"
 mkdir -p "$reports"
-supp="$root/scripts/sanitizer"
+supp="$(pwd)/scripts/sanitizer"
 symbolizer=$(command -v llvm-symbolizer || ls /usr/lib/llvm-*/bin/llvm-symbolizer 2>/dev/null | head -1 || true)
 [ -n "$symbolizer" ] && export ASAN_SYMBOLIZER_PATH="$symbolizer"
 # halt_on_error + abort_on_error: the first report ends the process with SIGABRT (a failed
