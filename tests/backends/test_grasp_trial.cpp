@@ -40,6 +40,7 @@ TEST_CASE("a Stage 2 trial applies its perturbation, removes it, and a grasp can
   auto stream = scene::TargetStream::training(5);
   const auto targets = sampler.draw(stream, 12);
   const GraspTrialConfig gc;
+  const double dt = setup.config.world.time_step;
   // Straight in, and from above (the shoulder raised 0.8 rad, the elbow closed or opened
   // 0.3 rad) until the hand is near, then the plain goal: the hand comes down onto the target.
   const std::vector<Eigen::Vector3d> perturbations = {
@@ -63,10 +64,15 @@ TEST_CASE("a Stage 2 trial applies its perturbation, removes it, and a grasp can
         CHECK(r.opposition);
         CHECK(r.reward == setup.config.reward.stable_reward);
         CHECK(r.test.target_rise > 0.05);  // carried up with the hand
-        // The best frame is the hand closed on the target, which it had shoved a little: where
-        // the target then was, and where the retina saw it there.
-        CHECK(r.reach.best_target_position != where.position);
-        CHECK((r.reach.best_target_position - where.position).norm() < 0.15);
+        // The best frame is the hand closed on the target (close_time after the reflex, not
+        // the end of the grasp test), which it had shoved a little: where the target then
+        // was (the shift recorded when the hand had closed), and where the retina saw it there.
+        CHECK(r.reach.best_time == Approx(r.reflex_time + gc.close_time).margin(1.5 * dt));
+        CHECK(r.reach.best_time < double(r.reach.steps) * dt - gc.test.settle_time);
+        CHECK((r.reach.best_target_position - where.position).norm() ==
+              Approx(r.target_shift_closed).margin(1e-12));
+        CHECK(r.target_shift_closed > 0);
+        CHECK(r.target_shift_closed < 0.15);
         CHECK(r.reach.best_retina_location != r.reach.retina_location);
       }
       grasped += r.grasped;
@@ -424,9 +430,61 @@ TEST_CASE("Stage 2's perturbation items follow the reach network's goals when to
   CHECK(current.perturbation_buffer()[0].input == b.reach.retina_location);
   CHECK(current.perturbation_buffer()[0].target == logged.perturbation_buffer()[0].target);
   // ...which the network learns for the goal the reach network, having learnt from this
-  // trial too, now gives there: another goal than the trial's, so other weights.
-  REQUIRE(current.reach_network().goal(b.reach.retina_location) != b.reach.goal);
-  CHECK(current.perturbation_network().to_bytes() != logged.perturbation_network().to_bytes());
+  // trial too, now gives there: another goal than the trial's.
+  const Eigen::Vector3d now = current.reach_network().goal(b.reach.retina_location);
+  REQUIRE((now - b.reach.goal).norm() > 1e-6);
+  const learn::TrainingBuffer mapped = current.perturbation_items();
+  REQUIRE(mapped.size() == 1);
+  CHECK(mapped[0].input == now);
+  CHECK(mapped[0].target == current.perturbation_buffer()[0].target);
+  CHECK(mapped[0].reward == current.perturbation_buffer()[0].reward);
+  CHECK(logged.perturbation_items()[0].input == a.reach.goal);
+  // Another trial that trains the reach network moves the mapped input with it.
+  while (current.reach_buffer().size() == 1 + s1.buffer().size() && current.trials_done() < 6)
+    current.run_trial();
+  REQUIRE(current.reach_buffer().size() > 1 + s1.buffer().size());
+  CHECK(current.perturbation_items()[0].input ==
+        current.reach_network().goal(b.reach.retina_location));
+  CHECK(current.perturbation_items()[0].input != now);
+}
+
+TEST_CASE("a two-part Stage 2: the reach network learns first, then the perturbation on its goals",
+          "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  Stage1 s1 = untrained_stage1_near(backend, -1, 0.3);
+  Stage2Config c2 = learning_stage2(10);  // every touch would train both networks
+  c2.reach_phase = 5;
+  Stage2 s2 = Stage2::create(c2, s1);
+  // The exploration schedule holds its start through the first part and restarts after it.
+  const double start = c2.perturbation_noise.initial;
+  for (int i = 0; i <= c2.reach_phase; ++i) CHECK(s2.noise_at(i) == start);
+  CHECK(s2.noise_at(c2.reach_phase + 1) < start);
+  const std::string perturb0 = s2.perturbation_network().to_bytes();
+  const std::size_t reach_items0 = s2.reach_buffer().size();
+  int touched_first = 0, touched_second = 0;
+  std::string reach_after_first;
+  while (s2.trials_done() < c2.trials) {
+    const bool first = s2.trials_done() < c2.reach_phase;
+    const GraspTrialResult r = s2.run_trial();
+    INFO(backend << " trial " << s2.trials_done() - 1 << ": " << outcome(r));
+    if (first) {
+      touched_first += r.reward > 0;
+      // Only the reach network learns: the perturbation buffer and network are untouched.
+      CHECK(s2.perturbation_buffer().size() == 0);
+      CHECK(s2.perturbation_network().to_bytes() == perturb0);
+      if (s2.trials_done() == c2.reach_phase) reach_after_first = s2.reach_network().to_bytes();
+    } else {
+      touched_second += r.reward > 0;
+      // Only the perturbation network learns, for the goals of the reach as the first part left it.
+      CHECK(s2.reach_network().to_bytes() == reach_after_first);
+    }
+  }
+  INFO(backend << ": touched " << touched_first << " then " << touched_second);
+  REQUIRE(touched_first > 0);
+  REQUIRE(touched_second > 0);
+  CHECK(s2.reach_buffer().size() == reach_items0 + std::size_t(touched_first));
+  CHECK(s2.perturbation_buffer().size() == std::size_t(touched_second));
+  CHECK(s2.perturbation_network().to_bytes() != perturb0);
 }
 
 TEST_CASE("Stage 2 from the targets' own motor states: the reach network neither acts nor learns",

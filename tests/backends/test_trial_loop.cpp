@@ -130,9 +130,11 @@ Stage2Digest stage2_digest(const TrialSetup& setup) {
 TEST_CASE("Stage 1 and Stage 2 trials give the recorded results bit for bit",
           "[backend][experiment]") {
   const std::string backend = GENERATE(from_range(backends_under_test()));
-  // Recorded before run_trial and run_grasp_trial shared one reach loop.
+  // Recorded before run_trial and run_grasp_trial shared one reach loop. Bullet's Stage 2
+  // digest since moved once on purpose: a stable grasp's best_time became the frame the hand
+  // had closed in (it had been the end of the grasp test); ODE's trials here grasp nothing.
   const std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> recorded = {
-      {"bullet", {0xcddb27d984e04df4ull, 0x051b0f8e08e977c2ull}},
+      {"bullet", {0xcddb27d984e04df4ull, 0xc96e8e98905f3011ull}},
       {"ode", {0x8ed59bd5fc580c7eull, 0x2365676ce953f435ull}},
   };
   const TrialSetup setup = pinned_setup(backend);

@@ -149,6 +149,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
   }
   loop.finish();
   std::uint64_t step = loop.steps();
+  const std::uint64_t closed_step = step;  // the frame the hand had closed in, if it did
   const double dt = rig.dt();
 
   if (closed) {
@@ -181,7 +182,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
       r.best_joints = q.head<3>();  // the arm state that holds the target
       r.best_target_position = held.position;
       r.best_retina_location = rig.look_at(held).value_or(r.retina_location);
-      r.best_time = double(step) * dt;
+      r.best_time = double(closed_step) * dt;  // that frame's, not the test's end
     }
   }
   if (r.end == TrialEnd::failed) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <sstream>
 
 #include "../learn/binary_io.hpp"
@@ -116,6 +115,14 @@ void validate(const Stage2Config& c) {
   if (!(c.outcome_spread >= 0 && c.outcome_spread <= 1))
     throw ConfigError("Stage2Config.outcome_spread",
                       "must be in [0, 1], got " + std::to_string(c.outcome_spread));
+  if (c.reach_phase < 0 || c.reach_phase > c.trials)
+    throw ConfigError("Stage2Config.reach_phase",
+                      "must be in [0, trials = " + std::to_string(c.trials) + "], got " +
+                          std::to_string(c.reach_phase));
+  if (c.reach_phase > 0 && c.goal_source != GoalSource::network)
+    throw ConfigError("Stage2Config.reach_phase",
+                      "is for goal_source network only: with goal_source own the reach network "
+                      "never learns, so it has no phase of its own");
   if (!(c.min_reward > 0) || !std::isfinite(c.min_reward))
     throw ConfigError("Stage2Config.min_reward",
                       "must be > 0, got " + std::to_string(c.min_reward));
@@ -216,7 +223,7 @@ std::vector<scene::TargetSample> Stage2::grid() const {
 GraspTrialResult Stage2::attempt(int i, const scene::TargetSample& where) const {
   // Trial i's noise (reach goal and perturbation) from its own generator.
   learn::Rng rng(stream_seed(seed_, Stream::stage2_noise, std::uint64_t(i)));
-  const double level = noise_.value(i);
+  const double level = noise_at(i);
   const learn::ReachNetwork& reach = reach_;
   const learn::PerturbationNetwork& perturb = perturb_;
   const double reach_sd = config_.reach_noise;
@@ -233,6 +240,10 @@ GraspTrialResult Stage2::attempt(int i, const scene::TargetSample& where) const 
 }
 
 void Stage2::learn_from(const GraspTrialResult& r) {
+  // Which networks this trial teaches (Stage2Config::reach_phase).
+  const bool reach_part = trials_done_ < config_.reach_phase;
+  const bool perturbation_learns = !reach_part;
+  const bool reach_learns = config_.reach_phase == 0 || reach_part;
   ++trials_done_;
   if (r.reach.end == TrialEnd::failed) ++failed_;
   if (r.opposition) ++opposition_;
@@ -244,7 +255,9 @@ void Stage2::learn_from(const GraspTrialResult& r) {
   const bool current = reaching && config_.perturbation_input == PerturbationInput::current_goal;
   const Eigen::Vector3d key = current ? r.reach.retina_location : r.reach.goal;
   bool perturbation_logged = false;
-  if (config_.perturbation_rule == PerturbationRule::outcomes) {
+  if (!perturbation_learns) {
+    // The reach network's part: the perturbation only explores.
+  } else if (config_.perturbation_rule == PerturbationRule::outcomes) {
     // Every reach that ran, grasped or not (a blown-up trial says nothing of the perturbation).
     if (r.reach.end != TrialEnd::failed && r.reach.end != TrialEnd::unseen) {
       perturb_buffer_.log(key, r.perturbation, r.reward);
@@ -259,7 +272,7 @@ void Stage2::learn_from(const GraspTrialResult& r) {
   // The arm state of the best frame for what the retina saw: the reach network keeps
   // learning (issue 6), its goals drawn towards the states of the best-rewarded touches.
   const bool framed = config_.reach_frame != ReachFrame::seated || r.seated;
-  if (reaching && r.reward > 0 && r.reward >= config_.reach_min_reward && framed) {
+  if (reaching && reach_learns && r.reward > 0 && r.reward >= config_.reach_min_reward && framed) {
     const Eigen::Vector3d state = config_.reach_frame == ReachFrame::seated ? r.seated_joints
                                   : config_.reach_frame == ReachFrame::reflex && r.reflex_triggered
                                       ? r.reflex_joints
@@ -280,18 +293,21 @@ void Stage2::learn_from(const GraspTrialResult& r) {
   if (perturbation_logged && current) train_perturbation();
 }
 
-void Stage2::train_perturbation() {
-  std::optional<learn::TrainingBuffer> mapped;
-  if (config_.goal_source == GoalSource::network &&
-      config_.perturbation_input == PerturbationInput::current_goal) {
-    // Each item's retina location through the reach network as it is now.
-    mapped.emplace(learn::TrainingBuffer::create(perturb_buffer_.config()));
-    for (std::size_t i = 0; i < perturb_buffer_.size(); ++i) {
-      const learn::TrainingItem& item = perturb_buffer_[i];
-      mapped->log(reach_.goal(item.input), item.target, item.reward);
-    }
+learn::TrainingBuffer Stage2::perturbation_items() const {
+  if (config_.goal_source != GoalSource::network ||
+      config_.perturbation_input != PerturbationInput::current_goal)
+    return perturb_buffer_;
+  // Each item's retina location through the reach network as it is now.
+  learn::TrainingBuffer mapped = learn::TrainingBuffer::create(perturb_buffer_.config());
+  for (std::size_t i = 0; i < perturb_buffer_.size(); ++i) {
+    const learn::TrainingItem& item = perturb_buffer_[i];
+    mapped.log(reach_.goal(item.input), item.target, item.reward);
   }
-  const learn::TrainingBuffer& items = mapped ? *mapped : perturb_buffer_;
+  return mapped;
+}
+
+void Stage2::train_perturbation() {
+  const learn::TrainingBuffer items = perturbation_items();
   if (config_.perturbation_rule == PerturbationRule::outcomes)
     perturb_.train_outcomes(items, config_.train, config_.min_reward, train_rng_,
                             config_.outcome_spread);

@@ -108,6 +108,16 @@ TEST_CASE("a wrong type is refused with its path", "[experiment]") {
 
 TEST_CASE("a value out of range is refused with its path and range", "[experiment]") {
   CHECK(refusal(R"({"stage2": {"reach_min_reward": -0.5}})").first == "stage2.reach_min_reward");
+  CHECK(refusal(R"({"stage2": {"reach_phase": -1}})").first == "stage2.reach_phase");
+  {
+    auto [field, what] = refusal(R"({"stage2": {"trials": 100, "reach_phase": 101}})");
+    CHECK(field == "stage2.reach_phase");
+    CHECK_THAT(what, Catch::Contains("trials = 100") && Catch::Contains("101"));
+  }
+  CHECK(refusal(R"({"stage2": {"goal_source": "own", "reach_phase": 10}})").first ==
+        "stage2.reach_phase");
+  CHECK(config_from_json(R"({"stage2": {"trials": 100, "reach_phase": 100}})").stage2.reach_phase ==
+        100);
   CHECK(refusal(R"({"stage1": {"arm": {"digits": {"thumb": {"max_flexion": 5}}}}})").first ==
         "stage1.arm.digits.thumb.max_flexion");
   CHECK(refusal(R"({"stage1": {"arm": {"digits": {"pinky": {"max_flexion": 1}}}}})").first ==

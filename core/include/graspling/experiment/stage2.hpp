@@ -10,6 +10,7 @@
 /// learning during Stage 2. A grid of unseen locations measures it, with and without the
 /// perturbation.
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -153,6 +154,14 @@ struct Stage2Config {
   ReachLocation reach_location = ReachLocation::presented;
   /// Where the goals come from, in training and in the grid evaluations (GoalSource).
   GoalSource goal_source = GoalSource::network;
+  /// Trials of a first part of Stage 2 in which only the reach network learns: their
+  /// perturbations are drawn with the exploration noise's start value and logged nowhere.
+  /// The remaining trials teach only the perturbation network, on the goals of the reach
+  /// network as the first part left it, with the exploration schedule counted from the first
+  /// part's end. The perturbation network then learns for goals that no longer move under it.
+  /// 0 (the paper's, §6): both networks learn together in every trial. At most `trials`;
+  /// only with goal_source network (with `own` the reach network never learns).
+  int reach_phase = 0;
   learn::TrainingBufferConfig buffer;          ///< perturbation items, 175 of 3 -> 3
   learn::TrainConfig train = default_train();  ///< the perturbation network, per rewarded trial
   /// Evaluation grid in motor space (TargetSampler::grid): 7 yaw x 3 pitch x 7 elbow = 147
@@ -222,12 +231,17 @@ class Stage2 {
   const learn::PerturbationNetwork& perturbation_network() const { return perturb_; }
   const learn::TrainingBuffer& reach_buffer() const { return reach_buffer_; }
   const learn::TrainingBuffer& perturbation_buffer() const { return perturb_buffer_; }
+  /// The items the perturbation network would be trained on now: its buffer, each input a
+  /// goal. With PerturbationInput::current_goal the buffer holds retina locations, each
+  /// mapped here through the reach network as it is now.
+  learn::TrainingBuffer perturbation_items() const;
   int trials_done() const { return trials_done_; }
   int rewarded_trials() const { return rewarded_; }
   int opposition_trials() const { return opposition_; }
   int stable_trials() const { return stable_; }
   int failed_trials() const { return failed_; }
-  double noise_at(int i) const { return noise_.value(i); }
+  /// The exploration noise of training trial i (counted from the end of reach_phase).
+  double noise_at(int i) const { return noise_.value(std::max(0, i - config_.reach_phase)); }
 
   /// The target of training trial `i` (Stage 2's own training stream).
   const scene::TargetSample& training_target(int i);
@@ -260,8 +274,7 @@ class Stage2 {
   GraspTrialResult attempt(int i, const scene::TargetSample& where) const;
   /// Counts the next trial's result and learns from it.
   void learn_from(const GraspTrialResult& r);
-  // Trains the perturbation network on its buffer by the config's rule, the items' inputs
-  // mapped through the reach network for PerturbationInput::current_goal.
+  // Trains the perturbation network on perturbation_items() by the config's rule.
   void train_perturbation();
   Stage2Config config_;
   std::uint64_t seed_;
