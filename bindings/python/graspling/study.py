@@ -574,3 +574,6 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="runs at once (each uses the config's threads for its evaluations; default: %(default)s)")
     e.set_defaults(func=_cmd_experiment)
 
+    from . import soak  # its own module: the soak is a study of the trial, not of learning
+    soak.add_parser(kinds, common)
+

@@ -5,6 +5,7 @@
 #include "graspling/backends.hpp"
 #include "graspling/experiment/experiment.hpp"
 #include "graspling/experiment/grasp_ceiling.hpp"
+#include "graspling/experiment/soak.hpp"
 #include "graspling/experiment/stage1.hpp"
 #include "graspling/experiment/stage2.hpp"
 #include "graspling/experiment/trial.hpp"
@@ -64,6 +65,7 @@ void expose_experiment(py::module_& m) {
       .def_readonly("status", &TrialResult::status)
       .def_readonly("failed_step", &TrialResult::failed_step)
       .def_readonly("pads_intact", &TrialResult::pads_intact)
+      .def_readonly("state_problem", &TrialResult::state_problem)
       .def_readonly("touched_before_failure", &TrialResult::touched_before_failure)
       .def_readonly("first_touch_time", &TrialResult::first_touch_time)
       .def_readonly("exploration_noise", &TrialResult::exploration_noise)
@@ -397,6 +399,81 @@ void expose_experiment(py::module_& m) {
       py::arg("config") = GraspCeilingConfig{}, py::call_guard<py::gil_scoped_release>(),
       "Searches Stage 2's grid for a perturbation that grasps each point, from the targets' own "
       "motor states or stage1's reach network.");
+
+  // ---- the soak (soak.hpp) ----
+  py::class_<SoakConfig>(m, "SoakConfig", "The mix of a soak's grasp trials (soak.hpp).")
+      .def(py::init<>())
+      .def_readwrite("trials", &SoakConfig::trials)
+      .def_readwrite("seed", &SoakConfig::seed)
+      .def_readwrite("threads", &SoakConfig::threads)
+      .def_readwrite("wild_goal_probability", &SoakConfig::wild_goal_probability)
+      .def_readwrite("goal_noise", &SoakConfig::goal_noise)
+      .def_readwrite("stop_probability", &SoakConfig::stop_probability)
+      .def_readwrite("fast_probability", &SoakConfig::fast_probability)
+      .def_readwrite("fast_reach_time", &SoakConfig::fast_reach_time)
+      .def_readwrite("perturbation_min", &SoakConfig::perturbation_min)
+      .def_readwrite("perturbation_max", &SoakConfig::perturbation_max)
+      .def_readwrite("audit_distance", &SoakConfig::audit_distance)
+      .def_readwrite("memory_interval", &SoakConfig::memory_interval)
+      .def("validate", [](const SoakConfig& c) { validate(c); });
+  py::class_<SoakFailure>(m, "SoakFailure", "A trial the soak singled out.")
+      .def_readonly("trial", &SoakFailure::trial)
+      .def_readonly("trial_seed", &SoakFailure::trial_seed)
+      .def_readonly("cause", &SoakFailure::cause)
+      .def_readonly("fast", &SoakFailure::fast)
+      .def_readonly("goal", &SoakFailure::goal)
+      .def_readonly("perturbation", &SoakFailure::perturbation);
+  py::class_<SoakResult>(m, "SoakResult", "What a soak counted.")
+      .def_readonly("trials", &SoakResult::trials)
+      .def_readonly("outcomes", &SoakResult::outcomes)
+      .def_readonly("failure_causes", &SoakResult::failure_causes)
+      .def_readonly("detected", &SoakResult::detected)
+      .def_readonly("undetected", &SoakResult::undetected)
+      .def_readonly("fast_trials", &SoakResult::fast_trials)
+      .def_readonly("stop_goals", &SoakResult::stop_goals)
+      .def_readonly("wild_goals", &SoakResult::wild_goals)
+      .def_readonly("grasp_tests", &SoakResult::grasp_tests)
+      .def_readonly("sim_steps", &SoakResult::sim_steps)
+      .def_readonly("wall_time", &SoakResult::wall_time)
+      .def_readonly("memory", &SoakResult::memory);
+  m.def(
+      "run_soak",
+      [](const Stage1& stage1, const Stage2Config& stage2, const SoakConfig& config,
+         py::object progress) {
+        SoakProgress p = [progress](const SoakResult& r) {
+          py::gil_scoped_acquire gil;
+          if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+          if (!progress.is_none()) progress(r);
+        };
+        py::gil_scoped_release release;
+        return run_soak(stage1.setup(), stage2.trial, stage1.sampler(), config, p);
+      },
+      py::arg("stage1"), py::arg("stage2"), py::arg("config"), py::arg("progress") = py::none(),
+      "Runs a soak of Stage 2's grasp trial on stage1's setup (its backend, arm, target and "
+      "sampler) with stage2's trial config; progress(result so far) every memory_interval "
+      "trials.");
+  m.def(
+      "soak_trial",
+      [](const Stage1& stage1, const Stage2Config& stage2, const SoakConfig& config,
+         std::uint64_t trial_seed) {
+        SoakTrial t;
+        {
+          py::gil_scoped_release release;  // the trial; the dict needs the GIL
+          t = soak_trial(stage1.setup(), stage2.trial, stage1.sampler(), config, trial_seed);
+        }
+        py::dict d;
+        d["goal"] = t.goal;
+        d["perturbation"] = t.perturbation;
+        d["fast"] = t.fast;
+        d["stop_goal"] = t.stop_goal;
+        d["wild_goal"] = t.wild_goal;
+        d["outcome"] = std::string(outcome(t.result));
+        d["state_problem"] = t.result.reach.state_problem;
+        d["steps"] = t.result.reach.steps;
+        return d;
+      },
+      py::arg("stage1"), py::arg("stage2"), py::arg("config"), py::arg("trial_seed"),
+      "Reruns one soak trial from its seed.");
 
   m.attr("VERSION") = version();
 }

@@ -367,6 +367,11 @@ void bind(Binder& b, TrialConfig& t) {
   b.vec3("hand_point", t.hand_point, between(-0.5, 0.5, "m"));
   b.number("reward_time_constant", t.reward_time_constant, at_least(0, "s"));
   b.number("goal_extension", t.goal_extension, between(0, 1, "rad"));
+  b.section("state_check", [&] {
+    b.number("max_chain_gap", t.state_check.max_chain_gap, above(0, "m"));
+    b.number("max_depth", t.state_check.max_depth, above(0, "m"));
+    b.number("joint_slack", t.state_check.joint_slack, at_least(0, "rad"));
+  });
   b.section("presenter", [&] { bind(b, t.presenter); });
   b.section("pads", [&] {
     b.number("cube_mass", t.pads.cube_mass, above(0, "kg"));

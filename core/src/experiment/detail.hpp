@@ -28,6 +28,7 @@ enum class Stream : std::uint64_t {
   stage2_noise = 5,
   stage2_training = 6,
   stage2_targets = 7,
+  soak = 8,
 };
 inline std::uint64_t stream_seed(std::uint64_t seed, Stream s, std::uint64_t index = 0) {
   return splitmix(splitmix(splitmix(seed) ^ std::uint64_t(s)) + index);

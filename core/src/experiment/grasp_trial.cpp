@@ -185,6 +185,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
       r.best_time = double(closed_step) * dt;  // that frame's, not the test's end
     }
   }
+  rig.check_state(r);
   if (r.end == TrialEnd::failed) {
     r.touched = false;
     out.opposition = false;

@@ -97,6 +97,11 @@ void validate(const TrialConfig& c) {
   body::validate(c.pad_sleep);
   touch::validate(c.touch);
   touch::validate(c.reward);
+  require_positive(c.state_check.max_chain_gap, "TrialConfig.state_check.max_chain_gap", "m");
+  require_positive(c.state_check.max_depth, "TrialConfig.state_check.max_depth", "m");
+  if (!(c.state_check.joint_slack >= 0) || !std::isfinite(c.state_check.joint_slack))
+    throw ConfigError("TrialConfig.state_check.joint_slack",
+                      "must be >= 0 rad, got " + std::to_string(c.state_check.joint_slack));
   if (!(c.goal_extension >= 0 && c.goal_extension <= 1))
     throw ConfigError("TrialConfig.goal_extension",
                       "must be in [0, 1] rad, got " + std::to_string(c.goal_extension));
@@ -170,6 +175,7 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
       break;
     }
   }
+  rig.check_state(r);
   loop.finish();
   rig.finish(r, loop.steps(), t0);
   return r;

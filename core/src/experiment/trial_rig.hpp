@@ -11,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -184,6 +185,22 @@ class TrialRig {
     return true;
   }
 
+  // After the trial's last step: the final-state check (StateCheckConfig) of a trial that
+  // has not failed already. A state that fails it (non-finite, an arm chain pulled apart, a
+  // body through another, a joint far past its stop) ends the trial failed, the problem in
+  // r.state_problem. Returns true when it failed the trial.
+  bool check_state(TrialResult& r) const {
+    if (r.end == TrialEnd::failed) return false;
+    std::string problem = state_problem();
+    if (problem.empty()) return false;
+    r.end = TrialEnd::failed;
+    r.state_problem = std::move(problem);
+    r.touched_before_failure = r.touched || r.best_reward > 0;  // (Stage 1's before finish)
+    r.touched = false;
+    r.best_reward = 0;  // never learnt from
+    return true;
+  }
+
   // What every trial records at its end.
   void finish(TrialResult& r, std::uint64_t steps, std::chrono::steady_clock::time_point t0) const {
     r.steps = steps;
@@ -205,6 +222,50 @@ class TrialRig {
   }
 
  private:
+  // The final-state check's verdict: empty, or what is wrong.
+  std::string state_problem() const {
+    const StateCheckConfig& c = setup_.config.state_check;
+    physics::BodyStates bs;
+    world_->read_body_states(bs);
+    auto finite = [](const auto& v) {
+      for (double x : v)
+        if (!std::isfinite(x)) return false;
+      return true;
+    };
+    if (!finite(bs.position) || !finite(bs.orientation) || !finite(bs.linear_velocity) ||
+        !finite(bs.angular_velocity))
+      return "a body's state is not finite";
+    physics::JointStates js;
+    world_->read_joint_states(js);
+    std::vector<double> angles;
+    arm_.joint_angles(js, angles);
+    if (!finite(angles)) return "a joint angle is not finite";
+    const body::ArmModel& model = *setup_.arm;
+    const auto& links = model.links();
+    const auto& jointed = model.jointed_links();
+    for (std::size_t j = 0; j < jointed.size(); ++j) {
+      const auto& range = links[jointed[j]].limits;
+      if (angles[j] < range.lower - c.joint_slack || angles[j] > range.upper + c.joint_slack)
+        return "joint " + links[jointed[j]].name + " at " + std::to_string(angles[j]) +
+               " rad, past its range [" + std::to_string(range.lower) + ", " +
+               std::to_string(range.upper) + "] by more than " + std::to_string(c.joint_slack);
+    }
+    const std::vector<physics::Pose> fk = model.link_poses(angles);
+    for (std::size_t l = 0; l < fk.size(); ++l) {
+      const double gap = (bs.position_of(arm_.bodies()[l].index) - fk[l].position).norm();
+      if (gap > c.max_chain_gap)
+        return "link " + links[l].name + " " + std::to_string(gap) +
+               " m from its forward kinematics (more than " + std::to_string(c.max_chain_gap) + ")";
+    }
+    std::vector<physics::Contact> contacts;
+    world_->read_contacts(contacts);
+    for (const physics::Contact& k : contacts)
+      if (!(k.depth <= c.max_depth))
+        return "a contact " + std::to_string(k.depth) + " m deep (more than " +
+               std::to_string(c.max_depth) + "): a body through another";
+    return {};
+  }
+
   const TrialSetup& setup_;
   scene::TargetSample where_;
   std::unique_ptr<physics::World> world_;

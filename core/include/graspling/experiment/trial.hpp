@@ -35,6 +35,20 @@ namespace graspling::experiment {
 /// measured in docs/experiment.md: Stage 2's stable grasps).
 int default_solver_iterations(const std::string& backend);
 
+/// The check of a trial's final state, after its last step (TrialRig): a state that fails it
+/// is a blow-up the step checks missed, and the trial ends failed (never learnt from) with
+/// TrialResult::state_problem saying what was wrong.
+struct StateCheckConfig {
+  /// m: the largest distance of any arm link's body from where the forward kinematics of the
+  /// measured joint angles puts it: a hinge pulled apart. Measured at most 15 mm (Bullet, the
+  /// arm held at a joint stop; docs/experiment.md); a chain that came apart is off by more.
+  double max_chain_gap = 0.03;
+  /// m: the deepest contact allowed: a body through another. The pad cubes are 3 mm across.
+  double max_depth = 0.02;
+  /// rad: how far past its range a joint may be (the engines' soft stops give a little).
+  double joint_slack = 0.2;
+};
+
 /// How one trial runs. Units: s, rad, rad/s. docs/experiment.md gives the reasons.
 struct TrialConfig {
   /// The engine's step (1 ms: the pads' stable step, 3x margin); its solver_iterations 0 (the
@@ -81,6 +95,8 @@ struct TrialConfig {
   /// network learns the joints of the first touching frame, on the near side of the target;
   /// a reach that stops there touches about half the time. 0: the goal as given.
   double goal_extension = 0.0;
+  /// The final-state check (StateCheckConfig).
+  StateCheckConfig state_check;
 
   static scene::PresenterConfig default_presenter();
   static physics::WorldConfig default_world();  ///< WorldConfig{} with solver_iterations 0
@@ -174,6 +190,9 @@ struct TrialResult {
   physics::StepStatus status;  ///< the first failed step, when end == failed
   int failed_step = -1;        ///< its index, or -1
   bool pads_intact = true;     ///< false when the pad lattice tore
+  /// What the final-state check found wrong (StateCheckConfig), empty when it passed or did
+  /// not run (a trial that had failed already). Non-empty: end == failed.
+  std::string state_problem;
   /// A failed trial that had touched before it failed (a fast hand's impact that then tore
   /// the pads): reported, still never learnt from, and not counted as a touch.
   bool touched_before_failure = false;
