@@ -28,7 +28,8 @@ endif()
 # The C++ library, both backends and the test suites under AddressSanitizer (with
 # LeakSanitizer) and UndefinedBehaviorSanitizer (scripts/sanitize.sh builds build/asan with it
 # and runs ctest; docs/testing.md). GCC or clang. Benchmarks and examples are off by default
-# in such a build (they are not tests), and the Python module cannot be built with it.
+# in such a build (they are not tests); the Python module can be, for an interpreter with the
+# sanitizer runtimes preloaded (scripts/sanitize.sh --python).
 option(GRASPLING_SANITIZE "Build with -fsanitize=address,undefined (scripts/sanitize.sh)" OFF)
 set(GRASPLING_BUILD_EXTRAS_DEFAULT ${GRASPLING_TOP_LEVEL})
 if(GRASPLING_SANITIZE)
@@ -72,9 +73,10 @@ if(GRASPLING_SANITIZE)
                         "(scripts/sanitize.sh, scripts/fuzz.sh)")
   endif()
   if(GRASPLING_BUILD_PYTHON)
-    # The extension would need libasan preloaded into the Python interpreter.
-    message(FATAL_ERROR "GRASPLING_SANITIZE builds the C++ library and tests only: "
-                        "configure with -DGRASPLING_BUILD_PYTHON=OFF")
+    # The interpreter is not instrumented: the extension loads only with the sanitizer
+    # runtimes preloaded (LD_PRELOAD; scripts/sanitize.sh --python does it).
+    message(STATUS "graspling: the sanitized Python extension needs libasan and libubsan "
+                   "preloaded into the interpreter (scripts/sanitize.sh --python)")
   endif()
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     message(FATAL_ERROR "GRASPLING_SANITIZE needs GCC or clang, not ${CMAKE_CXX_COMPILER_ID}")

@@ -7,6 +7,7 @@
 #   bash scripts/sanitize.sh                  # configure, build, run every suite
 #   bash scripts/sanitize.sh -- -R backends   # flags after -- go to ctest
 #   bash scripts/sanitize.sh --no-build       # run what build/asan holds
+#   bash scripts/sanitize.sh --python         # the Python tests instead (below)
 #
 # Options: --jobs J (build and test jobs; default: the cores), --no-build, --build-dir DIR
 # (default build/asan), and after -- any ctest flags.
@@ -18,25 +19,78 @@
 # or any report was written, 2 on a configure or build error. install_consumer does not run
 # here: it builds an outside project against the installed libraries without -fsanitize,
 # which cannot link.
+# --python builds the Python package the same way (its extension and backend plugins
+# sanitized) into the venv DIR-venv and runs the Python tests (pytest tests/python, flags
+# after -- go to pytest) with libasan and libubsan preloaded into the interpreter, which is not
+# instrumented. Leak detection is off there: CPython keeps its objects to the end by design,
+# and the C++ suites check leaks.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 B=build/asan
 build=1
+python=0
 jobs=$(nproc 2>/dev/null || echo 2)
 extra=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --jobs) jobs="$2"; shift 2 ;;
     --no-build) build=0; shift ;;
+    --python) python=1; shift ;;
     --build-dir) B="$2"; shift 2 ;;
     --) shift; extra=("$@"); break ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
     *) echo "sanitize.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
 
 t_start=$(date +%s)
+reports="$(mkdir -p "$B" && cd "$B" && pwd)/sanitizer"
+supp="$(pwd)/scripts/sanitizer"
+symbolizer=$(command -v llvm-symbolizer || ls /usr/lib/llvm-*/bin/llvm-symbolizer 2>/dev/null | head -1 || true)
+[ -n "$symbolizer" ] && export ASAN_SYMBOLIZER_PATH="$symbolizer"
+
+# Prints every report file and exits 1 if there is any.
+print_reports() {
+  local found
+  found=$(find "$reports" -type f | sort)
+  if [ -n "$found" ]; then
+    echo "sanitize.sh: sanitizer reports ($(echo "$found" | wc -l) files in $reports):" >&2
+    for f in $found; do
+      echo "---- $f" >&2
+      cat "$f" >&2
+    done
+    exit 1
+  fi
+}
+
+if [ "$python" = 1 ]; then
+  V="$B-venv"
+  [ -x "$V/bin/python" ] || python3 -m venv --system-site-packages "$V"
+  if [ "$build" = 1 ]; then
+    "$V/bin/python" -m pip install -q --disable-pip-version-check --no-build-isolation . \
+      -C cmake.build-type=RelWithDebInfo -C cmake.define.GRASPLING_SANITIZE=ON \
+      -C build-dir="$B-python" || exit 2
+    echo "sanitize.sh: built the Python package in $(( $(date +%s) - t_start )) s"
+  fi
+  rm -rf "$reports"
+  mkdir -p "$reports"
+  preload="$(gcc -print-file-name=libasan.so) $(gcc -print-file-name=libubsan.so)"
+  t_test=$(date +%s)
+  set +e
+  LD_PRELOAD="$preload" \
+  ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=0:print_stacktrace=1:log_path=$reports/asan${ASAN_OPTIONS:+:$ASAN_OPTIONS}" \
+  UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:abort_on_error=1:suppressions=$supp/ubsan.supp:log_path=$reports/ubsan${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}" \
+    "$V/bin/python" -m pytest -q -p no:cacheprovider tests/python "${extra[@]}"
+  rc=$?
+  set -e
+  echo "sanitize.sh: pytest took $(( $(date +%s) - t_test )) s (exit $rc); all $(( $(date +%s) - t_start )) s"
+  print_reports
+  [ "$rc" = 0 ] || exit 1
+  echo "sanitize.sh: every Python test passed, no sanitizer report"
+  exit 0
+fi
+
 if [ "$build" = 1 ]; then
   generator=()
   command -v ninja >/dev/null && [ ! -f "$B/CMakeCache.txt" ] && generator=(-G Ninja)
@@ -50,12 +104,8 @@ if [ "$build" = 1 ]; then
 fi
 [ -f "$B/CTestTestfile.cmake" ] || { echo "sanitize.sh: no build in $B" >&2; exit 2; }
 
-reports="$(cd "$B" && pwd)/sanitizer"
 rm -rf "$reports"
 mkdir -p "$reports"
-supp="$(pwd)/scripts/sanitizer"
-symbolizer=$(command -v llvm-symbolizer || ls /usr/lib/llvm-*/bin/llvm-symbolizer 2>/dev/null | head -1 || true)
-[ -n "$symbolizer" ] && export ASAN_SYMBOLIZER_PATH="$symbolizer"
 # halt_on_error + abort_on_error: the first report ends the process with SIGABRT (a failed
 # test, whatever the test's own exit handling); log_path: also into a file per process.
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1:check_initialization_order=1:strict_init_order=1:log_path=$reports/asan${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
@@ -70,14 +120,6 @@ rc=$?
 set -e
 echo "sanitize.sh: ctest took $(( $(date +%s) - t_test )) s (exit $rc); all $(( $(date +%s) - t_start )) s"
 
-found=$(find "$reports" -type f | sort)
-if [ -n "$found" ]; then
-  echo "sanitize.sh: sanitizer reports ($(echo "$found" | wc -l) files in $reports):" >&2
-  for f in $found; do
-    echo "---- $f" >&2
-    cat "$f" >&2
-  done
-  exit 1
-fi
+print_reports
 [ "$rc" = 0 ] || exit 1
 echo "sanitize.sh: every suite passed, no sanitizer report"

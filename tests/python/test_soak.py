@@ -52,3 +52,12 @@ def test_bad_soak_arguments_are_refused_before_anything_runs(tmp_path, capsys, a
     assert main(["study", "soak", "--out", str(out)] + args) == 2
     assert word in capsys.readouterr().err
     assert not out.exists()
+
+
+def test_the_state_check_is_a_config_key_and_a_python_field():
+    import graspling
+    assert graspling.TrialConfig().state_check.max_chain_gap == pytest.approx(0.03)
+    cfg = g.ExperimentConfig.from_json('{"stage1": {"trial": {"state_check": {"max_depth": 0.01}}}}')
+    assert cfg.stage1.trial.state_check.max_depth == pytest.approx(0.01)
+    with pytest.raises(g.ConfigError, match="stage1.trial.state_check.max_depth"):
+        g.ExperimentConfig.from_json('{"stage1": {"trial": {"state_check": {"max_depth": 0}}}}')

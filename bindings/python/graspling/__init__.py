@@ -145,6 +145,14 @@ from ._graspling import (  # noqa: F401  (experiment: issue 6)
     default_solver_iterations,
     run_experiment,
 )
+from ._graspling import (  # noqa: F401  (the soak: issue 18)
+    SoakConfig,
+    SoakFailure,
+    SoakResult,
+    StateCheckConfig,
+    run_soak,
+    soak_trial,
+)
 from .reach import reach  # noqa: F401
 
 __version__ = "0.1.0"

@@ -15,6 +15,13 @@ namespace graspling::python {
 using namespace experiment;
 
 void expose_experiment(py::module_& m) {
+  py::class_<StateCheckConfig>(m, "StateCheckConfig",
+                               "The check of a trial's final state (m, m, rad): a state that "
+                               "fails it ends the trial failed.")
+      .def(py::init<>())
+      .def_readwrite("max_chain_gap", &StateCheckConfig::max_chain_gap)
+      .def_readwrite("max_depth", &StateCheckConfig::max_depth)
+      .def_readwrite("joint_slack", &StateCheckConfig::joint_slack);
   py::class_<TrialConfig>(m, "TrialConfig", "How one trial runs (s, rad, rad/s).")
       .def(py::init<>())
       .def_readwrite("world", &TrialConfig::world)
@@ -25,6 +32,7 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("touch_window", &TrialConfig::touch_window)
       .def_readwrite("reward_time_constant", &TrialConfig::reward_time_constant)
       .def_readwrite("goal_extension", &TrialConfig::goal_extension)
+      .def_readwrite("state_check", &TrialConfig::state_check)
       .def_readwrite("reach_time", &TrialConfig::reach_time)
       .def_readwrite("hand_point", &TrialConfig::hand_point)
       .def_readwrite("presenter", &TrialConfig::presenter)
