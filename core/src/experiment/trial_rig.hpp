@@ -20,6 +20,7 @@
 #include "graspling/body/hand_arm.hpp"
 #include "graspling/experiment/hand_gap.hpp"
 #include "graspling/experiment/trial.hpp"
+#include "state_check.hpp"
 
 namespace graspling::experiment::detail {
 
@@ -222,48 +223,18 @@ class TrialRig {
   }
 
  private:
-  // The final-state check's verdict: empty, or what is wrong.
+  // The final-state check's verdict (state_check.hpp): empty, or what is wrong.
   std::string state_problem() const {
-    const StateCheckConfig& c = setup_.config.state_check;
     physics::BodyStates bs;
     world_->read_body_states(bs);
-    auto finite = [](const auto& v) {
-      for (double x : v)
-        if (!std::isfinite(x)) return false;
-      return true;
-    };
-    if (!finite(bs.position) || !finite(bs.orientation) || !finite(bs.linear_velocity) ||
-        !finite(bs.angular_velocity))
-      return "a body's state is not finite";
     physics::JointStates js;
     world_->read_joint_states(js);
     std::vector<double> angles;
     arm_.joint_angles(js, angles);
-    if (!finite(angles)) return "a joint angle is not finite";
-    const body::ArmModel& model = *setup_.arm;
-    const auto& links = model.links();
-    const auto& jointed = model.jointed_links();
-    for (std::size_t j = 0; j < jointed.size(); ++j) {
-      const auto& range = links[jointed[j]].limits;
-      if (angles[j] < range.lower - c.joint_slack || angles[j] > range.upper + c.joint_slack)
-        return "joint " + links[jointed[j]].name + " at " + std::to_string(angles[j]) +
-               " rad, past its range [" + std::to_string(range.lower) + ", " +
-               std::to_string(range.upper) + "] by more than " + std::to_string(c.joint_slack);
-    }
-    const std::vector<physics::Pose> fk = model.link_poses(angles);
-    for (std::size_t l = 0; l < fk.size(); ++l) {
-      const double gap = (bs.position_of(arm_.bodies()[l].index) - fk[l].position).norm();
-      if (gap > c.max_chain_gap)
-        return "link " + links[l].name + " " + std::to_string(gap) +
-               " m from its forward kinematics (more than " + std::to_string(c.max_chain_gap) + ")";
-    }
     std::vector<physics::Contact> contacts;
     world_->read_contacts(contacts);
-    for (const physics::Contact& k : contacts)
-      if (!(k.depth <= c.max_depth))
-        return "a contact " + std::to_string(k.depth) + " m deep (more than " +
-               std::to_string(c.max_depth) + "): a body through another";
-    return {};
+    return detail::state_problem(*setup_.arm, setup_.config.state_check, bs, angles, arm_.bodies(),
+                                 contacts);
   }
 
   const TrialSetup& setup_;
