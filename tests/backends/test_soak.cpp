@@ -119,6 +119,27 @@ TEST_CASE("a soak collects every detected blow-up with the seed that reruns it",
   }
 }
 
+TEST_CASE("a soak reports a result its audit refuses as undetected, with its seed",
+          "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  const TrialSetup setup = soak_setup(backend);
+  const auto sampler = scene::TargetSampler::create(setup.arm);
+  SoakConfig c;
+  c.trials = 3;
+  c.fast_probability = 0;
+  c.audit_distance = 1e-6;  // no sound trial's hand ends this close to the presented target
+  const SoakResult r = run_soak(setup, GraspTrialConfig{}, sampler, c);
+  INFO(backend << ": " << r.detected.size() << " detected");
+  REQUIRE(int(r.undetected.size() + r.detected.size()) == c.trials);
+  REQUIRE_FALSE(r.undetected.empty());
+  for (const SoakFailure& f : r.undetected) {
+    CHECK_THAT(f.cause, Catch::Contains("the hand ended"));
+    const SoakTrial t = soak_trial(setup, GraspTrialConfig{}, sampler, c, f.trial_seed);
+    CHECK(t.goal == f.goal);
+    CHECK(audit(t.result, c.audit_distance) == f.cause);  // the seed reruns the same finding
+  }
+}
+
 TEST_CASE("the soak's audit refuses what a blow-up leaves in a result", "[experiment]") {
   GraspTrialResult g;
   CHECK(audit(g, 5.0).empty());
