@@ -299,6 +299,58 @@ TEST_CASE("Stage 2 batches learn in trial order and give the same numbers on any
   CHECK(s.state_bytes() == one_state);
 }
 
+TEST_CASE("Stage 2 one trial at a time on several threads gives the numbers of one thread",
+          "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  Stage1 s1 = untrained_stage1_near(backend);
+  Stage2Config c2 = learning_stage2(8);  // every touch teaches: some trials learn, some not
+  c2.threads = 1;
+  Stage2 plain = Stage2::create(c2, s1);
+  std::vector<GraspTrialResult> want;
+  while (plain.trials_done() < c2.trials) want.push_back(plain.run_trial());
+  for (const int threads : {2, 3}) {
+    for (const bool resume : {false, true}) {
+      Stage2Config c = c2;
+      c.threads = threads;
+      Stage2 s = Stage2::create(c, s1);
+      std::vector<GraspTrialResult> got;
+      std::vector<std::size_t> sizes;
+      int discarded = 0;
+      while (s.trials_done() < c.trials) {
+        const int before = s.rewarded_trials();
+        const auto b = s.run_batch();
+        REQUIRE(!b.empty());
+        sizes.push_back(b.size());
+        // Every kept trial but the last taught nothing (the reward that teaches is > 0 here).
+        for (std::size_t k = 0; k + 1 < b.size(); ++k) CHECK(b[k].reward <= 0);
+        got.insert(got.end(), b.begin(), b.end());
+        CHECK(s.rewarded_trials() - before <= 1);
+        if (resume && sizes.size() == 2) {
+          discarded += s.discarded_trials();
+          Stage2 copy = Stage2::create(c, s1);
+          copy.restore(s.state_bytes(), "memory");
+          CHECK(copy.discarded_trials() == 0);
+          s = std::move(copy);
+        }
+      }
+      discarded += s.discarded_trials();
+      INFO(backend << " on " << threads << " threads" << (resume ? ", resumed" : "") << ": "
+                   << sizes.size() << " calls, " << discarded << " trials discarded");
+      CHECK(s.state_bytes() == plain.state_bytes());
+      REQUIRE(got.size() == want.size());
+      for (std::size_t i = 0; i < got.size(); ++i) {
+        CHECK(got[i].perturbation == want[i].perturbation);
+        CHECK(got[i].reach.goal == want[i].reach.goal);
+        CHECK(got[i].reach.steps == want[i].reach.steps);
+        CHECK(got[i].reward == want[i].reward);
+      }
+      // Both halves of the rule were exercised: trials kept beside another, and discarded.
+      CHECK(sizes.size() < want.size());
+      CHECK(discarded > 0);
+    }
+  }
+}
+
 TEST_CASE("Stage 2's reach network learns the held state, or the goal that extends to it",
           "[backend][experiment]") {
   const std::string backend = GENERATE(from_range(backends_under_test()));

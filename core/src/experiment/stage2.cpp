@@ -239,7 +239,7 @@ GraspTrialResult Stage2::attempt(int i, const scene::TargetSample& where) const 
       [&](const Eigen::Vector3d& goal) { return perturb.sample(goal, level, rng).perturbation; });
 }
 
-void Stage2::learn_from(const GraspTrialResult& r) {
+bool Stage2::learn_from(const GraspTrialResult& r) {
   // Which networks this trial teaches (Stage2Config::reach_phase).
   const bool reach_part = trials_done_ < config_.reach_phase;
   const bool perturbation_learns = !reach_part;
@@ -254,7 +254,8 @@ void Stage2::learn_from(const GraspTrialResult& r) {
   const bool reaching = config_.goal_source == GoalSource::network;
   const bool current = reaching && config_.perturbation_input == PerturbationInput::current_goal;
   const Eigen::Vector3d key = current ? r.reach.retina_location : r.reach.goal;
-  bool perturbation_logged = false;
+  bool perturbation_logged = false;  // and so the perturbation network trained
+  bool reach_trained = false;
   if (!perturbation_learns) {
     // The reach network's part: the perturbation only explores.
   } else if (config_.perturbation_rule == PerturbationRule::outcomes) {
@@ -289,8 +290,10 @@ void Stage2::learn_from(const GraspTrialResult& r) {
         config_.reach_location == ReachLocation::at_frame ? seen : r.reach.retina_location;
     reach_buffer_.log(location, target, r.reward);
     reach_.train(reach_buffer_, reach_train_, train_rng_);
+    reach_trained = true;
   }
   if (perturbation_logged && current) train_perturbation();
+  return perturbation_logged || reach_trained;
 }
 
 learn::TrainingBuffer Stage2::perturbation_items() const {
@@ -325,14 +328,30 @@ GraspTrialResult Stage2::run_trial() {
 std::vector<GraspTrialResult> Stage2::run_batch() {
   const int first = trials_done_;
   const int b = config_.batch;
-  const int n = std::min(b - first % b, config_.trials - first);
-  if (n <= 0) return {};
+  if (first >= config_.trials) return {};
+  // batch 1: trial i+1 starts from the networks that trial i left. Its noise is its own
+  // stream and its target is drawn in advance, so run beside trial i from the same networks
+  // it gives the result it would give after trial i, unless trial i taught a network. The
+  // trials run `threads` at a time; the results up to and including the first that learnt
+  // are kept and the rest run again: the numbers of one trial at a time, in less time when
+  // most trials teach nothing (in the perturbation part, most do not grasp).
+  const int n = b > 1 ? std::min(b - first % b, config_.trials - first)
+                      : std::min(config_.threads, config_.trials - first);
   std::vector<scene::TargetSample> where;
   for (int k = 0; k < n; ++k) where.push_back(training_target(first + k));
   std::vector<GraspTrialResult> results(std::size_t(n), GraspTrialResult{});
   detail::parallel_for(std::size_t(n), config_.threads,
                        [&](std::size_t k) { results[k] = attempt(first + int(k), where[k]); });
-  for (const auto& r : results) learn_from(r);
+  if (b > 1) {
+    for (const auto& r : results) learn_from(r);
+    return results;
+  }
+  std::size_t kept = 0;
+  while (kept < results.size())
+    if (learn_from(results[kept++])) break;
+  speculated_ += int(results.size());
+  wasted_ += int(results.size() - kept);
+  results.resize(kept);
   return results;
 }
 
@@ -403,6 +422,7 @@ std::string Stage2::state_bytes() const {
 }
 
 void Stage2::restore(std::string_view bytes, const std::string& source) {
+  speculated_ = wasted_ = 0;
   learn::detail::ByteReader r(bytes, source);
   r.begin("GRSPST2S", "Stage 2 state");
   auto blob = [&](std::string_view what) { return r.bytes(r.u64(what), what); };

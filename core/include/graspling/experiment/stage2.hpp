@@ -171,10 +171,12 @@ struct Stage2Config {
   int threads = 2;  ///< threads for the grid evaluation and for a batch's trials
   /// Training trials per batch: the trials of a batch run side by side (on `threads`
   /// threads), all with the networks as the batch found them; then each, in trial order,
-  /// logs its items and trains the networks. 1 learns after every trial, as the paper does;
-  /// 2 lets two cores share the training, each trial learning from all but the one beside
-  /// it. Batches start at trial indices divisible by `batch`, so a run gives the same numbers
-  /// on any number of threads and when resumed from any checkpoint.
+  /// logs its items and trains the networks. 1 learns after every trial, as the paper does,
+  /// and still uses `threads` cores: the next trials run beside each one from the same
+  /// networks and are kept when it taught none (Stage2::run_batch), which gives the numbers
+  /// of one trial at a time. 2 lets two cores share every trial, each trial learning from
+  /// all but the one beside it. Batches start at trial indices divisible by `batch`, so a run
+  /// gives the same numbers on any number of threads and when resumed from any checkpoint.
   int batch = 1;
   /// Training trials per point of the Stage 2 learning curve (the report's
   /// stage2.learning_curve: the opposition and stable-grasp rates of each block of training
@@ -250,10 +252,18 @@ class Stage2 {
 
   /// Runs the next training trial; never throws for engine trouble.
   GraspTrialResult run_trial();
-  /// Runs the rest of the next batch (Stage2Config::batch; fewer trials at the end), its
-  /// trials side by side on config().threads threads with the networks as they are, then
-  /// learns from each result in trial order; returns the results in trial order.
+  /// Runs the next trials and returns their results in trial order. With batch > 1: the rest
+  /// of the batch (fewer trials at the end), side by side on config().threads threads with
+  /// the networks as they are, then learns from each in trial order. With batch 1: the next
+  /// config().threads trials side by side, keeping those up to and including the first that
+  /// taught a network (the later ones started from networks that no longer hold, and run
+  /// again in the next call): the same results as run_trial() after run_trial(), at least
+  /// one trial per call.
   std::vector<GraspTrialResult> run_batch();
+  /// Of the trials run_batch ran with batch 1 since this Stage2 was made or restored, how
+  /// many, and how many of them it discarded: the second core's wasted work.
+  int speculative_trials() const { return speculated_; }
+  int discarded_trials() const { return wasted_; }
   /// Noise-free grasp trials at `targets` on `threads` threads, with the network's
   /// perturbation or none. Changes nothing.
   GraspEvaluation evaluate(const std::vector<scene::TargetSample>& targets, bool perturbed,
@@ -272,8 +282,8 @@ class Stage2 {
          learn::AnnealingSchedule noise);
   /// Trial i from the networks as they are (no learning, no counters): thread-safe.
   GraspTrialResult attempt(int i, const scene::TargetSample& where) const;
-  /// Counts the next trial's result and learns from it.
-  void learn_from(const GraspTrialResult& r);
+  /// Counts the next trial's result and learns from it; whether a network learnt.
+  bool learn_from(const GraspTrialResult& r);
   // Trains the perturbation network on perturbation_items() by the config's rule.
   void train_perturbation();
   Stage2Config config_;
@@ -294,6 +304,8 @@ class Stage2 {
   int opposition_ = 0;
   int stable_ = 0;
   int failed_ = 0;
+  int speculated_ = 0;  // trials run by run_batch with batch 1 (not saved)
+  int wasted_ = 0;      // of which discarded (a trial before them learnt)
 };
 
 /// The summary numbers of a set of grasp-trial results.
