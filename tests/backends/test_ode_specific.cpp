@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 #include "graspling/backends.hpp"
 #include "graspling/physics/convex_hull.hpp"
@@ -521,6 +522,36 @@ TEST_CASE("ode: worlds are deterministic when interleaved", "[ode]") {
     w2->step();
   }
   CHECK(state_hash(*w1) == state_hash(*w2));
+}
+
+TEST_CASE("ode: worlds on two threads step at once and give the numbers they give alone", "[ode]") {
+  if (!world_on("ode")) return;
+  // A pile of boxes and cylinders: many contact rows, which quickstep reorders with ODE's
+  // dRand every 8th iteration, so a shared generator would show.
+  auto pile = [] {
+    auto w = world_on("ode");
+    add_ground(*w);
+    for (int i = 0; i < 8; ++i) {
+      BodyDesc d;
+      d.shape = i % 2 ? Shape(Box{{0.03, 0.04, 0.05}}) : Shape(Cylinder{0.03, 0.1});
+      d.mass = 0.3;
+      d.pose.position = {0.01 * i, 0.005 * i, 0.08 + 0.07 * i};
+      d.pose.orientation = axis_angle(Vec3(1, 2, 3), 0.4 * i);
+      w->add_body(d);
+    }
+    return w;
+  };
+  auto alone = pile();
+  CHECK(alone->capabilities().parallel_worlds);  // this build's dRand is the one ODE calls
+  step_n(*alone, 600);
+  const auto want = state_hash(*alone);
+  auto a = pile(), b = pile();
+  std::thread ta([&] { step_n(*a, 600); });
+  std::thread tb([&] { step_n(*b, 600); });
+  ta.join();
+  tb.join();
+  CHECK(state_hash(*a) == want);
+  CHECK(state_hash(*b) == want);
 }
 
 TEST_CASE("ode: the plugin registers the backend", "[ode]") {

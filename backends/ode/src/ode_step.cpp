@@ -64,10 +64,7 @@ physics::StepStatus OdeWorld::do_step() {
     // ODE 0.16's quickstep shuffles constraint rows with the global dRand every 8th
     // iteration (REORDERING_METHOD__RANDOMLY): give it this world's seed and keep the
     // seed it leaves, so a world's result does not depend on other worlds.
-    std::lock_guard<std::mutex> lock(rand_mutex());
-    dRandSetSeed(seed_);
-    dWorldQuickStep(world_, config().time_step);
-    seed_ = dRandGetSeed();
+    step_with_seed(seed_, [&] { dWorldQuickStep(world_, config().time_step); });
   }
 
   for (std::uint32_t i = 0; i < bodies_.size(); ++i) {

@@ -38,6 +38,13 @@ void place_static_geom(dGeomID geom, const Pose& pose, const Mat3& shape_rotatio
 OdeWorld::OdeWorld(const physics::WorldConfig& config) : World(config) {
   init_ode();
   world_ = dWorldCreate();
+  // The world's own (single-threaded) job scheduler for its steps: by default every world
+  // shares one, which two steps at once on different threads corrupt (ODE INTERNAL ERROR,
+  // ReleaseAJob) and which the lock of step_with_seed used to serialise.
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  if (threading_)
+    dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_),
+                                         threading_);
   const Vec3& g = config.gravity;
   dWorldSetGravity(world_, g.x(), g.y(), g.z());
   dWorldSetERP(world_, settings::kWorldErp);
@@ -66,7 +73,9 @@ OdeWorld::~OdeWorld() {
   for (Body& b : bodies_)
     if (b.probe) dGeomDestroy(b.probe);  // in no space: not destroyed with it
   dSpaceDestroy(space_);
+  if (threading_) dWorldSetStepThreadingImplementation(world_, nullptr, nullptr);
   dWorldDestroy(world_);
+  if (threading_) dThreadingFreeImplementation(threading_);
 }
 
 physics::Capabilities OdeWorld::capabilities() const {
@@ -79,6 +88,7 @@ physics::Capabilities OdeWorld::capabilities() const {
   c.implicit_springs = true;
   c.contact_friction_force = true;
   c.deterministic = true;
+  c.parallel_worlds = rand_is_per_thread();  // ode_runtime.hpp
   c.precision = "double";
   return c;
 }

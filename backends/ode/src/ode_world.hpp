@@ -138,9 +138,10 @@ class OdeWorld final : public physics::World {
   void rebuild_constraints_of(std::uint32_t slot);
 
   dWorldID world_ = nullptr;
+  dThreadingImplementationID threading_ = nullptr;  // this world's own step scheduler
   dSpaceID space_ = nullptr;
   dJointGroupID contact_group_ = nullptr;
-  unsigned long seed_ = 0;  // this world's state of ODE's global dRand generator
+  std::uint32_t seed_ = 0;  // this world's state of ODE's dRand generator (step_with_seed)
   double contact_erp_ = 0, contact_cfm_ = 0;
 
   std::vector<Body> bodies_;

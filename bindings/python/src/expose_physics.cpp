@@ -132,6 +132,7 @@ void expose_physics(py::module_& m) {
       .def_readonly("motion_type_switch", &Capabilities::motion_type_switch)
       .def_readonly("angular_springs", &Capabilities::angular_springs)
       .def_readonly("implicit_springs", &Capabilities::implicit_springs)
+      .def_readonly("parallel_worlds", &Capabilities::parallel_worlds)
       .def_readonly("contact_friction_force", &Capabilities::contact_friction_force)
       .def_readonly("deterministic", &Capabilities::deterministic)
       .def_readonly("precision", &Capabilities::precision);

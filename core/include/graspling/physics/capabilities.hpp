@@ -17,6 +17,9 @@ struct Capabilities {
   bool implicit_springs = false;
   bool contact_friction_force = false;  ///< Contact::friction_force is filled
   bool deterministic = false;  ///< same inputs give bit-identical results on the same build
+  /// Worlds on different threads step at the same time; false: the engine keeps state shared
+  /// between worlds, and their steps take turns under a process-wide lock.
+  bool parallel_worlds = false;
   std::string precision;       ///< "double" or "single": the engine's scalar type
 };
 
