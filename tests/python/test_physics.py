@@ -11,6 +11,12 @@ def test_available_backends_lists_both_engines():
     assert "double" in g.backend_description("bullet")
 
 
+def test_worlds_of_both_engines_step_in_parallel_in_the_package(backend):
+    # ODE's steps run at once on different threads only where its dRand is the backend's own
+    # (docs/backends.md); the package's extension module must be such a place.
+    assert g.create_world(backend).capabilities.parallel_worlds
+
+
 def test_unknown_backend_is_a_python_exception_naming_it():
     with pytest.raises(g.BackendError, match="havok.*available: bullet, ode"):
         g.create_world("havok")
