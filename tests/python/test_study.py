@@ -2,6 +2,11 @@
 tiny grid, and a rerun that continues from the study's cache."""
 
 import json
+import os
+import signal
+import subprocess
+import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -119,3 +124,52 @@ def test_the_neighbour_choice_takes_the_neighbours_best_and_breaks_ties_to_the_f
     assert study.neighbour_choice(points) == 1
     points[1]["trials"][0]["failure"] = "grasped"  # now A grasps at the middle point
     assert study.neighbour_choice(points) == 2
+
+
+def _children(pid: int) -> list[int]:
+    kids = []
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                stat = open(f"/proc/{d}/stat").read()
+            except OSError:
+                continue
+            if int(stat.rsplit(")", 1)[1].split()[1]) == pid:
+                kids.append(int(d))
+    return kids
+
+
+def _alive(pid: int) -> bool:
+    try:
+        state = open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="PR_SET_PDEATHSIG is Linux's")
+def test_a_killed_study_stops_the_runs_it_started(tmp_path):
+    out = tmp_path / "study"
+    study = subprocess.Popen([sys.executable, "-m", "graspling", "study", "experiment", "--backends", "bullet",
+                              "--seeds", "1", "--processes", "1", "--out", str(out)],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        # The study's pool worker, then the run it started.
+        run, deadline = None, time.time() + 120
+        while run is None and time.time() < deadline:
+            for worker in _children(study.pid):
+                for kid in _children(worker):
+                    if b"experiment" in open(f"/proc/{kid}/cmdline", "rb").read():
+                        run = kid
+            time.sleep(0.2)
+        assert run is not None, "the study started no run"
+        for worker in _children(study.pid):
+            os.kill(worker, signal.SIGKILL)
+        study.kill()
+        deadline = time.time() + 60
+        while _alive(run) and time.time() < deadline:
+            time.sleep(0.2)
+        assert not _alive(run), "the run went on after its study was killed"
+    finally:
+        study.kill()
+        study.wait()

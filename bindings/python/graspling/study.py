@@ -29,6 +29,7 @@ import difflib
 import hashlib
 import json
 import os
+import signal
 import statistics
 import subprocess
 import sys
@@ -428,6 +429,18 @@ def _ceiling_locked(args, cfg, backends, seeds, points, span, center, out: Path)
 # ---- the whole experiment over seeds and backends ----
 
 
+def _stop_with_parent() -> None:
+    """In a run's process, before it starts (Linux): a SIGTERM when the study's worker that
+    started it dies, so that a killed study does not leave its runs going. A run stops cleanly
+    on SIGTERM, and the study run again resumes it from its checkpoint."""
+    if sys.platform.startswith("linux"):
+        try:
+            import ctypes
+            ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+        except (OSError, AttributeError):
+            pass
+
+
 def _experiment_job(job: dict) -> dict:
     """One whole experiment run, in a child process (`graspling experiment --resume`), so an
     interrupted study continues each run from its checkpoint."""
@@ -442,7 +455,8 @@ def _experiment_job(job: dict) -> dict:
     elif (run_dir / "report.json").exists():
         cmd.append("--force")
     t0 = time.perf_counter()
-    p = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    p = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                       preexec_fn=_stop_with_parent)
     if p.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} exited {p.returncode}: {p.stderr.strip()[-2000:]}")
     rep = json.loads((run_dir / "report.json").read_text())
