@@ -498,19 +498,27 @@ TEST_CASE("ode: removing bodies with live contacts and reusing slots", "[ode]") 
   CHECK(states(*w).position_of(again.index).z() == Approx(0.05).margin(1e-3));
 }
 
+namespace {
+
+// A ground and `n` boxes and cylinders dropped on one another, `spacing` m apart: many
+// contact rows, which quickstep reorders with ODE's dRand every 8th iteration.
+void add_pile(World& w, int n, double spacing) {
+  add_ground(w);
+  for (int i = 0; i < n; ++i) {
+    BodyDesc d;
+    d.shape = i % 2 ? Shape(Box{{0.03, 0.04, 0.05}}) : Shape(Cylinder{0.03, 0.1});
+    d.mass = 0.3;
+    d.pose.position = {0.01 * i, 0.005 * i, 0.08 + spacing * i};
+    d.pose.orientation = axis_angle(Vec3(1, 2, 3), 0.4 * i);
+    w.add_body(d);
+  }
+}
+
+}  // namespace
+
 TEST_CASE("ode: worlds are deterministic when interleaved", "[ode]") {
   if (!world_on("ode")) return;
-  auto build = [](World& w) {
-    add_ground(w);
-    for (int i = 0; i < 6; ++i) {
-      BodyDesc d;
-      d.shape = i % 2 ? Shape(Box{{0.03, 0.04, 0.05}}) : Shape(Cylinder{0.03, 0.1});
-      d.mass = 0.3;
-      d.pose.position = {0.01 * i, 0.005 * i, 0.08 + 0.1 * i};
-      d.pose.orientation = axis_angle(Vec3(1, 2, 3), 0.4 * i);
-      w.add_body(d);
-    }
-  };
+  auto build = [](World& w) { add_pile(w, 6, 0.1); };
   auto w1 = world_on("ode"), w2 = world_on("ode");
   build(*w1);
   build(*w2);
@@ -526,19 +534,9 @@ TEST_CASE("ode: worlds are deterministic when interleaved", "[ode]") {
 
 TEST_CASE("ode: worlds on two threads step at once and give the numbers they give alone", "[ode]") {
   if (!world_on("ode")) return;
-  // A pile of boxes and cylinders: many contact rows, which quickstep reorders with ODE's
-  // dRand every 8th iteration, so a shared generator would show.
-  auto pile = [] {
+  auto pile = [] {  // a shared generator or scheduler would show in its contacts
     auto w = world_on("ode");
-    add_ground(*w);
-    for (int i = 0; i < 8; ++i) {
-      BodyDesc d;
-      d.shape = i % 2 ? Shape(Box{{0.03, 0.04, 0.05}}) : Shape(Cylinder{0.03, 0.1});
-      d.mass = 0.3;
-      d.pose.position = {0.01 * i, 0.005 * i, 0.08 + 0.07 * i};
-      d.pose.orientation = axis_angle(Vec3(1, 2, 3), 0.4 * i);
-      w->add_body(d);
-    }
+    add_pile(*w, 8, 0.07);
     return w;
   };
   auto alone = pile();
