@@ -76,7 +76,7 @@ physics::Capabilities BulletWorld::capabilities() const {
   c.kinematic_bodies = true;
   c.motion_type_switch = true;
   c.angular_springs = true;
-  c.parallel_worlds = true;  // a world shares nothing with another
+  c.parallel_worlds = true;    // a world shares nothing with another
   c.implicit_springs = false;  // btGeneric6DofSpring2Constraint springs are explicit
   c.contact_friction_force = true;
   c.deterministic = true;

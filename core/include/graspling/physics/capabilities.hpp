@@ -20,7 +20,7 @@ struct Capabilities {
   /// Worlds on different threads step at the same time; false: the engine keeps state shared
   /// between worlds, and their steps take turns under a process-wide lock.
   bool parallel_worlds = false;
-  std::string precision;       ///< "double" or "single": the engine's scalar type
+  std::string precision;  ///< "double" or "single": the engine's scalar type
 };
 
 }  // namespace graspling::physics
