@@ -185,6 +185,7 @@ Stage1 untrained_stage1_near(const std::string& backend, double goal_extension =
 Stage2Config learning_stage2(int trials) {
   Stage2Config c2;
   c2.trials = trials;
+  c2.reach_phase = 0;  // one part: both networks may learn in every trial
   c2.min_reward = 1e-6;
   c2.reach_min_reward = 0;
   c2.reach_noise = 0.25;
@@ -201,6 +202,7 @@ TEST_CASE("by default the reach network learns in Stage 2 from stable grasps onl
   Stage2Config c2;
   CHECK(c2.reach_min_reward == s1.setup().config.reward.stable_reward);
   c2.trials = 8;
+  c2.reach_phase = 0;    // one part: both networks may learn in every trial
   c2.min_reward = 1e-6;  // the perturbation network learns from every touch
   c2.reach_noise = 0.25;
   c2.trial.removal_timeout = 0.5;
@@ -369,7 +371,8 @@ TEST_CASE("Stage 2's reach network learns the held state, or the goal that exten
     INFO(backend << ", " << to_string(target) << ": " << s2.trials_done() << " trials");
     REQUIRE(s2.reach_buffer().size() == before + 1);
     const learn::TrainingItem& item = s2.reach_buffer()[s2.reach_buffer().size() - 1];
-    CHECK(item.input == r.reach.retina_location);
+    // Paired with where the retina saw the target in that frame (reach_location at_frame).
+    CHECK(item.input == r.reach.best_retina_location);
     const Eigen::Vector3d q = r.reach.best_joints;
     INFO("held state " << (q - rest).norm() << " rad from rest");
     REQUIRE((q - rest).norm() > e);
@@ -452,7 +455,7 @@ TEST_CASE("Stage 2's reach network pairs each frame's state with where the targe
     CHECK(seen != r.reach.retina_location);
     CHECK((seen - r.reach.retina_location).norm() < 0.2);
   }
-  // The presented location (the default) whatever the frame.
+  // The presented location (as Stage 1 pairs them) whatever the frame.
   c2.reach_location = ReachLocation::presented;
   c2.reach_frame = ReachFrame::seated;
   Stage2 s2 = Stage2::create(c2, s1);

@@ -31,7 +31,7 @@ REPORT_KEYS = (
 # around the untrained network's goals (so a few noisy reaches touch and learning happens),
 # short reaches. Keys as in ExperimentConfig().to_json() (docs/experiment.md).
 STAGE1 = {"trials": 4, "eval_targets": 4, "curve_targets": 2, "curve_interval": 2}
-STAGE2 = {"trials": 6, "curve_interval": 4}  # blocks of 4 and 2 trials
+STAGE2 = {"trials": 6, "reach_phase": 2, "curve_interval": 4}  # two parts; blocks of 4 and 2 trials
 GRID = [2, 1, 2]
 SMALL_REGION = {
     "motor_ranges": [[-0.15, 0.15], [0.55, 0.85], [1.15, 1.45], [0.0, 0.0]],

@@ -18,9 +18,9 @@ from graspling.cli import main
 
 def test_an_override_sets_the_key_its_path_names():
     cfg = study.apply_overrides(g.ExperimentConfig().to_json(),
-                                ["stage2.trials=17", "stage1.trial.world.solver_iterations=50",
+                                ["stage2.trials=900", "stage1.trial.world.solver_iterations=50",
                                  'stage2.trial.arm_at_reflex="stop"', "stage2.grid=[3,1,2]"])
-    assert cfg.stage2.trials == 17
+    assert cfg.stage2.trials == 900
     assert cfg.stage1.trial.world.solver_iterations == 50
     assert cfg.stage2.trial.arm_at_reflex == g.ArmAtReflex.stop
     assert list(cfg.stage2.grid) == [3, 1, 2]

@@ -6,7 +6,7 @@ never an environment variable read by a test:
 
     graspling study ceiling --backends bullet,ode --from own --set stage1.trial.world.solver_iterations=50
     graspling study ceiling --backends bullet --from network --seeds 1-5
-    graspling study experiment --backends bullet,ode --seeds 1-5 --set stage2.trials=600
+    graspling study experiment --backends bullet,ode --seeds 1-5 --set stage2.trials=900
 
 Overrides (``--set PATH=VALUE``) name a key of the experiment config by its dotted path, as in
 ``config.json``; the value is JSON (``0.5``, ``true``, ``[7,3,7]``, ``"stop"``) or, when it
@@ -64,7 +64,7 @@ def apply_overrides(config_json: str, sets: Iterable[str], source: str = "--set"
     tree = json.loads(config_json)
     for item in sets:
         if "=" not in item:
-            raise StudyError(f"--set {item!r}: must be PATH=VALUE, e.g. stage2.trials=600")
+            raise StudyError(f"--set {item!r}: must be PATH=VALUE, e.g. stage2.trials=900")
         path, value = item.split("=", 1)
         keys = path.strip().split(".")
         node = tree

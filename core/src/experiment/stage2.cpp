@@ -34,7 +34,7 @@ learn::AnnealingConfig Stage2Config::default_perturbation_noise() {
   a.shape = learn::AnnealingShape::Exponential;
   a.initial = 1.0;
   a.final_value = 0.05;
-  a.time_constant = 100;
+  a.time_constant = 150;
   return a;
 }
 
@@ -118,11 +118,15 @@ void validate(const Stage2Config& c) {
   if (c.reach_phase < 0 || c.reach_phase > c.trials)
     throw ConfigError("Stage2Config.reach_phase",
                       "must be in [0, trials = " + std::to_string(c.trials) + "], got " +
-                          std::to_string(c.reach_phase));
+                          std::to_string(c.reach_phase) +
+                          " (a Stage 2 shorter than its reach-only first part: set reach_phase "
+                          "too, 0 for one part in which both networks learn)");
   if (c.reach_phase > 0 && c.goal_source != GoalSource::network)
     throw ConfigError("Stage2Config.reach_phase",
                       "is for goal_source network only: with goal_source own the reach network "
-                      "never learns, so it has no phase of its own");
+                      "never learns, so it has no phase of its own (set reach_phase 0 with it; "
+                      "the default is " +
+                          std::to_string(Stage2Config{}.reach_phase) + ")");
   if (!(c.min_reward > 0) || !std::isfinite(c.min_reward))
     throw ConfigError("Stage2Config.min_reward",
                       "must be > 0, got " + std::to_string(c.min_reward));

@@ -45,7 +45,7 @@ TEST_CASE("a config file sets what it names and keeps the rest", "[experiment]")
           "sampler": {"touch_point": [0.01, 0, -0.03]},
           "arm": {"digits": {"thumb": {"max_flexion": 0.6}}}},
           "stage2": {"grid": [3, 2, 4], "reach_min_reward": 0, "reach_frame": "seated",
-                     "reach_location": "at_frame", "perturbation_input": "current_goal",
+                     "reach_location": "presented", "perturbation_input": "current_goal",
                      "trial": {"arm_at_reflex": "stop",
                                "reflex": {"palm_triggers": false, "pads_trigger": false}}}})");
   CHECK(c.seed == 7);
@@ -64,8 +64,8 @@ TEST_CASE("a config file sets what it names and keeps the rest", "[experiment]")
   CHECK(c.stage2.reach_min_reward == 0);
   CHECK(c.stage2.reach_frame == ReachFrame::seated);
   CHECK(ExperimentConfig{}.stage2.reach_frame == ReachFrame::held);
-  CHECK(c.stage2.reach_location == ReachLocation::at_frame);
-  CHECK(ExperimentConfig{}.stage2.reach_location == ReachLocation::presented);
+  CHECK(c.stage2.reach_location == ReachLocation::presented);
+  CHECK(ExperimentConfig{}.stage2.reach_location == ReachLocation::at_frame);
   CHECK(c.stage2.perturbation_input == PerturbationInput::current_goal);
   CHECK(ExperimentConfig{}.stage2.perturbation_input == PerturbationInput::logged_goal);
   CHECK(c.stage1.sampler.touch_point.z() == -0.03);
@@ -113,6 +113,17 @@ TEST_CASE("a value out of range is refused with its path and range", "[experimen
     auto [field, what] = refusal(R"({"stage2": {"trials": 100, "reach_phase": 101}})");
     CHECK(field == "stage2.reach_phase");
     CHECK_THAT(what, Catch::Contains("trials = 100") && Catch::Contains("101"));
+  }
+  {
+    // The default two-part Stage 2 does not fit in 100 trials: the refusal says what to set.
+    auto [field, what] = refusal(R"({"stage2": {"trials": 100}})");
+    CHECK(field == "stage2.reach_phase");
+    CHECK_THAT(what, Catch::Contains("trials = 100") && Catch::Contains("set reach_phase"));
+    auto [field_own, what_own] = refusal(R"({"stage2": {"goal_source": "own"}})");
+    CHECK(field_own == "stage2.reach_phase");
+    CHECK_THAT(what_own, Catch::Contains("reach_phase 0"));
+    CHECK(config_from_json(R"({"stage2": {"goal_source": "own", "reach_phase": 0}})")
+              .stage2.goal_source == GoalSource::own);
   }
   CHECK(refusal(R"({"stage2": {"goal_source": "own", "reach_phase": 10}})").first ==
         "stage2.reach_phase");

@@ -112,14 +112,18 @@ const char* to_string(GoalSource source);
 
 /// Every number of Stage 2. docs/experiment.md gives each default's reason.
 struct Stage2Config {
-  int trials = 300;        ///< training trials (the paper gives no number; chosen, measured)
+  /// Training trials (the paper gives no number): 150 in which the reach network learns
+  /// (reach_phase), then 450 in which the perturbation network does. Measured over seeds 1-5
+  /// (docs/experiment.md, "Stage 2 in two parts"); 300 in one part until 2026-12-22.
+  int trials = 600;
   GraspTrialConfig trial;  ///< perturbation removal, reflex, grasp test
   /// The perturbation network; its goal input ranges are set at creation from the arm's
   /// joint ranges. Perturbations span ±0.3 rad of shoulder yaw and ±1 rad of pitch and elbow,
   /// 41 units per bank (default_network()).
   learn::PerturbationNetworkConfig network = default_network();
   /// Activity-units sd of the noise on the banks (PerturbationNetwork::sample): exponential
-  /// 1.0 -> 0.05, time constant 100 trials; 1.0 picks nearly uniformly at first.
+  /// 1.0 -> 0.05, time constant 150 trials counted from reach_phase's end; 1.0 picks nearly
+  /// uniformly at first, and by the end of the 450 perturbation trials the banks' modes win.
   learn::AnnealingConfig perturbation_noise = default_perturbation_noise();
   /// rad sd per joint on the reach network's goal during training trials (0.03: the reach
   /// network keeps learning from the grasps' arm states, near what it already knows).
@@ -151,7 +155,7 @@ struct Stage2Config {
   /// Which of the trial's frames gives that arm state (ReachFrame).
   ReachFrame reach_frame = ReachFrame::held;
   /// Which retina location that arm state is paired with (ReachLocation).
-  ReachLocation reach_location = ReachLocation::presented;
+  ReachLocation reach_location = ReachLocation::at_frame;
   /// Where the goals come from, in training and in the grid evaluations (GoalSource).
   GoalSource goal_source = GoalSource::network;
   /// Trials of a first part of Stage 2 in which only the reach network learns: their
@@ -159,9 +163,11 @@ struct Stage2Config {
   /// The remaining trials teach only the perturbation network, on the goals of the reach
   /// network as the first part left it, with the exploration schedule counted from the first
   /// part's end. The perturbation network then learns for goals that no longer move under it.
-  /// 0 (the paper's, §6): both networks learn together in every trial. At most `trials`;
-  /// only with goal_source network (with `own` the reach network never learns).
-  int reach_phase = 0;
+  /// 0 (the paper's, §6): both networks learn together in every trial. 150 by default: the
+  /// perturbation network learnt while the goals moved under it added little (docs/
+  /// experiment.md). At most `trials` (a shorter Stage 2 sets it too); only with goal_source
+  /// network (with `own` the reach network never learns).
+  int reach_phase = 150;
   learn::TrainingBufferConfig buffer;          ///< perturbation items, 175 of 3 -> 3
   learn::TrainConfig train = default_train();  ///< the perturbation network, per rewarded trial
   /// Evaluation grid in motor space (TargetSampler::grid): 7 yaw x 3 pitch x 7 elbow = 147
