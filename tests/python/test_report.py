@@ -198,3 +198,16 @@ def test_markdown_shows_how_far_the_grid_goals_are_from_the_targets_own_states(t
     # A report without Stage 2 has no such section.
     md1 = report.write_markdown(make_report(stage2=False), tmp_path / "s1", []).read_text()
     assert "Reach goals at the grid" not in md1
+
+
+def test_markdown_says_where_a_two_part_stage2_starts_teaching_the_perturbation(tmp_path):
+    r = make_report()
+    r["config"]["stage2"]["reach_phase"] = 150
+    md = report.write_markdown(r, tmp_path / "two", []).read_text()
+    assert "first 150 trials teach only the reach network" in md
+    assert "learning shows after trial 150" in md
+    # One part (the paper's, reach_phase 0 or absent): no such note.
+    r["config"]["stage2"]["reach_phase"] = 0
+    assert "teach only the reach network" not in report.write_markdown(r, tmp_path / "one", []).read_text()
+    del r["config"]["stage2"]["reach_phase"]
+    assert "teach only the reach network" not in report.write_markdown(r, tmp_path / "old", []).read_text()

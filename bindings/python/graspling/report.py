@@ -449,6 +449,11 @@ def write_markdown(report: dict, out_dir: str | Path, figures: Iterable[str | Pa
     curve2 = s2.get("learning_curve") or []
     if curve2:
         L += ["", "Stage 2, training trials in blocks (exploration noise on):", ""]
+        phase = get(report.get("config") or {}, "stage2.reach_phase", 0) or 0
+        if phase > 0:
+            L += [f"(Stage 2 in two parts: its first {phase} trials teach only the reach network, "
+                  "their perturbations drawn nearly at random; the rest teach only the perturbation "
+                  "network, so its learning shows after trial " f"{phase}.)", ""]
         L += _table(("trial", "grasp success", "opposition touches"), [
             (p.get("trial"), fmt(p.get("grasp_success_rate"), "rate"), fmt(p.get("opposition_touch_rate"), "rate"))
             for p in _thin(curve2)])
