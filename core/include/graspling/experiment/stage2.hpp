@@ -114,7 +114,7 @@ const char* to_string(GoalSource source);
 struct Stage2Config {
   /// Training trials (the paper gives no number): 150 in which the reach network learns
   /// (reach_phase), then 450 in which the perturbation network does. Measured over seeds 1-5
-  /// (docs/experiment.md, "Stage 2 in two parts"); 300 in one part until 2026-12-22.
+  /// (docs/results/2026-12-22-two-part-default.md); 300 in one part until 2026-12-22.
   int trials = 600;
   GraspTrialConfig trial;  ///< perturbation removal, reflex, grasp test
   /// The perturbation network; its goal input ranges are set at creation from the arm's
