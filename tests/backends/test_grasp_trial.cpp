@@ -503,6 +503,39 @@ TEST_CASE("Stage 2's perturbation items follow the reach network's goals when to
   CHECK(current.perturbation_items()[0].input != now);
 }
 
+TEST_CASE("Stage 2's reach buffer starts with as many of Stage 1's newest items as it is told",
+          "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  Stage1 s1 = untrained_stage1_near(backend);
+  // Stage 1 trials in the region touch often; each touch logs an item.
+  for (int i = 0; i < 20 && s1.buffer().size() < 3; ++i) s1.run_trial();
+  INFO(backend << ": Stage 1 logged " << s1.buffer().size() << " items");
+  REQUIRE(s1.buffer().size() >= 3);
+  const learn::TrainingBuffer& all = s1.buffer();
+  Stage2Config c2;
+  // By default every item carries over.
+  {
+    const Stage2 s2 = Stage2::create(c2, s1);
+    REQUIRE(s2.reach_buffer().size() == all.size());
+    for (std::size_t i = 0; i < all.size(); ++i) CHECK(s2.reach_buffer()[i].input == all[i].input);
+  }
+  // Two: the newest two, oldest first; the reach network is Stage 1's either way.
+  c2.reach_stage1_items = 2;
+  {
+    const Stage2 s2 = Stage2::create(c2, s1);
+    REQUIRE(s2.reach_buffer().size() == 2);
+    CHECK(s2.reach_buffer().capacity() == all.capacity());
+    CHECK(s2.reach_buffer()[0].input == all[all.size() - 2].input);
+    CHECK(s2.reach_buffer()[1].target == all[all.size() - 1].target);
+    CHECK(s2.reach_buffer()[1].reward == all[all.size() - 1].reward);
+    CHECK(s2.reach_network().to_bytes() == s1.network().to_bytes());
+  }
+  c2.reach_stage1_items = 0;
+  CHECK(Stage2::create(c2, s1).reach_buffer().empty());
+  c2.reach_stage1_items = -1;
+  CHECK_THROWS_WITH(Stage2::create(c2, s1), Catch::Contains("reach_stage1_items"));
+}
+
 TEST_CASE("a two-part Stage 2: the reach network learns first, then the perturbation on its goals",
           "[backend][experiment]") {
   const std::string backend = GENERATE(from_range(backends_under_test()));

@@ -127,6 +127,9 @@ void validate(const Stage2Config& c) {
                       "never learns, so it has no phase of its own (set reach_phase 0 with it; "
                       "the default is " +
                           std::to_string(Stage2Config{}.reach_phase) + ")");
+  if (c.reach_stage1_items < 0)
+    throw ConfigError("Stage2Config.reach_stage1_items",
+                      "must be >= 0 items, got " + std::to_string(c.reach_stage1_items));
   if (!(c.min_reward > 0) || !std::isfinite(c.min_reward))
     throw ConfigError("Stage2Config.min_reward",
                       "must be > 0, got " + std::to_string(c.min_reward));
@@ -200,8 +203,18 @@ Stage2 Stage2::create(const Stage2Config& config, const Stage1& stage1) {
   learn::PerturbationNetwork net = learn::PerturbationNetwork::create(cfg.network, weights);
   auto setup = std::make_shared<const TrialSetup>(stage1.setup());
   auto sampler = std::make_shared<const scene::TargetSampler>(stage1.sampler());
-  return Stage2(cfg, seed, std::move(setup), std::move(sampler), stage1.network(), stage1.buffer(),
-                stage1.config().train, std::move(net), learn::TrainingBuffer::create(cfg.buffer),
+  // Stage 1's newest reach_stage1_items items (all by default).
+  learn::TrainingBuffer reach_buffer = stage1.buffer();
+  const std::size_t keep = std::min(reach_buffer.size(), std::size_t(cfg.reach_stage1_items));
+  if (keep < reach_buffer.size()) {
+    learn::TrainingBuffer newest = learn::TrainingBuffer::create(reach_buffer.config());
+    for (std::size_t i = reach_buffer.size() - keep; i < reach_buffer.size(); ++i)
+      newest.log(reach_buffer[i]);
+    reach_buffer = std::move(newest);
+  }
+  return Stage2(cfg, seed, std::move(setup), std::move(sampler), stage1.network(),
+                std::move(reach_buffer), stage1.config().train, std::move(net),
+                learn::TrainingBuffer::create(cfg.buffer),
                 learn::AnnealingSchedule::create(cfg.perturbation_noise));
 }
 

@@ -109,6 +109,9 @@ TEST_CASE("a wrong type is refused with its path", "[experiment]") {
 TEST_CASE("a value out of range is refused with its path and range", "[experiment]") {
   CHECK(refusal(R"({"stage2": {"reach_min_reward": -0.5}})").first == "stage2.reach_min_reward");
   CHECK(refusal(R"({"stage2": {"reach_phase": -1}})").first == "stage2.reach_phase");
+  CHECK(refusal(R"({"stage2": {"reach_stage1_items": -1}})").first == "stage2.reach_stage1_items");
+  CHECK(config_from_json(R"({"stage2": {"reach_stage1_items": 0}})").stage2.reach_stage1_items ==
+        0);
   {
     auto [field, what] = refusal(R"({"stage2": {"trials": 100, "reach_phase": 101}})");
     CHECK(field == "stage2.reach_phase");

@@ -168,6 +168,12 @@ struct Stage2Config {
   /// experiment.md). At most `trials` (a shorter Stage 2 sets it too); only with goal_source
   /// network (with `own` the reach network never learns).
   int reach_phase = 150;
+  /// How many of Stage 1's reach-buffer items (its newest) Stage 2's reach buffer starts with;
+  /// Stage 2's grasps then replace them, oldest first. The default keeps them all (a buffer
+  /// holds 175): the reach network goes on learning from Stage 1's touches beside the grasps.
+  /// Fewer lets the grasps' arm states, which hold the target, outweigh the touches', which
+  /// stop short of it; 0 starts from Stage 1's weights with an empty buffer.
+  int reach_stage1_items = 175;
   learn::TrainingBufferConfig buffer;          ///< perturbation items, 175 of 3 -> 3
   learn::TrainConfig train = default_train();  ///< the perturbation network, per rewarded trial
   /// Evaluation grid in motor space (TargetSampler::grid): 7 yaw x 3 pitch x 7 elbow = 147
