@@ -319,14 +319,12 @@ TEST_CASE("Stage 2 one trial at a time on several threads gives the numbers of o
       std::vector<std::size_t> sizes;
       int discarded = 0;
       while (s.trials_done() < c.trials) {
-        const int before = s.rewarded_trials();
-        const auto b = s.run_batch();
-        REQUIRE(!b.empty());
+        const int before = s.trials_done();
+        const auto b = s.run_batch(3);
+        // Three trials per call, fewer at the end.
+        REQUIRE(b.size() == std::size_t(std::min(3, c.trials - before)));
         sizes.push_back(b.size());
-        // Every kept trial but the last taught nothing (the reward that teaches is > 0 here).
-        for (std::size_t k = 0; k + 1 < b.size(); ++k) CHECK(b[k].reward <= 0);
         got.insert(got.end(), b.begin(), b.end());
-        CHECK(s.rewarded_trials() - before <= 1);
         if (resume && sizes.size() == 2) {
           discarded += s.discarded_trials();
           Stage2 copy = Stage2::create(c, s1);
@@ -346,8 +344,7 @@ TEST_CASE("Stage 2 one trial at a time on several threads gives the numbers of o
         CHECK(got[i].reach.steps == want[i].reach.steps);
         CHECK(got[i].reward == want[i].reward);
       }
-      // Both halves of the rule were exercised: trials kept beside another, and discarded.
-      CHECK(sizes.size() < want.size());
+      // Trials that taught cancelled or discarded some that ran beside them.
       CHECK(discarded > 0);
     }
   }
@@ -534,6 +531,19 @@ TEST_CASE("Stage 2's reach buffer starts with as many of Stage 1's newest items 
   CHECK(Stage2::create(c2, s1).reach_buffer().empty());
   c2.reach_stage1_items = -1;
   CHECK_THROWS_WITH(Stage2::create(c2, s1), Catch::Contains("reach_stage1_items"));
+  // A weight scales every carried item's reward, and nothing else.
+  c2 = Stage2Config{};
+  c2.reach_stage1_weight = 0.25;
+  {
+    const Stage2 s2 = Stage2::create(c2, s1);
+    REQUIRE(s2.reach_buffer().size() == all.size());
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      CHECK(s2.reach_buffer()[i].reward == 0.25 * all[i].reward);
+      CHECK(s2.reach_buffer()[i].target == all[i].target);
+    }
+  }
+  c2.reach_stage1_weight = 1.5;
+  CHECK_THROWS_WITH(Stage2::create(c2, s1), Catch::Contains("reach_stage1_weight"));
 }
 
 TEST_CASE("a two-part Stage 2: the reach network learns first, then the perturbation on its goals",

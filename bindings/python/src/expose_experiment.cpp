@@ -283,6 +283,7 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("goal_source", &Stage2Config::goal_source)
       .def_readwrite("reach_phase", &Stage2Config::reach_phase)
       .def_readwrite("reach_stage1_items", &Stage2Config::reach_stage1_items)
+      .def_readwrite("reach_stage1_weight", &Stage2Config::reach_stage1_weight)
       .def_readwrite("perturbation_input", &Stage2Config::perturbation_input)
       .def_readwrite("curve_interval", &Stage2Config::curve_interval)
       .def_readwrite("buffer", &Stage2Config::buffer)

@@ -480,6 +480,7 @@ void bind(Binder& b, Stage2Config& s) {
       {{"presented", ReachLocation::presented}, {"at_frame", ReachLocation::at_frame}});
   b.number("reach_phase", s.reach_phase, between(0, 1e6, "trials"));
   b.number("reach_stage1_items", s.reach_stage1_items, between(0, 1e6, "items"));
+  b.number("reach_stage1_weight", s.reach_stage1_weight, between(0, 1, "reward factor"));
   b.choice<GoalSource>("goal_source", s.goal_source,
                        {{"network", GoalSource::network}, {"own", GoalSource::own}});
   b.choice<PerturbationRule>("perturbation_rule", s.perturbation_rule,

@@ -41,6 +41,8 @@ constexpr const char* kCsvHeader =
     "best_reward,closest_cm,steps,wall_s\n";
 
 // The files a run owns in its folder.
+// Stage 2 training trials per Stage2::run_batch call (about 15-20 s of trials on 2 cores).
+constexpr int kStage2Chunk = 25;
 const char* const kRunFiles[] = {"report.json", "trials.csv", "config.json", "checkpoint.bin"};
 
 Json vec(const Eigen::Vector3d& v) {
@@ -477,7 +479,11 @@ std::string run_experiment(const ExperimentConfig& config_given,
         return stop();
       }
       const int first = s2->trials_done();
-      const std::vector<GraspTrialResult> batch = s2->run_batch();
+      // Up to the next multiple of kStage2Chunk trials per call, so the workers seldom wait
+      // for a call's last trial; a checkpoint follows every call.
+      long n = kStage2Chunk - first % kStage2Chunk;
+      if (options.stop_after >= 0) n = std::clamp(options.stop_after - trials_done(), 1L, n);
+      const std::vector<GraspTrialResult> batch = s2->run_batch(int(n));
       for (std::size_t k = 0; k < batch.size(); ++k) {
         const GraspTrialResult& r = batch[k];
         const int i = first + int(k);

@@ -53,7 +53,9 @@ const char* outcome(const GraspTrialResult& r) {
 
 GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig& gc,
                                  const scene::TargetSample& where, const GoalProvider& goal_of,
-                                 const PerturbationProvider& perturb_of) {
+                                 const PerturbationProvider& perturb_of,
+                                 const std::atomic<bool>* cancel) {
+  const auto cancelled = [cancel] { return cancel && cancel->load(std::memory_order_relaxed); };
   const auto t0 = std::chrono::steady_clock::now();
   const TrialConfig& cfg = setup.config;
   GraspTrialResult out;
@@ -98,6 +100,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
   bool arm_held = false;
   // The reach: until the reflex has closed the hand, or the arm settles / times out untouched.
   while (reflex.triggered() || !loop.out_of_time()) {
+    if (cancelled()) return out;
     const bool ok = loop.step();
     const auto& rd = touch.readings();
     out.max_deviation = std::max(out.max_deviation, rd.max_deviation);
@@ -167,7 +170,8 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
     out.tested = true;
     out.test = touch::run_grasp_test(
         rig.world(), rig.arm(), controller, rig.pads(), touch, rig.target(),
-        [&] { rig.presenter().release(); }, gc.test, &reflex);
+        [&] { rig.presenter().release(); }, gc.test, &reflex, cancel);
+    if (cancelled()) return out;
     step += detail::steps_for(gc.test.settle_time, dt) + detail::steps_for(gc.test.lift_time, dt) +
             detail::steps_for(gc.test.hold_time, dt);
     if (!out.test.status.ok() || out.test.max_deviation > cfg.touch.tear_deviation) {

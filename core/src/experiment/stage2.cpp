@@ -7,6 +7,7 @@
 #include "../learn/binary_io.hpp"
 #include "detail.hpp"
 #include "graspling/physics/errors.hpp"
+#include "speculation.hpp"
 #include "trial_rig.hpp"
 
 namespace graspling::experiment {
@@ -127,6 +128,9 @@ void validate(const Stage2Config& c) {
                       "never learns, so it has no phase of its own (set reach_phase 0 with it; "
                       "the default is " +
                           std::to_string(Stage2Config{}.reach_phase) + ")");
+  if (!(c.reach_stage1_weight >= 0 && c.reach_stage1_weight <= 1))
+    throw ConfigError("Stage2Config.reach_stage1_weight",
+                      "must be in [0, 1], got " + std::to_string(c.reach_stage1_weight));
   if (c.reach_stage1_items < 0)
     throw ConfigError("Stage2Config.reach_stage1_items",
                       "must be >= 0 items, got " + std::to_string(c.reach_stage1_items));
@@ -203,13 +207,17 @@ Stage2 Stage2::create(const Stage2Config& config, const Stage1& stage1) {
   learn::PerturbationNetwork net = learn::PerturbationNetwork::create(cfg.network, weights);
   auto setup = std::make_shared<const TrialSetup>(stage1.setup());
   auto sampler = std::make_shared<const scene::TargetSampler>(stage1.sampler());
-  // Stage 1's newest reach_stage1_items items (all by default).
   learn::TrainingBuffer reach_buffer = stage1.buffer();
   const std::size_t keep = std::min(reach_buffer.size(), std::size_t(cfg.reach_stage1_items));
-  if (keep < reach_buffer.size()) {
+  // Stage 1's newest reach_stage1_items items (all by default), their rewards scaled by
+  // reach_stage1_weight.
+  if (keep < reach_buffer.size() || cfg.reach_stage1_weight != 1.0) {
     learn::TrainingBuffer newest = learn::TrainingBuffer::create(reach_buffer.config());
-    for (std::size_t i = reach_buffer.size() - keep; i < reach_buffer.size(); ++i)
-      newest.log(reach_buffer[i]);
+    for (std::size_t i = reach_buffer.size() - keep; i < reach_buffer.size(); ++i) {
+      learn::TrainingItem item = reach_buffer[i];
+      item.reward *= cfg.reach_stage1_weight;
+      newest.log(std::move(item));
+    }
     reach_buffer = std::move(newest);
   }
   return Stage2(cfg, seed, std::move(setup), std::move(sampler), stage1.network(),
@@ -237,12 +245,13 @@ std::vector<scene::TargetSample> Stage2::grid() const {
   return sampler_->grid(config_.grid);
 }
 
-GraspTrialResult Stage2::attempt(int i, const scene::TargetSample& where) const {
+GraspTrialResult Stage2::attempt(int i, const scene::TargetSample& where,
+                                 const learn::ReachNetwork& reach,
+                                 const learn::PerturbationNetwork& perturb,
+                                 const std::atomic<bool>* cancel) const {
   // Trial i's noise (reach goal and perturbation) from its own generator.
   learn::Rng rng(stream_seed(seed_, Stream::stage2_noise, std::uint64_t(i)));
   const double level = noise_at(i);
-  const learn::ReachNetwork& reach = reach_;
-  const learn::PerturbationNetwork& perturb = perturb_;
   const double reach_sd = config_.reach_noise;
   const bool own = config_.goal_source == GoalSource::own;
   return run_grasp_trial(
@@ -253,7 +262,8 @@ GraspTrialResult Stage2::attempt(int i, const scene::TargetSample& where) const 
         for (int k = 0; k < 3; ++k) q[k] += reach_sd * learn::standard_normal(rng);
         return q;
       },
-      [&](const Eigen::Vector3d& goal) { return perturb.sample(goal, level, rng).perturbation; });
+      [&](const Eigen::Vector3d& goal) { return perturb.sample(goal, level, rng).perturbation; },
+      cancel);
 }
 
 bool Stage2::learn_from(const GraspTrialResult& r) {
@@ -337,38 +347,52 @@ void Stage2::train_perturbation() {
 
 GraspTrialResult Stage2::run_trial() {
   const int i = trials_done_;
-  GraspTrialResult r = attempt(i, training_target(i));
+  GraspTrialResult r = attempt(i, training_target(i), reach_, perturb_);
   learn_from(r);
   return r;
 }
 
-std::vector<GraspTrialResult> Stage2::run_batch() {
+std::vector<GraspTrialResult> Stage2::run_batch(int max_trials) {
   const int first = trials_done_;
   const int b = config_.batch;
   if (first >= config_.trials) return {};
-  // batch 1: trial i+1 starts from the networks that trial i left. Its noise is its own
-  // stream and its target is drawn in advance, so run beside trial i from the same networks
-  // it gives the result it would give after trial i, unless trial i taught a network. The
-  // trials run `threads` at a time; the results up to and including the first that learnt
-  // are kept and the rest run again: the numbers of one trial at a time, in less time when
-  // most trials teach nothing (in the perturbation part, most do not grasp).
-  const int n = b > 1 ? std::min(b - first % b, config_.trials - first)
-                      : std::min(config_.threads, config_.trials - first);
-  std::vector<scene::TargetSample> where;
-  for (int k = 0; k < n; ++k) where.push_back(training_target(first + k));
-  std::vector<GraspTrialResult> results(std::size_t(n), GraspTrialResult{});
-  detail::parallel_for(std::size_t(n), config_.threads,
-                       [&](std::size_t k) { results[k] = attempt(first + int(k), where[k]); });
   if (b > 1) {
+    // The rest of the batch, side by side from the networks as they are, then learnt from.
+    const int n = std::min(b - first % b, config_.trials - first);
+    std::vector<scene::TargetSample> where;
+    for (int k = 0; k < n; ++k) where.push_back(training_target(first + k));
+    std::vector<GraspTrialResult> results(std::size_t(n), GraspTrialResult{});
+    detail::parallel_for(std::size_t(n), config_.threads, [&](std::size_t k) {
+      results[k] = attempt(first + int(k), where[k], reach_, perturb_);
+    });
     for (const auto& r : results) learn_from(r);
     return results;
   }
-  std::size_t kept = 0;
-  while (kept < results.size())
-    if (learn_from(results[kept++])) break;
-  speculated_ += int(results.size());
-  wasted_ += int(results.size() - kept);
-  results.resize(kept);
+  // batch 1: trial i+1 starts from the networks that trial i left. Its noise is its own
+  // stream and its target is drawn in advance, so run from the networks trial i started
+  // from it gives the result it would give after trial i, unless trial i taught a network
+  // (detail::run_speculatively): the numbers of one trial at a time, in less time when most
+  // trials teach nothing (in the perturbation part, most do not grasp).
+  const int n = std::min(std::max(1, max_trials), config_.trials - first);
+  const int lookahead = 2 * config_.threads;
+  std::vector<scene::TargetSample> where;
+  for (int k = 0; k < n; ++k) where.push_back(training_target(first + k));
+  struct Networks {
+    learn::ReachNetwork reach;
+    learn::PerturbationNetwork perturb;
+  };
+  detail::SpeculationCount count;
+  std::vector<GraspTrialResult> results = detail::run_speculatively<GraspTrialResult, Networks>(
+      first, n, config_.threads, lookahead,
+      [&] {
+        return std::make_shared<const Networks>(Networks{reach_, perturb_});
+      },
+      [&](int i, const Networks& nets, const std::atomic<bool>& cancel) {
+        return attempt(i, where[std::size_t(i - first)], nets.reach, nets.perturb, &cancel);
+      },
+      [&](int, const GraspTrialResult& r) { return learn_from(r); }, count);
+  speculated_ += count.started;
+  wasted_ += count.discarded;
   return results;
 }
 

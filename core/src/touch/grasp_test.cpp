@@ -31,7 +31,7 @@ GraspTestResult run_grasp_test(World& world, const body::HandArm& arm,
                                control::ArmController& controller, body::FingerPads& pads,
                                TouchSystem& touch, BodyId target,
                                const std::function<void()>& release, const GraspTestConfig& cfg,
-                               GraspReflex* reflex) {
+                               GraspReflex* reflex, const std::atomic<bool>* cancel) {
   validate(cfg);
   GraspTestResult r;
   const double dt = world.config().time_step;
@@ -58,8 +58,15 @@ GraspTestResult run_grasp_test(World& world, const body::HandArm& arm,
     return s;
   };
   const int settle = int(std::lround(cfg.settle_time / dt));
+  const auto cancelled = [&] {
+    if (!cancel || !cancel->load(std::memory_order_relaxed)) return false;
+    r.reason = "cancelled";
+    return true;
+  };
   for (int i = 0; i < settle; ++i)
-    if (StepStatus s = one_step(); !s.ok()) {
+    if (cancelled())
+      return r;
+    else if (StepStatus s = one_step(); !s.ok()) {
       r.status = s;
       r.reason = "the simulation failed while settling";
       return r;
@@ -77,6 +84,7 @@ GraspTestResult run_grasp_test(World& world, const body::HandArm& arm,
       cfg.slip_time_constant > 0 ? std::min(1.0, dt / cfg.slip_time_constant) : 1.0;
   r.min_thumb_touch = r.min_finger_touch = 1e300;
   for (int i = 0; i < total; ++i) {
+    if (cancelled()) return r;
     body::MotorState g = controller.goal();
     const double f = std::min(1.0, double(i + 1) / lift);
     g[int(body::Dof::shoulder_pitch)] =

@@ -110,6 +110,7 @@ TEST_CASE("a value out of range is refused with its path and range", "[experimen
   CHECK(refusal(R"({"stage2": {"reach_min_reward": -0.5}})").first == "stage2.reach_min_reward");
   CHECK(refusal(R"({"stage2": {"reach_phase": -1}})").first == "stage2.reach_phase");
   CHECK(refusal(R"({"stage2": {"reach_stage1_items": -1}})").first == "stage2.reach_stage1_items");
+  CHECK(refusal(R"({"stage2": {"reach_stage1_weight": 2}})").first == "stage2.reach_stage1_weight");
   CHECK(config_from_json(R"({"stage2": {"reach_stage1_items": 0}})").stage2.reach_stage1_items ==
         0);
   {

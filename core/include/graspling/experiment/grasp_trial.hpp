@@ -8,6 +8,7 @@
 /// lifts the arm. Rewards are graded touch < opposition touch < stable grasp
 /// (touch/tactile_reward.hpp). A fresh world per trial, as in Stage 1.
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -126,9 +127,11 @@ using PerturbationProvider = std::function<Eigen::Vector3d(const Eigen::Vector3d
 /// carried on by TrialConfig::goal_extension in both (TrialResult::reach_goal); the grasp reflex;
 /// after close_time from its trigger, the stable-grasp test if the thumb and a finger pad both
 /// touch (opposition). Without a trigger the trial ends as in Stage 1 (settled or timeout). Never
-/// throws for engine trouble; `goal_of` must not throw.
+/// throws for engine trouble; `goal_of` must not throw. When `cancel` is given and becomes true
+/// the trial stops at its next step and returns what it has: a result to throw away.
 GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig& config,
                                  const scene::TargetSample& where, const GoalProvider& goal_of,
-                                 const PerturbationProvider& perturb_of);
+                                 const PerturbationProvider& perturb_of,
+                                 const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace graspling::experiment

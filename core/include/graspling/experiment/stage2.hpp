@@ -174,6 +174,11 @@ struct Stage2Config {
   /// Fewer lets the grasps' arm states, which hold the target, outweigh the touches', which
   /// stop short of it; 0 starts from Stage 1's weights with an empty buffer.
   int reach_stage1_items = 175;
+  /// The factor on the reward of every Stage 1 item Stage 2's reach buffer starts with, so the
+  /// touches still cover the space the grasps have not reached but pull the goals less than
+  /// the grasps (reward 3 against Stage 1's touches' 0.4-1). 1 (the default) keeps them as
+  /// they were; 0 keeps them in the buffer with no pull at all.
+  double reach_stage1_weight = 1.0;
   learn::TrainingBufferConfig buffer;          ///< perturbation items, 175 of 3 -> 3
   learn::TrainConfig train = default_train();  ///< the perturbation network, per rewarded trial
   /// Evaluation grid in motor space (TargetSampler::grid): 7 yaw x 3 pitch x 7 elbow = 147
@@ -267,13 +272,14 @@ class Stage2 {
   /// Runs the next trials and returns their results in trial order. With batch > 1: the rest
   /// of the batch (fewer trials at the end), side by side on config().threads threads with
   /// the networks as they are, then learns from each in trial order. With batch 1: the next
-  /// config().threads trials side by side, keeping those up to and including the first that
-  /// taught a network (the later ones started from networks that no longer hold, and run
-  /// again in the next call): the same results as run_trial() after run_trial(), at least
-  /// one trial per call.
-  std::vector<GraspTrialResult> run_batch();
-  /// Of the trials run_batch ran with batch 1 since this Stage2 was made or restored, how
-  /// many, and how many of them it discarded: the second core's wasted work.
+  /// `max_trials` (at least 1; fewer at the end), with the numbers of as many run_trial()
+  /// calls. config().threads workers keep running the next trials, up to twice as many as
+  /// threads ahead of the oldest not yet learnt from, from the networks as that trial will
+  /// find them unless a trial before it teaches; a trial that teaches cancels those running
+  /// after it, which then run again. More trials per call leave the workers idle less often.
+  std::vector<GraspTrialResult> run_batch(int max_trials = 1);
+  /// Of the trials run_batch started with batch 1 since this Stage2 was made or restored, how
+  /// many, and how many of them it cancelled or discarded: the other cores' wasted work.
   int speculative_trials() const { return speculated_; }
   int discarded_trials() const { return wasted_; }
   /// Noise-free grasp trials at `targets` on `threads` threads, with the network's
@@ -292,8 +298,12 @@ class Stage2 {
          learn::TrainingBuffer reach_buffer, learn::TrainConfig reach_train,
          learn::PerturbationNetwork perturb, learn::TrainingBuffer perturb_buffer,
          learn::AnnealingSchedule noise);
-  /// Trial i from the networks as they are (no learning, no counters): thread-safe.
-  GraspTrialResult attempt(int i, const scene::TargetSample& where) const;
+  /// Trial i from the networks given (no learning, no counters): thread-safe. `cancel` as
+  /// run_grasp_trial's.
+  GraspTrialResult attempt(int i, const scene::TargetSample& where,
+                           const learn::ReachNetwork& reach,
+                           const learn::PerturbationNetwork& perturb,
+                           const std::atomic<bool>* cancel = nullptr) const;
   /// Counts the next trial's result and learns from it; whether a network learnt.
   bool learn_from(const GraspTrialResult& r);
   // Trains the perturbation network on perturbation_items() by the config's rule.

@@ -8,6 +8,7 @@
 /// TouchConfig::slip_threshold, and the target stays in the hand. Everything comes from the
 /// engine's contacts and friction; nothing holds the target but them.
 
+#include <atomic>
 #include <functional>
 #include <string>
 
@@ -64,10 +65,13 @@ struct GraspTestResult {
 };
 
 /// Runs the test: release(), settle, lift, hold. `reflex`, when given, keeps being updated.
+/// When `cancel` is given and becomes true the test stops at its next step, its result not
+/// stable ("cancelled").
 GraspTestResult run_grasp_test(physics::World& world, const body::HandArm& arm,
                                control::ArmController& controller, body::FingerPads& pads,
                                TouchSystem& touch, physics::BodyId target,
                                const std::function<void()>& release,
-                               const GraspTestConfig& config = {}, GraspReflex* reflex = nullptr);
+                               const GraspTestConfig& config = {}, GraspReflex* reflex = nullptr,
+                               const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace graspling::touch
