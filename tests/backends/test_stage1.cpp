@@ -397,6 +397,43 @@ TEST_CASE("a short Stage 1 learns from touches and is bit-for-bit reproducible",
                << " cm");
 }
 
+TEST_CASE("Stage 1 trials run several at a time give the numbers of one at a time",
+          "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  Stage1Config c = short_stage1();
+  c.threads = 1;
+  Stage1 plain = Stage1::create(c, default_registry(), backend);
+  std::vector<TrialResult> want;
+  while (plain.trials_done() < c.trials) want.push_back(plain.run_trial());
+  REQUIRE(plain.rewarded_trials() > 0);  // some trials teach, so later ones must wait for them
+  for (const int threads : {2, 3}) {
+    c.threads = threads;
+    Stage1 s = Stage1::create(c, default_registry(), backend);
+    std::vector<TrialResult> got;
+    while (s.trials_done() < c.trials) {
+      const int before = s.trials_done();
+      // Five per call, never past a learning-curve point (every 8 trials here).
+      const int n = std::min(5, s.trials_to_curve_point());
+      CHECK(n == std::min({5, 8 - before % 8, c.trials - before}));
+      const auto b = s.run_batch(n);
+      REQUIRE(b.size() == std::size_t(n));
+      got.insert(got.end(), b.begin(), b.end());
+    }
+    INFO(backend << " on " << threads << " threads: " << s.speculative_trials() << " started, "
+                 << s.discarded_trials() << " discarded");
+    CHECK(s.state_bytes() == plain.state_bytes());
+    REQUIRE(got.size() == want.size());
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      CHECK(got[i].goal == want[i].goal);
+      CHECK(got[i].steps == want[i].steps);
+      CHECK(got[i].best_reward == want[i].best_reward);
+      CHECK(got[i].exploration_noise == want[i].exploration_noise);
+    }
+    CHECK(s.speculative_trials() > c.trials);  // some ran ahead of a touch and ran again
+    CHECK(s.discarded_trials() == s.speculative_trials() - c.trials);
+  }
+}
+
 TEST_CASE("a curriculum presents training targets near the rest pose first, then everywhere",
           "[backend][experiment]") {
   const std::string backend = backends_under_test().front();

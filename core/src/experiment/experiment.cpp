@@ -19,6 +19,7 @@
 #include "checkpoint.hpp"
 #include "detail.hpp"
 #include "graspling/experiment/grasp_ceiling.hpp"
+#include "speculation.hpp"
 
 namespace graspling::experiment {
 
@@ -41,8 +42,6 @@ constexpr const char* kCsvHeader =
     "best_reward,closest_cm,steps,wall_s\n";
 
 // The files a run owns in its folder.
-// Stage 2 training trials per Stage2::run_batch call (about 15-20 s of trials on 2 cores).
-constexpr int kStage2Chunk = 25;
 const char* const kRunFiles[] = {"report.json", "trials.csv", "config.json", "checkpoint.bin"};
 
 Json vec(const Eigen::Vector3d& v) {
@@ -442,11 +441,18 @@ std::string run_experiment(const ExperimentConfig& config_given,
         rec.stage1_wall = before + seconds_since(t1);
         return stop();
       }
-      const int i = s1.trials_done();
-      const scene::TargetSample where = s1.training_target(i);
-      const TrialResult r = s1.run_trial();
-      add_row(rec, 1, "train", i, where, r, Eigen::Vector3d::Zero(), to_string(r.end), false,
-              false);
+      // Up to the next multiple of kTrialsPerBatch trials per call, never past a curve point.
+      const int first = s1.trials_done();
+      long n = std::min(detail::kTrialsPerBatch - first % detail::kTrialsPerBatch,
+                        s1.trials_to_curve_point());
+      if (options.stop_after >= 0) n = std::clamp(options.stop_after - trials_done(), 1L, n);
+      const std::vector<TrialResult> batch = s1.run_batch(int(n));
+      for (std::size_t k = 0; k < batch.size(); ++k) {
+        const TrialResult& r = batch[k];
+        const int i = first + int(k);
+        add_row(rec, 1, "train", i, s1.training_target(i), r, Eigen::Vector3d::Zero(),
+                to_string(r.end), false, false);
+      }
       if (c1.curve_interval > 0 &&
           (s1.trials_done() % c1.curve_interval == 0 || s1.trials_done() == c1.trials))
         curve_point();
@@ -479,9 +485,8 @@ std::string run_experiment(const ExperimentConfig& config_given,
         return stop();
       }
       const int first = s2->trials_done();
-      // Up to the next multiple of kStage2Chunk trials per call, so the workers seldom wait
-      // for a call's last trial; a checkpoint follows every call.
-      long n = kStage2Chunk - first % kStage2Chunk;
+      // Up to the next multiple of kTrialsPerBatch trials per call; a checkpoint follows.
+      long n = detail::kTrialsPerBatch - first % detail::kTrialsPerBatch;
       if (options.stop_after >= 0) n = std::clamp(options.stop_after - trials_done(), 1L, n);
       const std::vector<GraspTrialResult> batch = s2->run_batch(int(n));
       for (std::size_t k = 0; k < batch.size(); ++k) {

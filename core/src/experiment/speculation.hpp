@@ -23,6 +23,11 @@
 
 namespace graspling::experiment::detail {
 
+// Training trials per run_batch call of an experiment's loops (about 15-20 s of Stage 2
+// trials on 2 cores): the workers seldom wait for a call's last trial, and a checkpoint is
+// written at least that often.
+constexpr int kTrialsPerBatch = 25;
+
 // What a speculative run did: trials started, and of those the ones cancelled or thrown away
 // because a trial before them taught.
 struct SpeculationCount {

@@ -11,6 +11,7 @@
 #include "../learn/binary_io.hpp"
 #include "detail.hpp"
 #include "graspling/physics/errors.hpp"
+#include "speculation.hpp"
 
 namespace graspling::experiment {
 
@@ -278,48 +279,98 @@ std::vector<scene::TargetSample> Stage1::held_out_targets(int n) const {
   return sampler_->draw(test, n);
 }
 
-TrialResult Stage1::run_trial() {
-  const int i = trials_done_;
-  const scene::TargetSample where = training_target(i);
+TrialResult Stage1::attempt(int i, const scene::TargetSample& where, const Learnt& state,
+                            const std::atomic<bool>* cancel) const {
   // The noise of trial i comes from its own generator, so trial i is reproducible from
-  // (config, backend, seed, i) and the network's state.
+  // (config, backend, seed, i) and the learning state.
   learn::Rng noise_rng(stream_seed(config_.seed, Stream::noise, std::uint64_t(i)));
+  const double schedule =
+      noise_.value(config_.noise_clock == NoiseClock::touches ? state.rewarded : i);
   double sd = 0;
-  const learn::ReachNetwork& net = network_;
-  TrialResult r = experiment::run_trial(*setup_, where, [&](const Eigen::Vector3d& loc) {
-    sd = noise_for(loc);
-    return net.noisy_goal(loc, sd, noise_rng, config_.noise_bound);
-  });
+  TrialResult r = experiment::run_trial(
+      *setup_, where,
+      [&](const Eigen::Vector3d& loc) {
+        sd = noise_near(loc, schedule, state.network, state.buffer);
+        return state.network.noisy_goal(loc, sd, noise_rng, config_.noise_bound);
+      },
+      cancel);
   r.exploration_noise = sd;
-  ++trials_done_;
-  if (r.end == TrialEnd::failed) ++failed_;
-  if (r.touched && r.best_reward > 0) {
-    // Paper §5: the best frame pairs the seen location with the joint angles of that frame,
-    // tagged with its reward; the network trains on the whole buffer after the trial.
-    buffer_.log(config_.item_location == ItemLocation::best_frame ? r.best_retina_location
-                                                                  : r.retina_location,
-                r.best_joints, r.best_reward);
-    network_.train(buffer_, config_.train, train_rng_);
-    ++rewarded_;
-  }
   return r;
 }
 
+bool Stage1::learn_from(const TrialResult& r) {
+  ++trials_done_;
+  if (r.end == TrialEnd::failed) ++failed_;
+  if (!(r.touched && r.best_reward > 0)) return false;
+  // Paper §5: the best frame pairs the seen location with the joint angles of that frame,
+  // tagged with its reward; the network trains on the whole buffer after the trial.
+  buffer_.log(config_.item_location == ItemLocation::best_frame ? r.best_retina_location
+                                                                : r.retina_location,
+              r.best_joints, r.best_reward);
+  network_.train(buffer_, config_.train, train_rng_);
+  ++rewarded_;
+  return true;
+}
+
+TrialResult Stage1::run_trial() {
+  const int i = trials_done_;
+  const scene::TargetSample where = training_target(i);
+  const Learnt now{network_, buffer_, rewarded_};
+  TrialResult r = attempt(i, where, now);
+  learn_from(r);
+  return r;
+}
+
+std::vector<TrialResult> Stage1::run_batch(int max_trials) {
+  const int first = trials_done_;
+  const int n = std::min(std::max(1, max_trials), config_.trials - first);
+  if (n <= 0) return {};
+  // Trial i+1 needs the learning state trial i leaves, which changes only after a touch:
+  // run speculatively (detail::run_speculatively), the numbers of one trial at a time.
+  std::vector<scene::TargetSample> where;
+  for (int k = 0; k < n; ++k) where.push_back(training_target(first + k));
+  detail::SpeculationCount count;
+  std::vector<TrialResult> results = detail::run_speculatively<TrialResult, Learnt>(
+      first, n, config_.threads, 2 * config_.threads,
+      [&] {
+        return std::make_shared<const Learnt>(Learnt{network_, buffer_, rewarded_});
+      },
+      [&](int i, const Learnt& state, const std::atomic<bool>& cancel) {
+        return attempt(i, where[std::size_t(i - first)], state, &cancel);
+      },
+      [&](int, const TrialResult& r) { return learn_from(r); }, count);
+  speculated_ += count.started;
+  wasted_ += count.discarded;
+  return results;
+}
+
+int Stage1::trials_to_curve_point() const {
+  int n = config_.trials - trials_done_;
+  if (config_.curve_interval > 0)
+    n = std::min(n, config_.curve_interval - trials_done_ % config_.curve_interval);
+  return std::max(0, n);
+}
+
 double Stage1::noise_for(const Eigen::Vector3d& loc) const {
-  const double schedule = next_noise();
+  return noise_near(loc, next_noise(), network_, buffer_);
+}
+
+double Stage1::noise_near(const Eigen::Vector3d& loc, double schedule,
+                          const learn::ReachNetwork& network,
+                          const learn::TrainingBuffer& buffer) const {
   const double radius = config_.noise_competence_radius;
   const bool novelty = config_.novelty_noise > 0;
   if (!(radius > 0) && !novelty) return schedule;
   double d = std::numeric_limits<double>::infinity();  // to the nearest logged touch
-  if (!buffer_.empty()) {
-    const Eigen::VectorXd x = network_.normalise_input(loc);
+  if (!buffer.empty()) {
+    const Eigen::VectorXd x = network.normalise_input(loc);
     double d2 = d;
-    for (std::size_t i = 0; i < buffer_.size(); ++i)
-      d2 = std::min(d2, (network_.normalise_input(buffer_[i].input.head<3>()) - x).squaredNorm());
+    for (std::size_t i = 0; i < buffer.size(); ++i)
+      d2 = std::min(d2, (network.normalise_input(buffer[i].input.head<3>()) - x).squaredNorm());
     d = std::sqrt(d2);
   }
   double sd = schedule;
-  if (radius > 0 && !buffer_.empty()) {
+  if (radius > 0 && !buffer.empty()) {
     const double near = std::min(config_.noise_near, schedule);
     sd = near + (schedule - near) * (1 - std::exp(-d * d / (2 * radius * radius)));
   }
@@ -391,9 +442,12 @@ Stage1Report Stage1::run(const std::function<void(int, const TrialResult&)>& pro
   if (config_.curve_interval > 0) curve_point();
   while (trials_done_ < config_.trials) {
     const auto t1 = std::chrono::steady_clock::now();
-    const TrialResult r = run_trial();
+    const int first = trials_done_;
+    const std::vector<TrialResult> batch =
+        run_batch(std::min(detail::kTrialsPerBatch, trials_to_curve_point()));
     training += seconds_since(t1);
-    if (progress) progress(trials_done_ - 1, r);
+    if (progress)
+      for (std::size_t k = 0; k < batch.size(); ++k) progress(first + int(k), batch[k]);
     if (config_.curve_interval > 0 &&
         (trials_done_ % config_.curve_interval == 0 || trials_done_ == config_.trials))
       curve_point();

@@ -140,7 +140,7 @@ TrialSetup TrialSetup::create(const BackendRegistry& registry, const std::string
 }
 
 TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
-                      const GoalProvider& goal_of) {
+                      const GoalProvider& goal_of, const std::atomic<bool>* cancel) {
   const auto t0 = std::chrono::steady_clock::now();
   const TrialConfig& cfg = setup.config;
   TrialResult r;
@@ -158,6 +158,7 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
   // goal moves there along a minimum-jerk ramp from rest over reach_time.
   loop.ramp_to(loop.aim(goal_of(r.retina_location)));
   while (!loop.out_of_time()) {
+    if (cancel && cancel->load(std::memory_order_relaxed)) return r;
     if (!loop.step()) break;
     // Stage 1's reward: the touch of the whole hand, every part summed (paper §5; the backs
     // weighted by TactileRewardConfig::back_weight), graded as a touch (no opposition bonus:

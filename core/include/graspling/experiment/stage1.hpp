@@ -6,6 +6,7 @@
 /// Held-out targets measure it: the RMSE of the hand's closest approach during training (the
 /// paper's Fig. 4b) and, at the end, the touch success rate and the miss distances.
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -118,7 +119,7 @@ struct Stage1Config {
   int curve_interval = 50;
   int curve_targets = 20;  ///< held-out targets per curve point (the first of the test set)
   int eval_targets = 100;  ///< held-out targets of the final evaluation
-  int threads = 2;         ///< threads for held-out evaluation (the machine's 2 cores)
+  int threads = 2;         ///< threads for training (run_batch) and held-out evaluation
 
   static learn::ReachNetworkConfig default_network();
   static learn::TrainConfig default_train();
@@ -215,6 +216,20 @@ class Stage1 {
   /// Runs the next training trial (number trials_done()): network goal + noise, reach, log
   /// the best frame, train after a touch. Never throws for engine trouble.
   TrialResult run_trial();
+  /// Runs the next `max_trials` training trials (at least 1; fewer at the end) and returns
+  /// them in trial order: the numbers of as many run_trial() calls, on config().threads
+  /// threads. Workers keep running the next trials (up to twice as many as threads ahead of
+  /// the oldest not yet learnt from) from the learning state as it is, which only a touch
+  /// changes; a touch cancels the trials running after it, which then run again.
+  std::vector<TrialResult> run_batch(int max_trials = 1);
+  /// Training trials from trials_done() to the next learning-curve point (a multiple of
+  /// curve_interval, or the last trial): the most one run_batch call may run without
+  /// stepping over a point of the curve.
+  int trials_to_curve_point() const;
+  /// Of the trials run_batch started since this Stage1 was made or restored, how many, and how
+  /// many of them it cancelled or discarded (not saved).
+  int speculative_trials() const { return speculated_; }
+  int discarded_trials() const { return wasted_; }
   /// Noise-free reaches to `targets` with the current network, each trial independent, on
   /// `threads` threads (1 = in the caller's thread). Changes nothing.
   Evaluation evaluate(const std::vector<scene::TargetSample>& targets, int threads) const;
@@ -234,6 +249,21 @@ class Stage1 {
          std::shared_ptr<const scene::TargetSampler> sampler, learn::ReachNetwork network,
          learn::TrainingBuffer buffer, learn::AnnealingSchedule noise,
          scene::TargetStream train_targets, learn::Rng train_rng);
+  // What a training trial's goal depends on: the network, its buffer (the noise near logged
+  // touches) and the touch count (the noise clock).
+  struct Learnt {
+    learn::ReachNetwork network;
+    learn::TrainingBuffer buffer;
+    int rewarded = 0;
+  };
+  // Training trial i from `state` (no learning, no counters): thread-safe.
+  TrialResult attempt(int i, const scene::TargetSample& where, const Learnt& state,
+                      const std::atomic<bool>* cancel = nullptr) const;
+  // Counts the next trial's result and learns from it; whether it taught the network.
+  bool learn_from(const TrialResult& r);
+  // noise_for() with the schedule's value and the network and buffer given.
+  double noise_near(const Eigen::Vector3d& retina_location, double schedule,
+                    const learn::ReachNetwork& network, const learn::TrainingBuffer& buffer) const;
   // Everything after the trial setup; `setup` may be null for check().
   static Stage1 assemble(Stage1Config config, std::shared_ptr<const body::ArmModel> arm,
                          std::shared_ptr<const TrialSetup> setup);
@@ -249,6 +279,8 @@ class Stage1 {
   int trials_done_ = 0;
   int rewarded_ = 0;
   int failed_ = 0;
+  int speculated_ = 0;  // trials run_batch started (not saved)
+  int wasted_ = 0;      // of which cancelled or discarded
 };
 
 /// The summary numbers of a set of held-out trial results (success, RMSE, misses).

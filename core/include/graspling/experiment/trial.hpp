@@ -7,6 +7,7 @@
 /// angles become the training item. Each trial builds a fresh world, so a trial is a pure
 /// function of (setup, target, goal) on one build and backend.
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -205,8 +206,9 @@ struct TrialResult {
 /// sampler's presentation orientation), reads the retina, asks `goal_of` for the arm goal
 /// (twist and closure stay at the rest pose: fingers are not moved in Stage 1), reaches,
 /// reads touch every frame, and keeps the best frame. Never throws for engine trouble (it is
-/// reported in `end`/`status`); `goal_of` must not throw.
+/// reported in `end`/`status`); `goal_of` must not throw. When `cancel` is given and becomes
+/// true the trial stops at its next step and returns what it has: a result to throw away.
 TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
-                      const GoalProvider& goal_of);
+                      const GoalProvider& goal_of, const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace graspling::experiment
