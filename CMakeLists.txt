@@ -31,8 +31,11 @@ endif()
 # in such a build (they are not tests); the Python module can be, for an interpreter with the
 # sanitizer runtimes preloaded (scripts/sanitize.sh --python).
 option(GRASPLING_SANITIZE "Build with -fsanitize=address,undefined (scripts/sanitize.sh)" OFF)
+# ThreadSanitizer, a build of its own (it cannot share a process with ASan): the experiment's
+# thread pools and speculative trials (scripts/sanitize.sh --thread).
+option(GRASPLING_SANITIZE_THREAD "Build with -fsanitize=thread (scripts/sanitize.sh --thread)" OFF)
 set(GRASPLING_BUILD_EXTRAS_DEFAULT ${GRASPLING_TOP_LEVEL})
-if(GRASPLING_SANITIZE)
+if(GRASPLING_SANITIZE OR GRASPLING_SANITIZE_THREAD)
   set(GRASPLING_BUILD_EXTRAS_DEFAULT OFF)
 endif()
 
@@ -88,6 +91,20 @@ if(GRASPLING_SANITIZE)
   string(STRIP "${CMAKE_CXX_FLAGS} -fsanitize=address,undefined -fno-omit-frame-pointer"
          CMAKE_CXX_FLAGS)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(GRASPLING_SANITIZE_THREAD)
+  if(GRASPLING_SANITIZE OR GRASPLING_FUZZ)
+    message(FATAL_ERROR "GRASPLING_SANITIZE_THREAD is a build of its own: not with "
+                        "GRASPLING_SANITIZE or GRASPLING_FUZZ")
+  endif()
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    message(FATAL_ERROR "GRASPLING_SANITIZE_THREAD needs GCC or clang, not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  # The engines' own libraries are not instrumented: TSan sees the threads' synchronisation
+  # (pthread, the standard library's atomics and locks) and graspling's own accesses.
+  string(STRIP "${CMAKE_CXX_FLAGS} -fsanitize=thread -fno-omit-frame-pointer" CMAKE_CXX_FLAGS)
+  add_link_options(-fsanitize=thread)
 endif()
 
 add_subdirectory(core)

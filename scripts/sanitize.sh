@@ -8,6 +8,7 @@
 #   bash scripts/sanitize.sh -- -R backends   # flags after -- go to ctest
 #   bash scripts/sanitize.sh --no-build       # run what build/asan holds
 #   bash scripts/sanitize.sh --python         # the Python tests instead (below)
+#   bash scripts/sanitize.sh --thread         # ThreadSanitizer instead, in build/tsan (below)
 #
 # Options: --jobs J (build and test jobs; default: the cores), --no-build, --build-dir DIR
 # (default build/asan), and after -- any ctest flags.
@@ -24,12 +25,17 @@
 # after -- go to pytest) with libasan and libubsan preloaded into the interpreter, which is not
 # instrumented. Leak detection is off there: CPython keeps its objects to the end by design,
 # and the C++ suites check leaks.
+# --thread builds the C++ suites under ThreadSanitizer instead (GRASPLING_SANITIZE_THREAD, in
+# build/tsan unless --build-dir says otherwise) and runs them with every race report fatal:
+# the thread pools of the evaluations and the speculative training trials (Stage1::run_batch,
+# Stage2::run_batch). The engines' libraries are not instrumented (docs/testing.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-B=build/asan
+B=
 build=1
 python=0
+thread=0
 jobs=$(nproc 2>/dev/null || echo 2)
 extra=()
 while [ $# -gt 0 ]; do
@@ -37,12 +43,21 @@ while [ $# -gt 0 ]; do
     --jobs) jobs="$2"; shift 2 ;;
     --no-build) build=0; shift ;;
     --python) python=1; shift ;;
+    --thread) thread=1; shift ;;
     --build-dir) B="$2"; shift 2 ;;
     --) shift; extra=("$@"); break ;;
-    -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,31p' "$0"; exit 0 ;;
     *) echo "sanitize.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
+
+if [ "$thread" = 1 ] && [ "$python" = 1 ]; then
+  echo "sanitize.sh: --thread runs the C++ suites only, not with --python" >&2
+  exit 2
+fi
+[ -n "$B" ] || { [ "$thread" = 1 ] && B=build/tsan || B=build/asan; }
+sanitizer=(-DGRASPLING_SANITIZE=ON)
+[ "$thread" = 1 ] && sanitizer=(-DGRASPLING_SANITIZE_THREAD=ON)
 
 t_start=$(date +%s)
 reports="$(mkdir -p "$B" && cd "$B" && pwd)/sanitizer"
@@ -94,7 +109,7 @@ fi
 if [ "$build" = 1 ]; then
   generator=()
   command -v ninja >/dev/null && [ ! -f "$B/CMakeCache.txt" ] && generator=(-G Ninja)
-  cmake -S . -B "$B" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRASPLING_SANITIZE=ON \
+  cmake -S . -B "$B" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${sanitizer[@]}" \
     -DGRASPLING_BUILD_TESTS=ON -DGRASPLING_BUILD_PYTHON=OFF -DGRASPLING_BUILD_BENCHMARKS=OFF \
     -DGRASPLING_BUILD_EXAMPLES=OFF >"$B.configure.log" 2>&1 \
     || { cat "$B.configure.log" >&2; exit 2; }
@@ -111,6 +126,8 @@ mkdir -p "$reports"
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1:check_initialization_order=1:strict_init_order=1:log_path=$reports/asan${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:abort_on_error=1:suppressions=$supp/ubsan.supp:log_path=$reports/ubsan${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
+# ThreadSanitizer: the first race (or lock-order inversion) ends the process, into a file too.
+export TSAN_OPTIONS="halt_on_error=1:abort_on_error=1:second_deadlock_stack=1:log_path=$reports/tsan${TSAN_OPTIONS:+:$TSAN_OPTIONS}"
 
 t_test=$(date +%s)
 set +e

@@ -544,10 +544,20 @@ TEST_CASE("ode: worlds on two threads step at once and give the numbers they giv
   step_n(*alone, 600);
   const auto want = state_hash(*alone);
   auto a = pile(), b = pile();
-  std::thread ta([&] { step_n(*a, 600); });
-  std::thread tb([&] { step_n(*b, 600); });
+  // Catch's assertions are not thread-safe (ThreadSanitizer reports them): the threads only
+  // count failed steps, and the main thread checks.
+  auto steps_failed = [](World& w) {
+    int failed = 0;
+    for (int i = 0; i < 600; ++i) failed += !w.step().ok();
+    return failed;
+  };
+  int failed_a = -1, failed_b = -1;
+  std::thread ta([&] { failed_a = steps_failed(*a); });
+  std::thread tb([&] { failed_b = steps_failed(*b); });
   ta.join();
   tb.join();
+  CHECK(failed_a == 0);
+  CHECK(failed_b == 0);
   CHECK(state_hash(*a) == want);
   CHECK(state_hash(*b) == want);
 }
