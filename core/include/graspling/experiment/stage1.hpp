@@ -234,7 +234,8 @@ class Stage1 {
   /// `threads` threads (1 = in the caller's thread). Changes nothing.
   Evaluation evaluate(const std::vector<scene::TargetSample>& targets, int threads) const;
   /// Runs the remaining training trials with the learning curve, then the final
-  /// evaluation; `progress` (may be empty) is called after each training trial.
+  /// evaluation; the trials run in run_batch calls of up to 25, never past a curve point, and
+  /// `progress` (may be empty) is called for each trial in order after its call.
   Stage1Report run(const std::function<void(int trial, const TrialResult&)>& progress = {});
 
   /// The learning state (network, buffer, training-order stream, counters) as checksummed
