@@ -16,6 +16,7 @@
 #include "support/backends.hpp"
 
 #include "graspling/backends.hpp"
+#include "graspling/experiment/grasp_trial.hpp"
 #include "graspling/experiment/hand_gap.hpp"
 #include "graspling/experiment/stage1.hpp"
 #include "graspling/experiment/trial.hpp"
@@ -188,6 +189,27 @@ TEST_CASE("a trial reaching to the target's own motor state touches it", "[backe
                << r.closest_point_distance * 100 << " cm), target shifted "
                << r.target_max_shift * 100 << " cm, " << r.wall_time << " s wall (" << r.build_time
                << " s building the world)");
+}
+
+TEST_CASE("a cancelled trial stops before its next step", "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  auto arm = default_arm();
+  const auto setup = TrialSetup::create(default_registry(), backend, arm);
+  const scene::TargetSample where = first_target(arm);
+  const Eigen::Vector3d own = where.motor_state.head<3>();
+  auto goal = [&](const Eigen::Vector3d&) { return own; };
+  const std::atomic<bool> go{false}, stop{true};
+  // Not cancelled: the reach runs (it touches, as above); cancelled from the start: no step.
+  CHECK(run_trial(setup, where, goal, &go).steps > 0);
+  CHECK(run_trial(setup, where, goal, &stop).steps == 0);
+  CHECK(!run_trial(setup, where, goal, &stop).touched);
+  const GraspTrialConfig gc;
+  auto none = [](const Eigen::Vector3d&) { return Eigen::Vector3d::Zero().eval(); };
+  CHECK(run_grasp_trial(setup, gc, where, goal, none, &go).reach.steps > 0);
+  const GraspTrialResult g = run_grasp_trial(setup, gc, where, goal, none, &stop);
+  CHECK(g.reach.steps == 0);
+  CHECK(!g.reflex_triggered);
+  CHECK(!g.tested);
 }
 
 TEST_CASE("a reach whose goal ramp rounds past a joint's end still runs", "[backend][experiment]") {
