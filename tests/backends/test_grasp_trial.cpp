@@ -613,3 +613,61 @@ TEST_CASE("Stage 2 from the targets' own motor states: the reach network neither
   const GraspEvaluation e = s2.evaluate({grid.front()}, false, 1);
   CHECK((e.results.front().reach.goal - grid.front().motor_state.head<3>()).norm() < 1e-12);
 }
+
+TEST_CASE("Stage 2 with its grasp tests stopped when decided learns what it learns without",
+          "[backend][experiment]") {
+  // Stopping a test once it cannot be stable (GraspTestConfig::stop_when_decided) changes no
+  // stable grasp, so with the default rule (stable grasps teach) the networks are the same to
+  // the bit and only the failed tests are shorter.
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  // The defaults' scene from the targets' own motor states: stable grasps, drops and
+  // no-opposition closes all come within a few trials.
+  Stage1Config c1;
+  c1.trials = 0;
+  c1.eval_targets = 1;
+  c1.curve_interval = 0;
+  Stage1 s1 = Stage1::create(c1, default_registry(), backend);
+  struct Run {
+    std::vector<GraspTrialResult> results;
+    std::string reach, perturbation;
+  };
+  auto run = [&](bool stop) {
+    Stage2Config c2;
+    c2.trials = 10;
+    c2.goal_source = GoalSource::own;  // the perturbation network learns from each grasp
+    c2.reach_phase = 0;
+    c2.trial.test.stop_when_decided = stop;
+    Stage2 s2 = Stage2::create(c2, s1);
+    Run r;
+    while (s2.trials_done() < c2.trials) r.results.push_back(s2.run_trial());
+    r.reach = s2.reach_network().to_bytes();
+    r.perturbation = s2.perturbation_network().to_bytes();
+    return r;
+  };
+  const Run full = run(false), early = run(true);
+  REQUIRE(full.results.size() == early.results.size());
+  int stopped = 0, tested = 0, grasped = 0;
+  for (std::size_t i = 0; i < full.results.size(); ++i) {
+    const GraspTrialResult &f = full.results[i], &e = early.results[i];
+    INFO(backend << " trial " << i << ": " << outcome(f) << " / " << outcome(e));
+    CHECK(e.grasped == f.grasped);
+    CHECK(e.tested == f.tested);
+    CHECK(e.perturbation == f.perturbation);
+    CHECK_FALSE(f.test.stopped_early);
+    tested += f.tested;
+    grasped += f.grasped;
+    if (e.test.stopped_early) {
+      ++stopped;
+      CHECK_FALSE(e.grasped);
+      CHECK(e.reach.steps < f.reach.steps);
+    } else {
+      CHECK(e.reach.steps == f.reach.steps);
+    }
+  }
+  INFO(backend << ": " << tested << " tests, " << grasped << " grasps, " << stopped
+               << " stopped early");
+  CHECK(early.reach == full.reach);
+  CHECK(early.perturbation == full.perturbation);
+  CHECK(grasped >= 1);  // the networks learnt something, the same in both
+  CHECK(stopped >= 1);  // and a test to stop came
+}

@@ -137,6 +137,11 @@ TEST_CASE("a cylinder closed on by thumb and finger pads and lifted is held stab
   CHECK(g.stayed);
   CHECK(g.target_rise > 0.05);
   CHECK(g.stable);
+  // A stable grasp is judged to the hold's end, every step of the test run.
+  CHECK_FALSE(g.stopped_early);
+  const double dt = physics::WorldConfig{}.time_step;
+  CHECK(g.steps == std::lround(cfg.test.settle_time / dt) + std::lround(cfg.test.lift_time / dt) +
+                       std::lround(cfg.test.hold_time / dt));
 }
 
 TEST_CASE("a light cylinder dropped from an open hand is no stable grasp", "[backend][touch]") {
@@ -148,6 +153,37 @@ TEST_CASE("a light cylinder dropped from an open hand is no stable grasp", "[bac
   const GraspTestResult g = s.test();
   CHECK_FALSE(g.stable);
   CHECK_FALSE(g.stayed);
+}
+
+TEST_CASE("a grasp test that cannot be stable stops at the step that decides it",
+          "[backend][touch]") {
+  // The open hand again, once with the test run to the hold's end and once stopped when
+  // decided: the same verdict, fewer steps.
+  const std::string backend = GENERATE(from_range(test::backends_under_test()));
+  INFO("backend " << backend);
+  GraspTestResult full, early;
+  for (const bool stop : {false, true}) {
+    GraspScenarioConfig cfg;
+    cfg.test.stop_when_decided = stop;
+    GraspScenario s = GraspScenario::create(test::world_on(backend), cfg);
+    REQUIRE(s.reach());
+    REQUIRE(s.present());
+    (stop ? early : full) = s.test();
+  }
+  const GraspTestConfig tc;
+  const double dt = physics::WorldConfig{}.time_step;
+  const int settle = int(std::lround(tc.settle_time / dt));
+  const int all =
+      settle + int(std::lround(tc.lift_time / dt)) + int(std::lround(tc.hold_time / dt));
+  CHECK_FALSE(full.stable);
+  CHECK_FALSE(full.stopped_early);
+  CHECK(full.steps == all);
+  CHECK_FALSE(early.stable);
+  CHECK(early.stopped_early);
+  CHECK_FALSE(early.contact_kept);
+  // The first judged step: nothing touches the target once it has fallen.
+  CHECK(early.steps == settle + tc.grace_steps + 1);
+  CHECK(early.reason != "stable");
 }
 
 TEST_CASE("pad links stay in their lattice under full closure on a rigid object",

@@ -227,7 +227,8 @@ void expose_touch(py::module_& m) {
       .def_readwrite("hold_time", &GraspTestConfig::hold_time)
       .def_readwrite("max_drift", &GraspTestConfig::max_drift)
       .def_readwrite("grace_steps", &GraspTestConfig::grace_steps)
-      .def_readwrite("slip_time_constant", &GraspTestConfig::slip_time_constant);
+      .def_readwrite("slip_time_constant", &GraspTestConfig::slip_time_constant)
+      .def_readwrite("stop_when_decided", &GraspTestConfig::stop_when_decided);
 
   py::class_<GraspTestResult>(m, "GraspTestResult")
       .def_readonly("stable", &GraspTestResult::stable)
@@ -242,6 +243,8 @@ void expose_touch(py::module_& m) {
       .def_readonly("min_thumb_touch", &GraspTestResult::min_thumb_touch)
       .def_readonly("min_finger_touch", &GraspTestResult::min_finger_touch)
       .def_readonly("max_deviation", &GraspTestResult::max_deviation)
+      .def_readonly("steps", &GraspTestResult::steps)
+      .def_readonly("stopped_early", &GraspTestResult::stopped_early)
       .def_readonly("status", &GraspTestResult::status)
       .def_readonly("reason", &GraspTestResult::reason);
 

@@ -172,8 +172,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
         rig.world(), rig.arm(), controller, rig.pads(), touch, rig.target(),
         [&] { rig.presenter().release(); }, gc.test, &reflex, cancel);
     if (cancelled()) return out;
-    step += detail::steps_for(gc.test.settle_time, dt) + detail::steps_for(gc.test.lift_time, dt) +
-            detail::steps_for(gc.test.hold_time, dt);
+    step += std::uint64_t(out.test.steps);
     if (!out.test.status.ok() || out.test.max_deviation > cfg.touch.tear_deviation) {
       r.end = TrialEnd::failed;
       r.status = out.test.status;

@@ -63,7 +63,7 @@ GraspTestResult run_grasp_test(World& world, const body::HandArm& arm,
     r.reason = "cancelled";
     return true;
   };
-  for (int i = 0; i < settle; ++i)
+  for (int i = 0; i < settle; ++i, ++r.steps)
     if (cancelled())
       return r;
     else if (StepStatus s = one_step(); !s.ok()) {
@@ -83,8 +83,10 @@ GraspTestResult run_grasp_test(World& world, const body::HandArm& arm,
   const double alpha =
       cfg.slip_time_constant > 0 ? std::min(1.0, dt / cfg.slip_time_constant) : 1.0;
   r.min_thumb_touch = r.min_finger_touch = 1e300;
+  const double slip_threshold = touch.config().slip_threshold;
   for (int i = 0; i < total; ++i) {
     if (cancelled()) return r;
+    ++r.steps;
     body::MotorState g = controller.goal();
     const double f = std::min(1.0, double(i + 1) / lift);
     g[int(body::Dof::shoulder_pitch)] =
@@ -109,13 +111,18 @@ GraspTestResult run_grasp_test(World& world, const body::HandArm& arm,
     if (thumb <= contact || finger <= contact) r.contact_kept = false;
     r.max_raw_slip = std::max(r.max_raw_slip, tr.max_slip);
     for (double f : filtered) r.max_slip = std::max(r.max_slip, f);
+    if (cfg.stop_when_decided && (!r.contact_kept || r.max_slip > slip_threshold) &&
+        i + 1 < total) {
+      r.stopped_early = true;  // the rest cannot make it stable
+      break;
+    }
   }
   const Pose palm1 = touch.body_states().pose_of(arm.palm_body().index);
   const Vec3 target1 = touch.body_states().position_of(target.index);
   r.drift = (palm1.inverse().transform_point(target1) - in_palm0).norm();
   r.target_rise = target1.z() - target0.z();
   r.hand_rise = palm1.position.z() - palm0.position.z();
-  r.no_slip = r.max_slip <= touch.config().slip_threshold;
+  r.no_slip = r.max_slip <= slip_threshold;
   r.stayed = r.drift <= cfg.max_drift && r.target_rise > 0.5 * r.hand_rise;
   r.stable = r.contact_kept && r.no_slip && r.stayed;
   if (r.stable)

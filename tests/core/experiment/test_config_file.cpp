@@ -47,7 +47,8 @@ TEST_CASE("a config file sets what it names and keeps the rest", "[experiment]")
           "stage2": {"grid": [3, 2, 4], "reach_min_reward": 0, "reach_frame": "seated",
                      "reach_location": "presented", "perturbation_input": "current_goal",
                      "trial": {"arm_at_reflex": "stop",
-                               "reflex": {"palm_triggers": false, "pads_trigger": false}}}})");
+                               "reflex": {"palm_triggers": false, "pads_trigger": false},
+                               "test": {"stop_when_decided": false}}}})");
   CHECK(c.seed == 7);
   CHECK(c.stage1.trials == 12);
   CHECK(c.stage1.trial.timeout == 2.5);
@@ -56,6 +57,8 @@ TEST_CASE("a config file sets what it names and keeps the rest", "[experiment]")
   CHECK(c.stage2.grid == std::array<int, 3>{3, 2, 4});
   CHECK_FALSE(c.stage2.trial.reflex.palm_triggers);
   CHECK_FALSE(c.stage2.trial.reflex.pads_trigger);
+  CHECK_FALSE(c.stage2.trial.test.stop_when_decided);
+  CHECK(ExperimentConfig{}.stage2.trial.test.stop_when_decided);
   CHECK(c.stage1.noise_bound == learn::NoiseBound::reflect);
   CHECK(c.stage1.item_location == ItemLocation::best_frame);
   CHECK(c.stage1.trial.reward_time_constant == 0.2);
@@ -93,6 +96,8 @@ TEST_CASE("a wrong type is refused with its path", "[experiment]") {
   CHECK(refusal(R"({"stage1": {"trials": 30.5}})").first == "stage1.trials");
   CHECK(refusal(R"({"stage2": {"trial": {"reflex": {"palm_triggers": 1}}}})").first ==
         "stage2.trial.reflex.palm_triggers");
+  CHECK(refusal(R"({"stage2": {"trial": {"test": {"stop_when_decided": "yes"}}}})").first ==
+        "stage2.trial.test.stop_when_decided");
   CHECK(refusal(R"({"stage1": {"trial": []}})").first == "stage1.trial");
   CHECK(refusal(R"({"stage2": {"grid": [7, 7]}})").first == "stage2.grid");
   CHECK(refusal(R"({"stage1": {"noise": {"shape": "cubic"}}})").first == "stage1.noise.shape");

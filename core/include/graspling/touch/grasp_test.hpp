@@ -42,6 +42,13 @@ struct GraspTestConfig {
   /// experiment's 3 cm cylinder that carried it 9-13 cm up with 1.2-2.5 mm of drift as
   /// slipping (filtered peaks 1.2-3.3 cm/s); 50 ms passed 3 of 12 of them (docs/touch.md).
   double slip_time_constant = 0.05;
+  /// Whether the test ends at the first judged step that makes the grasp not stable (the
+  /// thumb's or every finger's pads out of contact, or a link's filtered slip over the
+  /// threshold) instead of running the rest of the lift and hold, which cannot change that:
+  /// `stable` is the same, the trial shorter. The result's drift, rises and max_deviation are
+  /// then those of the steps run, and `reason` what was true at that step. false runs every
+  /// test to its end (for the drift and the failure cause at the end of the hold).
+  bool stop_when_decided = true;
 };
 
 /// ConfigError naming e.g. "GraspTestConfig.lift_time".
@@ -60,6 +67,8 @@ struct GraspTestResult {
   double min_thumb_touch = 0;   ///< N, weakest thumb-pad touch over the judged steps
   double min_finger_touch = 0;  ///< N, weakest best-finger-pad touch
   double max_deviation = 0;     ///< m, largest cube deviation from rest
+  int steps = 0;                ///< steps the test ran (settle, lift, hold)
+  bool stopped_early = false;   ///< decided before the hold's end (stop_when_decided)
   physics::StepStatus status;   ///< first non-ok step, if any
   std::string reason;           ///< "stable", or why not
 };
