@@ -656,6 +656,17 @@ TEST_CASE("Stage 2 with its grasp tests stopped when decided learns what it lear
     CHECK_FALSE(f.test.stopped_early);
     tested += f.tested;
     grasped += f.grasped;
+    // The wall clock by phase adds up: every step in one phase, the engine inside each.
+    for (const GraspTrialResult* g : {&f, &e}) {
+      const TrialCost& c = g->reach.cost;
+      CHECK(c.build.steps + c.reach.steps + c.close.steps + c.test.steps == g->reach.steps);
+      CHECK(c.build.wall + c.reach.wall + c.close.wall + c.test.wall <= g->reach.wall_time);
+      for (const PhaseCost* p : {&c.build, &c.reach, &c.close, &c.test})
+        CHECK(p->engine <= p->wall);
+      CHECK((c.close.wall > 0) == g->reflex_triggered);
+      CHECK(c.test.steps == std::uint64_t(g->test.steps));
+      CHECK((c.test.wall > 0) == g->tested);
+    }
     if (e.test.stopped_early) {
       ++stopped;
       CHECK_FALSE(e.grasped);

@@ -189,6 +189,15 @@ TEST_CASE("a trial reaching to the target's own motor state touches it", "[backe
                << r.closest_point_distance * 100 << " cm), target shifted "
                << r.target_max_shift * 100 << " cm, " << r.wall_time << " s wall (" << r.build_time
                << " s building the world)");
+  // The trial's wall clock by phase: a Stage 1 trial has only the build and the reach.
+  const TrialCost& c = r.cost;
+  CHECK(c.build.steps == 0);
+  CHECK(c.build.engine == 0);
+  CHECK(c.reach.steps == r.steps);
+  CHECK(c.reach.engine > 0);
+  CHECK(c.reach.engine <= c.reach.wall);
+  CHECK(c.build.wall + c.reach.wall <= r.wall_time);
+  CHECK((c.close.wall == 0 && c.test.wall == 0 && c.close.steps == 0 && c.test.steps == 0));
 }
 
 TEST_CASE("a cancelled trial stops before its next step", "[backend][experiment]") {

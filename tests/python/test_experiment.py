@@ -24,7 +24,7 @@ REPORT_KEYS = (
     "stage1.eval.miss_distance_cm.mean", "stage1.eval.miss_distance_cm.sd", "stage1.learning_curve",
     "stage2.trials", "stage2.eval.n", "stage2.eval.grasp_success_rate", "stage2.eval.opposition_touch_rate",
     "stage2.eval.without_perturbation.grasp_success_rate",
-    "timing.wall_s", "timing.sim_steps",
+    "timing.wall_s", "timing.sim_steps", "timing.stage1_learning_s", "timing.stage2_learning_s", "timing.io_s",
 )
 
 # The tiny experiment: a few trials per stage, targets from a small region of motor space
@@ -92,10 +92,10 @@ def without_timing(node):
 
 
 def trials_rows(folder: Path) -> list:
-    """trials.csv without its wall_s column."""
+    """trials.csv without its wall-clock columns (wall_s, the phases' and the engine's)."""
     lines = (folder / "trials.csv").read_text().splitlines()
     header = lines[0].split(",")
-    keep = [i for i, c in enumerate(header) if c != "wall_s"]
+    keep = [i for i, c in enumerate(header) if not c.endswith("_s")]
     return [[row.split(",")[i] for i in keep] for row in lines]
 
 

@@ -142,6 +142,8 @@ from ._graspling import (  # noqa: F401  (experiment: issue 6)
     TrialConfig,
     TrialEnd,
     TrialResult,
+    TrialCost,
+    PhaseCost,
     default_solver_iterations,
     run_experiment,
 )

@@ -11,6 +11,7 @@ from . import retina_cmd, stage1_cmd, tune_pid_cmd
 from . import experiment_cmd
 from . import touch_demo
 from . import study
+from . import bench
 from .reach import reach
 from ._util import LockedError, nonempty
 
@@ -68,11 +69,13 @@ def build_parser() -> argparse.ArgumentParser:
     experiment_cmd.add_parser(sub)
     experiment_cmd.add_compare_parser(sub)
     study.add_parser(sub)
+    bench.add_parser(sub)
     return p
 
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    args.argv = list(sys.argv[1:] if argv is None else argv)  # as typed, for reports
     try:
         return args.func(args)
     except (g.ConfigError, g.BackendError, g.UnsupportedError, study.StudyError, LockedError) as e:

@@ -48,6 +48,18 @@ void expose_experiment(py::module_& m) {
       .value("unseen", TrialEnd::unseen)
       .value("failed", TrialEnd::failed);
 
+  py::class_<PhaseCost>(m, "PhaseCost",
+                        "One phase of a trial's wall clock: wall (s), engine (s of it inside the "
+                        "engine's step), steps.")
+      .def_readonly("wall", &PhaseCost::wall)
+      .def_readonly("engine", &PhaseCost::engine)
+      .def_readonly("steps", &PhaseCost::steps);
+  py::class_<TrialCost>(m, "TrialCost", "A trial's wall clock by phase.")
+      .def_readonly("build", &TrialCost::build)
+      .def_readonly("reach", &TrialCost::reach)
+      .def_readonly("close", &TrialCost::close)
+      .def_readonly("test", &TrialCost::test);
+
   py::class_<TrialResult>(m, "TrialResult", "One trial's outcome; joint triples in rad.")
       .def_readonly("target_position", &TrialResult::target_position)
       .def_readonly("retina_location", &TrialResult::retina_location)
@@ -78,7 +90,8 @@ void expose_experiment(py::module_& m) {
       .def_readonly("first_touch_time", &TrialResult::first_touch_time)
       .def_readonly("exploration_noise", &TrialResult::exploration_noise)
       .def_readonly("wall_time", &TrialResult::wall_time)
-      .def_readonly("build_time", &TrialResult::build_time);
+      .def_readonly("build_time", &TrialResult::build_time)
+      .def_readonly("cost", &TrialResult::cost);
 
   m.def("default_solver_iterations", &default_solver_iterations, py::arg("backend"),
         "The solver iterations a trial's world gets on `backend` when the config leaves them "

@@ -38,6 +38,19 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Adds the wall clock of its scope to `total` (s).
+class AddSeconds {
+ public:
+  explicit AddSeconds(double& total) : total_(total) {}
+  AddSeconds(const AddSeconds&) = delete;
+  AddSeconds& operator=(const AddSeconds&) = delete;
+  ~AddSeconds() { total_ += seconds_since(t0_); }
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
+
 // Calls fn(i) for every i < n on up to `threads` threads (indices from an atomic counter);
 // fn must only write its own slot of any shared output.
 inline void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& fn) {

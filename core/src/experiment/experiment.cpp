@@ -39,7 +39,7 @@ namespace {
 constexpr const char* kCsvHeader =
     "stage,phase,index,target_x,target_y,target_z,motor_yaw,motor_pitch,motor_elbow,goal_yaw,"
     "goal_pitch,goal_elbow,pert_yaw,pert_pitch,pert_elbow,end,touched,opposition,grasped,"
-    "best_reward,closest_cm,steps,wall_s\n";
+    "best_reward,closest_cm,steps,wall_s,build_s,reach_s,close_s,test_s,engine_s\n";
 
 // The files a run owns in its folder.
 const char* const kRunFiles[] = {"report.json", "trials.csv", "config.json", "checkpoint.bin"};
@@ -65,7 +65,10 @@ void add_row(Record& rec, int stage, const char* phase, int index, const scene::
   for (int k = 0; k < 3; ++k) o << ',' << num(perturbation[k]);
   o << ',' << end << ',' << int(r.touched) << ',' << int(opposition) << ',' << int(grasped) << ','
     << num(r.best_reward) << ',' << num(100 * r.closest_distance) << ',' << r.steps << ','
-    << num(r.wall_time) << '\n';
+    << num(r.wall_time);
+  const TrialCost& c = r.cost;
+  for (const PhaseCost* p : {&c.build, &c.reach, &c.close, &c.test}) o << ',' << num(p->wall);
+  o << ',' << num(c.build.engine + c.reach.engine + c.close.engine + c.test.engine) << '\n';
   rec.csv += o.str();
   rec.sim_steps += r.steps;
 }
@@ -301,6 +304,7 @@ std::string run_experiment(const ExperimentConfig& config_given,
   const Stage1Config c1 = config.resolved_stage1();
   const Stage2Config c2 = config.resolved_stage2();
   Stage1 s1 = Stage1::create(c1, registry, backend);
+  double io_seconds = 0;  // s writing trials.csv and checkpoint.bin, this process
   std::optional<Stage2> s2;
   // Fingerprints of the networks (FNV-1a of their checkpoint bytes), so a report shows that
   // learning changed them: initial, after Stage 1, at the end.
@@ -406,10 +410,14 @@ std::string run_experiment(const ExperimentConfig& config_given,
                    {"sim_steps", rec.sim_steps},
                    {"stage1_wall_s", rec.stage1_wall},
                    {"stage2_wall_s", rec.stage2_wall},
-                   {"threads", config.threads}};
+                   {"threads", config.threads},
+                   {"stage1_learning_s", s1.learning_time()},
+                   {"stage2_learning_s", s2 ? s2->learning_time() : 0.0},
+                   {"io_s", io_seconds}};
     return j.dump(2) + "\n";
   };
   auto save = [&] {
+    const detail::AddSeconds timed(io_seconds);
     rec.total_wall = elapsed();
     Checkpoint c{config_json, backend, rec, s1.state_bytes(), s2 ? s2->state_bytes() : ""};
     write_text(dir / "trials.csv", std::string(kCsvHeader) + rec.csv);

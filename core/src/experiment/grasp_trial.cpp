@@ -62,9 +62,13 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
   TrialResult& r = out.reach;
   r.target_position = where.position;
 
+  detail::CostClock clock(t0);
   detail::TrialRig rig(setup, where, gc.presenter);
   r.build_time = seconds_since(t0);
+  clock.charge(r.cost.build, rig.world());
+  PhaseCost* phase = &r.cost.reach;  // the phase under way
   if (!rig.begin(r)) {
+    clock.charge(*phase, rig.world());
     r.wall_time = seconds_since(t0);
     return out;
   }
@@ -121,6 +125,8 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
     if (reflex.triggered()) {
       if (!out.reflex_triggered) {
         out.reflex_triggered = true;
+        clock.charge(*phase, rig.world());
+        phase = &r.cost.close;
         out.reflex_time = t;
         out.reflex_joints = rig.motor_state().head<3>();
         out.reflex_location = rig.look().value_or(r.retina_location);
@@ -167,6 +173,8 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
   if (closed && last.grade == touch::TouchGrade::opposition) {
     const body::MotorState q = rig.motor_state();
     const physics::Pose held = rig.target_pose();
+    clock.charge(*phase, rig.world());
+    phase = &r.cost.test;
     out.tested = true;
     out.test = touch::run_grasp_test(
         rig.world(), rig.arm(), controller, rig.pads(), touch, rig.target(),
@@ -197,6 +205,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
     out.grasped = false;
   }
   out.reward = r.best_reward;
+  clock.charge(*phase, rig.world());
   rig.finish(r, step, t0);
   return out;
 }

@@ -299,6 +299,7 @@ TrialResult Stage1::attempt(int i, const scene::TargetSample& where, const Learn
 }
 
 bool Stage1::learn_from(const TrialResult& r) {
+  const detail::AddSeconds timed(learning_seconds_);
   ++trials_done_;
   if (r.end == TrialEnd::failed) ++failed_;
   if (!(r.touched && r.best_reward > 0)) return false;

@@ -267,6 +267,7 @@ GraspTrialResult Stage2::attempt(int i, const scene::TargetSample& where,
 }
 
 bool Stage2::learn_from(const GraspTrialResult& r) {
+  const detail::AddSeconds timed(learning_seconds_);
   // Which networks this trial teaches (Stage2Config::reach_phase).
   const bool reach_part = trials_done_ < config_.reach_phase;
   const bool perturbation_learns = !reach_part;

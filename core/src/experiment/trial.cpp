@@ -147,9 +147,12 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
   r.target_position = where.position;
 
   // A fresh world per trial: every trial starts from the same state, bit for bit.
+  detail::CostClock clock(t0);
   detail::TrialRig rig(setup, where, cfg.presenter);
   r.build_time = seconds_since(t0);
+  clock.charge(r.cost.build, rig.world());
   if (!rig.begin(r)) {
+    clock.charge(r.cost.reach, rig.world());
     r.wall_time = seconds_since(t0);
     return r;
   }
@@ -178,6 +181,7 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
   }
   rig.check_state(r);
   loop.finish();
+  clock.charge(r.cost.reach, rig.world());
   rig.finish(r, loop.steps(), t0);
   return r;
 }

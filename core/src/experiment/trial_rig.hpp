@@ -44,6 +44,27 @@ inline Eigen::Vector3d unextended_goal(const body::MotorState& rest, Eigen::Vect
   return arm;
 }
 
+// Splits a trial's wall clock into its phases (TrialCost): each charge() gives the wall time,
+// the engine's time and the steps since the one before (or since t0) to a phase.
+class CostClock {
+ public:
+  explicit CostClock(std::chrono::steady_clock::time_point t0) : last_(t0) {}
+  void charge(PhaseCost& phase, const physics::World& world) {
+    const auto now = std::chrono::steady_clock::now();
+    phase.wall += std::chrono::duration<double>(now - last_).count();
+    phase.engine += world.engine_time() - engine_;
+    phase.steps += world.step_count() - steps_;
+    last_ = now;
+    engine_ = world.engine_time();
+    steps_ = world.step_count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_;
+  double engine_ = 0;
+  std::uint64_t steps_ = 0;
+};
+
 // One trial's world and everything in it. Not movable: the touch system and the controller
 // refer to the arm and pads it owns.
 class TrialRig {

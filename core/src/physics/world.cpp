@@ -1,6 +1,7 @@
 #include "graspling/physics/world.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 
@@ -370,7 +371,9 @@ void World::set_joint_torques(std::span<const double> torques) {
 
 StepStatus World::step() {
   const Claim claim(*this, "step");
+  const auto t0 = std::chrono::steady_clock::now();
   StepStatus s = do_step();
+  engine_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++steps_;
   return s;
 }

@@ -191,6 +191,9 @@ class Stage1 {
   const learn::TrainingBuffer& buffer() const { return buffer_; }
   int trials_done() const { return trials_done_; }
   int rewarded_trials() const { return rewarded_; }
+  /// s of wall clock this object has spent learning from its trials (logging and training the
+  /// networks) since it was made or restored; not part of its state.
+  double learning_time() const { return learning_seconds_; }
   int failed_trials() const { return failed_; }
   /// The noise schedule (rad sd) at clock value `t` (trials or touches: noise_clock).
   double noise_at(int t) const { return noise_.value(t); }
@@ -279,6 +282,7 @@ class Stage1 {
   learn::Rng train_rng_;                    // training order (shuffles)
   int trials_done_ = 0;
   int rewarded_ = 0;
+  double learning_seconds_ = 0;
   int failed_ = 0;
   int speculated_ = 0;  // trials run_batch started (not saved)
   int wasted_ = 0;      // of which cancelled or discarded

@@ -256,6 +256,9 @@ class Stage2 {
   learn::TrainingBuffer perturbation_items() const;
   int trials_done() const { return trials_done_; }
   int rewarded_trials() const { return rewarded_; }
+  /// s of wall clock this object has spent learning from its trials (logging and training the
+  /// networks) since it was made or restored; not part of its state.
+  double learning_time() const { return learning_seconds_; }
   int opposition_trials() const { return opposition_; }
   int stable_trials() const { return stable_; }
   int failed_trials() const { return failed_; }
@@ -323,6 +326,7 @@ class Stage2 {
   learn::Rng train_rng_;
   int trials_done_ = 0;
   int rewarded_ = 0;
+  double learning_seconds_ = 0;
   int opposition_ = 0;
   int stable_ = 0;
   int failed_ = 0;

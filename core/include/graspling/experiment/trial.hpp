@@ -152,6 +152,23 @@ enum class TrialEnd {
 };
 const char* to_string(TrialEnd end);
 
+/// One phase of a trial's wall clock: s in all, s of it inside the engine's step
+/// (physics::World::engine_time), and the steps it simulated. The rest of `wall` is
+/// graspling's own code: control, touch, the retina, the trial's bookkeeping.
+struct PhaseCost {
+  double wall = 0;
+  double engine = 0;
+  std::uint64_t steps = 0;
+};
+
+/// Where a trial's wall clock went, by phase: `build`, the fresh world with the hand/arm, pads
+/// and target; `reach`, Stage 1's whole reach, or a Stage 2 reach until its grasp reflex
+/// triggers; `close`, the hand closing until the test (or the end); `test`, the stable-grasp
+/// test. The phases a trial does not have stay 0.
+struct TrialCost {
+  PhaseCost build, reach, close, test;
+};
+
 /// One trial's outcome. Joint triples are (shoulder yaw, shoulder pitch, elbow), rad.
 struct TrialResult {
   physics::Vec3 target_position = physics::Vec3::Zero();      ///< m, where it was presented
@@ -200,6 +217,7 @@ struct TrialResult {
   double exploration_noise = 0;  ///< rad sd added to the goal (Stage 1 training trials)
   double wall_time = 0;          ///< s of wall clock, world building included
   double build_time = 0;         ///< s of wall clock spent building the world
+  TrialCost cost;                ///< wall_time by phase, and the engine's part of each
 };
 
 /// Runs one trial on a fresh world: presents the target at `where` (position and the

@@ -116,6 +116,9 @@ class World {
   /// Number of step() calls so far, and the simulated time (s).
   std::uint64_t step_count() const { return steps_; }
   double time() const { return double(steps_) * config_.time_step; }
+  /// s of wall clock spent inside the engine's own step so far (what step() calls, without
+  /// graspling's checks around it): with the time of the caller's loop, the engine's share.
+  double engine_time() const { return engine_seconds_; }
   /// Total mass (kg) of a body as built (0 for kinematic and static bodies).
   double body_mass(BodyId id) const;
   MotionType body_motion(BodyId id) const;
@@ -201,6 +204,7 @@ class World {
   std::vector<std::uint32_t> free_bodies_, free_joints_, free_springs_;
   std::size_t live_bodies_ = 0;
   std::uint64_t steps_ = 0;
+  double engine_seconds_ = 0;
 };
 
 /// A 64-bit FNV-1a hash of every body's pose and velocity and every joint's state, to the

@@ -1,0 +1,206 @@
+"""``graspling bench``: where an experiment's time goes, per backend (docs/benchmarks.md).
+
+It runs a short experiment per backend on one thread (every trial on the calling thread, so a
+stage's wall time is its trials', its learning and the rest) and splits it: per trial kind
+(Stage 1 training and evaluation reaches, Stage 2 training trials, grid trials), the wall time
+per trial by phase (building the world, the reach, the hand closing, the grasp test) and the
+part of it inside the engine's own step; per stage, the time spent learning and writing the run's
+files. With ``--build-dir`` it also runs that build's ``bench_physics --paired-only`` (steps per
+second through graspling and directly on the engine). It builds nothing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import datetime
+import io
+import json
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+from . import _graspling as g
+from .study import StudyError, atomic_write, load_study_config, parse_backends
+
+# (trials.csv stage, phases) -> the kind of trial the bench reports.
+KINDS = [
+    ("stage 1 training", "1", ("train",)),
+    ("stage 1 evaluation", "1", ("curve", "eval")),
+    ("stage 2 training", "2", ("train",)),
+    ("grid", "2", ("eval", "eval_noperturb")),
+]
+PHASES = ("build", "reach", "close", "test")
+CSV_FIELDS = ["backend", "kind", "trials", "wall_ms", "build_ms", "reach_ms", "close_ms", "test_ms", "engine_pct",
+              "steps", "steps_per_s", "real_time_factor"]
+
+
+def short_run_overrides(stage1_trials: int, stage2_trials: int, grid: str) -> list[str]:
+    """The --set overrides of the bench's short run, before the user's own."""
+    return [
+        "threads=1",
+        f"stage1.trials={stage1_trials}",
+        f"stage1.curve_interval={max(stage1_trials // 2, 1)}",
+        "stage1.curve_targets=10",
+        "stage1.eval_targets=20",
+        f"stage2.trials={stage2_trials}",
+        f"stage2.reach_phase={stage2_trials // 2}",
+        f"stage2.curve_interval={max(stage2_trials // 2, 1)}",
+        f"stage2.grid=[{grid}]",
+    ]
+
+
+def trial_kinds(rows: list[dict], dt: float) -> list[dict]:
+    """Per kind of trial, its count, mean wall time per trial by phase (ms), the engine's share
+    of it, steps per trial, steps per wall second and the real-time factor."""
+    out = []
+    for kind, stage, phases in KINDS:
+        sel = [r for r in rows if r["stage"] == stage and r["phase"] in phases]
+        if not sel:
+            continue
+        n = len(sel)
+        wall = sum(float(r["wall_s"]) for r in sel)
+        engine = sum(float(r["engine_s"]) for r in sel)
+        steps = sum(int(r["steps"]) for r in sel)
+        d = {"kind": kind, "trials": n, "wall_ms": 1e3 * wall / n}
+        for p in PHASES:
+            d[f"{p}_ms"] = 1e3 * sum(float(r[f"{p}_s"]) for r in sel) / n
+        d["engine_pct"] = 100 * engine / wall if wall > 0 else 0.0
+        d["steps"] = steps / n
+        d["steps_per_s"] = steps / wall if wall > 0 else 0.0
+        d["real_time_factor"] = steps * dt / wall if wall > 0 else 0.0
+        out.append(d)
+    return out
+
+
+def stage_split(rows: list[dict], timing: dict) -> list[dict]:
+    """Per stage: its wall time, its trials', its learning, and the rest (I/O is the run's)."""
+    out = []
+    for stage in ("1", "2"):
+        wall = timing.get(f"stage{stage}_wall_s")
+        if wall is None:
+            continue
+        trials = sum(float(r["wall_s"]) for r in rows if r["stage"] == stage)
+        learning = timing.get(f"stage{stage}_learning_s", 0.0)
+        out.append({"stage": int(stage), "wall_s": wall, "trials_s": trials, "learning_s": learning,
+                    "rest_s": wall - trials - learning})
+    return out
+
+
+def run_short(backend: str, config_json: str, work: Path) -> tuple[list[dict], dict]:
+    """Runs the short experiment in a child process; its trials.csv rows and report.json."""
+    cfg_path = work / f"{backend}-config.json"
+    cfg_path.write_text(config_json)
+    out = work / backend
+    cmd = [sys.executable, "-m", "graspling", "experiment", "--backend", backend, "--config", str(cfg_path),
+           "--out", str(out), "--quiet"]
+    p = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if p.returncode != 0:
+        raise StudyError(f"{' '.join(cmd)} exited {p.returncode}: {p.stderr.strip()[-2000:]}")
+    rows = list(csv.DictReader(io.StringIO((out / "trials.csv").read_text())))
+    return rows, json.loads((out / "report.json").read_text())
+
+
+def paired_physics(build_dir: Path) -> str:
+    """bench_physics --paired-only of a CMake build tree, as it prints it."""
+    exe = build_dir / "benchmarks" / "bench_physics"
+    if not exe.exists():
+        raise StudyError(f"--build-dir {build_dir}: no benchmarks/bench_physics there "
+                         "(configure with -DGRASPLING_BUILD_BENCHMARKS=ON and build)")
+    p = subprocess.run([str(exe), "--paired-only"], capture_output=True, text=True)
+    if p.returncode != 0:
+        raise StudyError(f"{exe} --paired-only exited {p.returncode}: {p.stderr.strip()[-2000:]}")
+    return p.stdout.strip()
+
+
+def markdown(result: dict) -> str:
+    lines = [f"# graspling bench, {result['date']}", "", f"`{result['command']}`", "",
+             f"graspling {result['version']}; a short experiment per backend on one thread "
+             f"(the defaults with: {', '.join(result['overrides'])}).", "",
+             "Per trial (ms of wall clock) by phase, and the engine's share:", "",
+             "| backend | kind | trials | wall ms | build | reach | close | test | engine % | steps | steps/s | real-time factor |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for b in result["backends"]:
+        for k in b["kinds"]:
+            lines.append(f"| {b['backend']} | {k['kind']} | {k['trials']} | {k['wall_ms']:.0f} | {k['build_ms']:.0f} | "
+                         f"{k['reach_ms']:.0f} | {k['close_ms']:.0f} | {k['test_ms']:.0f} | {k['engine_pct']:.1f} | "
+                         f"{k['steps']:.0f} | {k['steps_per_s']:.0f} | {k['real_time_factor']:.2f} |")
+    lines += ["", "Per stage (s): its trials, learning from them, and the rest (bookkeeping, "
+              "evaluation set-up); the run's file writing is `io`:", "",
+              "| backend | stage | wall | trials | learning | rest | io (run) |", "|---|---|---|---|---|---|---|"]
+    for b in result["backends"]:
+        for s in b["stages"]:
+            lines.append(f"| {b['backend']} | {s['stage']} | {s['wall_s']:.1f} | {s['trials_s']:.1f} | "
+                         f"{s['learning_s']:.3f} | {s['rest_s']:.2f} | {b['io_s']:.3f} |")
+    if result.get("physics"):
+        lines += ["", "`bench_physics --paired-only` (the hand/arm without pads, through graspling and "
+                  "directly on the engine):", "", "```", result["physics"], "```"]
+    return "\n".join(lines) + "\n"
+
+
+def write_csv(result: dict, path: Path) -> None:
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=CSV_FIELDS, lineterminator="\n")
+    w.writeheader()
+    for b in result["backends"]:
+        for k in b["kinds"]:
+            w.writerow({"backend": b["backend"], **{f: k[f] for f in CSV_FIELDS if f != "backend"}})
+    atomic_write(path, buf.getvalue())
+
+
+def _cmd_bench(args: argparse.Namespace) -> int:
+    if args.stage1_trials < 1 or args.stage2_trials < 2:
+        raise StudyError("--stage1-trials must be >= 1 and --stage2-trials >= 2")
+    backends = parse_backends(args.backends) if args.backends else list(g.available_backends())
+    overrides = short_run_overrides(args.stage1_trials, args.stage2_trials, args.grid)
+    cfg = load_study_config(args.config, overrides + list(args.set))  # refused before anything runs
+    build_dir = Path(args.build_dir) if args.build_dir else None
+    if build_dir is not None and not (build_dir / "benchmarks" / "bench_physics").exists():
+        paired_physics(build_dir)  # names what is missing
+    dt = cfg.stage1.trial.world.time_step
+    now = datetime.datetime.now()
+    result = {"date": now.strftime("%Y-%m-%d %H:%M"), "version": g.VERSION,
+              "command": " ".join(["graspling", "bench", *getattr(args, "argv", [])[1:]]),
+              "overrides": overrides + list(args.set), "backends": []}
+    with tempfile.TemporaryDirectory(prefix="graspling-bench-") as tmp:
+        for backend in backends:
+            if not args.quiet:
+                print(f"bench: {backend}: a short experiment ...", file=sys.stderr, flush=True)
+            rows, rep = run_short(backend, cfg.to_json(), Path(tmp))
+            timing = rep.get("timing", {})
+            result["backends"].append({"backend": backend, "kinds": trial_kinds(rows, dt),
+                                       "stages": stage_split(rows, timing), "io_s": timing.get("io_s", 0.0),
+                                       "wall_s": timing.get("wall_s")})
+    if build_dir is not None:
+        result["physics"] = paired_physics(build_dir)
+    text = markdown(result)
+    if args.out:
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        stem = out / f"bench-{now.strftime('%Y-%m-%d-%H%M')}"
+        atomic_write(stem.with_suffix(".md"), text)
+        write_csv(result, stem.with_suffix(".csv"))
+        if not args.quiet:
+            print(f"bench: wrote {stem}.md and .csv", file=sys.stderr)
+    print(json.dumps(result, indent=2) if args.json else text, end="" if not args.json else "\n")
+    return 0
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("bench", help="where an experiment's time goes: per trial and phase, engine against "
+                                     "graspling, learning and I/O, per backend")
+    p.add_argument("--backends", default=None, help="comma-separated backends (default: all of this build)")
+    p.add_argument("--config", default=None, help="an experiment config file to start from (default: the defaults)")
+    p.add_argument("--set", action="append", default=[], metavar="PATH=VALUE",
+                   help="a config override by dotted path, after the bench's own (repeatable)")
+    p.add_argument("--stage1-trials", type=int, default=60, help="Stage 1 training trials of the short run")
+    p.add_argument("--stage2-trials", type=int, default=40,
+                   help="Stage 2 training trials (half of them the reach part)")
+    p.add_argument("--grid", default="3,1,3", help="Stage 2's evaluation grid of the short run (yaw,pitch,elbow)")
+    p.add_argument("--build-dir", default=None,
+                   help="a CMake build tree with benchmarks: also run its bench_physics --paired-only")
+    p.add_argument("--out", default="benchmarks/results", help="folder for the dated .md and .csv ('' for none)")
+    p.add_argument("--json", action="store_true", help="print the result as JSON")
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=_cmd_bench)
