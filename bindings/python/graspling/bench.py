@@ -4,7 +4,7 @@ It runs a short experiment per backend on one thread (every trial on the calling
 stage's wall time is its trials', its learning and the rest) and splits it: per trial kind
 (Stage 1 training and evaluation reaches, Stage 2 training trials, grid trials), the wall time
 per trial by phase (building the world, the reach, the hand closing, the grasp test) and the
-part of it inside the engine's own step; per stage, the time spent learning and writing the run's
+part of it inside the backend's step (the engine's and the backend's per-step work); per stage, the time spent learning and writing the run's
 files. With ``--build-dir`` it also runs that build's ``bench_physics --paired-only`` (steps per
 second through graspling and directly on the engine). It builds nothing.
 """

@@ -50,7 +50,7 @@ void expose_experiment(py::module_& m) {
 
   py::class_<PhaseCost>(m, "PhaseCost",
                         "One phase of a trial's wall clock: wall (s), engine (s of it inside the "
-                        "engine's step), steps.")
+                        "backend's step), steps.")
       .def_readonly("wall", &PhaseCost::wall)
       .def_readonly("engine", &PhaseCost::engine)
       .def_readonly("steps", &PhaseCost::steps);

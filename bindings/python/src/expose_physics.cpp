@@ -301,7 +301,7 @@ void expose_physics(py::module_& m) {
       .def_property_readonly("joint_slot_count", &World::joint_slot_count)
       .def_property_readonly("step_count", &World::step_count)
       .def_property_readonly("engine_time", &World::engine_time,
-                             "s of wall clock inside the engine's step so far")
+                             "s of wall clock inside the backend's step so far")
       .def_property_readonly("time", &World::time)
       .def("body_name", &World::body_name)
       .def(

@@ -152,7 +152,7 @@ enum class TrialEnd {
 };
 const char* to_string(TrialEnd end);
 
-/// One phase of a trial's wall clock: s in all, s of it inside the engine's step
+/// One phase of a trial's wall clock: s in all, s of it inside the backend's step
 /// (physics::World::engine_time), and the steps it simulated. The rest of `wall` is
 /// graspling's own code: control, touch, the retina, the trial's bookkeeping.
 struct PhaseCost {

@@ -116,8 +116,8 @@ class World {
   /// Number of step() calls so far, and the simulated time (s).
   std::uint64_t step_count() const { return steps_; }
   double time() const { return double(steps_) * config_.time_step; }
-  /// s of wall clock spent inside the engine's own step so far (what step() calls, without
-  /// graspling's checks around it): with the time of the caller's loop, the engine's share.
+  /// s of wall clock spent inside the backend's step so far (the engine's step with the
+  /// backend's per-step work around it; without the core's checks and the caller's loop).
   double engine_time() const { return engine_seconds_; }
   /// Total mass (kg) of a body as built (0 for kinematic and static bodies).
   double body_mass(BodyId id) const;
