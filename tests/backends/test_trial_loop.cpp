@@ -133,9 +133,12 @@ TEST_CASE("Stage 1 and Stage 2 trials give the recorded results bit for bit",
   // Recorded before run_trial and run_grasp_trial shared one reach loop. Bullet's Stage 2
   // digest since moved once on purpose: a stable grasp's best_time became the frame the hand
   // had closed in (it had been the end of the grasp test); ODE's trials here grasp nothing.
+  // ODE's Stage 2 digest moved once on purpose too: its tested trial drops, and the grasp
+  // test now stops at the step that decides it (GraspTestConfig::stop_when_decided; with it
+  // false the digest is the one recorded before, 0x2365676ce953f435).
   const std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> recorded = {
       {"bullet", {0xcddb27d984e04df4ull, 0xc96e8e98905f3011ull}},
-      {"ode", {0x8ed59bd5fc580c7eull, 0x2365676ce953f435ull}},
+      {"ode", {0x8ed59bd5fc580c7eull, 0x47107c2f8f60ab03ull}},
   };
   const TrialSetup setup = pinned_setup(backend);
   const std::uint64_t s1 = stage1_digest(setup);
