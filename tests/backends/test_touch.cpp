@@ -186,6 +186,38 @@ TEST_CASE("a grasp test that cannot be stable stops at the step that decides it"
   CHECK(early.reason != "stable");
 }
 
+TEST_CASE("a grasp test counts a failed step as the world counts it",
+          "[backend][touch][hardening]") {
+  // The release throws the target at a speed no engine can integrate, so the first step
+  // fails: once while settling, once (no settle time) in the lift. The test's step count is
+  // the world's, the failed step included, so a trial's phases still add up.
+  const std::string backend = GENERATE(from_range(test::backends_under_test()));
+  INFO("backend " << backend);
+  for (const double settle : {0.3, 0.0}) {
+    INFO("settle_time " << settle);
+    GraspScenarioConfig cfg;
+    cfg.test.settle_time = settle;
+    GraspScenario s = GraspScenario::create(test::world_on(backend), cfg);
+    REQUIRE(s.reach());
+    REQUIRE(s.present());
+    physics::World* w = s.world.get();
+    const physics::BodyId t = s.target;
+    auto hurl = [w, t] {
+      w->set_body_motion(t, physics::MotionType::dynamic);
+      w->set_body_velocity(t, {0, 0, 0}, {1e308, 0, 0});
+    };
+    const std::uint64_t before = w->step_count();
+    const GraspTestResult g = run_grasp_test(*s.world, *s.arm, *s.controller, *s.pads, *s.touch,
+                                             s.target, hurl, cfg.test);
+    CHECK_FALSE(g.status.ok());
+    CHECK_FALSE(g.stable);
+    CHECK(g.reason == (settle > 0 ? "the simulation failed while settling"
+                                  : "the simulation failed during the lift"));
+    CHECK(g.steps == 1);
+    CHECK(std::uint64_t(g.steps) == w->step_count() - before);
+  }
+}
+
 TEST_CASE("pad links stay in their lattice under full closure on a rigid object",
           "[backend][touch]") {
   const std::string backend = GENERATE(from_range(test::backends_under_test()));

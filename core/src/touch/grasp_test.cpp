@@ -50,6 +50,7 @@ GraspTestResult run_grasp_test(World& world, const body::HandArm& arm,
   touch.read(world);
   world.read_joint_states(js);
   auto one_step = [&]() {
+    ++r.steps;  // counted before the step, as World::step_count counts a failed step too
     controller.update(js, dt, torques);
     world.set_joint_torques(torques);
     const StepStatus s = touch.step(world, pads);
@@ -63,7 +64,7 @@ GraspTestResult run_grasp_test(World& world, const body::HandArm& arm,
     r.reason = "cancelled";
     return true;
   };
-  for (int i = 0; i < settle; ++i, ++r.steps)
+  for (int i = 0; i < settle; ++i)
     if (cancelled())
       return r;
     else if (StepStatus s = one_step(); !s.ok()) {
@@ -86,7 +87,6 @@ GraspTestResult run_grasp_test(World& world, const body::HandArm& arm,
   const double slip_threshold = touch.config().slip_threshold;
   for (int i = 0; i < total; ++i) {
     if (cancelled()) return r;
-    ++r.steps;
     body::MotorState g = controller.goal();
     const double f = std::min(1.0, double(i + 1) / lift);
     g[int(body::Dof::shoulder_pitch)] =
