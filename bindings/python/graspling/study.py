@@ -590,4 +590,6 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
     from . import soak  # its own module: the soak is a study of the trial, not of learning
     soak.add_parser(kinds, common)
+    from . import speed_accuracy  # its own module: a study of the engines, not of learning
+    speed_accuracy.add_parser(kinds)
 

@@ -6,6 +6,7 @@
 #include "graspling/experiment/experiment.hpp"
 #include "graspling/experiment/grasp_ceiling.hpp"
 #include "graspling/experiment/soak.hpp"
+#include "graspling/experiment/speed_accuracy.hpp"
 #include "graspling/experiment/stage1.hpp"
 #include "graspling/experiment/stage2.hpp"
 #include "graspling/experiment/trial.hpp"
@@ -499,6 +500,67 @@ void expose_experiment(py::module_& m) {
       "Reruns one soak trial from its seed.");
 
   m.attr("VERSION") = version();
+  // ---- speed against accuracy (speed_accuracy.hpp) ----
+  py::class_<SimTrace>(m, "SimTrace",
+                       "One run of a scene at one setting: its cost and its sampled state. "
+                       "Its samples may be set, to compare traces saved earlier.")
+      .def(py::init<>())
+      .def_readwrite("time_step", &SimTrace::time_step)
+      .def_readonly("solver_iterations", &SimTrace::solver_iterations)
+      .def_readonly("steps", &SimTrace::steps)
+      .def_readonly("simulated", &SimTrace::simulated)
+      .def_readonly("wall", &SimTrace::wall)
+      .def_readonly("engine", &SimTrace::engine)
+      .def_readwrite("times", &SimTrace::times)
+      .def_readwrite("states", &SimTrace::states)
+      .def_readwrite("energy", &SimTrace::energy)
+      .def_readwrite("kinetic", &SimTrace::kinetic)
+      .def_readonly("status", &SimTrace::status)
+      .def_readonly("outcome", &SimTrace::outcome)
+      .def_property_readonly("wall_per_simulated_second", &SimTrace::wall_per_simulated_second);
+  py::class_<FreeSwingConfig>(m, "FreeSwingConfig",
+                              "The passive arm let go under gravity (no limits, motors, damping).")
+      .def(py::init<>())
+      .def_readwrite("arm", &FreeSwingConfig::arm)
+      .def_readwrite("start", &FreeSwingConfig::start)
+      .def_readwrite("duration", &FreeSwingConfig::duration)
+      .def_readwrite("sample_interval", &FreeSwingConfig::sample_interval);
+  py::class_<ReachTraceConfig>(m, "ReachTraceConfig", "The PID reach from rest to a goal.")
+      .def(py::init<>())
+      .def_readwrite("arm", &ReachTraceConfig::arm)
+      .def_readwrite("goal", &ReachTraceConfig::goal)
+      .def_readwrite("duration", &ReachTraceConfig::duration)
+      .def_readwrite("sample_interval", &ReachTraceConfig::sample_interval);
+  m.def(
+      "free_swing",
+      [](const std::string& backend, const physics::WorldConfig& world,
+         const FreeSwingConfig& config) {
+        return free_swing(default_registry(), backend, world, config);
+      },
+      py::arg("backend"), py::arg("world"), py::arg("config") = FreeSwingConfig{},
+      py::call_guard<py::gil_scoped_release>(),
+      "The free swing at the world's time step and solver iterations: hinge angles and energy.");
+  m.def(
+      "reach_trace",
+      [](const std::string& backend, const physics::WorldConfig& world,
+         const ReachTraceConfig& config) {
+        return reach_trace(default_registry(), backend, world, config);
+      },
+      py::arg("backend"), py::arg("world"), py::arg("config") = ReachTraceConfig{},
+      py::call_guard<py::gil_scoped_release>(), "The PID reach, its hinge angles sampled.");
+  m.def(
+      "grasp_trace",
+      [](const std::string& backend, const physics::WorldConfig& world,
+         const touch::GraspScenarioConfig& config) {
+        return grasp_trace(default_registry(), backend, world, config);
+      },
+      py::arg("backend"), py::arg("world"), py::arg("config") = touch::GraspScenarioConfig{},
+      py::call_guard<py::gil_scoped_release>(),
+      "The grasp scene (reach, present, close, release, lift, hold), sampled per phase.");
+  m.def("consistency_error", &consistency_error, py::arg("trace"), py::arg("reference"),
+        "RMS over the samples of the state difference against a finer run (rad or m).");
+  m.def("energy_drift", &energy_drift, py::arg("trace"),
+        "A free swing's largest |E(t) - E(0)| over its largest kinetic energy.");
 }
 
 }  // namespace graspling::python

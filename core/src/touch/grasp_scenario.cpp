@@ -49,6 +49,7 @@ StepStatus GraspScenario::step() {
   world->set_joint_torques(torques);
   const StepStatus st = touch->step(*world, *pads);
   world->read_joint_states(js);
+  last_status = st;
   return st;
 }
 

@@ -56,6 +56,8 @@ struct GraspScenario {
   GraspScenarioConfig config;
   physics::JointStates js;
   std::vector<double> torques;
+  /// The status of the last step() (the failed one when a phase returned false).
+  physics::StepStatus last_status;
 
   /// Builds the scenario in a fresh, empty `world`.
   static GraspScenario create(std::unique_ptr<physics::World> world,
