@@ -64,3 +64,30 @@ def test_the_timing_splits_are_in_report_json():
     assert {"build", "reach", "close", "test"} <= set(dir(g.TrialCost))
     assert {"wall", "engine", "steps"} <= set(dir(g.PhaseCost))
     assert hasattr(g.World, "engine_time")
+
+
+def test_the_pad_table_reads_bench_touch_json():
+    from graspling.bench import markdown, pad_table
+    report = {"benchmarks": [
+        {"name": "Reach/bullet/0/iterations:3/real_time", "label": "no_pads", "items_per_second": 9000.0,
+         "run_type": "iteration"},
+        {"name": "Reach/bullet/1/iterations:3/real_time", "label": "pads_live", "items_per_second": 600.0,
+         "run_type": "iteration"},
+        {"name": "Reach/bullet/2/iterations:3/real_time", "label": "pads_sleeping", "items_per_second": 6000.0,
+         "run_type": "iteration"},
+        {"name": "Grasp/bullet/1/iterations:2/real_time", "label": "pads_live", "items_per_second": 500.0,
+         "run_type": "iteration"},
+        {"name": "Grasp/bullet/1/iterations:2/real_time_mean", "label": "pads_live", "items_per_second": 1.0,
+         "run_type": "aggregate"},
+        {"name": "TouchReadout/bullet", "real_time": 40.0, "time_unit": "us", "run_type": "iteration"},
+    ]}
+    rows = pad_table(report)
+    assert [(r["backend"], r["workload"]) for r in rows] == [("bullet", "grasp"), ("bullet", "reach")]
+    grasp, reach = rows
+    assert reach["no_pads"] == 9000 and reach["pads_live"] == 600 and reach["pads_sleeping"] == 6000
+    assert grasp["pads_live"] == 500 and "no_pads" not in grasp  # the aggregate row is not a run
+    assert grasp["readout_us"] == pytest.approx(40.0)
+    assert grasp["readout_share_pct"] == pytest.approx(100 * 40e-6 * 500)  # 2 % of a 2 ms step
+    assert reach["readout_share_pct"] is None
+    text = markdown({"date": "d", "command": "c", "version": "v", "overrides": [], "backends": [], "pads": rows})
+    assert "| bullet | reach | 9000 | 600 | 6000 | 40.0 | — |" in text

@@ -5,8 +5,10 @@ stage's wall time is its trials', its learning and the rest) and splits it: per 
 (Stage 1 training and evaluation reaches, Stage 2 training trials, grid trials), the wall time
 per trial by phase (building the world, the reach, the hand closing, the grasp test) and the
 part of it inside the backend's step (the engine's and the backend's per-step work); per stage, the time spent learning and writing the run's
-files. With ``--build-dir`` it also runs that build's ``bench_physics --paired-only`` (steps per
-second through graspling and directly on the engine). It builds nothing.
+files. With ``--build-dir`` it also runs that build's ``bench_touch`` (steps per second with no
+pads, live pads and sleeping pads, and the touch readout's share of a pad step) and
+``bench_physics --paired-only`` (steps per second through graspling and directly on the
+engine). It builds nothing.
 """
 
 from __future__ import annotations
@@ -114,6 +116,48 @@ def paired_physics(build_dir: Path) -> str:
     return p.stdout.strip()
 
 
+PAD_VARIANTS = ("no_pads", "pads_live", "pads_sleeping")
+
+
+def pad_table(report: dict) -> list[dict]:
+    """From ``bench_touch --benchmark_format=json``: per backend and workload (the reach with
+    nothing near the pads, the grasp closing on the cylinder), steps per second with no pads,
+    live pads and sleeping pads; and one touch readout's time with the hand closed on the
+    cylinder, alone and as a share of a live-pad grasp step."""
+    rows: dict[tuple, dict] = {}
+    readout: dict[str, float] = {}
+    scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+    for b in report.get("benchmarks", []):
+        if b.get("run_type", "iteration") != "iteration":
+            continue
+        parts = b["name"].split("/")
+        if parts[0] in ("Reach", "Grasp") and b.get("label") in PAD_VARIANTS:
+            row = rows.setdefault((parts[1], parts[0].lower()), {"backend": parts[1], "workload": parts[0].lower()})
+            row[b["label"]] = float(b["items_per_second"])
+        elif parts[0] == "TouchReadout":
+            readout[parts[1]] = float(b["real_time"]) * scale[b.get("time_unit", "ns")]
+    out = []
+    for (backend, workload), row in sorted(rows.items()):
+        t = readout.get(backend)
+        row["readout_us"] = 1e6 * t if t is not None else None
+        live = row.get("pads_live")
+        row["readout_share_pct"] = 100 * t * live if t is not None and live and workload == "grasp" else None
+        out.append(row)
+    return out
+
+
+def pad_steps(build_dir: Path) -> list[dict]:
+    """bench_touch of a CMake build tree, as pad_table rows."""
+    exe = build_dir / "benchmarks" / "bench_touch"
+    if not exe.exists():
+        raise StudyError(f"--build-dir {build_dir}: no benchmarks/bench_touch there "
+                         "(configure with -DGRASPLING_BUILD_BENCHMARKS=ON and build)")
+    p = subprocess.run([str(exe), "--benchmark_format=json"], capture_output=True, text=True)
+    if p.returncode != 0:
+        raise StudyError(f"{exe} exited {p.returncode}: {p.stderr.strip()[-2000:]}")
+    return pad_table(json.loads(p.stdout))
+
+
 def markdown(result: dict) -> str:
     lines = [f"# graspling bench, {result['date']}", "", f"`{result['command']}`", "",
              f"graspling {result['version']}; a short experiment per backend on one thread "
@@ -133,6 +177,16 @@ def markdown(result: dict) -> str:
         for s in b["stages"]:
             lines.append(f"| {b['backend']} | {s['stage']} | {s['wall_s']:.1f} | {s['trials_s']:.1f} | "
                          f"{s['learning_s']:.3f} | {s['rest_s']:.2f} | {b['io_s']:.3f} |")
+    if result.get("pads"):
+        lines += ["", "`bench_touch` (steps per wall second of the hand/arm: the reach with nothing near "
+                  "the pads, the grasp closing on the cylinder; one touch readout with the hand closed):", "",
+                  "| backend | workload | no pads | live pads | sleeping pads | touch readout µs | "
+                  "readout % of a live-pad step |", "|---|---|---|---|---|---|---|"]
+        fmt = lambda v, f: "—" if v is None else format(v, f)
+        for r in result["pads"]:
+            lines.append(f"| {r['backend']} | {r['workload']} | {fmt(r.get('no_pads'), '.0f')} | "
+                         f"{fmt(r.get('pads_live'), '.0f')} | {fmt(r.get('pads_sleeping'), '.0f')} | "
+                         f"{fmt(r['readout_us'], '.1f')} | {fmt(r['readout_share_pct'], '.1f')} |")
     if result.get("physics"):
         lines += ["", "`bench_physics --paired-only` (the hand/arm without pads, through graspling and "
                   "directly on the engine):", "", "```", result["physics"], "```"]
@@ -156,8 +210,11 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     overrides = short_run_overrides(args.stage1_trials, args.stage2_trials, args.grid)
     cfg = load_study_config(args.config, overrides + list(args.set))  # refused before anything runs
     build_dir = Path(args.build_dir) if args.build_dir else None
-    if build_dir is not None and not (build_dir / "benchmarks" / "bench_physics").exists():
-        paired_physics(build_dir)  # names what is missing
+    if build_dir is not None:
+        for exe in ("bench_physics", "bench_touch"):
+            if not (build_dir / "benchmarks" / exe).exists():
+                raise StudyError(f"--build-dir {build_dir}: no benchmarks/{exe} there "
+                                 "(configure with -DGRASPLING_BUILD_BENCHMARKS=ON and build)")
     dt = cfg.stage1.trial.world.time_step
     now = datetime.datetime.now()
     result = {"date": now.strftime("%Y-%m-%d %H:%M"), "version": g.VERSION,
@@ -173,6 +230,9 @@ def _cmd_bench(args: argparse.Namespace) -> int:
                                        "stages": stage_split(rows, timing), "io_s": timing.get("io_s", 0.0),
                                        "wall_s": timing.get("wall_s")})
     if build_dir is not None:
+        if not args.quiet:
+            print("bench: bench_touch and bench_physics ...", file=sys.stderr, flush=True)
+        result["pads"] = pad_steps(build_dir)
         result["physics"] = paired_physics(build_dir)
     text = markdown(result)
     if args.out:
@@ -199,7 +259,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="Stage 2 training trials (half of them the reach part)")
     p.add_argument("--grid", default="3,1,3", help="Stage 2's evaluation grid of the short run (yaw,pitch,elbow)")
     p.add_argument("--build-dir", default=None,
-                   help="a CMake build tree with benchmarks: also run its bench_physics --paired-only")
+                   help="a CMake build tree with benchmarks: also run its bench_touch and bench_physics --paired-only")
     p.add_argument("--out", default="benchmarks/results", help="folder for the dated .md and .csv ('' for none)")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.add_argument("--quiet", action="store_true")
