@@ -104,16 +104,27 @@ def run_short(backend: str, config_json: str, work: Path) -> tuple[list[dict], d
     return rows, json.loads((out / "report.json").read_text())
 
 
+def benchmark_program(build_dir: Path, name: str) -> Path:
+    """The benchmark program ``name`` of a CMake build tree; StudyError naming it if absent."""
+    exe = build_dir / "benchmarks" / name
+    if not exe.exists():
+        raise StudyError(f"--build-dir {build_dir}: no benchmarks/{name} there "
+                         "(configure with -DGRASPLING_BUILD_BENCHMARKS=ON and build)")
+    return exe
+
+
+def run_benchmark(build_dir: Path, name: str, *args: str) -> str:
+    """What a build tree's benchmark program prints; StudyError when it fails."""
+    exe = benchmark_program(build_dir, name)
+    p = subprocess.run([str(exe), *args], capture_output=True, text=True)
+    if p.returncode != 0:
+        raise StudyError(f"{exe} {' '.join(args)} exited {p.returncode}: {p.stderr.strip()[-2000:]}")
+    return p.stdout
+
+
 def paired_physics(build_dir: Path) -> str:
     """bench_physics --paired-only of a CMake build tree, as it prints it."""
-    exe = build_dir / "benchmarks" / "bench_physics"
-    if not exe.exists():
-        raise StudyError(f"--build-dir {build_dir}: no benchmarks/bench_physics there "
-                         "(configure with -DGRASPLING_BUILD_BENCHMARKS=ON and build)")
-    p = subprocess.run([str(exe), "--paired-only"], capture_output=True, text=True)
-    if p.returncode != 0:
-        raise StudyError(f"{exe} --paired-only exited {p.returncode}: {p.stderr.strip()[-2000:]}")
-    return p.stdout.strip()
+    return run_benchmark(build_dir, "bench_physics", "--paired-only").strip()
 
 
 PAD_VARIANTS = ("no_pads", "pads_live", "pads_sleeping")
@@ -148,14 +159,7 @@ def pad_table(report: dict) -> list[dict]:
 
 def pad_steps(build_dir: Path) -> list[dict]:
     """bench_touch of a CMake build tree, as pad_table rows."""
-    exe = build_dir / "benchmarks" / "bench_touch"
-    if not exe.exists():
-        raise StudyError(f"--build-dir {build_dir}: no benchmarks/bench_touch there "
-                         "(configure with -DGRASPLING_BUILD_BENCHMARKS=ON and build)")
-    p = subprocess.run([str(exe), "--benchmark_format=json"], capture_output=True, text=True)
-    if p.returncode != 0:
-        raise StudyError(f"{exe} exited {p.returncode}: {p.stderr.strip()[-2000:]}")
-    return pad_table(json.loads(p.stdout))
+    return pad_table(json.loads(run_benchmark(build_dir, "bench_touch", "--benchmark_format=json")))
 
 
 def markdown(result: dict) -> str:
@@ -211,10 +215,8 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     cfg = load_study_config(args.config, overrides + list(args.set))  # refused before anything runs
     build_dir = Path(args.build_dir) if args.build_dir else None
     if build_dir is not None:
-        for exe in ("bench_physics", "bench_touch"):
-            if not (build_dir / "benchmarks" / exe).exists():
-                raise StudyError(f"--build-dir {build_dir}: no benchmarks/{exe} there "
-                                 "(configure with -DGRASPLING_BUILD_BENCHMARKS=ON and build)")
+        for name in ("bench_physics", "bench_touch"):
+            benchmark_program(build_dir, name)  # names what is missing, before anything runs
     dt = cfg.stage1.trial.world.time_step
     now = datetime.datetime.now()
     result = {"date": now.strftime("%Y-%m-%d %H:%M"), "version": g.VERSION,

@@ -69,6 +69,29 @@ Eigen::VectorXd angles_of(const JointStates& js) {
   return Eigen::Map<const Eigen::VectorXd>(js.angle.data(), Eigen::Index(js.angle.size()));
 }
 
+/// Runs `step` for `duration` s of `w`'s steps (stopping at the first that fails), calling
+/// `sample(i)` before the first step (i = 0) and at each sample's step i; times the steps.
+template <class Step, class Sample>
+void run_sampled(SimTrace& t, World& w, double duration, double interval,
+                 const char* duration_field, const char* interval_field, Step step, Sample sample) {
+  begin(t, w);
+  const int n = steps_for(duration, t.time_step, duration_field);
+  Sampler every(interval, t.time_step, interval_field);
+  sample(0);
+  const std::uint64_t steps0 = w.step_count();
+  const double engine0 = w.engine_time();
+  const auto t0 = Clock::now();
+  for (int i = 1; i <= n; ++i) {
+    const StepStatus s = step();
+    if (!s.ok()) {
+      t.status = s;
+      break;
+    }
+    if (every.due(i)) sample(i);
+  }
+  finish(t, w, steps0, engine0, t0);
+}
+
 }  // namespace
 
 void validate(const FreeSwingConfig& c) {
@@ -149,30 +172,17 @@ SimTrace free_swing(const BackendRegistry& registry, const std::string& backend,
     t.kinetic.push_back(kinetic);
     return e;
   };
-  begin(t, w);
-  const double dt = t.time_step;
-  const int n = steps_for(cfg.duration, dt, "FreeSwingConfig.duration");
-  Sampler every(cfg.sample_interval, dt, "FreeSwingConfig.sample_interval");
+  const double dt = w.config().time_step;
   JointStates js;
-  auto sample = [&](int step) {
-    w.read_joint_states(js);
-    t.times.push_back(step * dt);
-    t.states.push_back(angles_of(js));
-    t.energy.push_back(energy());
-  };
-  sample(0);
-  const std::uint64_t steps0 = w.step_count();
-  const double engine0 = w.engine_time();
-  const auto t0 = Clock::now();
-  for (int i = 1; i <= n; ++i) {
-    const StepStatus s = w.step();
-    if (!s.ok()) {
-      t.status = s;
-      break;
-    }
-    if (every.due(i)) sample(i);
-  }
-  finish(t, w, steps0, engine0, t0);
+  run_sampled(
+      t, w, cfg.duration, cfg.sample_interval, "FreeSwingConfig.duration",
+      "FreeSwingConfig.sample_interval", [&] { return w.step(); },
+      [&](int step) {
+        w.read_joint_states(js);
+        t.times.push_back(step * dt);
+        t.states.push_back(angles_of(js));
+        t.energy.push_back(energy());
+      });
   return t;
 }
 
@@ -187,33 +197,24 @@ SimTrace reach_trace(const BackendRegistry& registry, const std::string& backend
       arm, pid ? *pid : control::ArmControllerConfig::for_backend(backend));
   controller.set_goal(cfg.goal);
   SimTrace t;
-  begin(t, w);
-  const double dt = t.time_step;
-  const int n = steps_for(cfg.duration, dt, "ReachTraceConfig.duration");
-  Sampler every(cfg.sample_interval, dt, "ReachTraceConfig.sample_interval");
+  const double dt = w.config().time_step;
   JointStates js;
   std::vector<double> torques(w.joint_slot_count(), 0.0);
   w.read_joint_states(js);
-  t.times.push_back(0);
-  t.states.push_back(angles_of(js));
-  const std::uint64_t steps0 = w.step_count();
-  const double engine0 = w.engine_time();
-  const auto t0 = Clock::now();
-  for (int i = 1; i <= n; ++i) {
-    controller.update(js, dt, torques);
-    w.set_joint_torques(torques);
-    const StepStatus s = w.step();
-    w.read_joint_states(js);
-    if (!s.ok()) {
-      t.status = s;
-      break;
-    }
-    if (every.due(i)) {
-      t.times.push_back(i * dt);
-      t.states.push_back(angles_of(js));
-    }
-  }
-  finish(t, w, steps0, engine0, t0);
+  run_sampled(
+      t, w, cfg.duration, cfg.sample_interval, "ReachTraceConfig.duration",
+      "ReachTraceConfig.sample_interval",
+      [&] {
+        controller.update(js, dt, torques);
+        w.set_joint_torques(torques);
+        const StepStatus s = w.step();
+        w.read_joint_states(js);
+        return s;
+      },
+      [&](int step) {
+        t.times.push_back(step * dt);
+        t.states.push_back(angles_of(js));
+      });
   return t;
 }
 
