@@ -65,6 +65,8 @@ def test_a_tiny_study_tabulates_each_setting_against_the_reference_and_reruns_fr
     assert (out / "speed-accuracy.png").stat().st_size > 0
     saved = json.loads(next(out.glob("speed-accuracy-*-0.002s-20it.json")).read_text())
     assert saved["scenes"]["swing"]["states"] and saved["grid"]["trials"] == 1
+    assert coarse["grid_grasps"] == saved["grid"]["outcomes"].count("grasped") == saved["grid"]["grasps"]
+    assert set(saved["grid"]["outcomes"]) <= set(g.GRASP_FAILURES)
     # Rerun: nothing runs again, the same rows come back from the cache.
     assert main(args) == 0
     captured = capsys.readouterr()

@@ -45,6 +45,7 @@ from ._util import folder_lock, nonempty
 # The grasp test's grace, s: GraspTestConfig.grace_steps' default (20) at the default 1 ms step.
 GRACE_SECONDS = 0.02
 SCENES = ("swing", "reach", "grasp")
+GRASPED = g.GRASP_FAILURES[0]  # the outcome of a stable grasp ("grasped")
 
 
 def parse_list(text: str, kind: type, what: str) -> list:
@@ -108,7 +109,7 @@ def _setting_job(job: dict) -> dict:
     steps = sum(t.reach.steps for p in rep.points for t in p.trials)
     return {"kind": "speed-accuracy", "backend": backend, "time_step": dt, "iterations": iters,
             "reference": job["reference"], "scenes": scenes,
-            "grid": {"trials": len(outcomes), "outcomes": outcomes, "grasps": outcomes.count("none"),
+            "grid": {"trials": len(outcomes), "outcomes": outcomes, "grasps": outcomes.count(GRASPED),
                      "causes": dict(rep.causes), "steps": steps, "wall_s": grid_wall,
                      "wall_per_sim_s": grid_wall / (steps * dt) if steps else 0.0},
             "wall_s": time.perf_counter() - t0, "build": st.build_key()}
@@ -135,8 +136,8 @@ def compare(results: list[dict]) -> list[dict]:
         row["grid_trials"] = len(a)
         row["grid_agree"] = sum(x == y for x, y in zip(a, b))
         row["grid_differ"] = len(a) - row["grid_agree"]
-        row["grid_grasps"] = r["grid"]["grasps"]
-        row["grid_grasp_agree"] = sum((x == "none") == (y == "none") for x, y in zip(a, b))
+        row["grid_grasps"] = a.count(GRASPED)
+        row["grid_grasp_agree"] = sum((x == GRASPED) == (y == GRASPED) for x, y in zip(a, b))
         row["grid_wall_per_sim_s"] = r["grid"]["wall_per_sim_s"]
         rows.append(row)
     rows.sort(key=lambda x: (x["backend"], not x["reference"], x["time_step"], x["iterations"]))

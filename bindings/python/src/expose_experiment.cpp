@@ -290,6 +290,7 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("reach_min_reward", &Stage2Config::reach_min_reward)
       .def_readwrite("perturbation_rule", &Stage2Config::perturbation_rule)
       .def_readwrite("outcome_spread", &Stage2Config::outcome_spread)
+      .def_readwrite("exploration_width", &Stage2Config::exploration_width)
       .def_readwrite("batch", &Stage2Config::batch)
       .def_readwrite("reach_target", &Stage2Config::reach_target)
       .def_readwrite("reach_frame", &Stage2Config::reach_frame)

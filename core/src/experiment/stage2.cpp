@@ -113,6 +113,11 @@ void validate(const Stage2Config& c) {
   if (!(c.reach_min_reward >= 0) || !std::isfinite(c.reach_min_reward))
     throw ConfigError("Stage2Config.reach_min_reward",
                       "must be >= 0, got " + std::to_string(c.reach_min_reward));
+  for (int k = 0; k < 3; ++k)
+    if (!(c.exploration_width[k] >= 0 && std::isfinite(c.exploration_width[k])))
+      throw ConfigError(
+          "Stage2Config.exploration_width",
+          "must be >= 0 rad in each DOF, got " + std::to_string(c.exploration_width[k]));
   if (!(c.outcome_spread >= 0 && c.outcome_spread <= 1))
     throw ConfigError("Stage2Config.outcome_spread",
                       "must be in [0, 1], got " + std::to_string(c.outcome_spread));
@@ -262,7 +267,9 @@ GraspTrialResult Stage2::attempt(int i, const scene::TargetSample& where,
         for (int k = 0; k < 3; ++k) q[k] += reach_sd * learn::standard_normal(rng);
         return q;
       },
-      [&](const Eigen::Vector3d& goal) { return perturb.sample(goal, level, rng).perturbation; },
+      [&](const Eigen::Vector3d& goal) {
+        return perturb.sample(goal, level, rng, config_.exploration_width).perturbation;
+      },
       cancel);
 }
 

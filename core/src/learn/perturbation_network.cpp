@@ -90,15 +90,21 @@ Eigen::VectorXd PerturbationNetwork::subnetwork_input(int i, const Eigen::Vector
 }
 
 PerturbationSample PerturbationNetwork::run(const Eigen::Vector3d& goal, double noise_level,
-                                            Rng* rng) const {
+                                            Rng* rng, const Eigen::Vector3d& width) const {
   PerturbationSample s;
   MlpWorkspace ws;
   for (int i = 0; i < 3; ++i) {
     s.activity[i] = nets_[i].forward(subnetwork_input(i, goal, s.perturbation), ws);
     s.noisy_activity[i] = s.activity[i];
     if (noise_level > 0.0)
-      for (Eigen::Index k = 0; k < s.noisy_activity[i].size(); ++k)
-        s.noisy_activity[i][k] += noise_level * standard_normal(*rng);
+      for (Eigen::Index k = 0; k < s.noisy_activity[i].size(); ++k) {
+        double sd = noise_level;
+        if (width[i] > 0.0) {
+          const double v = banks_[std::size_t(i)].preferred(int(k)) / width[i];
+          sd *= std::exp(-0.5 * v * v);
+        }
+        s.noisy_activity[i][k] += sd * standard_normal(*rng);
+      }
     const Decoded d = banks_[i].decode(s.noisy_activity[i]);
     s.winner[i] = d.winner;
     s.perturbation[i] = d.value;
@@ -107,15 +113,19 @@ PerturbationSample PerturbationNetwork::run(const Eigen::Vector3d& goal, double 
 }
 
 PerturbationSample PerturbationNetwork::sample(const Eigen::Vector3d& goal, double noise_level,
-                                               Rng& rng) const {
+                                               Rng& rng, const Eigen::Vector3d& width) const {
   if (!std::isfinite(noise_level) || noise_level < 0.0)
     throw ConfigError("PerturbationNetwork::sample.noise_level",
                       "must be finite and >= 0, got " + std::to_string(noise_level));
-  return run(goal, noise_level, &rng);
+  for (int i = 0; i < 3; ++i)
+    if (!(width[i] >= 0.0 && std::isfinite(width[i])))
+      throw ConfigError("PerturbationNetwork::sample.width",
+                        "must be finite and >= 0 rad, got " + std::to_string(width[i]));
+  return run(goal, noise_level, &rng, width);
 }
 
 PerturbationSample PerturbationNetwork::best(const Eigen::Vector3d& goal) const {
-  return run(goal, 0.0, nullptr);
+  return run(goal, 0.0, nullptr, Eigen::Vector3d::Zero());
 }
 
 std::array<TrainReport, 3> PerturbationNetwork::train_banks(const TrainingBuffer& buffer,

@@ -45,6 +45,7 @@ TEST_CASE("a config file sets what it names and keeps the rest", "[experiment]")
           "sampler": {"touch_point": [0.01, 0, -0.03]},
           "arm": {"digits": {"thumb": {"max_flexion": 0.6}}}},
           "stage2": {"grid": [3, 2, 4], "reach_min_reward": 0, "reach_frame": "seated",
+                     "exploration_width": [0.1, 0.4, 0.3],
                      "reach_location": "presented", "perturbation_input": "current_goal",
                      "trial": {"arm_at_reflex": "stop",
                                "reflex": {"palm_triggers": false, "pads_trigger": false},
@@ -55,6 +56,8 @@ TEST_CASE("a config file sets what it names and keeps the rest", "[experiment]")
   CHECK(c.stage1.trial.touch.sense_self_contact);
   CHECK(c.stage1.noise.shape == learn::AnnealingShape::Linear);
   CHECK(c.stage2.grid == std::array<int, 3>{3, 2, 4});
+  CHECK(c.stage2.exploration_width == Eigen::Vector3d(0.1, 0.4, 0.3));
+  CHECK(ExperimentConfig{}.stage2.exploration_width == Eigen::Vector3d::Zero());
   CHECK_FALSE(c.stage2.trial.reflex.palm_triggers);
   CHECK_FALSE(c.stage2.trial.reflex.pads_trigger);
   CHECK_FALSE(c.stage2.trial.test.stop_when_decided);
@@ -153,6 +156,8 @@ TEST_CASE("a value out of range is refused with its path and range", "[experimen
   CHECK(refusal(R"({"stage1": {"trial": {"world": {"solver_iterations": -1}}}})").first ==
         "stage1.trial.world.solver_iterations");
   CHECK(refusal(R"({"stage2": {"grid": [7, 0, 7]}})").first == "stage2.grid[1]");
+  CHECK(refusal(R"({"stage2": {"exploration_width": [0, -0.1, 0]}})").first ==
+        "stage2.exploration_width[1]");
   CHECK(refusal(R"({"stage1": {"trial": {"hand_point": [0, 0, 9]}}})").first ==
         "stage1.trial.hand_point[2]");
   CHECK(refusal(R"({"stage2": {"trial": {"reflex": {"closed": 1.5}}}})").first ==

@@ -187,6 +187,48 @@ TEST_CASE("large exploration noise samples the whole perturbation range", "[lear
     for (int count : dim) CHECK(count > 200);  // every fifth of the range, ~400 expected
 }
 
+TEST_CASE("an exploration width keeps noise-driven picks near no perturbation",
+          "[learn][perturbation]") {
+  Rng rng(2);
+  const PerturbationNetwork net = PerturbationNetwork::create({}, rng);
+  const Eigen::Vector3d width(0.1, 0.0, 0.2);  // yaw narrow, pitch flat, elbow wider
+  Rng flat_rng(3), narrow_rng(3);
+  double flat[3] = {0, 0, 0}, narrow[3] = {0, 0, 0};
+  const int n = 2000;
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Vector3d f = net.sample(kGoal, 0.5, flat_rng).perturbation;
+    const Eigen::Vector3d w = net.sample(kGoal, 0.5, narrow_rng, width).perturbation;
+    for (int i = 0; i < 3; ++i) {
+      flat[i] += std::abs(f[i]) / n;
+      narrow[i] += std::abs(w[i]) / n;
+    }
+  }
+  // Flat over +-0.5 rad: a mean |v| near 0.25. Within the widths: about 0.1 and 0.2 at most.
+  for (int i = 0; i < 3; ++i) CHECK(flat[i] == Approx(0.25).margin(0.03));
+  CHECK(narrow[0] < 0.1);
+  CHECK(narrow[2] < 0.2);
+  CHECK(narrow[0] < narrow[2]);
+  CHECK(narrow[1] > 0.18);  // a width of 0 leaves the noise flat in that DOF (the picks of
+                            // the earlier DOFs change its input, so not the same values)
+  // A width of 0 everywhere is the plain sampler, draw for draw.
+  Rng a(7), b(7);
+  for (int k = 0; k < 10; ++k)
+    REQUIRE(net.sample(kGoal, 0.5, a).perturbation ==
+            net.sample(kGoal, 0.5, b, Eigen::Vector3d::Zero()).perturbation);
+  // A learnt mode still wins outside the width once the noise is small.
+  Rng t(5);
+  const PerturbationNetwork trained = train_bimodal(t);
+  Rng s(11);
+  int far = 0;
+  for (int k = 0; k < 50; ++k)
+    far +=
+        std::abs(trained.sample(kGoal, 0.05, s, Eigen::Vector3d::Constant(0.05)).perturbation[0]) >
+        0.2;
+  CHECK(far == 50);  // both modes lie at |yaw| = 0.3, six widths out
+  CHECK_THROWS_WITH(net.sample(kGoal, 0.5, a, Eigen::Vector3d(0, -0.1, 0)),
+                    Catch::Contains("width"));
+}
+
 TEST_CASE("sampling and training are deterministic under the seed",
           "[learn][perturbation][determinism]") {
   Rng a(5), b(5);

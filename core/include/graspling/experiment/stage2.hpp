@@ -125,6 +125,11 @@ struct Stage2Config {
   /// 1.0 -> 0.05, time constant 150 trials counted from reach_phase's end; 1.0 picks nearly
   /// uniformly at first, and by the end of the 450 perturbation trials the banks' modes win.
   learn::AnnealingConfig perturbation_noise = default_perturbation_noise();
+  /// rad per perturbed DOF (yaw, pitch, elbow): the exploration noise on a bank unit is
+  /// scaled by exp(-v^2 / (2 w^2)) for its preferred value v (PerturbationNetwork::sample's
+  /// width), so exploration tries perturbations near none first while what the banks learn
+  /// wins anywhere in range. 0 in a DOF: the same noise on every unit (the paper's).
+  Eigen::Vector3d exploration_width = Eigen::Vector3d::Zero();
   /// rad sd per joint on the reach network's goal during training trials (0.03: the reach
   /// network keeps learning from the grasps' arm states, near what it already knows).
   double reach_noise = 0.03;

@@ -69,9 +69,14 @@ class PerturbationNetwork {
   /// compared with the bank's peaks (~1) makes WTA pick almost uniformly over the range (early
   /// exploration); smaller noise picks among the bank's modes in proportion to how close their
   /// heights are, and among a mode's neighbouring units (exploration around a mode). Draws
-  /// 3 x bank_size normals from `rng`, none when noise_level is 0. Throws ConfigError when
-  /// noise_level is negative or not finite.
-  PerturbationSample sample(const Eigen::Vector3d& goal, double noise_level, Rng& rng) const;
+  /// 3 x bank_size normals from `rng`, none when noise_level is 0. `width` (rad per dimension)
+  /// narrows the exploration around no perturbation: where width[i] > 0, the noise on the
+  /// unit preferring value v is scaled by exp(-v^2 / (2 width[i]^2)), so noise-driven picks
+  /// fall mostly within about ±width of 0 while units the network has learnt still win
+  /// anywhere in range; 0 (the default) puts the same noise on every unit. Throws ConfigError
+  /// when noise_level is negative or not finite, or a width negative or not finite.
+  PerturbationSample sample(const Eigen::Vector3d& goal, double noise_level, Rng& rng,
+                            const Eigen::Vector3d& width = Eigen::Vector3d::Zero()) const;
   /// The noise-free choice (plain WTA in every bank); draws nothing.
   PerturbationSample best(const Eigen::Vector3d& goal) const;
 
@@ -126,7 +131,8 @@ class PerturbationNetwork {
  private:
   PerturbationNetwork(PerturbationNetworkConfig config, Scaling goal,
                       std::array<PopulationCode, 3> banks, std::array<Mlp, 3> nets);
-  PerturbationSample run(const Eigen::Vector3d& goal, double noise_level, Rng* rng) const;
+  PerturbationSample run(const Eigen::Vector3d& goal, double noise_level, Rng* rng,
+                         const Eigen::Vector3d& width) const;
   /// Trains N1..N3 in turn on the buffer's items; `make(i, applied value of dimension i,
   /// reward, item)` sets the item's target, weight and reward (its input is already set).
   using ItemMaker = std::function<void(int, double, double, ScaledItem&)>;
