@@ -157,7 +157,7 @@ void expose_learn(py::module_& m) {
            }),
            py::arg("config"), py::arg("rng"))
       .def("sample", &PerturbationNetwork::sample, py::arg("goal"), py::arg("noise_level"),
-           py::arg("rng"))
+           py::arg("rng"), py::arg("width") = Eigen::Vector3d::Zero())
       .def("best", &PerturbationNetwork::best, py::arg("goal"))
       .def("train", &PerturbationNetwork::train, py::arg("buffer"), py::arg("config"),
            py::arg("rng"), py::call_guard<py::gil_scoped_release>())
