@@ -43,6 +43,22 @@ def test_perturbation_network_samples_three_values():
     assert len(s.activity) == 3 and len(s.activity[0]) == 21
 
 
+def test_an_exploration_width_narrows_the_picks_and_stage2_config_carries_it():
+    net = g.PerturbationNetwork(g.PerturbationNetworkConfig(), g.Rng(1))
+    flat, narrow = g.Rng(2), g.Rng(2)
+    f = [abs(net.sample([0.2, 0.5, 1.0], 0.5, flat).perturbation[0]) for _ in range(400)]
+    w = [abs(net.sample([0.2, 0.5, 1.0], 0.5, narrow, [0.05, 0, 0]).perturbation[0]) for _ in range(400)]
+    assert np.mean(w) < 0.1 < 0.2 < np.mean(f)
+    with pytest.raises(g.ConfigError, match="width"):
+        net.sample([0.2, 0.5, 1.0], 0.5, g.Rng(3), [0, -1, 0])
+    from graspling.study import apply_overrides
+    assert list(g.ExperimentConfig().stage2.exploration_width) == [0, 0, 0]
+    c = apply_overrides(g.ExperimentConfig().to_json(), ["stage2.exploration_width=[0.1,0.4,0.4]"])
+    assert list(c.stage2.exploration_width) == [0.1, 0.4, 0.4]
+    with pytest.raises(g.ConfigError, match="stage2.exploration_width"):
+        apply_overrides(g.ExperimentConfig().to_json(), ["stage2.exploration_width=[0,-1,0]"])
+
+
 def test_annealing_schedule_starts_high():
     sched = g.AnnealingSchedule(g.stage1_reach_noise())
     assert sched.value(0) > sched.value(100) > sched.value(300)
