@@ -23,9 +23,9 @@ finer than any of them (``--reference``), it runs:
 Every scene is built as everywhere else in graspling, with the experiment config's trial setup
 (``--config``, ``--set``); only the world's time step and solver iterations change, and the
 grasp test's grace (``stage2.trial.test.grace_steps``, counted in steps) is rescaled to keep
-its 20 ms. Results go to ``--out`` (default ``studies/speed-accuracy``): one JSON per
-(backend, setting), cached there keyed on the config and the build; ``speed-accuracy.csv``;
-``summary.md``; and ``speed-accuracy.png``.
+its 20 ms, in the grid trials and the grasp scene alike. Results go to ``--out`` (default
+``studies/speed-accuracy``): one JSON per (backend, setting), cached there keyed on the config
+and the build; ``speed-accuracy.csv``; ``summary.md``; and ``speed-accuracy.png``.
 """
 
 from __future__ import annotations
@@ -64,10 +64,15 @@ def world_config(time_step: float, iterations: int) -> "g.WorldConfig":
     return w
 
 
+def grace_steps(time_step: float) -> int:
+    """The grasp test's grace (GraspTestConfig.grace_steps) at ``time_step``: GRACE_SECONDS."""
+    return max(1, round(GRACE_SECONDS / time_step))
+
+
 def setting_config(config_json: str, time_step: float, iterations: int) -> str:
     """The experiment config at one setting: its world's step and iterations, and the grasp
     test's grace rescaled to the same time."""
-    grace = max(1, round(GRACE_SECONDS / time_step))
+    grace = grace_steps(time_step)
     return st.apply_overrides(config_json, [f"stage1.trial.world.time_step={time_step!r}",
                                             f"stage1.trial.world.solver_iterations={iterations}",
                                             f"stage2.trial.test.grace_steps={grace}"], "the setting").to_json()
@@ -95,9 +100,13 @@ def _setting_job(job: dict) -> dict:
     cfg = g.ExperimentConfig.from_json(job["config"], "study")
     world = world_config(dt, iters)
     t0 = time.perf_counter()
+    scene = g.GraspScenarioConfig()
+    test = scene.test
+    test.grace_steps = grace_steps(dt)
+    scene.test = test
     scenes = {"swing": trace_dict(g.free_swing(backend, world)),
               "reach": trace_dict(g.reach_trace(backend, world)),
-              "grasp": trace_dict(g.grasp_trace(backend, world))}
+              "grasp": trace_dict(g.grasp_trace(backend, world, scene))}
     cc = g.GraspCeilingConfig()
     cc.points, cc.span, cc.center = job["points"], job["span"], job["center"]
     cc.stop_at_first, cc.threads = False, 1
@@ -264,7 +273,7 @@ def _cmd_speed_accuracy(args: argparse.Namespace) -> int:
         for backend in backends:
             for s, i, is_ref in settings:
                 job = {"config": configs[(s, i)], "backend": backend, "time_step": s, "iterations": i,
-                       "reference": is_ref, "grid": grid, "points": points, "span": span, "center": center,
+                       "reference": is_ref, "grid": grid, "grace_s": GRACE_SECONDS, "points": points, "span": span, "center": center,
                        "file": f"speed-accuracy-{backend}-{s:g}s-{i}it.json", "overrides": list(args.set)}
                 job["key"] = st.cache_key(json.dumps({k: v for k, v in job.items() if k != "overrides"}), build)
                 jobs.append(job)
