@@ -34,8 +34,9 @@ PY=${PYTHON:-python3}
 PY_PACKAGES=(
   "pybind11>=2.12" "scikit-build-core>=0.8" "numpy>=1.24" "matplotlib>=3.6"
   "pytest>=7" "tqdm>=4.60" "hypothesis>=6.0"
+  "ray>=2.9"  # graspling[cluster]: studies on a Ray cluster (tests/python/test_cluster.py)
 )
-if ! "$PY" -c 'import pybind11, scikit_build_core, numpy, matplotlib, pytest, tqdm, hypothesis' \
+if ! "$PY" -c 'import pybind11, scikit_build_core, numpy, matplotlib, pytest, tqdm, hypothesis, ray' \
     2>/dev/null; then
   echo "setup: installing Python packages"
   "$PY" -m pip install -q --disable-pip-version-check "${PY_PACKAGES[@]}"

@@ -10,7 +10,7 @@ from . import _graspling as g
 from . import retina_cmd, stage1_cmd, tune_pid_cmd
 from . import experiment_cmd
 from . import touch_demo
-from . import study
+from . import cluster, study
 from . import bench
 from .reach import reach
 from ._util import LockedError, nonempty
@@ -78,9 +78,13 @@ def main(argv: list[str] | None = None) -> int:
     args.argv = list(sys.argv[1:] if argv is None else argv)  # as typed, for reports
     try:
         return args.func(args)
-    except (g.ConfigError, g.BackendError, g.UnsupportedError, study.StudyError, LockedError) as e:
+    except (g.ConfigError, g.BackendError, g.UnsupportedError, study.StudyError, LockedError,
+            cluster.ClusterError) as e:
         print(f"graspling: error: {e}", file=sys.stderr)
         return 2
+    except study.StudyRunError as e:  # some runs failed; the rest are saved
+        print(f"graspling: error: {e}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

@@ -90,6 +90,7 @@ def _cmd_soak(args: argparse.Namespace) -> int:
     cfg = st.load_study_config(args.config, args.set)
     backends = st.parse_backends(args.backends)
     seeds = st.parse_seeds(args.seeds)
+    ray = st.ray_options(args, 1)
     probe = g.SoakConfig()
     probe.trials, probe.threads, probe.memory_interval = args.trials, args.threads, args.interval
     probe.fast_probability, probe.stop_probability, probe.wild_goal_probability = args.fast, args.stops, args.wild
@@ -116,7 +117,7 @@ def _cmd_soak(args: argparse.Namespace) -> int:
                    "file": f"soak-{backend}-seed{seed}.json", "overrides": list(args.set)}
             job["key"] = st.cache_key(text, backend, json.dumps({k: v for k, v in job.items() if k != "config"}), build)
             jobs.append(job)
-        results = st._run_jobs(jobs, out, _soak_job, 1)  # each soak uses --threads cores
+        results = st._run_jobs(jobs, out, _soak_job, 1, ray)  # each soak uses --threads cores
         command = "graspling study soak " + " ".join(sys.argv[3:] if sys.argv[1:3] == ["study", "soak"] else [])
         summary = soak_summary(results, command.strip())
         st.atomic_write(out / "summary.md", summary)

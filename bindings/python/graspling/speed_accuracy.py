@@ -39,6 +39,7 @@ import time
 from pathlib import Path
 
 from . import _graspling as g
+from . import cluster
 from . import study as st
 from ._util import folder_lock, nonempty
 
@@ -251,6 +252,7 @@ def _cmd_speed_accuracy(args: argparse.Namespace) -> int:
     if len(ref) != 2 or not (ref[0] > 0 and math.isfinite(ref[0])) or ref[1] != int(ref[1]):
         raise st.StudyError(f"--reference {args.reference!r}: must be TIME_STEP,ITERATIONS, e.g. 0.00025,50")
     ref_step, ref_iters = ref[0], int(ref[1])
+    ray = st.ray_options(args, args.processes)
     points = st.parse_triple(args.points, int, "--points")
     span = st.parse_triple(args.span, float, "--span")
     center = st.parse_triple(args.center, float, "--center")
@@ -277,7 +279,7 @@ def _cmd_speed_accuracy(args: argparse.Namespace) -> int:
                        "file": f"speed-accuracy-{backend}-{s:g}s-{i}it.json", "overrides": list(args.set)}
                 job["key"] = st.cache_key(json.dumps({k: v for k, v in job.items() if k != "overrides"}), build)
                 jobs.append(job)
-        results = st._run_jobs(jobs, out, _setting_job, args.processes)
+        results = st._run_jobs(jobs, out, _setting_job, args.processes, ray)
         rows = compare(results)
         command = "graspling study speed-accuracy " + " ".join(
             sys.argv[3:] if sys.argv[1:3] == ["study", "speed-accuracy"] else [])
@@ -312,4 +314,5 @@ def add_parser(kinds: argparse._SubParsersAction) -> None:
     s.add_argument("--center", default="0,0,0.3",
                    help="rad; with the defaults the grid trials perturb the elbow by 0 and +0.6 rad (default: %(default)s)")
     s.add_argument("--processes", type=int, default=2, help="settings run at once (default: %(default)s)")
+    cluster.add_arguments(s)
     s.set_defaults(func=_cmd_speed_accuracy)

@@ -34,11 +34,11 @@ import statistics
 import subprocess
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any, Iterable
 
 from . import _graspling as g
+from . import cluster
 from ._util import folder_lock, nonempty
 
 
@@ -259,9 +259,23 @@ def _ceiling_job(job: dict) -> dict:
     }
 
 
-def _run_jobs(jobs: list[dict], out: Path, fn, processes: int) -> list[dict]:
-    """Runs each job not already cached in ``out`` (``job["file"]``), ``processes`` at once,
-    writing each result as it finishes; returns every result in job order."""
+def ray_options(args: argparse.Namespace, processes: int) -> "cluster.RayOptions | None":
+    """``--ray``'s options, checked before anything runs."""
+    try:
+        return cluster.options(args, processes)
+    except ValueError as e:
+        raise StudyError(str(e)) from None
+
+
+class StudyRunError(RuntimeError):
+    """Some of a study's runs failed; the others finished and are cached."""
+
+
+def _run_jobs(jobs: list[dict], out: Path, fn, processes: int, ray: "cluster.RayOptions | None" = None) -> list[dict]:
+    """Runs each job not already cached in ``out`` (``job["file"]``), ``processes`` at once
+    (or as Ray tasks, ``ray``), writing each result as it finishes; returns every result in
+    job order. A job that fails is reported by name once the others have finished, and runs
+    again when the same study is run again; nothing finished is lost."""
     results: dict[int, dict] = {}
     todo = []
     for i, job in enumerate(jobs):
@@ -276,17 +290,21 @@ def _run_jobs(jobs: list[dict], out: Path, fn, processes: int) -> list[dict]:
             except json.JSONDecodeError:
                 pass  # a damaged result is run again
         todo.append(i)
-    if todo:
-        with ProcessPoolExecutor(max_workers=max(1, min(processes, len(todo)))) as pool:
-            futures = {pool.submit(fn, jobs[i]): i for i in todo}
-            for fut in futures:
-                i = futures[fut]
-                r = fut.result()
-                r["key"] = jobs[i]["key"]
-                r["overrides"] = jobs[i]["overrides"]
-                atomic_write(out / jobs[i]["file"], json.dumps(r, indent=1))
-                results[i] = r
-                print(f"  done: {jobs[i]['file']} ({r.get('wall_s', 0):.0f} s)", file=sys.stderr)
+    failed: list[str] = []
+    for k, r in cluster.execute([jobs[i] for i in todo], fn, processes, out, ray):
+        i = todo[k]
+        if isinstance(r, BaseException):
+            failed.append(f"{jobs[i]['file']}: {type(r).__name__}: {r}")
+            print(f"  FAILED: {jobs[i]['file']}: {r}", file=sys.stderr)
+            continue
+        r["key"] = jobs[i]["key"]
+        r["overrides"] = jobs[i]["overrides"]
+        atomic_write(out / jobs[i]["file"], json.dumps(r, indent=1))
+        results[i] = r
+        print(f"  done: {jobs[i]['file']} ({r.get('wall_s', 0):.0f} s)", file=sys.stderr)
+    if failed:
+        raise StudyRunError(f"{len(failed)} of {len(jobs)} runs failed (the {len(results)} others are saved in {out}; "
+                            "the same command runs the failed ones again):\n  " + "\n  ".join(failed))
     return [results[i] for i in range(len(jobs))]
 
 
@@ -397,12 +415,15 @@ def _cmd_ceiling(args: argparse.Namespace) -> int:
     except g.ConfigError as e:
         field = str(e).split(":", 1)[0].rsplit(".", 1)[-1]  # "GraspCeilingConfig.span: ..."
         raise StudyError(f"--{field}: {e}") from None
+    # Each search runs `threads` trials at once; the processes share the machine's cores.
+    processes = max(1, (os.cpu_count() or 2) // max(1, args.threads))
+    ray = ray_options(args, processes)
     out = Path(args.out or "studies/ceiling")
     with folder_lock(out, "study"):
-        return _ceiling_locked(args, cfg, backends, seeds, points, span, center, out)
+        return _ceiling_locked(args, cfg, backends, seeds, points, span, center, out, processes, ray)
 
 
-def _ceiling_locked(args, cfg, backends, seeds, points, span, center, out: Path) -> int:
+def _ceiling_locked(args, cfg, backends, seeds, points, span, center, out: Path, processes: int, ray) -> int:
     build = build_key()
     jobs = []
     for backend, seed, text in runs(cfg, backends, seeds):
@@ -412,9 +433,7 @@ def _ceiling_locked(args, cfg, backends, seeds, points, span, center, out: Path)
                      "stop_at_first": not args.all, "threads": args.threads, "cache_dir": str(out / "cache"),
                      "file": f"ceiling-{backend}-{args.start}-seed{seed}.json", "key": key,
                      "overrides": list(args.set)})
-    # Each search runs `threads` trials at once; the processes share the machine's cores.
-    processes = max(1, (os.cpu_count() or 2) // max(1, args.threads))
-    results = _run_jobs(jobs, out, _ceiling_job, processes)
+    results = _run_jobs(jobs, out, _ceiling_job, processes, ray)
     command = "graspling study ceiling " + " ".join(sys.argv[3:] if sys.argv[1:3] == ["study", "ceiling"] else [])
     summary = ceiling_summary(results, command.strip())
     atomic_write(out / "summary.md", summary)
@@ -526,12 +545,13 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
     cfg = load_study_config(args.config, args.set)
     backends = parse_backends(args.backends)
     seeds = parse_seeds(args.seeds)
+    ray = ray_options(args, args.processes)
     out = Path(args.out or "studies/experiment")
     with folder_lock(out, "study"):
-        return _experiment_locked(args, cfg, backends, seeds, out)
+        return _experiment_locked(args, cfg, backends, seeds, out, ray)
 
 
-def _experiment_locked(args, cfg, backends, seeds, out: Path) -> int:
+def _experiment_locked(args, cfg, backends, seeds, out: Path, ray) -> int:
     build = build_key()
     jobs = []
     for backend, seed, text in runs(cfg, backends, seeds):
@@ -539,7 +559,7 @@ def _experiment_locked(args, cfg, backends, seeds, out: Path) -> int:
         jobs.append({"config": text, "backend": backend, "seed": seed,
                      "run_dir": str(out / "runs" / f"{backend}-seed{seed}-{key[:8]}"),
                      "file": f"experiment-{backend}-seed{seed}.json", "key": key, "overrides": list(args.set)})
-    results = _run_jobs(jobs, out, _experiment_job, args.processes)
+    results = _run_jobs(jobs, out, _experiment_job, args.processes, ray)
     command = "graspling study experiment " + " ".join(sys.argv[3:] if sys.argv[1:3] == ["study", "experiment"] else [])
     summary = experiment_summary(results, command.strip())
     atomic_write(out / "summary.md", summary)
@@ -568,6 +588,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                        help="override one config key by its dotted path (repeatable)")
         q.add_argument("--out", type=nonempty("a folder"), default=None, help=f"the study's folder (default: {out})")
         q.add_argument("--json", action="store_true", help="print the results as JSON")
+        cluster.add_arguments(q)
 
     c = kinds.add_parser("ceiling", help="search each grid point for a perturbation that grasps (the grasp ceiling)")
     common(c, "studies/ceiling")
