@@ -182,8 +182,24 @@ TEST_CASE("a grasp test that cannot be stable stops at the step that decides it"
   CHECK(early.stopped_early);
   CHECK_FALSE(early.contact_kept);
   // The first judged step: nothing touches the target once it has fallen.
-  CHECK(early.steps == settle + tc.grace_steps + 1);
+  CHECK(early.steps == settle + std::lround(tc.grace_time / dt) + 1);
   CHECK(early.reason != "stable");
+}
+
+TEST_CASE("a grasp test's grace is a time: half the steps at twice the step", "[backend][touch]") {
+  // The open hand once more, stopped when decided, at 2 ms: the first judged step comes
+  // 20 ms into the lift, 10 steps, as it does 20 steps into the lift at 1 ms.
+  const std::string backend = GENERATE(from_range(test::backends_under_test()));
+  INFO("backend " << backend);
+  physics::WorldConfig wc;
+  wc.time_step = 0.002;
+  GraspScenario s = GraspScenario::create(test::world_on(backend, wc), {});
+  REQUIRE(s.reach());
+  REQUIRE(s.present());
+  const GraspTestResult early = s.test();
+  const GraspTestConfig tc;
+  CHECK(early.stopped_early);
+  CHECK(early.steps == std::lround(tc.settle_time / 0.002) + 10 + 1);
 }
 
 TEST_CASE("a grasp test counts a failed step as the world counts it",

@@ -21,9 +21,9 @@ finer than any of them (``--reference``), it runs:
   cause) against the reference's, trial by trial.
 
 Every scene is built as everywhere else in graspling, with the experiment config's trial setup
-(``--config``, ``--set``); only the world's time step and solver iterations change, and the
-grasp test's grace (``stage2.trial.test.grace_steps``, counted in steps) is rescaled to keep
-its 20 ms, in the grid trials and the grasp scene alike. Results go to ``--out`` (default
+(``--config``, ``--set``); only the world's time step and solver iterations change (every
+duration is in seconds, the grasp test's grace too, so each lasts as long at every step).
+Results go to ``--out`` (default
 ``studies/speed-accuracy``): one JSON per (backend, setting), cached there keyed on the config
 and the build; ``speed-accuracy.csv``; ``summary.md``; and ``speed-accuracy.png``.
 """
@@ -43,8 +43,6 @@ from . import cluster
 from . import study as st
 from ._util import folder_lock, nonempty
 
-# The grasp test's grace, s: GraspTestConfig.grace_steps' default (20) at the default 1 ms step.
-GRACE_SECONDS = 0.02
 SCENES = ("swing", "reach", "grasp")
 GRASPED = g.GRASP_FAILURES[0]  # the outcome of a stable grasp ("grasped")
 
@@ -65,18 +63,11 @@ def world_config(time_step: float, iterations: int) -> "g.WorldConfig":
     return w
 
 
-def grace_steps(time_step: float) -> int:
-    """The grasp test's grace (GraspTestConfig.grace_steps) at ``time_step``: GRACE_SECONDS."""
-    return max(1, round(GRACE_SECONDS / time_step))
-
-
 def setting_config(config_json: str, time_step: float, iterations: int) -> str:
-    """The experiment config at one setting: its world's step and iterations, and the grasp
-    test's grace rescaled to the same time."""
-    grace = grace_steps(time_step)
+    """The experiment config at one setting: its world's step and iterations."""
     return st.apply_overrides(config_json, [f"stage1.trial.world.time_step={time_step!r}",
-                                            f"stage1.trial.world.solver_iterations={iterations}",
-                                            f"stage2.trial.test.grace_steps={grace}"], "the setting").to_json()
+                                            f"stage1.trial.world.solver_iterations={iterations}"],
+                              "the setting").to_json()
 
 
 def trace_dict(t: "g.SimTrace") -> dict:
@@ -102,9 +93,6 @@ def _setting_job(job: dict) -> dict:
     world = world_config(dt, iters)
     t0 = time.perf_counter()
     scene = g.GraspScenarioConfig()
-    test = scene.test
-    test.grace_steps = grace_steps(dt)
-    scene.test = test
     scenes = {"swing": trace_dict(g.free_swing(backend, world)),
               "reach": trace_dict(g.reach_trace(backend, world)),
               "grasp": trace_dict(g.grasp_trace(backend, world, scene))}
@@ -275,7 +263,7 @@ def _cmd_speed_accuracy(args: argparse.Namespace) -> int:
         for backend in backends:
             for s, i, is_ref in settings:
                 job = {"config": configs[(s, i)], "backend": backend, "time_step": s, "iterations": i,
-                       "reference": is_ref, "grid": grid, "grace_s": GRACE_SECONDS, "points": points, "span": span, "center": center,
+                       "reference": is_ref, "grid": grid, "points": points, "span": span, "center": center,
                        "file": f"speed-accuracy-{backend}-{s:g}s-{i}it.json", "overrides": list(args.set)}
                 job["key"] = st.cache_key(json.dumps({k: v for k, v in job.items() if k != "overrides"}), build)
                 jobs.append(job)

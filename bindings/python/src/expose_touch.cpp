@@ -226,7 +226,7 @@ void expose_touch(py::module_& m) {
       .def_readwrite("lift_time", &GraspTestConfig::lift_time)
       .def_readwrite("hold_time", &GraspTestConfig::hold_time)
       .def_readwrite("max_drift", &GraspTestConfig::max_drift)
-      .def_readwrite("grace_steps", &GraspTestConfig::grace_steps)
+      .def_readwrite("grace_time", &GraspTestConfig::grace_time)
       .def_readwrite("slip_time_constant", &GraspTestConfig::slip_time_constant)
       .def_readwrite("stop_when_decided", &GraspTestConfig::stop_when_decided);
 

@@ -530,7 +530,7 @@ void bind(Binder& b, Stage2Config& s) {
       b.number("lift_time", t.test.lift_time, above(0, "s"));
       b.number("hold_time", t.test.hold_time, at_least(0, "s"));
       b.number("max_drift", t.test.max_drift, above(0, "m"));
-      b.number("grace_steps", t.test.grace_steps, between(0, 1e6, "steps"));
+      b.number("grace_time", t.test.grace_time, between(0, 1e3, "s"));
       b.number("slip_time_constant", t.test.slip_time_constant, at_least(0, "s"));
       b.flag("stop_when_decided", t.test.stop_when_decided);
     });

@@ -24,7 +24,8 @@ void validate(const GraspTestConfig& c) {
     throw ConfigError("GraspTestConfig.max_drift", "must be > 0 m");
   if (!(c.slip_time_constant >= 0 && std::isfinite(c.slip_time_constant)))
     throw ConfigError("GraspTestConfig.slip_time_constant", "must be >= 0 s");
-  if (c.grace_steps < 0) throw ConfigError("GraspTestConfig.grace_steps", "must be >= 0");
+  if (!(c.grace_time >= 0 && c.grace_time <= 1e3))
+    throw ConfigError("GraspTestConfig.grace_time", "must be in [0, 1000] s");
 }
 
 GraspTestResult run_grasp_test(World& world, const body::HandArm& arm,
@@ -78,6 +79,7 @@ GraspTestResult run_grasp_test(World& world, const body::HandArm& arm,
   const Vec3 in_palm0 = palm0.inverse().transform_point(target0);
   const int lift = int(std::lround(cfg.lift_time / dt));
   const int total = lift + int(std::lround(cfg.hold_time / dt));
+  const long grace = std::lround(cfg.grace_time / dt);
   const double contact = touch.config().contact_threshold;
   r.contact_kept = true;
   std::vector<double> filtered(touch.readings().slip.size(), 0.0);
@@ -101,7 +103,7 @@ GraspTestResult run_grasp_test(World& world, const body::HandArm& arm,
     r.max_deviation = std::max(r.max_deviation, tr.max_deviation);
     for (std::size_t k = 0; k < filtered.size(); ++k)
       filtered[k] += alpha * (tr.slip[k] - filtered[k]);
-    if (i < cfg.grace_steps) continue;
+    if (i < grace) continue;
     double thumb = 0, finger = 0;
     for (int p = 0; p < touch.pad_count(); ++p)
       (touch.is_thumb_pad(p) ? thumb : finger) =

@@ -33,9 +33,10 @@ struct GraspTestConfig {
   /// m: the target's centre may move by at most this relative to the palm (palm frame)
   /// between the start of the lift and the end: 1 cm, a third of the cylinder's radius.
   double max_drift = 0.01;
-  /// Steps at the start of the lift whose slip is not judged: the pads' response to the
-  /// arm's jerk into motion lasts a few milliseconds. 0 judges every step.
-  int grace_steps = 20;
+  /// s at the start of the lift whose steps are not judged: the pads' response to the arm's
+  /// jerk into motion lasts a few milliseconds. 20 ms (20 steps at 1 ms, 10 at 2 ms: the
+  /// nearest whole number of steps); 0 judges every step.
+  double grace_time = 0.02;
   /// s: slip is judged after a first-order low-pass of this time constant per link, as the
   /// skin's slip receptors integrate motion over time: 50 ms lets a sustained 1 cm/s slip
   /// (0.5 mm of travel) through and filters the pad cubes' jitter. 20 ms judged grasps of the
