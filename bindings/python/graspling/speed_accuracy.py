@@ -39,9 +39,8 @@ import time
 from pathlib import Path
 
 from . import _graspling as g
-from . import cluster
 from . import study as st
-from ._util import folder_lock, nonempty
+from ._util import folder_lock
 
 SCENES = ("swing", "reach", "grasp")
 GRASPED = g.GRASP_FAILURES[0]  # the outcome of a stable grasp ("grasped")
@@ -282,15 +281,8 @@ def _cmd_speed_accuracy(args: argparse.Namespace) -> int:
 def add_parser(kinds: argparse._SubParsersAction) -> None:
     s = kinds.add_parser("speed-accuracy", help="wall time per simulated second against accuracy, per engine",
                          description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    # common() without --seeds: nothing here is drawn at random (the grid trials are noise-free).
-    s.add_argument("--backends", default=g.default_backend(), help="comma-separated (default: %(default)s)")
-    s.add_argument("--config", type=nonempty("a config file"), default=None,
-                   help="an experiment config file (default: the defaults)")
-    s.add_argument("--set", action="append", default=[], metavar="PATH=VALUE",
-                   help="override one config key by its dotted path (repeatable)")
-    s.add_argument("--out", type=nonempty("a folder"), default=None,
-                   help="the study's folder (default: studies/speed-accuracy)")
-    s.add_argument("--json", action="store_true", help="print the rows as JSON")
+    # No --seeds: nothing here is drawn at random (the grid trials are noise-free).
+    st.add_common_arguments(s, "studies/speed-accuracy", seeds=False)
     s.add_argument("--time-steps", default="0.0005,0.001,0.002", help="s, comma-separated (default: %(default)s)")
     s.add_argument("--iterations", default="10,20,40", help="solver iterations, comma-separated (default: %(default)s)")
     s.add_argument("--reference", default="0.00025,50",
@@ -302,5 +294,4 @@ def add_parser(kinds: argparse._SubParsersAction) -> None:
     s.add_argument("--center", default="0,0,0.3",
                    help="rad; with the defaults the grid trials perturb the elbow by 0 and +0.6 rad (default: %(default)s)")
     s.add_argument("--processes", type=int, default=2, help="settings run at once (default: %(default)s)")
-    cluster.add_arguments(s)
     s.set_defaults(func=_cmd_speed_accuracy)

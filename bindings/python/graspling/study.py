@@ -310,7 +310,7 @@ def _run_jobs(jobs: list[dict], out: Path, fn, processes: int, ray: "cluster.Ray
 
 def ceiling_summary(results: list[dict], command: str) -> str:
     causes = list(g.GRASP_FAILURES)
-    lines = [f"# Grasp ceiling", "", f"`{command}`", "",
+    lines = ["# Grasp ceiling", "", f"`{command}`", "",
              "| backend | start | seeds | ceiling (grid points with a grasping perturbation) | "
              "unperturbed grasps | trials | " + " | ".join(causes) + " |",
              "|---|---|---|---|---|---|" + "---|" * len(causes)]
@@ -575,20 +575,26 @@ def _experiment_locked(args, cfg, backends, seeds, out: Path, ray) -> int:
     return 0
 
 
+def add_common_arguments(q: argparse.ArgumentParser, out: str, seeds: bool = True) -> None:
+    """The arguments every study kind takes: backends, seeds (where anything is drawn at
+    random), the config and its overrides, the output folder, JSON, and --ray."""
+    q.add_argument("--backends", default=g.default_backend(), help="comma-separated (default: %(default)s)")
+    if seeds:
+        q.add_argument("--seeds", default="1", help="e.g. 1-5 or 1,3 (default: %(default)s)")
+    q.add_argument("--config", type=nonempty("a config file"), default=None,
+                   help="an experiment config file (default: the defaults)")
+    q.add_argument("--set", action="append", default=[], metavar="PATH=VALUE",
+                   help="override one config key by its dotted path (repeatable)")
+    q.add_argument("--out", type=nonempty("a folder"), default=None, help=f"the study's folder (default: {out})")
+    q.add_argument("--json", action="store_true", help="print the results as JSON")
+    cluster.add_arguments(q)
+
+
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("study", help="rerun part of the experiment over seeds and backends, with config overrides",
                        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     kinds = p.add_subparsers(dest="study", required=True)
-
-    def common(q: argparse.ArgumentParser, out: str) -> None:
-        q.add_argument("--backends", default=g.default_backend(), help="comma-separated (default: %(default)s)")
-        q.add_argument("--seeds", default="1", help="e.g. 1-5 or 1,3 (default: %(default)s)")
-        q.add_argument("--config", type=nonempty("a config file"), default=None, help="an experiment config file (default: the defaults)")
-        q.add_argument("--set", action="append", default=[], metavar="PATH=VALUE",
-                       help="override one config key by its dotted path (repeatable)")
-        q.add_argument("--out", type=nonempty("a folder"), default=None, help=f"the study's folder (default: {out})")
-        q.add_argument("--json", action="store_true", help="print the results as JSON")
-        cluster.add_arguments(q)
+    common = add_common_arguments
 
     c = kinds.add_parser("ceiling", help="search each grid point for a perturbation that grasps (the grasp ceiling)")
     common(c, "studies/ceiling")
