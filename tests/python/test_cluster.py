@@ -138,7 +138,9 @@ def _ray_cli(*args: str, check: bool = True) -> subprocess.CompletedProcess:
 def two_nodes():
     """A Ray head and one worker node on this machine, one CPU each; stopped afterwards."""
     common = ["--num-cpus=1", "--node-ip-address=127.0.0.1", "--disable-usage-stats"]
-    _ray_cli("start", "--head", f"--port={PORT}", "--include-dashboard=false", *common)
+    head = _ray_cli("start", "--head", f"--port={PORT}", "--include-dashboard=false", *common, check=False)
+    assert head.returncode == 0, (f"ray start --head --port={PORT} failed (a Ray left running? `ray stop` ends it): "
+                                  + head.stderr[-1500:])
     try:
         _ray_cli("start", f"--address=127.0.0.1:{PORT}", *common)
         address = f"127.0.0.1:{PORT}"
@@ -157,14 +159,22 @@ def two_nodes():
         _ray_cli("stop", "--force", check=False)
 
 
-def test_a_tiny_study_on_two_ray_nodes_gives_the_local_results(two_nodes, tmp_path, capsys):
+def _graspling(*args: str) -> subprocess.CompletedProcess:
+    """The CLI in a process of its own: Ray never starts in the test process (later tests fork
+    worker pools, which a process holding Ray's threads must not)."""
+    return subprocess.run([sys.executable, "-m", "graspling", *args], capture_output=True, text=True, timeout=900)
+
+
+def test_a_tiny_study_on_two_ray_nodes_gives_the_local_results(two_nodes, tmp_path):
     config = write_config(tmp_path, tiny_config())
     backends = ",".join(g.available_backends())
     base = ["study", "experiment", "--backends", backends, "--seeds", "1", "--config", str(config), "--json"]
-    assert main([*base, "--out", str(tmp_path / "local"), "--processes", "2"]) == 0
-    local = json.loads(capsys.readouterr().out)
-    assert main([*base, "--out", str(tmp_path / "ray"), "--ray", two_nodes]) == 0
-    remote = json.loads(capsys.readouterr().out)
+    p = _graspling(*base, "--out", str(tmp_path / "local"), "--processes", "2")
+    assert p.returncode == 0, p.stderr[-2000:]
+    local = json.loads(p.stdout)
+    p = _graspling(*base, "--out", str(tmp_path / "ray"), "--ray", two_nodes)
+    assert p.returncode == 0, p.stderr[-2000:]
+    remote = json.loads(p.stdout)
     assert [(r["backend"], r["seed"]) for r in remote] == [(r["backend"], r["seed"]) for r in local]
     for a, b in zip(local, remote):
         assert {k: v for k, v in a["headline"].items() if k != "wall_s"} == \
@@ -176,28 +186,51 @@ def test_a_tiny_study_on_two_ray_nodes_gives_the_local_results(two_nodes, tmp_pa
         assert without_timing(ra) == without_timing(rb)
     assert not (tmp_path / "ray" / cluster.TOKEN_FILE).exists()
     # Rerun: everything comes from the study's cache, without starting a task.
-    assert main([*base, "--out", str(tmp_path / "ray"), "--ray", two_nodes]) == 0
-    assert "cached" in capsys.readouterr().err
+    p = _graspling(*base, "--out", str(tmp_path / "ray"), "--ray", two_nodes)
+    assert p.returncode == 0 and "cached" in p.stderr
+
+
+# Runs in a process of its own (see _graspling): jobs whose worker dies once, on the cluster.
+RETRY_SCRIPT = """
+import json, sys
+from pathlib import Path
+import ray
+sys.path.insert(0, {tests!r})
+import test_cluster as t
+ray.cloudpickle.register_pickle_by_value(t)  # the workers cannot import the test module
+from graspling import cluster, study
+out, address = Path({out!r}), {address!r}
+report = {{}}
+retry = cluster.RayOptions(address=address, cpus_per_task=1, retries=1, local_cpus=1)
+jobs = t._jobs(2)
+for j in jobs:
+    j["marker"] = str(out / f"marker-{{j['value']}}")
+report["retried"] = [r["value"] for r in study._run_jobs(jobs, out / "retried", t._die_once, 1, retry)]
+none = cluster.RayOptions(address=address, cpus_per_task=1, retries=0, local_cpus=1)
+jobs = t._jobs(2, marker=str(out / "marker-x"))
+jobs[1]["marker"] = str(out / "marker-0")  # exists by now: this one succeeds
+try:
+    study._run_jobs(jobs, out / "reported", t._die_once, 1, none)
+except study.StudyRunError as e:
+    report["reported"] = str(e)
+try:
+    study._run_jobs(t._jobs(1, fail=True), out / "raised", t._echo, 1, retry)
+except study.StudyRunError as e:
+    report["raised"] = str(e)
+print(json.dumps(report))
+"""
 
 
 def test_a_ray_task_whose_worker_dies_is_retried_or_reported(two_nodes, tmp_path):
-    import ray  # installed by scripts/setup.sh (pip install 'graspling[cluster]')
-    ray.cloudpickle.register_pickle_by_value(sys.modules[__name__])  # the workers cannot import this file
-    retry = cluster.RayOptions(address=two_nodes, cpus_per_task=1, retries=1, local_cpus=1)
-    jobs = _jobs(2)
-    for j in jobs:
-        j["marker"] = str(tmp_path / f"marker-{j['value']}")
-    results = study._run_jobs(jobs, tmp_path / "retried", _die_once, 1, retry)
-    assert [r["value"] for r in results] == [0, 1]
-    assert all((tmp_path / f"marker-{i}").read_text() == "died" for i in range(2))  # each died once
-    # No retries: the death is reported by name; a job that raises is reported, never retried.
-    none = cluster.RayOptions(address=two_nodes, cpus_per_task=1, retries=0, local_cpus=1)
-    jobs = _jobs(2, marker=str(tmp_path / "marker-x"))
-    jobs[1]["marker"] = str(tmp_path / "marker-0")  # exists: succeeds
-    with pytest.raises(study.StudyRunError) as e:
-        study._run_jobs(jobs, tmp_path / "reported", _die_once, 1, none)
-    assert "1 of 2 runs failed" in str(e.value) and "job0.json" in str(e.value)
+    script = RETRY_SCRIPT.format(tests=str(Path(__file__).parent), out=str(tmp_path), address=two_nodes)
+    p = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stderr[-3000:]
+    report = json.loads(p.stdout.strip().splitlines()[-1])
+    # Retried: each job's worker died once (its marker says so), and the study finished.
+    assert report["retried"] == [0, 1]
+    assert all((tmp_path / f"marker-{i}").read_text() == "died" for i in range(2))
+    # No retries: the death is reported by name, and the other job is saved.
+    assert "1 of 2 runs failed" in report["reported"] and "job0.json" in report["reported"]
     assert (tmp_path / "reported" / "job1.json").exists()
-    failing = _jobs(1, fail=True)
-    with pytest.raises(study.StudyRunError, match="told to fail"):
-        study._run_jobs(failing, tmp_path / "raised", _echo, 1, retry)
+    # A job that raises is reported, not retried.
+    assert "told to fail" in report["raised"]
