@@ -291,8 +291,20 @@ class Binder {
     if (j.is_array()) return "a list";
     return "an object";
   }
-  // The known keys of the current section, when the unknown one looks like a typo of one.
+  // The known keys of the current section, when the unknown one looks like a typo of one,
+  // or the key that replaced a renamed one.
   std::string suggestion(const std::string& key) const {
+    struct Renamed {
+      const char* old_key;
+      const char* new_key;
+      const char* how;
+    };
+    static constexpr Renamed kRenamed[] = {
+        {"grace_steps", "grace_time", "in seconds: 20 steps at 1 ms are 0.02"},
+    };
+    for (const Renamed& r : kRenamed)
+      if (key == r.old_key && stack_.back().seen.count(r.new_key))
+        return std::string(" (renamed \"") + r.new_key + "\", " + r.how + ")";
     std::string best;
     std::size_t best_d = 3;
     for (const auto& k : stack_.back().seen) {

@@ -94,6 +94,13 @@ TEST_CASE("an unknown key is refused with its path and a suggestion", "[experime
         "stage2.trial.test.lift");
 }
 
+TEST_CASE("a renamed key is refused naming the key that replaced it", "[experiment]") {
+  auto [field, what] = refusal(R"({"stage2": {"trial": {"test": {"grace_steps": 20}}}})");
+  CHECK(field == "stage2.trial.test.grace_steps");
+  CHECK_THAT(what, Catch::Contains("unknown key") && Catch::Contains("renamed \"grace_time\"") &&
+                       Catch::Contains("seconds"));
+}
+
 TEST_CASE("a wrong type is refused with its path", "[experiment]") {
   CHECK(refusal(R"({"stage1": {"trials": "300"}})").first == "stage1.trials");
   CHECK(refusal(R"({"stage1": {"trials": 30.5}})").first == "stage1.trials");
