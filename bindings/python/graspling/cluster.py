@@ -131,11 +131,13 @@ def _ray(jobs, fn, out: Path, opts: RayOptions):
             raise ClusterError(f"--ray {opts.address or ''}: cannot start or reach Ray: {e}".replace("  ", " ")) from None
     task = ray.remote(num_cpus=opts.cpus_per_task, max_retries=opts.retries, retry_exceptions=False)(run_task)
     refs = {}
+    pending: list = []
     try:
         for i, job in enumerate(jobs):
             absolute = absolute_folders(job)
-            refs[task.remote(fn, absolute, str(token_path), token, pack_folders(absolute))] = i
-        pending = list(refs)
+            ref = task.remote(fn, absolute, str(token_path), token, pack_folders(absolute))
+            refs[ref] = i
+            pending.append(ref)
         while pending:
             done, pending = ray.wait(pending, num_returns=1)
             for ref in done:
@@ -147,9 +149,9 @@ def _ray(jobs, fn, out: Path, opts: RayOptions):
                     continue
                 yield i, unpack_reply(jobs[i], reply)
     finally:
-        for ref in refs:
+        for ref in pending:  # only tasks still running (an interrupt): a finished one is left alone
             try:
-                ray.cancel(ref, force=True)  # no-op for a finished task; stops the rest on an interrupt
+                ray.cancel(ref, force=True)
             except Exception:
                 pass
         if started:
