@@ -116,6 +116,11 @@ def test_a_task_that_sees_the_study_folder_works_in_place(tmp_path):
     assert reply["files"] is None
     assert (run / "sub" / "new.txt").read_text() == f"written in {run}"
     assert cluster.unpack_reply(job, reply)["run_dir"] == str(run)
+    # No token (--ray-ship-folders): shipped although the folder is in sight.
+    reply = cluster.run_task(_touch_run_dir, job, str(token_path), None, cluster.pack_folders(job))
+    assert reply["files"] is not None and reply["result"]["run_dir"] != str(run)
+    assert reply["result"]["seen"] == ["sub"]  # the copy holds what the folder held
+    assert cluster.unpack_reply(job, reply)["run_dir"] == str(run)
 
 
 def test_a_shipped_file_may_not_leave_its_folder(tmp_path):
@@ -185,9 +190,24 @@ def test_a_tiny_study_on_two_ray_nodes_gives_the_local_results(two_nodes, tmp_pa
         rb = json.loads((Path(b["run_dir"]) / "report.json").read_text())
         assert without_timing(ra) == without_timing(rb)
     assert not (tmp_path / "ray" / cluster.TOKEN_FILE).exists()
+    assert "shipped:" not in p.stderr  # one machine: every worker sees the study's folder
     # Rerun: everything comes from the study's cache, without starting a task.
     p = _graspling(*base, "--out", str(tmp_path / "ray"), "--ray", two_nodes)
     assert p.returncode == 0 and "cached" in p.stderr
+    # Shipped: every task takes its run folder to a temporary one and sends it back through
+    # Ray, as for a worker that does not see the study's folder; the folders come out the same.
+    p = _graspling(*base, "--out", str(tmp_path / "shipped"), "--ray", two_nodes, "--ray-ship-folders")
+    assert p.returncode == 0, p.stderr[-2000:]
+    assert p.stderr.count("shipped:") == len(local), p.stderr[-2000:]
+    shipped = json.loads(p.stdout)
+    for a, b in zip(local, shipped):
+        assert {k: v for k, v in a["headline"].items() if k != "wall_s"} == \
+               {k: v for k, v in b["headline"].items() if k != "wall_s"}
+        assert Path(b["run_dir"]).parent == tmp_path / "shipped" / "runs"  # not the worker's folder
+        assert sorted(p.name for p in Path(a["run_dir"]).iterdir()) == sorted(p.name for p in Path(b["run_dir"]).iterdir())
+        ra = json.loads((Path(a["run_dir"]) / "report.json").read_text())
+        rb = json.loads((Path(b["run_dir"]) / "report.json").read_text())
+        assert without_timing(ra) == without_timing(rb)
 
 
 # Runs in a process of its own (see _graspling): jobs whose worker dies once, on the cluster.

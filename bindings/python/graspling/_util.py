@@ -1,11 +1,12 @@
-"""Small pieces the commands share: argument types that refuse empty or senseless values, and
-the exclusive lock a run (or a study) holds on its folder."""
+"""Small pieces the commands share: argument types that refuse empty or senseless values, the
+exclusive lock a run (or a study) holds on its folder, and atomic file writes."""
 
 from __future__ import annotations
 
 import argparse
 import contextlib
 import os
+import tempfile
 from pathlib import Path
 from typing import Callable, Iterator
 
@@ -17,6 +18,22 @@ except ImportError:  # not POSIX: runs are not locked there
 # The lock file a run or a study keeps in its folder (left there: removing it would let a
 # third run lock a new file while a second still holds the old one).
 LOCK_FILE = ".graspling.lock"
+
+
+def atomic_write(path: Path | str, data: str | bytes) -> None:
+    """Writes ``path`` by a temporary file beside it and a rename, so a kill leaves the old
+    file or the new one, never half of one. Text keeps its own line ends (a CSV's too)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb" if isinstance(data, bytes) else "w", **({} if isinstance(data, bytes) else {"newline": ""})) as f:
+            f.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
 
 
 def nonempty(what: str, kind: Callable = str) -> Callable[[str], object]:

@@ -24,7 +24,8 @@ import tempfile
 from pathlib import Path
 
 from . import _graspling as g
-from .study import StudyError, atomic_write, load_study_config, parse_backends
+from ._util import atomic_write
+from .study import StudyError, load_study_config, parse_backends
 
 # (trials.csv stage, phases) -> the kind of trial the bench reports.
 KINDS = [

@@ -19,11 +19,11 @@ next invocation of the same command, never dropped.
   cache). A task first checks that it sees the study's folder (the driver writes a random
   token there): on one machine or a shared filesystem it then works in place, exactly as a
   local run, and an interrupted run resumes from its checkpoint. A worker that does not see
-  the folder gets the folders' current files with the task, works in a temporary folder and
-  sends every file back, which the driver writes into the study's folder; an interrupted run
-  then resumes from what was last sent back. Either way the study's folder ends up as a
-  local run leaves it, and the results are the same: each run is deterministic given its
-  seed, wherever it runs.
+  the folder (or any worker, with ``--ray-ship-folders``) gets the folders' current files
+  with the task, works in a temporary folder and sends every file back when it ends, which
+  the driver writes into the study's folder; a task interrupted there starts again from the
+  files it was sent. Either way the study's folder ends up as a local run leaves it, and the
+  results are the same: each run is deterministic given its seed, wherever it runs.
 """
 
 from __future__ import annotations
@@ -31,13 +31,15 @@ from __future__ import annotations
 import argparse
 import concurrent.futures as cf
 import importlib.util
-import os
 import secrets
 import shutil
+import sys
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Iterator
+
+from ._util import atomic_write
 
 # Job keys that name a folder the job writes (experiment run folders, Stage 1 caches).
 FOLDER_KEYS = ("run_dir", "cache_dir")
@@ -56,6 +58,7 @@ class RayOptions:
     cpus_per_task: float
     retries: int
     local_cpus: int  # the local instance's CPUs (only when address is None)
+    ship_folders: bool = False  # send the folders with every task, even to workers that see them
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -67,6 +70,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="with --ray: CPUs each task asks for (default: %(default)s)")
     p.add_argument("--ray-retries", type=int, default=2, metavar="N",
                    help="with --ray: times a task whose worker or node died is run again (default: %(default)s)")
+    p.add_argument("--ray-ship-folders", action="store_true",
+                   help="with --ray: send each job's folders with its task and back even to a worker that sees the "
+                        "study's folder (a filesystem the workers share but should not write to)")
 
 
 def options(args: argparse.Namespace, processes: int) -> RayOptions | None:
@@ -82,7 +88,7 @@ def options(args: argparse.Namespace, processes: int) -> RayOptions | None:
     if args.ray_retries < 0:
         raise ValueError(f"--ray-retries: must be >= 0, got {args.ray_retries}")
     return RayOptions(address=address or None, cpus_per_task=args.ray_cpus, retries=args.ray_retries,
-                      local_cpus=max(1, processes))
+                      local_cpus=max(1, processes), ship_folders=bool(getattr(args, "ray_ship_folders", False)))
 
 
 def execute(jobs: list[dict], fn: Callable[[dict], dict], processes: int, out: Path,
@@ -135,7 +141,8 @@ def _ray(jobs, fn, out: Path, opts: RayOptions):
     try:
         for i, job in enumerate(jobs):
             absolute = absolute_folders(job)
-            ref = task.remote(fn, absolute, str(token_path), token, pack_folders(absolute))
+            ref = task.remote(fn, absolute, str(token_path), None if opts.ship_folders else token,
+                              pack_folders(absolute))
             refs[ref] = i
             pending.append(ref)
         while pending:
@@ -147,6 +154,10 @@ def _ray(jobs, fn, out: Path, opts: RayOptions):
                 except Exception as e:  # RayTaskError (the run raised), WorkerCrashedError after the retries, ...
                     yield i, RuntimeError(_short(e))
                     continue
+                if reply["files"] is not None:
+                    files = [b for f in reply["files"].values() for b in f.values()]
+                    print(f"  shipped: {jobs[i].get('file', i)}: {len(files)} files, "
+                          f"{sum(map(len, files)) / 1e6:.1f} MB back", file=sys.stderr)
                 yield i, unpack_reply(jobs[i], reply)
     finally:
         for ref in pending:  # only tasks still running (an interrupt): a finished one is left alone
@@ -185,23 +196,22 @@ def _write_files(root: Path, files: dict[str, bytes]) -> None:
         path = root / rel
         if Path(rel).is_absolute() or ".." in Path(rel).parts:
             raise ValueError(f"a shipped file's path leaves its folder: {rel!r}")
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(path.name + f".tmp{os.getpid()}")
-        tmp.write_bytes(data)
-        os.replace(tmp, path)
+        atomic_write(path, data)
 
 
-def run_task(fn: Callable[[dict], dict], job: dict, token_path: str, token: str,
+def run_task(fn: Callable[[dict], dict], job: dict, token_path: str, token: str | None,
              packed: dict[str, dict[str, bytes]]) -> dict:
     """The body of one Ray task (a plain function, so it is tested without Ray): the job in
-    place when this worker sees the study's folder, else in a temporary copy of its folders,
-    whose files go back with the result."""
+    place when this worker sees the study's folder, else (or when ``token`` is None) in a
+    temporary copy of its folders, whose files go back with the result. The reply names the
+    folders the run used."""
     try:
-        shared = Path(token_path).read_text() == token
+        shared = token is not None and Path(token_path).read_text() == token
     except OSError:
         shared = False
     if shared:
-        return {"result": fn(job), "files": None}
+        used = {k: job[k] for k in FOLDER_KEYS if job.get(k)}
+        return {"result": fn(job), "files": None, "folders": used}
     work = Path(tempfile.mkdtemp(prefix="graspling-task-"))
     try:
         local = dict(job)
@@ -210,24 +220,17 @@ def run_task(fn: Callable[[dict], dict], job: dict, token_path: str, token: str,
             Path(local[key]).mkdir(parents=True, exist_ok=True)
             _write_files(Path(local[key]), files)
         result = fn(local)
-        return {"result": result, "files": pack_folders(local),
-                "renamed": {local[k]: job[k] for k in packed}}
+        return {"result": result, "files": pack_folders(local), "folders": {k: local[k] for k in packed}}
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
 
 def unpack_reply(job: dict, reply: dict) -> dict:
     """On the driver: writes a shipped task's files into the job's folders, and gives its
-    result the paths the job named (not the worker's temporary ones)."""
-    result = reply["result"]
-    if reply.get("files") is not None:
+    result the folder paths the job named, not the ones the worker used (absolute in place,
+    temporary when shipped)."""
+    if reply["files"] is not None:
         for key, files in reply["files"].items():
             _write_files(Path(job[key]), files)
-        renamed = reply.get("renamed", {})
-        for k, v in list(result.items()):
-            if isinstance(v, str) and v in renamed:
-                result[k] = renamed[v]
-    for k in FOLDER_KEYS:  # absolute on the worker; as the job named it here
-        if k in result and k in job and result[k] == str(Path(job[k]).resolve()):
-            result[k] = job[k]
-    return result
+    as_named = {used: job[key] for key, used in reply["folders"].items()}
+    return {k: as_named.get(v, v) if isinstance(v, str) else v for k, v in reply["result"].items()}

@@ -23,7 +23,7 @@ from pathlib import Path
 
 from . import _graspling as g
 from . import study as st
-from ._util import folder_lock
+from ._util import atomic_write, folder_lock
 
 
 def _soak_config(job: dict) -> "g.SoakConfig":
@@ -120,7 +120,7 @@ def _cmd_soak(args: argparse.Namespace) -> int:
         results = st._run_jobs(jobs, out, _soak_job, 1, ray)  # each soak uses --threads cores
         command = "graspling study soak " + " ".join(sys.argv[3:] if sys.argv[1:3] == ["study", "soak"] else [])
         summary = soak_summary(results, command.strip())
-        st.atomic_write(out / "summary.md", summary)
+        atomic_write(out / "summary.md", summary)
     print(json.dumps(results, indent=2) if args.json else summary)
     return 1 if any(r["undetected"] for r in results) else 0
 

@@ -40,7 +40,7 @@ from pathlib import Path
 
 from . import _graspling as g
 from . import study as st
-from ._util import folder_lock
+from ._util import atomic_write, folder_lock
 
 SCENES = ("swing", "reach", "grasp")
 GRASPED = g.GRASP_FAILURES[0]  # the outcome of a stable grasp ("grasped")
@@ -271,7 +271,7 @@ def _cmd_speed_accuracy(args: argparse.Namespace) -> int:
         command = "graspling study speed-accuracy " + " ".join(
             sys.argv[3:] if sys.argv[1:3] == ["study", "speed-accuracy"] else [])
         text = summary(rows, command.strip())
-        st.atomic_write(out / "summary.md", text)
+        atomic_write(out / "summary.md", text)
         write_csv(rows, out / "speed-accuracy.csv")
         plot(rows, out / "speed-accuracy.png")
     print(json.dumps(rows, indent=2) if args.json else text)

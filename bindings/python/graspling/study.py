@@ -27,6 +27,7 @@ import argparse
 import csv
 import difflib
 import hashlib
+import io
 import json
 import os
 import signal
@@ -39,7 +40,7 @@ from typing import Any, Iterable
 
 from . import _graspling as g
 from . import cluster
-from ._util import folder_lock, nonempty
+from ._util import atomic_write, folder_lock, nonempty
 
 
 class StudyError(ValueError):
@@ -159,16 +160,6 @@ def runs(cfg: "g.ExperimentConfig", backends: list[str], seeds: list[int]):
         for seed in seeds:
             cfg.seed = seed
             yield backend, seed, cfg.to_json()
-
-
-def atomic_write(path: Path, text: str | bytes) -> None:
-    """Writes ``path`` by a temporary file and a rename, so a kill leaves the old or the new."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + f".tmp{os.getpid()}")
-    mode = "wb" if isinstance(text, bytes) else "w"
-    with open(tmp, mode) as f:
-        f.write(text)
-    os.replace(tmp, path)
 
 
 def mean_sd(values: list[float]) -> tuple[float, float]:
@@ -387,18 +378,16 @@ def neighbour_choice(points: list[dict]) -> int:
 
 
 def write_ceiling_csv(results: list[dict], path: Path) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["backend", "start", "seed", "yaw", "pitch", "elbow", "goal_yaw", "goal_pitch", "goal_elbow",
-                    "graspable", "best_yaw", "best_pitch", "best_elbow", "tried", "grasps", "outcomes"])
-        for r in results:
-            for p in r["points"]:
-                w.writerow([r["backend"], r["start"], r["seed"], *[f"{x:.4f}" for x in p["motor_state"]],
-                            *[f"{x:.4f}" for x in p["goal"]], int(p["graspable"]),
-                            *[f"{x:.3f}" for x in p["best"]], p["tried"], p["grasps"], " ".join(p["outcomes"])])
-    os.replace(tmp, path)
+    buf = io.StringIO(newline="")
+    w = csv.writer(buf)
+    w.writerow(["backend", "start", "seed", "yaw", "pitch", "elbow", "goal_yaw", "goal_pitch", "goal_elbow",
+                "graspable", "best_yaw", "best_pitch", "best_elbow", "tried", "grasps", "outcomes"])
+    for r in results:
+        for p in r["points"]:
+            w.writerow([r["backend"], r["start"], r["seed"], *[f"{x:.4f}" for x in p["motor_state"]],
+                        *[f"{x:.4f}" for x in p["goal"]], int(p["graspable"]),
+                        *[f"{x:.3f}" for x in p["best"]], p["tried"], p["grasps"], " ".join(p["outcomes"])])
+    atomic_write(path, buf.getvalue())
 
 
 def _cmd_ceiling(args: argparse.Namespace) -> int:
@@ -563,14 +552,13 @@ def _experiment_locked(args, cfg, backends, seeds, out: Path, ray) -> int:
     command = "graspling study experiment " + " ".join(sys.argv[3:] if sys.argv[1:3] == ["study", "experiment"] else [])
     summary = experiment_summary(results, command.strip())
     atomic_write(out / "summary.md", summary)
-    tmp = out / "experiment.csv.tmp"
-    with open(tmp, "w", newline="") as f:
-        w = csv.writer(f)
-        keys = list(results[0]["headline"]) if results else []
-        w.writerow(["backend", "seed", *keys, "run_dir"])
-        for r in results:
-            w.writerow([r["backend"], r["seed"], *[r["headline"].get(k) for k in keys], r["run_dir"]])
-    os.replace(tmp, out / "experiment.csv")
+    buf = io.StringIO(newline="")
+    w = csv.writer(buf)
+    keys = list(results[0]["headline"]) if results else []
+    w.writerow(["backend", "seed", *keys, "run_dir"])
+    for r in results:
+        w.writerow([r["backend"], r["seed"], *[r["headline"].get(k) for k in keys], r["run_dir"]])
+    atomic_write(out / "experiment.csv", buf.getvalue())
     print(json.dumps(results, indent=2) if args.json else summary)
     return 0
 

@@ -9,11 +9,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 from pathlib import Path
 
 from . import _graspling as g
-from ._util import nonempty
+from ._util import atomic_write, nonempty
 
 LIGHT_DEPTH = 0.0003  # m below the rest surface: a touch that hardly deforms the skin
 FIRM_DEPTH = 0.003  # m: a firm press, about 1.5 N
@@ -78,9 +77,7 @@ def run(backend: str, out_dir: str) -> dict:
         draw(result, name, path, force_max, deform_max)
         files[name] = str(path)
     result["figures"] = files
-    tmp = out / "touch_demo.json.tmp"
-    tmp.write_text(json.dumps(result, indent=2))
-    os.replace(tmp, out / "touch_demo.json")
+    atomic_write(out / "touch_demo.json", json.dumps(result, indent=2))
     return result
 
 

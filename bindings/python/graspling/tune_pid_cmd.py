@@ -4,13 +4,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import sys
-import tempfile
 import time
 
 from . import _graspling as g
-from ._util import nonempty
+from ._util import atomic_write, nonempty
 
 
 def gains_to_dict(config: "g.ArmControllerConfig") -> dict:
@@ -30,21 +27,6 @@ def measure_to_dict(m: "g.ReachMeasure") -> dict:
         "failed": m.failed,
         "goals": m.goals,
     }
-
-
-def write_json_atomically(path: str, data: dict) -> None:
-    """Writes to a temporary file beside `path`, then renames it over `path`."""
-    folder = os.path.dirname(os.path.abspath(path))
-    os.makedirs(folder, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=".json")
-    try:
-        with os.fdopen(fd, "w") as f:
-            json.dump(data, f, indent=2)
-            f.write("\n")
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
 
 
 def run(args: argparse.Namespace) -> int:
@@ -78,7 +60,7 @@ def run(args: argparse.Namespace) -> int:
         "gains": gains_to_dict(r.after),
     }
     if args.out:
-        write_json_atomically(args.out, out)
+        atomic_write(args.out, json.dumps(out, indent=2) + "\n")
     if args.json:
         print(json.dumps(out, indent=2))
         return 0
