@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -248,6 +250,44 @@ TEST_CASE("Stage 2 training changes both networks and its state round-trips",
   CHECK(a.reach.goal == b.reach.goal);
   CHECK(a.reach.steps == b.reach.steps);
   CHECK(s2.state_bytes() == copy.state_bytes());
+}
+
+TEST_CASE("the perturbation network learns at train.learning_rate times learning_rate_factor",
+          "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  Stage1 s1 = untrained_stage1_near(backend);
+  auto run = [&](double rate, const learn::AnnealingConfig& factor) {
+    Stage2Config c = learning_stage2(6);
+    c.train.learning_rate = rate;
+    c.learning_rate_factor = factor;
+    Stage2 s = Stage2::create(c, s1);
+    std::vector<int> rewarded;
+    while (s.trials_done() < c.trials)
+      if (s.run_trial().reward >= c.min_reward) rewarded.push_back(s.trials_done() - 1);
+    return std::make_tuple(s.state_bytes(), rewarded, s);
+  };
+  learn::AnnealingConfig half;
+  half.shape = learn::AnnealingShape::Constant;
+  half.initial = 0.5;
+  learn::AnnealingConfig decay;
+  decay.shape = learn::AnnealingShape::Exponential;
+  decay.initial = 1.0;
+  decay.final_value = 0.1;
+  decay.time_constant = 2.0;
+  const auto [plain, plain_rewarded, plain_stage] = run(0.1, Stage2Config{}.learning_rate_factor);
+  const auto [halved, halved_rewarded, halved_stage] = run(0.2, half);
+  const auto [decayed, decayed_rewarded, decayed_stage] = run(0.1, decay);
+  INFO(backend << ": " << plain_rewarded.size() << " of 6 trials taught the perturbation network");
+  // 0.2 x 0.5 is 0.1 to the bit: the same learning.
+  CHECK(halved == plain);
+  CHECK(plain_stage.learning_rate_at(5) == 0.1);
+  CHECK(halved_stage.learning_rate_at(5) == 0.1);
+  // The decay: the factor's start at trial 0, then lower; once a later trial has taught, the
+  // networks part.
+  CHECK(decayed_stage.learning_rate_at(0) == 0.1);
+  CHECK(decayed_stage.learning_rate_at(4) == Approx(0.1 * (0.1 + 0.9 * std::exp(-2.0))));
+  REQUIRE(std::any_of(plain_rewarded.begin(), plain_rewarded.end(), [](int i) { return i > 0; }));
+  CHECK(decayed != plain);
 }
 
 TEST_CASE("Stage 2 batches learn in trial order and give the same numbers on any thread count",

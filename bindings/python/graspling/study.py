@@ -7,6 +7,7 @@ never an environment variable read by a test:
     graspling study ceiling --backends bullet,ode --from own --set stage1.trial.world.solver_iterations=50
     graspling study ceiling --backends bullet --from network --seeds 1-5
     graspling study experiment --backends bullet,ode --seeds 1-5 --set stage2.trials=900
+    graspling study replay --run studies/experiment/runs/bullet-seed1-0123abcd --seeds 1-4
 
 Overrides (``--set PATH=VALUE``) name a key of the experiment config by its dotted path, as in
 ``config.json``; the value is JSON (``0.5``, ``true``, ``[7,3,7]``, ``"stop"``) or, when it
@@ -607,4 +608,6 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     soak.add_parser(kinds, common)
     from . import speed_accuracy  # its own module: a study of the engines, not of learning
     speed_accuracy.add_parser(kinds)
+    from . import replay  # its own module: a study of the learner alone, no physics
+    replay.add_parser(kinds)
 

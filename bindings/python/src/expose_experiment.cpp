@@ -285,6 +285,7 @@ void expose_experiment(py::module_& m) {
       .def_readwrite("trial", &Stage2Config::trial)
       .def_readwrite("network", &Stage2Config::network)
       .def_readwrite("perturbation_noise", &Stage2Config::perturbation_noise)
+      .def_readwrite("learning_rate_factor", &Stage2Config::learning_rate_factor)
       .def_readwrite("reach_noise", &Stage2Config::reach_noise)
       .def_readwrite("min_reward", &Stage2Config::min_reward)
       .def_readwrite("reach_min_reward", &Stage2Config::reach_min_reward)

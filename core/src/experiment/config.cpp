@@ -508,6 +508,7 @@ void bind(Binder& b, Stage2Config& s) {
   b.ints("ceiling_points", s.ceiling_points, between(1, 41, "points"), 3, 3);
   b.numbers("ceiling_span", s.ceiling_span, 3, between(0, 2, "rad"));
   b.section("perturbation_noise", [&] { bind(b, s.perturbation_noise, "activity"); });
+  b.section("learning_rate_factor", [&] { bind(b, s.learning_rate_factor, "factor"); });
   b.vec3("exploration_width", s.exploration_width, between(0, 3.2, "rad"));
   b.section("train", [&] { bind(b, s.train); });
   b.section("buffer", [&] { bind(b, s.buffer); });

@@ -45,6 +45,13 @@ learn::TrainConfig Stage2Config::default_train() {
   return t;
 }
 
+learn::AnnealingConfig Stage2Config::default_learning_rate_factor() {
+  learn::AnnealingConfig a;
+  a.shape = learn::AnnealingShape::Constant;
+  a.initial = 1.0;
+  return a;
+}
+
 const char* to_string(PerturbationRule rule) {
   switch (rule) {
     case PerturbationRule::rewarded_choices:
@@ -158,6 +165,26 @@ void validate(const Stage2Config& c) {
   }
   validate(c.trial);
   (void)learn::AnnealingSchedule::create(c.perturbation_noise);
+  // The factor's own errors, named as its fields (not as perturbation_noise's).
+  const learn::AnnealingConfig& f = c.learning_rate_factor;
+  try {
+    (void)learn::AnnealingSchedule::create(f);
+  } catch (const ConfigError& e) {
+    const std::string prefix = "AnnealingConfig.";
+    const std::string field =
+        e.field().rfind(prefix, 0) == 0 ? e.field().substr(prefix.size()) : e.field();
+    const std::string what = e.what();  // "<field>: <message>"
+    throw ConfigError("Stage2Config.learning_rate_factor." + field,
+                      what.substr(std::min(what.size(), e.field().size() + 2)));
+  }
+  if (!(f.initial > 0))
+    throw ConfigError(
+        "Stage2Config.learning_rate_factor.initial",
+        "must be > 0 (a factor on train.learning_rate), got " + std::to_string(f.initial));
+  if (f.shape != learn::AnnealingShape::Constant && !(f.final_value > 0))
+    throw ConfigError(
+        "Stage2Config.learning_rate_factor.final_value",
+        "must be > 0 (a factor on train.learning_rate), got " + std::to_string(f.final_value));
 }
 
 Stage2::Stage2(Stage2Config config, std::uint64_t seed, std::shared_ptr<const TrialSetup> setup,
@@ -344,13 +371,20 @@ learn::TrainingBuffer Stage2::perturbation_items() const {
   return mapped;
 }
 
+double Stage2::learning_rate_at(int i) const {
+  const double factor = learn::AnnealingSchedule::create(config_.learning_rate_factor)
+                            .value(std::max(0, i - config_.reach_phase));
+  return config_.train.learning_rate * factor;
+}
+
 void Stage2::train_perturbation() {
   const learn::TrainingBuffer items = perturbation_items();
+  learn::TrainConfig train = config_.train;
+  train.learning_rate = learning_rate_at(trials_done_ - 1);  // the trial just learnt from
   if (config_.perturbation_rule == PerturbationRule::outcomes)
-    perturb_.train_outcomes(items, config_.train, config_.min_reward, train_rng_,
-                            config_.outcome_spread);
+    perturb_.train_outcomes(items, train, config_.min_reward, train_rng_, config_.outcome_spread);
   else
-    perturb_.train(items, config_.train, train_rng_);
+    perturb_.train(items, train, train_rng_);
 }
 
 GraspTrialResult Stage2::run_trial() {

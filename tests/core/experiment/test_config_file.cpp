@@ -242,6 +242,16 @@ TEST_CASE("what the components refuse is named by its config key", "[experiment]
   CHECK_THAT(what, Catch::Contains("(in test.json)"));
   CHECK(refusal(R"({"stage1": {"sampler": {"motor_ranges": [[0, 0], [0, 0], [0, 0], [0, 0]]}}})")
             .first.rfind("stage1.sampler.", 0) == 0);
+  // Stage 2's learning-rate factor: its own fields, not perturbation_noise's.
+  auto [rate_field, rate_what] = refusal(R"({"stage2": {"learning_rate_factor": {"initial": 0}}})");
+  CHECK(rate_field == "stage2.learning_rate_factor.initial");
+  CHECK_THAT(rate_what, Catch::Contains("> 0") && !Catch::Contains("Config."));
+  CHECK(
+      refusal(R"({"stage2": {"learning_rate_factor": {"shape": "exponential", "final_value": 0}}})")
+          .first == "stage2.learning_rate_factor.final_value");
+  CHECK(refusal(
+            R"({"stage2": {"learning_rate_factor": {"shape": "exponential", "time_constant": 0}}})")
+            .first == "stage2.learning_rate_factor.time_constant");
   // validate() itself, for a config built in code.
   ExperimentConfig c;
   c.stage1.sampler.min_distance = 100;

@@ -186,6 +186,13 @@ struct Stage2Config {
   double reach_stage1_weight = 1.0;
   learn::TrainingBufferConfig buffer;          ///< perturbation items, 175 of 3 -> 3
   learn::TrainConfig train = default_train();  ///< the perturbation network, per rewarded trial
+  /// A factor on train.learning_rate by training trial, counted from reach_phase's end as
+  /// perturbation_noise is: an exponential from 1 down to 0.1 lets the early grasps shape the
+  /// banks as fast as before and leaves the final network an average of many items rather
+  /// than of its last few updates (replayed offline on a run's own items, the grid's choices
+  /// then depend half as much on the weights' start and the shuffle). Constant 1 (the
+  /// default) keeps the rate. Must stay > 0.
+  learn::AnnealingConfig learning_rate_factor = default_learning_rate_factor();
   /// Evaluation grid in motor space (TargetSampler::grid): 7 yaw x 3 pitch x 7 elbow = 147
   /// locations over the reachable space (paper §6: "a grid of locations unseen in training"),
   /// three pitch levels so the low and high reaches count as much as the middle ones.
@@ -216,6 +223,7 @@ struct Stage2Config {
   static learn::PerturbationNetworkConfig default_network();
   static learn::AnnealingConfig default_perturbation_noise();
   static learn::TrainConfig default_train();
+  static learn::AnnealingConfig default_learning_rate_factor();
 };
 
 /// Checks every field; throws ConfigError naming it ("Stage2Config.trials", ...).
@@ -269,6 +277,9 @@ class Stage2 {
   int failed_trials() const { return failed_; }
   /// The exploration noise of training trial i (counted from the end of reach_phase).
   double noise_at(int i) const { return noise_.value(std::max(0, i - config_.reach_phase)); }
+  /// The perturbation network's learning rate when it learns from training trial i (rate
+  /// per unit reward: train.learning_rate times learning_rate_factor).
+  double learning_rate_at(int i) const;
 
   /// The target of training trial `i` (Stage 2's own training stream).
   const scene::TargetSample& training_target(int i);
