@@ -190,8 +190,9 @@ struct Stage2Config {
   /// perturbation_noise is: an exponential from 1 down to 0.1 lets the early grasps shape the
   /// banks as fast as before and leaves the final network an average of many items rather
   /// than of its last few updates (replayed offline on a run's own items, the grid's choices
-  /// then depend half as much on the weights' start and the shuffle). Constant 1 (the
-  /// default) keeps the rate. Must stay > 0.
+  /// then depend half as much on the weights' start and the shuffle); in the experiment it
+  /// narrowed the seeds' spread of the learnt rate, not its mean (docs/results/
+  /// 2026-12-23-learner-noise.md). Constant 1 (the default) keeps the rate. Must stay > 0.
   learn::AnnealingConfig learning_rate_factor = default_learning_rate_factor();
   /// Evaluation grid in motor space (TargetSampler::grid): 7 yaw x 3 pitch x 7 elbow = 147
   /// locations over the reachable space (paper §6: "a grid of locations unseen in training"),
