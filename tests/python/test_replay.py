@@ -119,3 +119,18 @@ def test_a_real_runs_files_replay(tmp_path):
                  and row["end"] not in ("failed", "unseen")
                  and (row["grasped"] == "1" or float(row["best_reward"]) >= report["config"]["stage2"]["min_reward"]))
     assert r["items"] == learnt
+
+
+def test_the_comparison_counts_what_it_says():
+    own = [[0.0, 0.0, 0.0], [0.1, 0.5, -0.5], [0.0, -0.9, 0.9]]
+    grasped = [True, True, False]
+    choices = {
+        1: [[0.0, 0.0, 0.0], [0.1, 0.5, -0.5], [0.0, -0.9, 0.9]],  # the run's own
+        2: [[0.05, 0.2, 0.0], [0.1, -0.5, -0.5], [0.0, -0.9, 0.9]],  # point 1 one rad off in pitch
+    }
+    c = replay.compare(choices, own, grasped, [0.1, 0.3, 0.3])
+    assert c["between_replays_rad"] == pytest.approx([0.05 / 3, 1.2 / 3, 0.0])
+    assert c["split_points"] == pytest.approx(1 / 3)  # point 0 is within 0.1 / 0.3 / 0.3, point 1 not
+    assert c["to_run_rad"] == pytest.approx([0.025 / 3, 0.6 / 3, 0.0])
+    assert c["run_grasped_points"] == 2
+    assert c["keeps_run_grasps"] == pytest.approx((1.0 + 0.5) / 2)  # seed 1 keeps both, seed 2 one of two
