@@ -19,6 +19,9 @@ if(NOT SKBUILD)
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endif()
 if(GRASPLING_FUZZ)
+  # The mesh loader runs fuzz/'s uninstrumented reader in its reader process.
+  target_compile_definitions(graspling_core
+                             PRIVATE GRASPLING_FUZZ_MESH_READER="$<TARGET_FILE:fuzz_mesh_reader>")
   # A fuzz build (fuzz/README.md) compiles the core with clang and the sanitizers in CI
   # (scripts/test.sh): the heaviest headers, precompiled once, save some 30 % of its build time.
   target_precompile_headers(graspling_core PRIVATE <Eigen/Core> <Eigen/Geometry>

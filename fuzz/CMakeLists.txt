@@ -1,6 +1,7 @@
 # The libFuzzer targets (GRASPLING_FUZZ=ON; README.md here says what each fuzzes).
 # scripts/fuzz.sh configures this build in build/fuzz and runs them on corpus/<name>/.
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(assimp REQUIRED)
 
 set(GRASPLING_FUZZERS config checkpoint network mesh)
 foreach(name ${GRASPLING_FUZZERS})
@@ -9,6 +10,19 @@ foreach(name ${GRASPLING_FUZZERS})
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   list(APPEND GRASPLING_FUZZER_TARGETS fuzz_${name})
 endforeach()
+
+# The mesh loader's reader process, built without the fuzz build's sanitizers and coverage
+# (scene/mesh.cpp runs it in the process it forks): it is crash-isolated, so instrumenting it
+# finds nothing, and under AddressSanitizer it was the mesh fuzzer's cost.
+add_executable(fuzz_mesh_reader mesh_reader.cpp ${PROJECT_SOURCE_DIR}/core/src/scene/mesh.cpp)
+set_property(TARGET fuzz_mesh_reader PROPERTY COMPILE_OPTIONS "")
+set_property(TARGET fuzz_mesh_reader PROPERTY LINK_OPTIONS "")
+target_include_directories(fuzz_mesh_reader PRIVATE ${PROJECT_SOURCE_DIR}/core/include
+                                                    ${PROJECT_SOURCE_DIR}/core/src)
+target_compile_features(fuzz_mesh_reader PRIVATE cxx_std_20)
+target_link_libraries(fuzz_mesh_reader PRIVATE Eigen3::Eigen assimp::assimp)
+add_dependencies(fuzz_mesh fuzz_mesh_reader)
+list(APPEND GRASPLING_FUZZER_TARGETS fuzz_mesh_reader)
 
 # Writes the generated seed inputs of corpus/ (networks, states, checkpoints, the default
 # config, the edge cases) and config.dict: make_corpus <fuzz folder>.

@@ -83,7 +83,13 @@ for t in "${list[@]}"; do
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   files=$(find "$work" -type f | wc -l)
   kb=$(du -sk "$work" | cut -f1)
-  if [ "$rc" = 0 ]; then
+  # The mesh loader's reader process is fuzz_mesh_reader, uninstrumented; reading in the
+  # instrumented process instead is 5-30 times slower, so a run that fell back is refused.
+  if [ "$rc" = 0 ] && grep -q "^mesh reader: cannot run" "$log"; then
+    failed=1
+    echo "fuzz.sh: $t: the uninstrumented mesh reader did not start (log $log):" >&2
+    grep -m1 "^mesh reader: cannot run" "$log" >&2
+  elif [ "$rc" = 0 ]; then
     echo "fuzz.sh: $t: ${execs:-?} executions in $secs s, corpus $files inputs ($kb KB), no finding"
   else
     failed=1

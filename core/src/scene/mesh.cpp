@@ -1,5 +1,7 @@
 #include "graspling/scene/mesh.hpp"
 
+#include "mesh_reader.hpp"
+
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -9,12 +11,14 @@
 #include <assimp/Importer.hpp>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <new>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -31,6 +35,16 @@
 
 #include <cerrno>
 #define GRASPLING_MESH_READER_PROCESS 1
+// Sanitizers that reserve terabytes of shadow address space: the reader sets no address-space
+// limit under them.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define GRASPLING_MESH_READER_NO_MEMORY_LIMIT 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+    __has_feature(memory_sanitizer)
+#define GRASPLING_MESH_READER_NO_MEMORY_LIMIT 1
+#endif
+#endif
 // In a sanitizer build, the sanitizer's (and libFuzzer's) handler of a fatal error; the reader
 // process clears it, so that assimp failing there is the reader's death alone.
 extern "C" void __sanitizer_set_death_callback(void (*callback)(void)) __attribute__((weak));
@@ -267,8 +281,11 @@ TriangleMesh read_with_assimp(const std::filesystem::path& path) {
   } catch (const std::exception& e) {  // thrown where assimp does not catch (format detection)
     throw MeshError(path, std::string("does not load: ") + e.what());
   }
-  if (!scene || !scene->mRootNode)
+  if (!scene || !scene->mRootNode) {
+    // assimp catches what its reader throws, std::bad_alloc too, and keeps its what()
+    if (std::string(importer.GetErrorString()) == std::bad_alloc().what()) throw std::bad_alloc();
     throw MeshError(path, std::string("does not load: ") + importer.GetErrorString());
+  }
   if (const std::string p = structure_problem(*scene); !p.empty()) throw MeshError(path, p);
   scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   if (!scene || !scene->mRootNode)
@@ -278,11 +295,64 @@ TriangleMesh read_with_assimp(const std::filesystem::path& path) {
   return raw;
 }
 
+// read_with_assimp in this process: running out of memory is a MeshError too.
+TriangleMesh read_here(const std::filesystem::path& path) {
+  try {
+    return read_with_assimp(path);
+  } catch (const std::bad_alloc&) {
+    throw MeshError(path, "does not load: reading it ran out of memory");
+  }
+}
+
 #ifdef GRASPLING_MESH_READER_PROCESS
 
+// What reading one file may add to the reader process's address space: 2 GiB and 64 times
+// the file's bytes. A count in a malformed file otherwise has assimp allocate and fill what
+// it says before anything checks it: a 2 KB PLY file whose face claims 927,050,983 corners
+// took 10.8 GB and 25 s before assimp refused it (a fuzz finding). Past the limit an
+// allocation fails at once and the file is a MeshError.
+constexpr std::uint64_t kReaderMemoryBase = std::uint64_t(2) << 30;  // bytes
+constexpr std::uint64_t kReaderMemoryPerByte = 64;
+
+// Limits this process's address space to what it maps now and the allowance for `path`;
+// returns the allowance (bytes), or 0 when no limit was set (a sanitizer build, no /proc, or a
+// hard limit already below it). unlimit_memory() lifts it again.
+std::uint64_t limit_memory_for(const std::filesystem::path& path) {
+#ifdef GRASPLING_MESH_READER_NO_MEMORY_LIMIT
+  return 0;
+#else
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  long pages = 0;
+  if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld", &pages) != 1) pages = 0;
+    std::fclose(f);
+  }
+  const long page = ::sysconf(_SC_PAGESIZE);
+  rlimit lim{};
+  if (pages <= 0 || page <= 0 || ::getrlimit(RLIMIT_AS, &lim) != 0) return 0;
+  const std::uint64_t per_byte = std::min<std::uint64_t>(ec ? 0 : size, std::uint64_t(1) << 40);
+  const std::uint64_t allowance = kReaderMemoryBase + kReaderMemoryPerByte * per_byte;
+  const std::uint64_t want = std::uint64_t(pages) * std::uint64_t(page) + allowance;
+  if (lim.rlim_max != RLIM_INFINITY && want > lim.rlim_max) return 0;
+  lim.rlim_cur = rlim_t(want);
+  return ::setrlimit(RLIMIT_AS, &lim) == 0 ? allowance : 0;
+#endif
+}
+
+void unlimit_memory() {
+#ifndef GRASPLING_MESH_READER_NO_MEMORY_LIMIT
+  rlimit lim{};
+  if (::getrlimit(RLIMIT_AS, &lim) != 0) return;
+  lim.rlim_cur = lim.rlim_max;
+  ::setrlimit(RLIMIT_AS, &lim);
+#endif
+}
+
 // What read_with_assimp gives, as bytes: 'M', the vertex and triangle counts (u64) and their
-// values (f64, i32); or 'E' and the MeshError's problem.
-std::string answer_for(const std::filesystem::path& path) {
+// values (f64, i32); or 'E' and the MeshError's problem. `allowance` (bytes, 0 for none) is
+// the memory limit it read under, for the message when it ran out.
+std::string answer_for(const std::filesystem::path& path, std::uint64_t allowance) {
   std::string a;
   auto put = [&](const void* p, std::size_t n) { a.append(static_cast<const char*>(p), n); };
   try {
@@ -297,6 +367,12 @@ std::string answer_for(const std::filesystem::path& path) {
     for (const auto& t : raw.triangles) put(t.data(), sizeof(int) * 3);
   } catch (const MeshError& e) {
     a = "E" + e.problem();
+  } catch (const std::bad_alloc&) {
+    a = allowance > 0 ? "Edoes not load: reading it took more than its memory allowance of " +
+                            std::to_string(allowance >> 20) +
+                            " MiB (2 GiB and 64 times the file's size; a count in the file "
+                            "that is far too large?)"
+                      : "Edoes not load: reading it ran out of memory";
   } catch (...) {
     a = "Edoes not load: the mesh reader failed";
   }
@@ -358,9 +434,9 @@ bool recv_all(int fd, void* data, std::size_t n) {
   return true;
 }
 
-// The reader process: answers each path it is sent (u64 length, bytes) with answer_for (u64
-// length, bytes), until its socket closes.
-[[noreturn]] void reader_main(int fd) {
+}  // namespace
+
+[[noreturn]] void detail::serve_mesh_reader(int fd) {
   // A crash is this process's alone: default actions, no core file, no sanitizer callback,
   // nothing printed.
   for (int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGILL, SIGFPE, SIGTRAP}) ::signal(sig, SIG_DFL);
@@ -379,11 +455,36 @@ bool recv_all(int fd, void* data, std::size_t n) {
     if (!recv_all(fd, &n, sizeof n) || n > (std::uint64_t(1) << 20)) ::_exit(0);
     std::string path(n, '\0');
     if (!recv_all(fd, path.data(), n)) ::_exit(0);
-    const std::string a = answer_for(path);
+    const std::uint64_t allowance = limit_memory_for(path);
+    const std::string a = answer_for(path, allowance);
+    unlimit_memory();
     const std::uint64_t len = a.size();
     if (!send_all(fd, &len, sizeof len) || !send_all(fd, a.data(), a.size())) ::_exit(0);
   }
 }
+
+namespace {
+
+#ifdef GRASPLING_FUZZ_MESH_READER
+// In a fuzz build the forked reader becomes fuzz_mesh_reader (fuzz/mesh_reader.cpp), this
+// reader built without sanitizers or coverage: a crash in the reader is a MeshError, never a
+// finding, so instrumenting it finds nothing, and under AddressSanitizer every large buffer
+// assimp allocates is a fresh mapping (16 MiB for each OBJ file), which made the mesh fuzzer
+// run at 20-55 inputs per second. Only async-signal-safe calls between the fork and the exec.
+// Returns (to read in this process after all) when it cannot be run, saying so on stderr.
+void exec_uninstrumented_reader(int fd, const std::string& fd_arg) {
+  const int flags = ::fcntl(fd, F_GETFD);
+  if (flags >= 0 && ::fcntl(fd, F_SETFD, flags & ~FD_CLOEXEC) == 0) {
+    char* const argv[] = {const_cast<char*>(GRASPLING_FUZZ_MESH_READER),
+                          const_cast<char*>(fd_arg.c_str()), nullptr};
+    ::execv(GRASPLING_FUZZ_MESH_READER, argv);
+  }
+  static const char msg[] = "mesh reader: cannot run " GRASPLING_FUZZ_MESH_READER
+                            "; reading in the instrumented "
+                            "process (slower)\n";
+  [[maybe_unused]] const ssize_t w = ::write(2, msg, sizeof msg - 1);
+}
+#endif
 
 // A reader process and the socket to it.
 class Reader {
@@ -394,6 +495,9 @@ class Reader {
   bool start() {
     int sv[2];
     if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) return false;
+#ifdef GRASPLING_FUZZ_MESH_READER
+    const std::string fd_arg = std::to_string(sv[1]);  // made before the fork: no allocation after
+#endif
     const pid_t pid = ::fork();
     if (pid < 0) {
       ::close(sv[0]);
@@ -402,7 +506,10 @@ class Reader {
     }
     if (pid == 0) {
       ::close(sv[0]);
-      reader_main(sv[1]);
+#ifdef GRASPLING_FUZZ_MESH_READER
+      exec_uninstrumented_reader(sv[1], fd_arg);
+#endif
+      detail::serve_mesh_reader(sv[1]);
     }
     ::close(sv[1]);
     pid_ = pid;
@@ -413,7 +520,9 @@ class Reader {
     ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &limit, sizeof limit);
     return true;
   }
-  bool running() const { return pid_ > 0; }
+  bool running() const {
+    return pid_ > 0;
+  }
   // The answer for `path`; MeshError naming how the reader died when it did (it is then
   // stopped).
   std::string ask(const std::filesystem::path& path) {
@@ -465,13 +574,13 @@ TriangleMesh read_in_reader_process(const std::filesystem::path& path) {
   static Reader reader;
   static int served = 0;
   std::lock_guard<std::mutex> lock(mutex);
-  if (!reader.running() && !reader.start()) return read_with_assimp(path);
+  if (!reader.running() && !reader.start()) return read_here(path);
   const std::string a = reader.ask(path);
   if (++served % 1000 == 0) reader.stop();  // a fresh one now and then: assimp leaks
   return mesh_of_answer(path, a);
 #else
   Reader reader;
-  if (!reader.start()) return read_with_assimp(path);
+  if (!reader.start()) return read_here(path);
   const std::string a = reader.ask(path);  // MeshError when it died
   reader.stop();
   return mesh_of_answer(path, a);
@@ -491,7 +600,7 @@ TriangleMesh load_mesh(const std::filesystem::path& path, double scale) {
 #ifdef GRASPLING_MESH_READER_PROCESS
   TriangleMesh raw = read_in_reader_process(path);
 #else
-  TriangleMesh raw = read_with_assimp(path);
+  TriangleMesh raw = read_here(path);
 #endif
   if (raw.triangles.empty()) throw MeshError(path, "holds no triangles (empty mesh)");
   for (auto& v : raw.vertices) {

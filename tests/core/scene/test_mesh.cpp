@@ -151,6 +151,38 @@ TEST_CASE("a file that crashes or hangs assimp's reader is a MeshError", "[scene
   CHECK(load_mesh(meshes() / "box.obj").triangles.size() == 12);
 }
 
+// The reader sets no address-space limit under a sanitizer that reserves terabytes of shadow
+// memory (scene/mesh.cpp).
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define GRASPLING_TEST_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define GRASPLING_TEST_SANITIZED 1
+#endif
+#endif
+
+TEST_CASE("a count far too large for its file is a MeshError within the reader's memory allowance",
+          "[scene][mesh]") {
+  // Found by fuzz_mesh (fuzz/corpus/mesh/found_ply_huge_count.ply) once its reader ran
+  // uninstrumented: assimp's PLY reader allocates and fills the corners a face claims before
+  // anything checks them. Without the reader's memory limit this 188-byte file took 14.5 GB
+  // and 32 s, and the answer was assimp's "Face 0 has too many faces".
+  const auto ply = temp_file("huge_count.ply",
+                             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                             "property float y\nproperty float z\nelement face 1\n"
+                             "property list uchar int vertex_indices\nend_header\n"
+                             "0 0 0\n1 0 0\n0 1 0\n927050983 0 1 2\n");
+#ifdef GRASPLING_TEST_SANITIZED
+  WARN("a sanitizer build: the mesh reader sets no memory limit here, so this file is not read");
+#else
+  const std::string msg = mesh_error([&] { load_mesh(ply); });
+  CHECK_THAT(msg, Catch::Contains("huge_count.ply") &&
+                      Catch::Contains("took more than its memory allowance of 2048 MiB"));
+  // The limit is per file: a mesh still loads after it.
+  CHECK(load_mesh(meshes() / "box.obj").triangles.size() == 12);
+#endif
+}
+
 TEST_CASE("the closed check counts edges not shared by exactly two triangles", "[scene][mesh]") {
   physics::TriangleMesh tet;
   tet.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
