@@ -107,6 +107,75 @@ class BudgetStream : public Assimp::IOStream {
   ReadBudget& budget_;
 };
 
+// The reader process's memory: while it reads a file its address space may grow by 256 MiB
+// and 64 times the bytes of every file it opens (the mesh, and an OBJ's materials or a glTF's
+// buffers). A count in a malformed file otherwise has assimp allocate and fill what it says
+// before anything checks it: a 188-byte PLY file whose face claims 927,050,983 corners took
+// 14.5 GB and 32 s before assimp refused it, another 16.5 GB and over 100 s (fuzz findings).
+// Past the limit an allocation fails at once and the file is a MeshError. Only in the reader
+// process (in this one the limit would bind everything else), and not under a sanitizer.
+[[maybe_unused]] constexpr std::uint64_t kReaderMemoryBase = std::uint64_t(256) << 20;  // bytes
+constexpr std::uint64_t kReaderMemoryPerByte = 64;
+
+struct MemoryLimit {
+  bool active = false;
+  std::uint64_t mapped = 0;     // bytes mapped when the file's reading began
+  std::uint64_t allowance = 0;  // bytes it may add
+};
+MemoryLimit memory_limit;  // the reader process has one thread
+
+#ifdef GRASPLING_MESH_READER_PROCESS
+bool apply_memory_limit() {
+  rlimit lim{};
+  if (::getrlimit(RLIMIT_AS, &lim) != 0) return false;
+  const std::uint64_t want = memory_limit.mapped + memory_limit.allowance;
+  if (lim.rlim_max != RLIM_INFINITY && want > lim.rlim_max) return false;
+  lim.rlim_cur = rlim_t(want);
+  return ::setrlimit(RLIMIT_AS, &lim) == 0;
+}
+#endif
+
+// Starts the limit for one file: what the process maps now and kReaderMemoryBase. Nothing
+// when no limit can be set (a sanitizer build, no /proc, a hard limit already lower).
+void limit_memory() {
+#if defined(GRASPLING_MESH_READER_PROCESS) && !defined(GRASPLING_MESH_READER_NO_MEMORY_LIMIT)
+  long pages = 0;
+  if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld", &pages) != 1) pages = 0;
+    std::fclose(f);
+  }
+  const long page = ::sysconf(_SC_PAGESIZE);
+  if (pages <= 0 || page <= 0) return;
+  memory_limit.mapped = std::uint64_t(pages) * std::uint64_t(page);
+  memory_limit.allowance = kReaderMemoryBase;
+  memory_limit.active = apply_memory_limit();
+#endif
+}
+
+// Widens the limit, when one is set, by what a file of `bytes` may need.
+void grant_memory([[maybe_unused]] std::uint64_t bytes) {
+#ifdef GRASPLING_MESH_READER_PROCESS
+  if (!memory_limit.active) return;
+  memory_limit.allowance +=
+      kReaderMemoryPerByte * std::min<std::uint64_t>(bytes, std::uint64_t(1) << 40);
+  memory_limit.active = apply_memory_limit();
+#endif
+}
+
+// Lifts the limit; the allowance it had (bytes), or 0 when none was set.
+std::uint64_t unlimit_memory() {
+  if (!memory_limit.active) return 0;
+  memory_limit.active = false;
+#ifdef GRASPLING_MESH_READER_PROCESS
+  rlimit lim{};
+  if (::getrlimit(RLIMIT_AS, &lim) == 0) {
+    lim.rlim_cur = lim.rlim_max;
+    ::setrlimit(RLIMIT_AS, &lim);
+  }
+#endif
+  return memory_limit.allowance;
+}
+
 // assimp opens the mesh file and any it names (an OBJ's materials, a glTF's buffers) through
 // this: regular files only, read whole into memory, every read and seek on the budget.
 class BudgetIO : public Assimp::IOSystem {
@@ -118,6 +187,8 @@ class BudgetIO : public Assimp::IOSystem {
   char getOsSeparator() const override { return '/'; }
   Assimp::IOStream* Open(const char* file, const char* mode) override {
     if (!Exists(file) || std::strchr(mode, 'w') || std::strchr(mode, 'a')) return nullptr;
+    std::error_code ec;
+    grant_memory(std::filesystem::file_size(file, ec));  // before its bytes are read in
     std::ifstream in(file, std::ios::binary);
     if (!in) return nullptr;
     std::string data{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -306,55 +377,12 @@ TriangleMesh read_here(const std::filesystem::path& path) {
 
 #ifdef GRASPLING_MESH_READER_PROCESS
 
-// What reading one file may add to the reader process's address space: 2 GiB and 64 times
-// the file's bytes. A count in a malformed file otherwise has assimp allocate and fill what
-// it says before anything checks it: a 2 KB PLY file whose face claims 927,050,983 corners
-// took 10.8 GB and 25 s before assimp refused it (a fuzz finding). Past the limit an
-// allocation fails at once and the file is a MeshError.
-constexpr std::uint64_t kReaderMemoryBase = std::uint64_t(2) << 30;  // bytes
-constexpr std::uint64_t kReaderMemoryPerByte = 64;
-
-// Limits this process's address space to what it maps now and the allowance for `path`;
-// returns the allowance (bytes), or 0 when no limit was set (a sanitizer build, no /proc, or a
-// hard limit already below it). unlimit_memory() lifts it again.
-std::uint64_t limit_memory_for(const std::filesystem::path& path) {
-#ifdef GRASPLING_MESH_READER_NO_MEMORY_LIMIT
-  return 0;
-#else
-  std::error_code ec;
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  long pages = 0;
-  if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
-    if (std::fscanf(f, "%ld", &pages) != 1) pages = 0;
-    std::fclose(f);
-  }
-  const long page = ::sysconf(_SC_PAGESIZE);
-  rlimit lim{};
-  if (pages <= 0 || page <= 0 || ::getrlimit(RLIMIT_AS, &lim) != 0) return 0;
-  const std::uint64_t per_byte = std::min<std::uint64_t>(ec ? 0 : size, std::uint64_t(1) << 40);
-  const std::uint64_t allowance = kReaderMemoryBase + kReaderMemoryPerByte * per_byte;
-  const std::uint64_t want = std::uint64_t(pages) * std::uint64_t(page) + allowance;
-  if (lim.rlim_max != RLIM_INFINITY && want > lim.rlim_max) return 0;
-  lim.rlim_cur = rlim_t(want);
-  return ::setrlimit(RLIMIT_AS, &lim) == 0 ? allowance : 0;
-#endif
-}
-
-void unlimit_memory() {
-#ifndef GRASPLING_MESH_READER_NO_MEMORY_LIMIT
-  rlimit lim{};
-  if (::getrlimit(RLIMIT_AS, &lim) != 0) return;
-  lim.rlim_cur = lim.rlim_max;
-  ::setrlimit(RLIMIT_AS, &lim);
-#endif
-}
-
 // What read_with_assimp gives, as bytes: 'M', the vertex and triangle counts (u64) and their
-// values (f64, i32); or 'E' and the MeshError's problem. `allowance` (bytes, 0 for none) is
-// the memory limit it read under, for the message when it ran out.
-std::string answer_for(const std::filesystem::path& path, std::uint64_t allowance) {
+// values (f64, i32); or 'E' and the MeshError's problem. Under the reader's memory limit.
+std::string answer_for(const std::filesystem::path& path) {
   std::string a;
   auto put = [&](const void* p, std::size_t n) { a.append(static_cast<const char*>(p), n); };
+  limit_memory();
   try {
     const TriangleMesh raw = read_with_assimp(path);
     const std::uint64_t counts[2] = {raw.vertices.size(), raw.triangles.size()};
@@ -368,10 +396,11 @@ std::string answer_for(const std::filesystem::path& path, std::uint64_t allowanc
   } catch (const MeshError& e) {
     a = "E" + e.problem();
   } catch (const std::bad_alloc&) {
+    const std::uint64_t allowance = unlimit_memory();
     a = allowance > 0 ? "Edoes not load: reading it took more than its memory allowance of " +
                             std::to_string(allowance >> 20) +
-                            " MiB (2 GiB and 64 times the file's size; a count in the file "
-                            "that is far too large?)"
+                            " MiB (256 MiB and 64 times the size of the files it read; a count "
+                            "in the file far too large?)"
                       : "Edoes not load: reading it ran out of memory";
   } catch (...) {
     a = "Edoes not load: the mesh reader failed";
@@ -455,8 +484,7 @@ bool recv_all(int fd, void* data, std::size_t n) {
     if (!recv_all(fd, &n, sizeof n) || n > (std::uint64_t(1) << 20)) ::_exit(0);
     std::string path(n, '\0');
     if (!recv_all(fd, path.data(), n)) ::_exit(0);
-    const std::uint64_t allowance = limit_memory_for(path);
-    const std::string a = answer_for(path, allowance);
+    const std::string a = answer_for(path);
     unlimit_memory();
     const std::uint64_t len = a.size();
     if (!send_all(fd, &len, sizeof len) || !send_all(fd, a.data(), a.size())) ::_exit(0);

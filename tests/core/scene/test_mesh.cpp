@@ -177,7 +177,7 @@ TEST_CASE("a count far too large for its file is a MeshError within the reader's
 #else
   const std::string msg = mesh_error([&] { load_mesh(ply); });
   CHECK_THAT(msg, Catch::Contains("huge_count.ply") &&
-                      Catch::Contains("took more than its memory allowance of 2048 MiB"));
+                      Catch::Contains("took more than its memory allowance of 256 MiB"));
   // The limit is per file: a mesh still loads after it.
   CHECK(load_mesh(meshes() / "box.obj").triangles.size() == 12);
 #endif
