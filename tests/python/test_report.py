@@ -200,6 +200,28 @@ def test_markdown_shows_how_far_the_grid_goals_are_from_the_targets_own_states(t
     assert "Reach goals at the grid" not in md1
 
 
+def test_goal_scale_is_the_slope_of_the_goals_on_the_targets_own_states(tmp_path):
+    r = make_report(grid=(3, 3, 3))
+    pts = r["stage2"]["eval"]["points"]
+    middle = [sum(p["motor"][d] for p in pts) / len(pts) for d in range(3)]
+    # goals drawn 30 % of the way to the middle in yaw, none in pitch, past it in elbow, plus a
+    # constant offset (which leaves the slope alone)
+    factors = (0.7, 1.0, 1.2)
+    for p in pts:
+        p["goal"] = [c + f * (m - c) + 0.05 for m, c, f in zip(p["motor"], middle, factors)]
+    assert report.goal_scale(pts) == pytest.approx(list(factors))
+    # a DOF the points do not vary in has no slope; fewer than 3 points, no scale at all
+    flat = [{"motor": [0.1 * i, 0.5, 1.0], "goal": [0.05 * i, 0.4, 1.1]} for i in range(4)]
+    assert report.goal_scale(flat) == [pytest.approx(0.5), None, None]
+    assert report.goal_scale(flat[:2]) is None
+    # Stage 1's held-out targets get their own row, from their own points
+    for p in r["stage1"]["eval"]["points"]:
+        p["goal"] = [0.8 * m for m in p["motor"]]
+    md = report.write_markdown(r, tmp_path, []).read_text()
+    assert "| scale at the grid (final network) | 0.70 | 1.00 | 1.20 |" in md
+    assert "| scale at Stage 1's held-out targets (after Stage 1) | 0.80 | 0.80 | 0.80 |" in md
+
+
 def test_markdown_says_where_a_two_part_stage2_starts_teaching_the_perturbation(tmp_path):
     r = make_report()
     r["config"]["stage2"]["reach_phase"] = 150

@@ -388,19 +388,49 @@ def goal_error(points: list[dict]) -> list[tuple[float, float]] | None:
     return out
 
 
-def goal_error_section(s2: dict) -> list[str]:
-    """How far the final reach network aims from each grid target's own motor state."""
+def goal_scale(points: list[dict]) -> list[float | None] | None:
+    """Per arm DOF, the least-squares slope of the goal on the target's own motor state over
+    points that have both (None for a DOF the points do not vary in), or None without 3 such
+    points. 1: the goals span the targets' range; below 1 they are drawn towards its middle
+    (0.7: a target 0.1 rad from the middle gets a goal 0.07 rad from it)."""
+    pairs = [(p["goal"][:3], p["motor"][:3]) for p in points
+             if len(p.get("goal") or []) >= 3 and len(p.get("motor") or []) >= 3]
+    if len(pairs) < 3:
+        return None
+    out: list[float | None] = []
+    for d in range(3):
+        g = [a[d] for a, _ in pairs]
+        m = [b[d] for _, b in pairs]
+        gm, mm = sum(g) / len(g), sum(m) / len(m)
+        var = sum((x - mm) ** 2 for x in m)
+        out.append(None if var <= 1e-12 else
+                   sum((x - mm) * (y - gm) for x, y in zip(m, g)) / var)
+    return out
+
+
+def goal_error_section(s2: dict, s1: dict | None = None) -> list[str]:
+    """How far the final reach network aims from each grid target's own motor state, and how
+    much the goals are drawn towards the middle of the space (after Stage 1 too)."""
     err = goal_error(get(s2, "eval.points") or [])
     if err is None:
         return []
     L = ["", "## Reach goals at the grid", "",
          "The reach network's goal at each grid point, less the target's own motor state (where "
          "the target lies in the open hand), over the grid: a perturbation learnt for one target "
-         "is only right for the next if these are alike.", ""]
-    L += _table(("", "shoulder yaw", "shoulder pitch", "elbow"), [
+         "is only right for the next if these are alike. The scale is the slope of the goal on "
+         "the target's own state: 1 when the goals span the targets' range, below 1 when they "
+         "are drawn towards its middle, so that the targets at the edges of the space are "
+         "reached short.", ""]
+    fmt = lambda v: "—" if v is None else f"{v:.2f}"  # noqa: E731
+    rows = [
         ("mean (rad)", *[f"{m:+.3f}" for m, _ in err]),
         ("SD over the grid (rad)", *[f"{sd:.3f}" for _, sd in err]),
-    ])
+    ]
+    if (scale := goal_scale(get(s2, "eval.points") or [])) is not None:
+        rows.append(("scale at the grid (final network)", *map(fmt, scale)))
+    if s1 and (scale1 := goal_scale(get(s1, "eval.points") or [])) is not None:
+        rows.append(("scale at Stage 1's held-out targets (after Stage 1)", *map(fmt, scale1)))
+    L += _table(("", "shoulder yaw", "shoulder pitch", "elbow"), rows)
     return L
 
 
@@ -458,7 +488,7 @@ def write_markdown(report: dict, out_dir: str | Path, figures: Iterable[str | Pa
             (p.get("trial"), fmt(p.get("grasp_success_rate"), "rate"), fmt(p.get("opposition_touch_rate"), "rate"))
             for p in _thin(curve2)])
 
-    L += goal_error_section(s2)
+    L += goal_error_section(s2, s1)
 
     L += ["", "## Timing", ""]
     L += _table(("", ""), [
