@@ -230,6 +230,11 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
 
 // Empty when every mesh of the scene is made of faces with 1 or more corners, each a vertex of
 // the mesh, and announces polygons (faces of more than 3 corners) only when it has one.
+// The most corners a face may have: assimp's triangulation of a polygon takes time that grows
+// steeply with its corners, worst when they repeat (a fuzz finding: a PLY face of 9,334
+// corners over 43 vertices took 16.8 s; a convex 4,096-gon takes 0.25 s, a 1,024-gon 24 ms).
+constexpr unsigned kMaxFaceCorners = 1024;
+
 std::string structure_problem(const aiScene& scene) {
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
     const aiMesh* mesh = scene.mMeshes[m];
@@ -242,6 +247,10 @@ std::string structure_problem(const aiScene& scene) {
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices == 0 || !face.mIndices)
         return which + " has a face without corners (face " + std::to_string(f) + ")";
+      if (face.mNumIndices > kMaxFaceCorners)
+        return which + " has a face of " + std::to_string(face.mNumIndices) + " corners (face " +
+               std::to_string(f) + "); at most " + std::to_string(kMaxFaceCorners) +
+               " are read, as triangulating a larger polygon can take minutes";
       for (unsigned k = 0; k < face.mNumIndices; ++k)
         if (face.mIndices[k] >= mesh->mNumVertices)
           return which + " has a face corner that is no vertex (face " + std::to_string(f) + ")";

@@ -151,6 +151,29 @@ TEST_CASE("a file that crashes or hangs assimp's reader is a MeshError", "[scene
   CHECK(load_mesh(meshes() / "box.obj").triangles.size() == 12);
 }
 
+TEST_CASE("a face of more than 1024 corners is a MeshError, not a long triangulation",
+          "[scene][mesh]") {
+  // Found by fuzz_mesh (fuzz/corpus/mesh/found_ply_many_corners.ply): assimp's triangulation
+  // of a PLY face of 9,334 corners over 43 vertices took 16.8 s. A face of 1025 corners, each a
+  // vertex of a square, is refused; one of 1024 (a square's corners over and over, which
+  // triangulates to nothing closed) reaches the later checks.
+  auto ply_with_face = [](int corners) {
+    std::string text =
+        "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list int int vertex_indices\nend_header\n"
+        "0 0 0\n1 0 0\n1 1 0\n0 1 0\n" +
+        std::to_string(corners);
+    for (int k = 0; k < corners; ++k) text += " " + std::to_string(k % 4);
+    return text + "\n";
+  };
+  std::string msg =
+      mesh_error([&] { load_mesh(temp_file("corners1025.ply", ply_with_face(1025))); });
+  CHECK_THAT(msg, Catch::Contains("corners1025.ply") &&
+                      Catch::Contains("has a face of 1025 corners (face 0); at most 1024"));
+  msg = mesh_error([&] { load_mesh(temp_file("corners1024.ply", ply_with_face(1024))); });
+  CHECK_THAT(msg, Catch::Contains("corners1024.ply") && !Catch::Contains("corners (face"));
+}
+
 // The reader sets no address-space limit under a sanitizer that reserves terabytes of shadow
 // memory (scene/mesh.cpp).
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
