@@ -16,10 +16,10 @@
 # stack to DIR/sanitizer/<tool>.<pid>, which also catches reports from processes whose output
 # no test shows (the mesh reader's child process); the script prints them after the tests.
 # Reports from the engines' own code that are known and not graspling's are suppressed, each
-# named with why, in scripts/sanitizer/ (lsan.supp, ubsan.supp). Exits 1 if any test failed
-# or any report was written, 2 on a configure or build error. install_consumer does not run
-# here: it builds an outside project against the installed libraries without -fsanitize,
-# which cannot link.
+# named with why, in scripts/sanitizer/ (lsan.supp, ubsan.supp; asan.supp, Ray's, for
+# --python). Exits 1 if any test failed or any report was written, 2 on a configure or build
+# error. install_consumer does not run here: it builds an outside project against the
+# installed libraries without -fsanitize, which cannot link.
 # --python builds the Python package the same way (its extension and backend plugins
 # sanitized) into the venv DIR-venv and runs the Python tests (pytest tests/python, flags
 # after -- go to pytest) with libasan and libubsan preloaded into the interpreter, which is not
@@ -94,7 +94,7 @@ if [ "$python" = 1 ]; then
   t_test=$(date +%s)
   set +e
   LD_PRELOAD="$preload" \
-  ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=0:print_stacktrace=1:log_path=$reports/asan${ASAN_OPTIONS:+:$ASAN_OPTIONS}" \
+  ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=0:print_stacktrace=1:suppressions=$supp/asan.supp:log_path=$reports/asan${ASAN_OPTIONS:+:$ASAN_OPTIONS}" \
   UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:abort_on_error=1:suppressions=$supp/ubsan.supp:log_path=$reports/ubsan${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}" \
     "$V/bin/python" -m pytest -q -p no:cacheprovider tests/python "${extra[@]}"
   rc=$?
