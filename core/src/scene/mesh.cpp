@@ -228,13 +228,14 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     collect(scene, node->mChildren[c], m, out, path, depth + 1);
 }
 
-// Empty when every mesh of the scene is made of faces with 1 or more corners, each a vertex of
-// the mesh, and announces polygons (faces of more than 3 corners) only when it has one.
 // The most corners a face may have: assimp's triangulation of a polygon takes time that grows
 // steeply with its corners, worst when they repeat (a fuzz finding: a PLY face of 9,334
 // corners over 43 vertices took 16.8 s; a convex 4,096-gon takes 0.25 s, a 1,024-gon 24 ms).
 constexpr unsigned kMaxFaceCorners = 1024;
 
+// Empty when every mesh of the scene is made of faces of 1 to kMaxFaceCorners corners, each a
+// vertex of the mesh, and announces polygons (faces of more than 3 corners) only when it has
+// one.
 std::string structure_problem(const aiScene& scene) {
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
     const aiMesh* mesh = scene.mMeshes[m];
