@@ -35,16 +35,6 @@
 
 #include <cerrno>
 #define GRASPLING_MESH_READER_PROCESS 1
-// Sanitizers that reserve terabytes of shadow address space: the reader sets no address-space
-// limit under them.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define GRASPLING_MESH_READER_NO_MEMORY_LIMIT 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
-    __has_feature(memory_sanitizer)
-#define GRASPLING_MESH_READER_NO_MEMORY_LIMIT 1
-#endif
-#endif
 // In a sanitizer build, the sanitizer's (and libFuzzer's) handler of a fatal error; the reader
 // process clears it, so that assimp failing there is the reader's death alone.
 extern "C" void __sanitizer_set_death_callback(void (*callback)(void)) __attribute__((weak));
@@ -138,7 +128,7 @@ bool apply_memory_limit() {
 // Starts the limit for one file: what the process maps now and kReaderMemoryBase. Nothing
 // when no limit can be set (a sanitizer build, no /proc, a hard limit already lower).
 void limit_memory() {
-#if defined(GRASPLING_MESH_READER_PROCESS) && !defined(GRASPLING_MESH_READER_NO_MEMORY_LIMIT)
+#if GRASPLING_MESH_READER_MEMORY_LIMIT
   long pages = 0;
   if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
     if (std::fscanf(f, "%ld", &pages) != 1) pages = 0;
@@ -230,7 +220,8 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
 
 // The most corners a face may have: assimp's triangulation of a polygon takes time that grows
 // steeply with its corners, worst when they repeat (a fuzz finding: a PLY face of 9,334
-// corners over 43 vertices took 16.8 s; a convex 4,096-gon takes 0.25 s, a 1,024-gon 24 ms).
+// corners over 43 vertices took 16.8 s). Reading a file of one convex 1,024-gon takes 24 ms,
+// 18 ms of it the triangulation; one of a 4,096-gon 0.25 s, 0.24 s of it the triangulation.
 constexpr unsigned kMaxFaceCorners = 1024;
 
 // Empty when every mesh of the scene is made of faces of 1 to kMaxFaceCorners corners, each a

@@ -8,6 +8,8 @@
 #include "graspling/scene/mesh.hpp"
 #include "graspling/scene/target.hpp"
 
+#include "../../../core/src/scene/mesh_reader.hpp"
+
 using namespace graspling;
 using namespace graspling::scene;
 
@@ -171,18 +173,10 @@ TEST_CASE("a face of more than 1024 corners is a MeshError, not a long triangula
   CHECK_THAT(msg, Catch::Contains("corners1025.ply") &&
                       Catch::Contains("has a face of 1025 corners (face 0); at most 1024"));
   msg = mesh_error([&] { load_mesh(temp_file("corners1024.ply", ply_with_face(1024))); });
-  CHECK_THAT(msg, Catch::Contains("corners1024.ply") && !Catch::Contains("corners (face"));
+  // 1,024 corners pass the limit and reach the later checks: this face is not a closed surface.
+  CHECK_THAT(msg, Catch::Contains("corners1024.ply") && Catch::Contains(": not closed: ") &&
+                      !Catch::Contains("corners (face"));
 }
-
-// The reader sets no address-space limit under a sanitizer that reserves terabytes of shadow
-// memory (scene/mesh.cpp).
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define GRASPLING_TEST_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-#define GRASPLING_TEST_SANITIZED 1
-#endif
-#endif
 
 TEST_CASE("a count far too large for its file is a MeshError within the reader's memory allowance",
           "[scene][mesh]") {
@@ -195,7 +189,7 @@ TEST_CASE("a count far too large for its file is a MeshError within the reader's
                              "property float y\nproperty float z\nelement face 1\n"
                              "property list uchar int vertex_indices\nend_header\n"
                              "0 0 0\n1 0 0\n0 1 0\n927050983 0 1 2\n");
-#ifdef GRASPLING_TEST_SANITIZED
+#if !GRASPLING_MESH_READER_MEMORY_LIMIT
   WARN("a sanitizer build: the mesh reader sets no memory limit here, so this file is not read");
 #else
   const std::string msg = mesh_error([&] { load_mesh(ply); });
