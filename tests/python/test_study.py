@@ -113,6 +113,75 @@ def test_a_full_ceiling_map_tabulates_each_perturbation_on_its_own(tmp_path, cap
     assert 0 <= hits <= 2 and f"{hits} of 2" in summary.split("How smooth")[1]
 
 
+def _fake_run(folder, backend, goals, grasped):
+    """A finished run's folder as the ceiling study reads it: config.json and the grid of report.json."""
+    folder.mkdir()
+    cfg = json.loads(g.ExperimentConfig().to_json())
+    cfg["stage2"]["grid"] = [2, 1, 1]
+    (folder / "config.json").write_text(json.dumps(cfg))
+    points = [{"goal": goal, "grasped": False} for goal in goals]
+    without = [{"goal": goal, "grasped": was} for goal, was in zip(goals, grasped)]
+    (folder / "report.json").write_text(json.dumps(
+        {"backend": backend, "seed": 1, "stage2": {"eval": {"points": points, "without_perturbation": {"points": without}}}}))
+    return folder
+
+
+def test_the_ceiling_from_a_run_searches_from_the_goals_its_report_gives(tmp_path, capsys):
+    backend = g.available_backends()[0]
+    grid = ["--points", "1,1,1", "--span", "0,0,0", "--threads", "1", "--json"]
+    assert main(["study", "ceiling", "--backends", backend, "--set", "stage2.grid=[2,1,1]", *grid,
+                 "--out", str(tmp_path / "own")]) == 0
+    capsys.readouterr()
+    own = json.loads(next((tmp_path / "own").glob("ceiling-*.json")).read_text())
+    goals = [p["motor_state"] for p in own["points"]]
+    grasped = [p["outcomes"][0] == "grasped" for p in own["points"]]
+    run = _fake_run(tmp_path / "run", backend, goals, grasped)
+    out = tmp_path / "fromrun"
+    assert main(["study", "ceiling", "--from", "run", "--run", str(run), *grid, "--out", str(out)]) == 0
+    r = json.loads(capsys.readouterr().out)[0]
+    assert (r["backend"], r["start"], r["run"]) == (backend, "run", str(run))
+    saved = json.loads(next(out.glob(f"ceiling-{backend}-run-seed1.json")).read_text())
+    assert [x for p in saved["points"] for x in p["goal"]] == pytest.approx([x for goal in goals for x in goal])
+    assert [p["outcomes"] for p in saved["points"]] == [p["outcomes"] for p in own["points"]]
+    assert "its unperturbed goal grasped again at 2 of 2 grid points" in (out / "summary.md").read_text()
+    # Goals off the targets' own states are searched from as given, not from the own states.
+    moved = [[goal[0] + 0.05, goal[1] - 0.1, goal[2] + 0.2] for goal in goals]
+    run2 = _fake_run(tmp_path / "run2", backend, moved, grasped)
+    report = json.loads((run2 / "report.json").read_text())
+    del report["stage2"]["eval"]["without_perturbation"]  # a report without that evaluation: no check
+    (run2 / "report.json").write_text(json.dumps(report))
+    assert main(["study", "ceiling", "--from", "run", "--run", str(run2), *grid, "--out", str(tmp_path / "m")]) == 0
+    capsys.readouterr()
+    saved = json.loads(next((tmp_path / "m").glob("ceiling-*.json")).read_text())
+    assert [x for p in saved["points"] for x in p["goal"]] == pytest.approx([x for goal in moved for x in goal])
+    assert all(p["run_unperturbed_grasped"] is None for p in saved["points"])
+    assert "no evaluation without the perturbation to check" in (tmp_path / "m" / "summary.md").read_text()
+
+
+@pytest.mark.parametrize("extra, message", [
+    ([], "--from run: name the run folder with --run DIR"),
+    (["--run", "RUN", "--backends", "ode"], "--backends: with --from run"),
+    (["--run", "RUN", "--seeds", "2"], "--seeds: with --from run"),
+    (["--run", "RUN", "--set", "stage2.grid=[3,1,1]"], "the config's stage2.grid [3, 1, 1] has 3"),
+    (["--run", "MISSING"], "not a folder"),
+    (["--run", "EMPTY"], "report.json"),
+])
+def test_the_ceiling_from_a_run_refuses_what_does_not_fit_it(tmp_path, capsys, extra, message):
+    run = _fake_run(tmp_path / "run", g.available_backends()[0], [[0, 0.7, 1.0], [0.1, 0.7, 1.0]], [False, False])
+    (tmp_path / "empty").mkdir()
+    names = {"RUN": str(run), "MISSING": str(tmp_path / "missing"), "EMPTY": str(tmp_path / "empty")}
+    extra = [names.get(a, a) for a in extra]
+    out = tmp_path / "out"
+    assert main(["study", "ceiling", "--from", "run", *extra, "--out", str(out)]) == 2
+    assert message in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_a_run_folder_belongs_to_the_ceiling_from_a_run_only(tmp_path, capsys):
+    assert main(["study", "ceiling", "--from", "own", "--run", str(tmp_path), "--out", str(tmp_path / "o")]) == 2
+    assert "--run: only with --from run" in capsys.readouterr().err
+
+
 def test_the_neighbour_choice_takes_the_neighbours_best_and_breaks_ties_to_the_first_tried():
     def point(yaw, outcomes):
         return {"motor_state": [yaw, 0.7, 1.0],

@@ -52,14 +52,7 @@ def _rows(run: Path) -> list[dict]:
 
 
 def _grid(run: Path) -> list[dict]:
-    path = run / "report.json"
-    try:
-        report = json.loads(path.read_text())
-        return report["stage2"]["eval"]["points"]
-    except OSError as e:
-        raise st.StudyError(f"--run {run}: cannot read report.json ({e.strerror})") from None
-    except (json.JSONDecodeError, KeyError, TypeError):
-        raise st.StudyError(f"--run {run}: report.json has no Stage 2 grid evaluation") from None
+    return st.run_report(run)["stage2"]["eval"]["points"]
 
 
 def _items(rows: list[dict], s2: "g.Stage2Config", stable_reward: float) -> list[tuple[int, list, list, float]]:

@@ -177,6 +177,24 @@ def fmt_pct(values: list[float]) -> str:
 # ---- the grasp ceiling ----
 
 
+def run_report(run: Path) -> dict:
+    """A finished experiment run's report.json, checked to hold Stage 2's grid evaluation
+    (``report["stage2"]["eval"]["points"]``, one per grid point, each with its ``goal``)."""
+    if not run.is_dir():
+        raise StudyError(f"--run {run}: not a folder (an experiment's run folder, with report.json and config.json)")
+    path = run / "report.json"
+    try:
+        report = json.loads(path.read_text())
+        points = report["stage2"]["eval"]["points"]
+        if not points or any(len(p["goal"]) != 3 for p in points):
+            raise KeyError("goal")
+    except OSError as e:
+        raise StudyError(f"--run {run}: cannot read report.json ({e.strerror})") from None
+    except (json.JSONDecodeError, KeyError, TypeError):
+        raise StudyError(f"--run {run}: report.json has no Stage 2 grid evaluation (a run that finished Stage 2)") from None
+    return report
+
+
 def trained_stage1(cfg: "g.ExperimentConfig", backend: str, cache_dir: Path) -> "g.Stage1":
     """Stage 1 of ``cfg`` trained on ``backend``: from the cache when this config and build
     trained it before, else trained now and cached."""
@@ -227,7 +245,10 @@ def _ceiling_job(job: dict) -> dict:
     t0 = time.perf_counter()
     stage1 = (trained_stage1(cfg, backend, Path(job["cache_dir"])) if start == "network"
               else g.Stage1(cfg.resolved_stage1(), backend))
-    rep = g.grasp_ceiling(stage1, cfg.resolved_stage2(), getattr(g.CeilingStart, start), cc)
+    if start == "run":  # the goals the run's final reach network gave at its grid
+        rep = g.grasp_ceiling(stage1, cfg.resolved_stage2(), job["goals"], cc)
+    else:
+        rep = g.grasp_ceiling(stage1, cfg.resolved_stage2(), getattr(g.CeilingStart, start), cc)
     points = [{
         "motor_state": [float(x) for x in p.where.motor_state[:3]],
         "position": [float(x) for x in p.where.position],
@@ -239,8 +260,11 @@ def _ceiling_job(job: dict) -> dict:
         "outcomes": list(p.outcomes),
         "trials": [trial_summary(t) for t in p.trials],
     } for p in rep.points]
+    if start == "run":  # the unperturbed candidate against the run's own evaluation of the same goals
+        for p, was in zip(points, job["run_grasped"]):
+            p["run_unperturbed_grasped"] = was
     return {
-        "kind": "ceiling", "backend": backend, "seed": cfg.seed, "start": start,
+        "kind": "ceiling", "backend": backend, "seed": cfg.seed, "start": start, "run": job.get("run"),
         "grid": list(cfg.stage2.grid), "points_per_dof": list(cc.points), "span": list(cc.span),
         "center": list(cc.center),
         "stop_at_first": cc.stop_at_first,
@@ -310,7 +334,7 @@ def ceiling_summary(results: list[dict], command: str) -> str:
     for r in results:
         groups.setdefault((r["backend"], r["start"]), []).append(r)
     for (backend, start), rs in groups.items():
-        seeds = ",".join(str(r["seed"]) for r in rs) if start == "network" else "—"
+        seeds = ",".join(str(r["seed"]) for r in rs) if start in ("network", "run") else "—"
         n = rs[0]["locations"]
         cnt = " ".join(f"{r['graspable']}" for r in rs)
         unp = " ".join(f"{r['unperturbed_grasps']}" if not any(r.get("center", [0, 0, 0])) else "—" for r in rs)
@@ -320,6 +344,18 @@ def ceiling_summary(results: list[dict], command: str) -> str:
     lines.append("")
     lines.append("Causes count every trial of the search by the first thing that went wrong "
                  "(docs/study.md).")
+    for r in results:
+        if r["start"] != "run" or any(r.get("center", [0, 0, 0])):
+            continue
+        pairs = [(p["outcomes"][0] == "grasped", p.get("run_unperturbed_grasped")) for p in r["points"]]
+        pairs = [(a, b) for a, b in pairs if b is not None]
+        if not pairs:
+            lines.append(f"- From run `{r['run']}`: its report has no evaluation without the perturbation to "
+                         "check the search against.")
+            continue
+        lines.append(f"- From run `{r['run']}`: its unperturbed goal grasped again at "
+                     f"{sum(a == b for a, b in pairs)} of {len(pairs)} grid points as in the run's own evaluation "
+                     f"without the perturbation ({sum(b for _, b in pairs)} grasped there, {sum(a for a, _ in pairs)} here).")
     lines += perturbation_table(results)
     return "\n".join(lines) + "\n"
 
@@ -392,9 +428,29 @@ def write_ceiling_csv(results: list[dict], path: Path) -> None:
 
 
 def _cmd_ceiling(args: argparse.Namespace) -> int:
-    cfg = load_study_config(args.config, args.set)
-    backends = parse_backends(args.backends)
-    seeds = parse_seeds(args.seeds) if args.start == "network" else [cfg.seed]
+    report = None
+    if args.start == "run":
+        if args.run is None:
+            raise StudyError("--from run: name the run folder with --run DIR")
+        for flag, value in (("--backends", args.backends), ("--seeds", args.seeds)):
+            if value is not None:
+                raise StudyError(f"{flag}: with --from run the backend and seed are the run's own")
+        report = run_report(Path(args.run))
+        cfg = load_study_config(args.config or str(Path(args.run) / "config.json"), args.set)
+        if not isinstance(report.get("backend"), str) or not report["backend"]:
+            raise StudyError(f"--run {args.run}: report.json names no backend")
+        backends, seeds = parse_backends(report["backend"]), [cfg.seed]  # one this build lacks: refused by name
+        grid = list(cfg.stage2.grid)
+        n = grid[0] * grid[1] * grid[2]
+        if len(report["stage2"]["eval"]["points"]) != n:
+            raise StudyError(f"--run {args.run}: its report has {len(report['stage2']['eval']['points'])} grid "
+                             f"points, the config's stage2.grid {grid} has {n}")
+    else:
+        if args.run is not None:
+            raise StudyError(f"--run: only with --from run (not --from {args.start})")
+        cfg = load_study_config(args.config, args.set)
+        backends = parse_backends(args.backends or g.default_backend())
+        seeds = parse_seeds(args.seeds or "1") if args.start == "network" else [cfg.seed]
     points = parse_triple(args.points, int, "--points")
     span = parse_triple(args.span, float, "--span")
     center = parse_triple(args.center, float, "--center")
@@ -410,19 +466,31 @@ def _cmd_ceiling(args: argparse.Namespace) -> int:
     ray = ray_options(args, processes)
     out = Path(args.out or "studies/ceiling")
     with folder_lock(out, "study"):
-        return _ceiling_locked(args, cfg, backends, seeds, points, span, center, out, processes, ray)
+        return _ceiling_locked(args, cfg, backends, seeds, points, span, center, out, processes, ray, report)
 
 
-def _ceiling_locked(args, cfg, backends, seeds, points, span, center, out: Path, processes: int, ray) -> int:
+def _ceiling_locked(args, cfg, backends, seeds, points, span, center, out: Path, processes: int, ray,
+                    report: dict | None = None) -> int:
     build = build_key()
     jobs = []
     for backend, seed, text in runs(cfg, backends, seeds):
-        key = cache_key(text, backend, args.start, str(points), str(span), str(center), str(not args.all), build)
-        jobs.append({"config": text, "backend": backend, "start": args.start, "points": points, "span": span,
-                     "center": center,
-                     "stop_at_first": not args.all, "threads": args.threads, "cache_dir": str(out / "cache"),
-                     "file": f"ceiling-{backend}-{args.start}-seed{seed}.json", "key": key,
-                     "overrides": list(args.set)})
+        job = {"config": text, "backend": backend, "start": args.start, "points": points, "span": span,
+               "center": center,
+               "stop_at_first": not args.all, "threads": args.threads, "cache_dir": str(out / "cache"),
+               "file": f"ceiling-{backend}-{args.start}-seed{seed}.json", "overrides": list(args.set)}
+        extra = ""
+        if report is not None:
+            evaluated = report["stage2"]["eval"]
+            job["goals"] = [[float(x) for x in p["goal"]] for p in evaluated["points"]]
+            job["run"] = str(args.run)
+            # None where the run has no evaluation without the perturbation: nothing to check against.
+            without = evaluated.get("without_perturbation", {}).get("points", [])
+            job["run_grasped"] = ([bool(p["grasped"]) for p in without] if len(without) == len(job["goals"])
+                                  else [None] * len(job["goals"]))
+            extra = json.dumps(job["goals"])
+        job["key"] = cache_key(text, backend, args.start, str(points), str(span), str(center), str(not args.all),
+                               build, extra)
+        jobs.append(job)
     results = _run_jobs(jobs, out, _ceiling_job, processes, ray)
     command = "graspling study ceiling " + " ".join(sys.argv[3:] if sys.argv[1:3] == ["study", "ceiling"] else [])
     summary = ceiling_summary(results, command.strip())
@@ -564,12 +632,16 @@ def _experiment_locked(args, cfg, backends, seeds, out: Path, ray) -> int:
     return 0
 
 
-def add_common_arguments(q: argparse.ArgumentParser, out: str, seeds: bool = True) -> None:
+def add_common_arguments(q: argparse.ArgumentParser, out: str, seeds: bool = True, from_run: bool = False) -> None:
     """The arguments every study kind takes: backends, seeds (where anything is drawn at
-    random), the config and its overrides, the output folder, JSON, and --ray."""
-    q.add_argument("--backends", default=g.default_backend(), help="comma-separated (default: %(default)s)")
+    random), the config and its overrides, the output folder, JSON, and --ray. With
+    ``from_run`` the backends and seeds default to None (the command resolves them: a run
+    folder brings its own)."""
+    tail = "; with --from run: the run's" if from_run else ""
+    q.add_argument("--backends", default=None if from_run else g.default_backend(),
+                   help=f"comma-separated (default: {g.default_backend()}{tail})")
     if seeds:
-        q.add_argument("--seeds", default="1", help="e.g. 1-5 or 1,3 (default: %(default)s)")
+        q.add_argument("--seeds", default=None if from_run else "1", help=f"e.g. 1-5 or 1,3 (default: 1{tail})")
     q.add_argument("--config", type=nonempty("a config file"), default=None,
                    help="an experiment config file (default: the defaults)")
     q.add_argument("--set", action="append", default=[], metavar="PATH=VALUE",
@@ -586,10 +658,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     common = add_common_arguments
 
     c = kinds.add_parser("ceiling", help="search each grid point for a perturbation that grasps (the grasp ceiling)")
-    common(c, "studies/ceiling")
-    c.add_argument("--from", dest="start", choices=["own", "network"], default="own",
-                   help="start each search at the target's own motor state or a trained Stage 1 "
-                        "network's goal (default: %(default)s; --seeds only matters for network)")
+    common(c, "studies/ceiling", from_run=True)
+    c.add_argument("--from", dest="start", choices=["own", "network", "run"], default="own",
+                   help="start each search at the target's own motor state, a trained Stage 1 "
+                        "network's goal, or the goal a finished run's final reach network gave "
+                        "(report.json; with --run) (default: %(default)s; --seeds only matters for network)")
+    c.add_argument("--run", type=nonempty("a run folder"), default=None,
+                   help="with --from run: an experiment's run folder (report.json, config.json); its "
+                        "backend, seed and config (--config replaces it, --set applies on top)")
     c.add_argument("--points", default="1,5,5", help="candidates per DOF yaw,pitch,elbow (default: %(default)s)")
     c.add_argument("--span", default="0.4,0.6,0.6", help="largest perturbation per DOF, rad (default: %(default)s)")
     c.add_argument("--center", default="0,0,0",

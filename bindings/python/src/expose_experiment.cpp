@@ -425,6 +425,15 @@ void expose_experiment(py::module_& m) {
       py::arg("config") = GraspCeilingConfig{}, py::call_guard<py::gil_scoped_release>(),
       "Searches Stage 2's grid for a perturbation that grasps each point, from the targets' own "
       "motor states or stage1's reach network.");
+  m.def(
+      "grasp_ceiling",
+      [](const Stage1& stage1, const Stage2Config& stage2,
+         const std::vector<Eigen::Vector3d>& goals,
+         const GraspCeilingConfig& config) { return grasp_ceiling(stage1, stage2, goals, config); },
+      py::arg("stage1"), py::arg("stage2"), py::arg("goals"),
+      py::arg("config") = GraspCeilingConfig{}, py::call_guard<py::gil_scoped_release>(),
+      "The same search from given goals (rad, one (yaw, pitch, elbow) per grid point in "
+      "TargetSampler.grid order), e.g. a finished run's final reach network's goals.");
 
   // ---- the soak (soak.hpp) ----
   py::class_<SoakConfig>(m, "SoakConfig", "The mix of a soak's grasp trials (soak.hpp).")

@@ -180,4 +180,12 @@ CeilingReport grasp_ceiling(const Stage1& stage1, const Stage2Config& stage2, Ce
   return grasp_ceiling(stage1.setup(), stage2.trial, grid, own, config);
 }
 
+CeilingReport grasp_ceiling(const Stage1& stage1, const Stage2Config& stage2,
+                            const std::vector<Eigen::Vector3d>& goals,
+                            const GraspCeilingConfig& config) {
+  validate(stage2);
+  return grasp_ceiling(stage1.setup(), stage2.trial, stage1.sampler().grid(stage2.grid), goals,
+                       config);
+}
+
 }  // namespace graspling::experiment

@@ -124,5 +124,12 @@ const char* to_string(CeilingStart start);
 /// `stage1`'s (trained) reach network.
 CeilingReport grasp_ceiling(const Stage1& stage1, const Stage2Config& stage2, CeilingStart from,
                             const GraspCeilingConfig& config = {});
+/// The ceiling of given goals on the same grid and trial: `goals[k]` is the goal at the grid's
+/// point k (TargetSampler::grid order), e.g. the final reach network's goals of a finished run
+/// (report.json's stage2.eval.points), which Stage 1's network alone cannot give. ConfigError
+/// "grasp_ceiling.goals" when there is not one goal per grid point.
+CeilingReport grasp_ceiling(const Stage1& stage1, const Stage2Config& stage2,
+                            const std::vector<Eigen::Vector3d>& goals,
+                            const GraspCeilingConfig& config = {});
 
 }  // namespace graspling::experiment
