@@ -28,8 +28,7 @@ void check_times(double duration, double sample_interval, const char* duration_f
 
 /// Whole steps for `seconds` at `dt`, refused beyond 10^9 (a mistyped duration or step).
 int steps_for(double seconds, double dt, const char* field) {
-  if (!(seconds / dt <= 1e9))
-    throw ConfigError(field, "must be at most 1e9 time steps of " + std::to_string(dt) + " s");
+  physics::require_steps(seconds, dt, field);
   return std::max(1, int(std::lround(seconds / dt)));
 }
 

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <vector>
 
 #include "graspling/body/hand_arm.hpp"
@@ -25,15 +24,6 @@ void require_positive(double v, const char* field, const char* unit) {
 }
 
 }  // namespace
-
-void require_steps(double seconds, double time_step, const char* field) {
-  if (!(seconds / time_step <= kMaxTrialSteps)) {
-    std::ostringstream o;
-    o << "must be at most " << kMaxTrialSteps << " time steps of " << time_step
-      << " s (world.time_step), got " << seconds << " s";
-    throw ConfigError(field, o.str());
-  }
-}
 
 const char* to_string(TrialEnd end) {
   switch (end) {

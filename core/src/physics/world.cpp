@@ -4,12 +4,22 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <sstream>
 
 #include <Eigen/Eigenvalues>
 
 #include "graspling/physics/errors.hpp"
 
 namespace graspling::physics {
+
+void require_steps(double seconds, double time_step, const char* field) {
+  if (!(seconds / time_step <= kMaxPhaseSteps)) {
+    std::ostringstream o;
+    o << "must be at most " << kMaxPhaseSteps << " time steps of " << time_step
+      << " s (the world's time_step), got " << seconds << " s";
+    throw ConfigError(field, o.str());
+  }
+}
 
 namespace {
 

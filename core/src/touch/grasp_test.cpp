@@ -40,11 +40,7 @@ GraspTestResult run_grasp_test(World& world, const body::HandArm& arm,
   const std::pair<double, const char*> phases[] = {{cfg.settle_time, "GraspTestConfig.settle_time"},
                                                    {cfg.lift_time, "GraspTestConfig.lift_time"},
                                                    {cfg.hold_time, "GraspTestConfig.hold_time"}};
-  for (const auto& [seconds, field] : phases)
-    if (!(seconds / dt <= 1e9))
-      throw ConfigError(field, "must be at most 1e9 time steps of the world's " +
-                                   std::to_string(dt) + " s, got " + std::to_string(seconds) +
-                                   " s");
+  for (const auto& [seconds, field] : phases) physics::require_steps(seconds, dt, field);
   JointStates js;
   std::vector<double> torques(world.joint_slot_count(), 0.0);
   if (release) release();

@@ -20,6 +20,7 @@
 #include "graspling/body/pad_spec.hpp"
 #include "graspling/control/arm_controller.hpp"
 #include "graspling/physics/registry.hpp"
+#include "graspling/physics/world.hpp"
 #include "graspling/scene/presenter.hpp"
 #include "graspling/scene/target.hpp"
 #include "graspling/scene/target_sampler.hpp"
@@ -105,13 +106,11 @@ struct TrialConfig {
 
 /// Checks every field; throws ConfigError naming it ("TrialConfig.timeout", ...). A duration
 /// a trial counts in steps (timeout, settle_hold, touch_window) must be at most
-/// kMaxTrialSteps steps of world.time_step: a longer one is no step count a run can reach.
+/// physics::kMaxPhaseSteps steps of world.time_step (physics::require_steps): a longer one is
+/// no step count a run can reach.
 void validate(const TrialConfig& config);
 
-/// The most steps of a trial phase: 10^9 (some 11.6 days simulated at the default 1 ms step).
-inline constexpr double kMaxTrialSteps = 1e9;
-/// ConfigError naming `field` unless `seconds` is at most kMaxTrialSteps steps of `time_step`.
-void require_steps(double seconds, double time_step, const char* field);
+using physics::require_steps;
 
 /// What every trial of a run shares: immutable after creation, so trials may run on several
 /// threads at once.

@@ -207,6 +207,15 @@ class World {
   double engine_seconds_ = 0;
 };
 
+/// The most steps a duration of a simulated phase (a trial's timeout, a grasp test's lift, a
+/// study's swing) may ask for: 10^9, some 11.6 days simulated at the default 1 ms step, and
+/// well inside a 32-bit step count. A longer one is a mistyped duration or step.
+inline constexpr double kMaxPhaseSteps = 1e9;
+/// ConfigError naming `field` unless `seconds` is at most kMaxPhaseSteps steps of `time_step`
+/// (s), e.g. "TrialConfig.timeout: must be at most 1e+09 time steps of 0.001 s (the world's
+/// time_step), got 1e+19 s".
+void require_steps(double seconds, double time_step, const char* field);
+
 /// A 64-bit FNV-1a hash of every body's pose and velocity and every joint's state, to the
 /// last bit: two runs of the same scenario on the same build give the same hash.
 std::uint64_t state_hash(const World& world);
