@@ -142,6 +142,8 @@ void expose_learn(py::module_& m) {
       .def_readwrite("perturbation_max", &PerturbationNetworkConfig::perturbation_max)
       .def_readwrite("bank_size", &PerturbationNetworkConfig::bank_size)
       .def_readwrite("tuning_width", &PerturbationNetworkConfig::tuning_width)
+      .def_readwrite("goal_code_size", &PerturbationNetworkConfig::goal_code_size)
+      .def_readwrite("goal_code_width", &PerturbationNetworkConfig::goal_code_width)
       .def_readwrite("hidden_layers", &PerturbationNetworkConfig::hidden_layers);
 
   py::class_<PerturbationSample>(m, "PerturbationSample")

@@ -518,6 +518,8 @@ void bind(Binder& b, Stage2Config& s) {
     b.vec3("perturbation_min", s.network.perturbation_min, between(-3.2, 3.2, "rad"));
     b.vec3("perturbation_max", s.network.perturbation_max, between(-3.2, 3.2, "rad"));
     b.ints("hidden_layers", s.network.hidden_layers, between(1, 4096, "units"), 1, 8);
+    b.number("goal_code_size", s.network.goal_code_size, between(0, 1000, "units"));
+    b.number("goal_code_width", s.network.goal_code_width, above(0, "unit spacings"));
   });
   b.section("trial", [&] {
     GraspTrialConfig& t = s.trial;

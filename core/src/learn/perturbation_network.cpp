@@ -15,9 +15,13 @@ namespace {
 constexpr std::string_view kMagic = "GRSPPRT1";
 const char* const kDimension[3] = {"shoulder 1", "shoulder 2", "elbow"};
 
+int goal_input_count(const PerturbationNetworkConfig& c) {
+  return c.goal_code_size > 0 ? 3 * c.goal_code_size : 3;
+}
+
 MlpConfig subnetwork_config(const PerturbationNetworkConfig& c, int i) {
   MlpConfig m;
-  m.layer_sizes = {3 + i};
+  m.layer_sizes = {goal_input_count(c) + i};
   for (int h : c.hidden_layers) m.layer_sizes.push_back(h);
   m.layer_sizes.push_back(c.bank_size);
   m.activations.assign(c.hidden_layers.size(), c.hidden_activation);
@@ -47,14 +51,38 @@ PopulationCode make_bank(const PerturbationNetworkConfig& c, int i) {
   }
 }
 
+std::vector<PopulationCode> make_goal_codes(const PerturbationNetworkConfig& c) {
+  std::vector<PopulationCode> codes;
+  if (c.goal_code_size == 0) return codes;
+  if (c.goal_code_size < 3 || c.goal_code_size > 1000)
+    throw ConfigError("PerturbationNetworkConfig.goal_code_size",
+                      "must be 0 (a linear goal input) or 3..1000 units per dimension, got " +
+                          std::to_string(c.goal_code_size));
+  if (!(c.goal_code_width > 0.0) || !std::isfinite(c.goal_code_width))
+    throw ConfigError(
+        "PerturbationNetworkConfig.goal_code_width",
+        "must be finite and > 0 unit spacings, got " + std::to_string(c.goal_code_width));
+  for (int k = 0; k < 3; ++k) {
+    PopulationCodeConfig b;
+    b.size = c.goal_code_size;
+    b.min = c.goal_min[k];
+    b.max = c.goal_max[k];
+    b.tuning_width = c.goal_code_width;
+    codes.push_back(PopulationCode::create(b));  // the range was validated by Scaling already
+  }
+  return codes;
+}
+
 }  // namespace
 
 PerturbationNetwork::PerturbationNetwork(PerturbationNetworkConfig config, Scaling goal,
                                          std::array<PopulationCode, 3> banks,
+                                         std::vector<PopulationCode> goal_codes,
                                          std::array<Mlp, 3> nets)
     : config_(std::move(config)),
       goal_scaling_(std::move(goal)),
       banks_(std::move(banks)),
+      goal_codes_(std::move(goal_codes)),
       nets_(std::move(nets)) {}
 
 PerturbationNetwork PerturbationNetwork::create(const PerturbationNetworkConfig& config, Rng& rng) {
@@ -62,6 +90,7 @@ PerturbationNetwork PerturbationNetwork::create(const PerturbationNetworkConfig&
       Scaling::create(config.goal_min, config.goal_max, "PerturbationNetworkConfig.goal_max");
   std::array<PopulationCode, 3> banks{make_bank(config, 0), make_bank(config, 1),
                                       make_bank(config, 2)};
+  std::vector<PopulationCode> goal_codes = make_goal_codes(config);
   for (int h : config.hidden_layers)
     if (h < 1)
       throw ConfigError("PerturbationNetworkConfig.hidden_layers",
@@ -77,15 +106,25 @@ PerturbationNetwork PerturbationNetwork::create(const PerturbationNetworkConfig&
   Mlp n1 = Mlp::create(subnetwork_config(config, 0), rng);
   Mlp n2 = Mlp::create(subnetwork_config(config, 1), rng);
   Mlp n3 = Mlp::create(subnetwork_config(config, 2), rng);
-  return PerturbationNetwork(config, std::move(goal), std::move(banks),
+  return PerturbationNetwork(config, std::move(goal), std::move(banks), std::move(goal_codes),
                              {std::move(n1), std::move(n2), std::move(n3)});
+}
+
+int PerturbationNetwork::goal_inputs() const {
+  return goal_input_count(config_);
 }
 
 Eigen::VectorXd PerturbationNetwork::subnetwork_input(int i, const Eigen::Vector3d& goal,
                                                       const Eigen::Vector3d& perturbation) const {
-  Eigen::VectorXd x(3 + i);
-  x.head(3) = goal_scaling_.to_unit(goal);
-  for (int j = 0; j < i; ++j) x[3 + j] = banks_[j].normalise(perturbation[j]);
+  const int g = goal_inputs();
+  Eigen::VectorXd x(g + i);
+  if (goal_codes_.empty()) {
+    x.head(3) = goal_scaling_.to_unit(goal);
+  } else {
+    const int k = config_.goal_code_size;
+    for (int d = 0; d < 3; ++d) x.segment(d * k, k) = goal_codes_[std::size_t(d)].encode(goal[d]);
+  }
+  for (int j = 0; j < i; ++j) x[g + j] = banks_[j].normalise(perturbation[j]);
   return x;
 }
 
@@ -191,6 +230,8 @@ std::string PerturbationNetwork::to_bytes() const {
   w.vector(config_.perturbation_max);
   w.u32(static_cast<std::uint32_t>(config_.bank_size));
   w.f64(config_.tuning_width);
+  w.u32(static_cast<std::uint32_t>(config_.goal_code_size));
+  w.f64(config_.goal_code_width);
   for (const Mlp& net : nets_) {
     const std::string b = net.to_bytes();
     w.u64(b.size());
@@ -202,9 +243,9 @@ std::string PerturbationNetwork::to_bytes() const {
 void PerturbationNetwork::from_bytes(std::string_view bytes, const std::string& source) {
   detail::ByteReader r(bytes, source);
   const std::uint32_t version = r.begin(kMagic, "graspling perturbation network");
-  if (version != format_version)
+  if (version != 1 && version != format_version)
     r.fail("unsupported perturbation network format version " + std::to_string(version) +
-           " (this build reads " + std::to_string(format_version) + ")");
+           " (this build reads 1 and " + std::to_string(format_version) + ")");
   const char* names[4] = {"goal_min", "goal_max", "perturbation_min", "perturbation_max"};
   const Eigen::VectorXd mine[4] = {goal_scaling_.min(), goal_scaling_.max(),
                                    config_.perturbation_min, config_.perturbation_max};
@@ -228,6 +269,16 @@ void PerturbationNetwork::from_bytes(std::string_view bytes, const std::string& 
   if (!same(width, config_.tuning_width))
     r.fail("tuning width mismatch: the file was saved with " + std::to_string(width) +
            " spacings, this network has " + std::to_string(config_.tuning_width));
+  // Version 1 predates the goal code: its networks saw the goal linearly.
+  const std::uint32_t code_size = version == 1 ? 0 : r.u32("the goal code size");
+  const double code_width = version == 1 ? config_.goal_code_width : r.f64("the goal code width");
+  if (code_size != static_cast<std::uint32_t>(config_.goal_code_size))
+    r.fail("goal input mismatch: the file was saved with goal_code_size " +
+           std::to_string(code_size) + ", this network has " +
+           std::to_string(config_.goal_code_size));
+  if (code_size > 0 && !same(code_width, config_.goal_code_width))
+    r.fail("goal code width mismatch: the file was saved with " + std::to_string(code_width) +
+           " spacings, this network has " + std::to_string(config_.goal_code_width));
   std::array<std::string_view, 3> blobs;
   for (int i = 0; i < 3; ++i) {
     const std::string which = "subnetwork N" + std::to_string(i + 1);

@@ -325,3 +325,121 @@ TEST_CASE("bad perturbation network configs are refused naming the field",
   REQUIRE_THROWS_AS(net.sample(kGoal, -0.1, rng), graspling::ConfigError);
   REQUIRE_THROWS_AS(net.sample(kGoal, NAN, rng), graspling::ConfigError);
 }
+
+namespace {
+
+PerturbationNetworkConfig goal_coded(int units) {
+  PerturbationNetworkConfig c;
+  c.goal_code_size = units;
+  return c;
+}
+
+// FNV-1a over the bytes, the checksum every learn checkpoint ends with.
+std::uint64_t fnv1a(std::string_view bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (char ch : bytes) {
+    h ^= static_cast<unsigned char>(ch);
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+}  // namespace
+
+TEST_CASE("with a goal code each subnetwork sees the goal as three population codes",
+          "[learn][perturbation][goal_code]") {
+  Rng rng(3);
+  const PerturbationNetwork net = PerturbationNetwork::create(goal_coded(9), rng);
+  CHECK(net.goal_inputs() == 27);
+  for (int i = 0; i < 3; ++i) CHECK(net.subnetwork(i).input_size() == 27 + i);
+  // Shoulder 1's code spans [-1.6, 1.6] in 8 spacings of 0.4 rad: 0.4 rad is unit 5's value.
+  const Eigen::Vector3d goal(0.4, -1.6, 2.6);
+  const Eigen::VectorXd x = net.subnetwork_input(2, goal, Eigen::Vector3d(0.25, -0.5, 0.0));
+  REQUIRE(x.size() == 29);
+  CHECK(x[5] == Approx(1.0));
+  CHECK(x[4] == Approx(std::exp(-0.5)));  // one spacing away, tuning sd one spacing
+  CHECK(x[9] == Approx(1.0));             // shoulder 2 at its lower limit: its first unit
+  CHECK(x[26] == Approx(1.0));            // the elbow at its upper limit: its last unit
+  CHECK(x.head(27).minCoeff() >= 0.0);
+  CHECK(x[27] == Approx(0.5));  // the earlier choices stay linear: 0.25 rad of ±0.5 rad
+  CHECK(x[28] == Approx(-1.0));
+}
+
+TEST_CASE("with a goal code the network learns different choices at goals apart",
+          "[learn][perturbation][goal_code]") {
+  // Only shoulder 1 tells the two goals apart; each is rewarded for its own perturbation.
+  const Eigen::Vector3d goal_a(-1.0, 0.3, 0.8), goal_b(1.0, 0.3, 0.8);
+  const Eigen::Vector3d pert_a(0.3, -0.3, 0.3), pert_b(-0.3, 0.3, -0.3);
+  Rng rng(11);
+  PerturbationNetwork net = PerturbationNetwork::create(goal_coded(9), rng);
+  auto buffer = TrainingBuffer::create({});
+  for (int trial = 0; trial < 300; ++trial) {
+    if (trial % 2)
+      buffer.log(goal_a, pert_a, 1.0);
+    else
+      buffer.log(goal_b, pert_b, 1.0);
+    net.train(buffer, TrainConfig{}, rng);
+  }
+  CHECK(near(net.best(goal_a).perturbation, pert_a, 0.1));
+  CHECK(near(net.best(goal_b).perturbation, pert_b, 0.1));
+}
+
+TEST_CASE("a goal-coded network saves, loads and refuses other goal inputs",
+          "[learn][perturbation][goal_code][io]") {
+  test::TempDir dir;
+  Rng rng(5);
+  PerturbationNetwork net = PerturbationNetwork::create(goal_coded(7), rng);
+  auto buffer = TrainingBuffer::create({});
+  for (int k = 0; k < 20; ++k) buffer.log(kGoal, k % 2 ? kModeA : kModeB, 1.0);
+  net.train(buffer, TrainConfig{}, rng);
+  net.save(dir / "coded.bin");
+
+  Rng other(6);
+  PerturbationNetwork loaded = PerturbationNetwork::create(goal_coded(7), other);
+  loaded.load(dir / "coded.bin");
+  for (int i = 0; i < 3; ++i)
+    REQUIRE(bit_equal(loaded.best(kGoal).activity[i], net.best(kGoal).activity[i]));
+
+  PerturbationNetwork linear = PerturbationNetwork::create({}, other);
+  REQUIRE_THROWS_WITH(linear.load(dir / "coded.bin"),
+                      Catch::Contains("coded.bin") && Catch::Contains("goal_code_size 7"));
+  PerturbationNetworkConfig wider = goal_coded(7);
+  wider.goal_code_width = 2.0;
+  PerturbationNetwork wide = PerturbationNetwork::create(wider, other);
+  REQUIRE_THROWS_WITH(wide.load(dir / "coded.bin"), Catch::Contains("goal code width"));
+}
+
+TEST_CASE("a perturbation network file of format 1 loads into a network without a goal code",
+          "[learn][perturbation][goal_code][io]") {
+  Rng rng(8);
+  const PerturbationNetwork net = PerturbationNetwork::create({}, rng);
+  // Format 1 is format 2 without the goal code's u32 size and f64 width, which follow the
+  // magic (8 bytes), the version (4), four 3-vectors (96), the bank size (4) and width (8).
+  std::string body = net.to_bytes();
+  body.resize(body.size() - 8);  // the checksum
+  body.erase(120, 12);
+  body[8] = 1;
+  std::uint64_t sum = fnv1a(body);
+  for (int i = 0; i < 8; ++i) body.push_back(static_cast<char>((sum >> (8 * i)) & 0xffu));
+
+  Rng other(9);
+  PerturbationNetwork old = PerturbationNetwork::create({}, other);
+  old.from_bytes(body, "v1.bin");
+  for (int i = 0; i < 3; ++i) REQUIRE(old.subnetwork(i).identical_to(net.subnetwork(i)));
+  PerturbationNetwork coded = PerturbationNetwork::create(goal_coded(5), other);
+  REQUIRE_THROWS_WITH(coded.from_bytes(body, "v1.bin"), Catch::Contains("goal_code_size 0"));
+}
+
+TEST_CASE("bad goal codes are refused naming the field", "[learn][perturbation][goal_code]") {
+  Rng rng(1);
+  PerturbationNetworkConfig c = goal_coded(2);
+  REQUIRE_THROWS_WITH(PerturbationNetwork::create(c, rng),
+                      Catch::Contains("PerturbationNetworkConfig.goal_code_size"));
+  c = goal_coded(5);
+  c.goal_code_width = 0.0;
+  REQUIRE_THROWS_WITH(PerturbationNetwork::create(c, rng),
+                      Catch::Contains("PerturbationNetworkConfig.goal_code_width"));
+  c.goal_code_width = NAN;
+  REQUIRE_THROWS_WITH(PerturbationNetwork::create(c, rng),
+                      Catch::Contains("PerturbationNetworkConfig.goal_code_width"));
+}

@@ -38,6 +38,14 @@ struct PerturbationNetworkConfig {
   int bank_size = 21;
   /// Tuning-curve sd in unit spacings (1.0: 0.05 rad with the defaults).
   double tuning_width = 1.0;
+  /// How each subnetwork sees the goal. 0: as three values scaled linearly to [-1, 1] (the
+  /// paper's input). k >= 3: each goal dimension as a population code of k units with
+  /// preferred values evenly spaced over [goal_min, goal_max] (3k inputs, each in (0, 1]), so
+  /// a hidden unit can respond to one region of goal space and what the network learns at one
+  /// goal changes its choice mostly at nearby goals instead of over the whole workspace.
+  int goal_code_size = 0;
+  /// Tuning-curve sd of the goal code in unit spacings (used when goal_code_size > 0).
+  double goal_code_width = 1.0;
   /// Hidden layer sizes of each subnetwork (units).
   std::vector<int> hidden_layers = {24};
   /// Hidden unit transfer function (the bank units are always sigmoid).
@@ -105,17 +113,20 @@ class PerturbationNetwork {
   std::array<TrainReport, 3> train_outcomes(const TrainingBuffer& buffer, const TrainConfig& config,
                                             double success_reward, Rng& rng, double spread = 0.0);
 
-  /// Subnetwork Ni for i = 0, 1, 2 (input 3 + i normalised values, output bank_size units).
+  /// Subnetwork Ni for i = 0, 1, 2 (input goal_inputs() + i values, output bank_size units).
   const Mlp& subnetwork(int i) const { return nets_.at(static_cast<std::size_t>(i)); }
   /// Subnetwork Ni, mutable.
   Mlp& subnetwork(int i) { return nets_.at(static_cast<std::size_t>(i)); }
   /// The population code of dimension i (preferred values in rad).
   const PopulationCode& bank(int i) const { return banks_.at(static_cast<std::size_t>(i)); }
+  /// Number of goal inputs of each subnetwork: 3, or 3 x goal_code_size with a goal code.
+  int goal_inputs() const;
   /// Ni's normalised input for a goal (rad) and the perturbation values of dimensions < i (rad).
   Eigen::VectorXd subnetwork_input(int i, const Eigen::Vector3d& goal,
                                    const Eigen::Vector3d& perturbation) const;
 
-  /// Checkpoint bytes: magic "GRSPPRT1", version, ranges and bank shape, the three networks.
+  /// Checkpoint bytes: magic "GRSPPRT1", version, ranges, bank shape and goal code, the three
+  /// networks. Files of version 1 (before the goal code) load into a network without one.
   std::string to_bytes() const;
   /// Replaces the weights; throws FormatError naming `source` when the data is malformed,
   /// truncated, corrupted, of another shape, or saved with other ranges or banks.
@@ -126,11 +137,12 @@ class PerturbationNetwork {
   void load(const std::filesystem::path& path);
 
   /// Format version written by to_bytes().
-  static constexpr unsigned format_version = 1;
+  static constexpr unsigned format_version = 2;
 
  private:
   PerturbationNetwork(PerturbationNetworkConfig config, Scaling goal,
-                      std::array<PopulationCode, 3> banks, std::array<Mlp, 3> nets);
+                      std::array<PopulationCode, 3> banks, std::vector<PopulationCode> goal_codes,
+                      std::array<Mlp, 3> nets);
   PerturbationSample run(const Eigen::Vector3d& goal, double noise_level, Rng* rng,
                          const Eigen::Vector3d& width) const;
   /// Trains N1..N3 in turn on the buffer's items; `make(i, applied value of dimension i,
@@ -142,6 +154,7 @@ class PerturbationNetwork {
   PerturbationNetworkConfig config_;
   Scaling goal_scaling_;
   std::array<PopulationCode, 3> banks_;
+  std::vector<PopulationCode> goal_codes_;  // one per goal dimension, empty without a goal code
   std::array<Mlp, 3> nets_;
 };
 
