@@ -1,10 +1,11 @@
 # Google Benchmark programs, one per bench_*.cpp. Raw-engine reference scenes (the same
-# bodies stepped directly on each engine, without graspling) live in raw/ and are linked
-# into the benchmarks that compare against them.
+# bodies stepped directly on each engine, without graspling) live in raw/, with the
+# RecordingWorld that captures graspling's scenes for them, and are linked into the
+# benchmarks that compare against them.
 find_package(benchmark REQUIRED)
 find_package(PkgConfig)
 
-add_library(graspling_bench_raw STATIC raw/raw_scene.cpp)
+add_library(graspling_bench_raw STATIC raw/raw_scene.cpp raw/recording_world.cpp)
 target_include_directories(graspling_bench_raw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(graspling_bench_raw PUBLIC graspling::core)
 if(TARGET graspling_bullet)

@@ -1,14 +1,17 @@
-// The raw Bullet reference scene: the bodies and hinges of a RawSceneDesc built and stepped
-// with plain Bullet calls, no graspling World in between. It makes every choice the Bullet
-// backend makes (backends/bullet/src), so that the two differ only by graspling's layer:
-// double precision, Dbvt broadphase with a sorted pair cache, box-box pairs through the
-// convex algorithm with exact box polyhedra, stale contact points dropped before new ones
+// The raw Bullet reference scene: the bodies, hinges and springs of a RawSceneDesc built and
+// stepped with plain Bullet calls, no graspling World in between. It makes every choice the
+// Bullet backend makes (backends/bullet/src), so that the two differ only by graspling's
+// layer: double precision, Dbvt broadphase with a sorted pair cache, box-box pairs through
+// the convex algorithm with exact box polyhedra, stale contact points dropped before new ones
 // are added, friction sqrt(fa fb) and restitution max, two friction directions, split
 // impulse for every penetration, the same margins, the core's mass and inertia, hinge
 // limits as hard stops, motor torques applied to child and parent every step, kinematic
-// bodies moved by their velocity. For the same description it gives bit-identical hinge
-// angles to the backend. Convex hulls and non-diagonal inertias are refused (the arm scenes
-// it is for have neither); the backend handles both.
+// bodies moved by their velocity, springs as btGeneric6DofSpring2Constraint (linear axes
+// free and sprung with Bullet's cap on stiffness off, angular axes locked or free and
+// sprung), no collision across a joint or spring. Bullet integrates the springs inside its
+// solver, so a step needs no spring work of its own. For the same description it gives
+// bit-identical hinge angles to the backend. Convex hulls and non-diagonal inertias are
+// refused (the arm scenes it is for have neither); the backend handles both.
 
 #include <algorithm>
 #include <cmath>
@@ -171,17 +174,21 @@ class BulletRawScene final : public RawScene {
                                                          j.frame_child, true);
       if (h.limited) j.constraint->setLimit(h.lower, h.upper, 1.0, 1.0, 0.0);
       world_->addConstraint(j.constraint.get(), !h.collide_connected);
-      if (!h.collide_connected) {
-        btBroadphaseProxy* a = j.parent->getBroadphaseHandle();
-        btBroadphaseProxy* b = j.child->getBroadphaseHandle();
-        if (btBroadphasePair* p = pair_cache_.findPair(a, b))
-          pair_cache_.cleanOverlappingPair(*p, &dispatcher_);
-      }
+      if (!h.collide_connected) drop_pair(j.parent, j.child);
       hinges_.push_back(std::move(j));
+    }
+    for (const physics::SpringDesc& sd : desc.springs) add_spring(sd);
+    for (const auto& [ia, ib] : desc.disabled_pairs) {
+      btRigidBody* a = bodies_.at(ia).get();
+      btRigidBody* b = bodies_.at(ib).get();
+      a->setIgnoreCollisionCheck(b, true);
+      b->setIgnoreCollisionCheck(a, true);
+      drop_pair(a, b);
     }
   }
 
   ~BulletRawScene() override {
+    for (auto& s : springs_) world_->removeConstraint(s.get());
     for (Hinge& h : hinges_) world_->removeConstraint(h.constraint.get());
     for (auto& b : bodies_) world_->removeRigidBody(b.get());
   }
@@ -210,6 +217,16 @@ class BulletRawScene final : public RawScene {
     }
   }
 
+  void read_poses(std::vector<physics::Pose>& poses) const override {
+    poses.resize(bodies_.size());
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {
+      const btTransform& t = bodies_[i]->getWorldTransform();
+      const btVector3& o = t.getOrigin();
+      const btQuaternion q = t.getRotation();
+      poses[i] = {physics::Vec3(o.x(), o.y(), o.z()), physics::Quat(q.w(), q.x(), q.y(), q.z())};
+    }
+  }
+
   void read(std::vector<double>& angles, std::vector<double>& rates) const override {
     angles.resize(hinges_.size());
     rates.resize(hinges_.size());
@@ -225,6 +242,41 @@ class BulletRawScene final : public RawScene {
   }
 
  private:
+  // Frees the pair's collision algorithm and manifold, as the backend does when a joint or
+  // filter turns a pair off: contacts found before would linger otherwise.
+  void drop_pair(btRigidBody* a, btRigidBody* b) {
+    if (btBroadphasePair* p =
+            pair_cache_.findPair(a->getBroadphaseHandle(), b->getBroadphaseHandle()))
+      pair_cache_.cleanOverlappingPair(*p, &dispatcher_);
+  }
+
+  void add_spring(const physics::SpringDesc& sd) {
+    btRigidBody* a = bodies_.at(sd.a.index).get();
+    btRigidBody* b = bodies_.at(sd.b.index).get();
+    auto c = std::make_unique<btGeneric6DofSpring2Constraint>(*a, *b, bt(sd.frame_in_a),
+                                                              bt(sd.frame_in_b), RO_XYZ);
+    // lower > upper leaves an axis free, lower == upper locks it.
+    c->setLinearLowerLimit(btVector3(1, 1, 1));
+    c->setLinearUpperLimit(btVector3(-1, -1, -1));
+    const double lo = sd.lock_rotation ? 0.0 : 1.0;
+    c->setAngularLowerLimit(btVector3(lo, lo, lo));
+    c->setAngularUpperLimit(btVector3(-lo, -lo, -lo));
+    // The stiffness and damping asked for (false: no cap), at rest where the frames coincide.
+    auto sprung = [&](int axis, double k, double damping) {
+      if (!(k > 0) && !(damping > 0)) return;
+      c->enableSpring(axis, true);
+      c->setStiffness(axis, k, false);
+      c->setDamping(axis, damping, false);
+      c->setEquilibriumPoint(axis, 0.0);
+    };
+    for (int i = 0; i < 3; ++i) sprung(i, sd.linear_stiffness[i], sd.linear_damping[i]);
+    if (!sd.lock_rotation)
+      for (int i = 0; i < 3; ++i) sprung(3 + i, sd.angular_stiffness[i], sd.angular_damping[i]);
+    world_->addConstraint(c.get(), !sd.collide_connected);
+    if (!sd.collide_connected) drop_pair(a, b);
+    springs_.push_back(std::move(c));
+  }
+
   struct Hinge {
     btRigidBody* parent = nullptr;
     btRigidBody* child = nullptr;
@@ -246,6 +298,7 @@ class BulletRawScene final : public RawScene {
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<btRigidBody>> bodies_;
   std::vector<Hinge> hinges_;
+  std::vector<std::unique_ptr<btGeneric6DofSpring2Constraint>> springs_;
   std::vector<Kinematic> kinematic_;
 };
 
