@@ -40,6 +40,16 @@ namespace {
 // moving for the first second, then holding.
 const body::MotorState kGoal = (body::MotorState() << 0.4, 0.5, 1.1, 0.3, 0.6).finished();
 
+// One step as the experiment's trials take it: the PID on the last readout, torques, step,
+// readout.
+void pid_step(physics::World& world, control::ArmController& controller, physics::JointStates& js,
+              std::vector<double>& torques) {
+  controller.update(js, world.config().time_step, torques);
+  world.set_joint_torques(torques);
+  world.step();
+  world.read_joint_states(js);
+}
+
 /// The hand/arm through graspling: one step = PID update + set torques + step + readout.
 struct GrasplingArm {
   std::unique_ptr<physics::World> world;
@@ -56,12 +66,7 @@ struct GrasplingArm {
     torques.assign(world->joint_slot_count(), 0.0);
     world->read_joint_states(js);
   }
-  void step() {
-    controller.update(js, world->config().time_step, torques);
-    world->set_joint_torques(torques);
-    world->step();
-    world->read_joint_states(js);
-  }
+  void step() { pid_step(*world, controller, js, torques); }
 };
 
 /// The same bodies and hinges built straight on the engine, with the same PID law inline.
@@ -265,12 +270,7 @@ struct GrasplingPads {
     torques.assign(world->joint_slot_count(), 0.0);
     world->read_joint_states(js);
   }
-  void step() {
-    controller.update(js, world->config().time_step, torques);
-    world->set_joint_torques(torques);
-    world->step();
-    world->read_joint_states(js);
-  }
+  void step() { pid_step(*world, controller, js, torques); }
 };
 
 /// The same scene recorded from the same builders and built straight on the engine, with
