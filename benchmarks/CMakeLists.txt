@@ -27,3 +27,9 @@ foreach(src ${bench_sources})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE graspling::graspling graspling_bench_raw benchmark::benchmark)
 endforeach()
+
+# The raw padded scene must be graspling's scene (bit-identical steps where the engines allow);
+# a benchmark against another scene would measure nothing. A test, not a timing.
+if(GRASPLING_BUILD_TESTS)
+  add_test(NAME bench_raw_pads_faithful COMMAND bench_physics --check-pads)
+endif()

@@ -8,6 +8,7 @@
 //   ./build/cmake/benchmarks/bench_physics --paired-only   # the overhead without pads only
 //   ./build/cmake/benchmarks/bench_physics --paired-pads   # with live pads only: the
 //                                                          # faithfulness check, then the ratios
+//   ./build/cmake/benchmarks/bench_physics --check-pads    # the faithfulness check alone
 
 #include <benchmark/benchmark.h>
 
@@ -355,8 +356,13 @@ std::pair<double, double> state_gap(const GrasplingPads& g, const RawPads& r) {
 /// largest gaps up to each checkpoint. Closed loop: each under its own PID (the raw scene's
 /// reading its own angles), the gap after the last checkpoint. On ODE also with the raw
 /// scene doing the backend's own per-step extras (RawSceneDesc::match_backend): what is left
-/// of the gap without them is the whole difference between the two scenes.
-void check_pads() {
+/// of the gap without them is the whole difference between the two scenes. Returns false
+/// when a scene that should match graspling's bit for bit (Bullet's, ODE's with the extras)
+/// drifts from it by more than kFaithful in the open loop.
+constexpr double kFaithful = 1e-12;  // rad and m: rounding of two ways to read the same state
+
+bool check_pads() {
+  bool faithful = true;
   const int checkpoints[] = {10, 100, 300, 1000};
   const int last = checkpoints[std::size(checkpoints) - 1];
   {
@@ -404,7 +410,13 @@ void check_pads() {
         }
         const auto [a, p] = state_gap(gc, rc);
         std::printf(" %.1e / %.1e |\n", a, p);
+        if ((match || backend != "ode") && !(angle_gap <= kFaithful && position_gap <= kFaithful)) {
+          std::printf("NOT FAITHFUL: the %s raw scene (%s) parts from graspling's\n",
+                      backend.c_str(), name(w));
+          faithful = false;
+        }
       }
+  return faithful;
 }
 
 /// Alternating rounds of graspling and raw with live pads, as paired_overhead; median ratio,
@@ -441,16 +453,21 @@ void paired_pads_overhead() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool paired_only = false, paired_pads = false;
+  bool paired_only = false, paired_pads = false, check_only = false;
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
     if (std::strcmp(argv[i], "--paired-only") == 0)
       paired_only = true;
     else if (std::strcmp(argv[i], "--paired-pads") == 0)
       paired_pads = true;
+    else if (std::strcmp(argv[i], "--check-pads") == 0)
+      check_only = true;
     else
       args.push_back(argv[i]);
   }
+  // --check-pads: the faithfulness check alone, exit code 1 if a scene that should match
+  // does not (a ctest entry).
+  if (check_only) return check_pads() ? 0 : 1;
   if (!paired_only && !paired_pads) {
     for (const auto& b : available_backends()) {
       benchmark::RegisterBenchmark(("hand_arm/graspling/" + b).c_str(),
@@ -472,7 +489,7 @@ int main(int argc, char** argv) {
   // --paired-only prints the no-pad table alone: `graspling bench` quotes it as such.
   if (!paired_pads) paired_overhead();
   if (!paired_only) {
-    check_pads();
+    if (!check_pads()) return 1;
     paired_pads_overhead();
   }
   return 0;
