@@ -486,9 +486,11 @@ int main(int argc, char** argv) {
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
   }
-  // --paired-only prints the no-pad table alone: `graspling bench` quotes it as such.
-  if (!paired_pads) paired_overhead();
-  if (!paired_only) {
+  // --paired-only prints the no-pad table, --paired-pads the padded check and table; both
+  // flags print both (what `graspling bench` quotes), neither adds the Google Benchmark runs.
+  const bool all = !paired_only && !paired_pads;
+  if (all || paired_only) paired_overhead();
+  if (all || paired_pads) {
     if (!check_pads()) return 1;
     paired_pads_overhead();
   }

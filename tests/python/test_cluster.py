@@ -5,6 +5,7 @@ a worker that dies retried."""
 
 import json
 import os
+import secrets
 import shutil
 import subprocess
 import sys
@@ -132,11 +133,15 @@ def test_a_shipped_file_may_not_leave_its_folder(tmp_path):
 # ---- a local two-node Ray cluster ----
 
 PORT = 6391  # not Ray's default 6379, so a cluster of the user's is left alone
+# Ray >= 2.61 runs every cluster with token authentication (2.59-2.60 local ones): every node
+# and every client needs the same token. One per test session, given to each process below;
+# older Rays ignore both variables.
+RAY_ENV = {**os.environ, "RAY_AUTH_MODE": "token", "RAY_AUTH_TOKEN": secrets.token_hex(32)}
 
 
 def _ray_cli(*args: str, check: bool = True) -> subprocess.CompletedProcess:
     exe = shutil.which("ray") or str(Path(sys.executable).with_name("ray"))
-    return subprocess.run([exe, *args], capture_output=True, text=True, timeout=180, check=check)
+    return subprocess.run([exe, *args], capture_output=True, text=True, timeout=180, check=check, env=RAY_ENV)
 
 
 @pytest.fixture(scope="module")
@@ -154,7 +159,7 @@ def two_nodes():
             probe = subprocess.run([sys.executable, "-c",
                                     f"import ray; ray.init(address={address!r}, log_to_driver=False); "
                                     "print(sum(1 for n in ray.nodes() if n['Alive']))"],
-                                   capture_output=True, text=True, timeout=120)
+                                   capture_output=True, text=True, timeout=120, env=RAY_ENV)
             if probe.stdout.strip().endswith("2") or time.time() > deadline:
                 break
             time.sleep(1)
@@ -167,7 +172,8 @@ def two_nodes():
 def _graspling(*args: str) -> subprocess.CompletedProcess:
     """The CLI in a process of its own: Ray never starts in the test process (later tests fork
     worker pools, which a process holding Ray's threads must not)."""
-    return subprocess.run([sys.executable, "-m", "graspling", *args], capture_output=True, text=True, timeout=900)
+    return subprocess.run([sys.executable, "-m", "graspling", *args], capture_output=True, text=True, timeout=900,
+                          env=RAY_ENV)
 
 
 def test_a_tiny_study_on_two_ray_nodes_gives_the_local_results(two_nodes, tmp_path):
@@ -243,7 +249,7 @@ print(json.dumps(report))
 
 def test_a_ray_task_whose_worker_dies_is_retried_or_reported(two_nodes, tmp_path):
     script = RETRY_SCRIPT.format(tests=str(Path(__file__).parent), out=str(tmp_path), address=two_nodes)
-    p = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=600)
+    p = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=600, env=RAY_ENV)
     assert p.returncode == 0, p.stderr[-3000:]
     report = json.loads(p.stdout.strip().splitlines()[-1])
     # Retried: each job's worker died once (its marker says so), and the study finished.

@@ -7,7 +7,7 @@ per trial by phase (building the world, the reach, the hand closing, the grasp t
 part of it inside the backend's step (the engine's and the backend's per-step work); per stage, the time spent learning and writing the run's
 files. With ``--build-dir`` it also runs that build's ``bench_touch`` (steps per second with no
 pads, live pads and sleeping pads, and the touch readout's share of a pad step) and
-``bench_physics --paired-only`` (steps per second through graspling and directly on the
+``bench_physics --paired-only --paired-pads`` (steps per second through graspling and directly on the
 engine). It builds nothing.
 """
 
@@ -124,8 +124,9 @@ def run_benchmark(build_dir: Path, name: str, *args: str) -> str:
 
 
 def paired_physics(build_dir: Path) -> str:
-    """bench_physics --paired-only of a CMake build tree, as it prints it."""
-    return run_benchmark(build_dir, "bench_physics", "--paired-only").strip()
+    """bench_physics --paired-only --paired-pads of a CMake build tree, as it prints it: the
+    hand/arm without pads and with live pads, through graspling and on the raw engine."""
+    return run_benchmark(build_dir, "bench_physics", "--paired-only", "--paired-pads").strip()
 
 
 PAD_VARIANTS = ("no_pads", "pads_live", "pads_sleeping")
@@ -193,8 +194,8 @@ def markdown(result: dict) -> str:
                          f"{fmt(r.get('pads_live'), '.0f')} | {fmt(r.get('pads_sleeping'), '.0f')} | "
                          f"{fmt(r['readout_us'], '.1f')} | {fmt(r['readout_share_pct'], '.1f')} |")
     if result.get("physics"):
-        lines += ["", "`bench_physics --paired-only` (the hand/arm without pads, through graspling and "
-                  "directly on the engine):", "", "```", result["physics"], "```"]
+        lines += ["", "`bench_physics --paired-only --paired-pads` (the hand/arm without pads and with "
+                  "live pads, through graspling and directly on the engine):", "", "```", result["physics"], "```"]
     return "\n".join(lines) + "\n"
 
 
@@ -262,7 +263,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="Stage 2 training trials (half of them the reach part)")
     p.add_argument("--grid", default="3,1,3", help="Stage 2's evaluation grid of the short run (yaw,pitch,elbow)")
     p.add_argument("--build-dir", default=None,
-                   help="a CMake build tree with benchmarks: also run its bench_touch and bench_physics --paired-only")
+                   help="a CMake build tree with benchmarks: also run its bench_touch and bench_physics --paired-only --paired-pads")
     p.add_argument("--out", default="benchmarks/results", help="folder for the dated .md and .csv ('' for none)")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.add_argument("--quiet", action="store_true")
