@@ -63,7 +63,20 @@ void read_all(std::string_view bytes) {
   {
     PerturbationNetwork n = r.perturbation;
     if (fuzz::accepts([&] { n.from_bytes(bytes); })) {
-      round_trip(n, bytes, "PerturbationNetwork");
+      // A file of an older format (its u32 version after the 8-byte magic) is read and
+      // written back in the current one: what must hold is that the rewritten bytes read
+      // back to themselves.
+      const bool current =
+          bytes.size() >= 12 && std::uint8_t(bytes[8]) == PerturbationNetwork::format_version;
+      if (current) {
+        round_trip(n, bytes, "PerturbationNetwork");
+      } else {
+        const std::string upgraded = n.to_bytes();
+        PerturbationNetwork again = r.perturbation;
+        fuzz::check(fuzz::accepts([&] { again.from_bytes(upgraded); }),
+                    "PerturbationNetwork refused its own rewrite of an older file");
+        round_trip(again, upgraded, "PerturbationNetwork (an older file rewritten)");
+      }
       (void)n.best(Eigen::Vector3d(0.0, 0.0, 1.3));
     }
   }

@@ -276,7 +276,7 @@ void PerturbationNetwork::from_bytes(std::string_view bytes, const std::string& 
     r.fail("goal input mismatch: the file was saved with goal_code_size " +
            std::to_string(code_size) + ", this network has " +
            std::to_string(config_.goal_code_size));
-  if (code_size > 0 && !same(code_width, config_.goal_code_width))
+  if (!same(code_width, config_.goal_code_width))
     r.fail("goal code width mismatch: the file was saved with " + std::to_string(code_width) +
            " spacings, this network has " + std::to_string(config_.goal_code_width));
   std::array<std::string_view, 3> blobs;
