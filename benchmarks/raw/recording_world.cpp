@@ -1,6 +1,8 @@
 #include "raw/recording_world.hpp"
 
+#include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace graspling::bench {
 
@@ -25,13 +27,21 @@ RawSceneDesc RecordingWorld::scene() const {
   RawSceneDesc out;
   out.config = config();
   // Slot -> position in out.bodies.
-  std::vector<std::uint32_t> index(bodies_rec_.size(), 0);
+  constexpr std::uint32_t kDead = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> index(bodies_rec_.size(), kDead);
   for (std::uint32_t s = 0; s < bodies_rec_.size(); ++s) {
     if (!bodies_rec_[s]) continue;
     index[s] = std::uint32_t(out.bodies.size());
     out.bodies.push_back(bodies_rec_[s]->record);
   }
-  auto renumber = [&](physics::BodyId id) { return physics::BodyId{index.at(id.index), 0}; };
+  // A joint or filter naming a removed body would otherwise land on body 0 unnoticed.
+  auto position = [&](std::uint32_t slot) {
+    if (slot >= index.size() || index[slot] == kDead)
+      throw std::logic_error("RecordingWorld::scene: a live joint or filter names body slot " +
+                             std::to_string(slot) + ", which is not live");
+    return index[slot];
+  };
+  auto renumber = [&](physics::BodyId id) { return physics::BodyId{position(id.index), 0}; };
   for (const auto& h : hinges_rec_) {
     if (!h) continue;
     physics::HingeDesc d = h->record;
@@ -46,7 +56,8 @@ RawSceneDesc RecordingWorld::scene() const {
     d.b = renumber(d.b);
     out.springs.push_back(d);
   }
-  for (const auto& [a, b] : disabled_pairs_) out.disabled_pairs.emplace_back(index[a], index[b]);
+  for (const auto& [a, b] : disabled_pairs_)
+    out.disabled_pairs.emplace_back(position(a), position(b));
   return out;
 }
 
