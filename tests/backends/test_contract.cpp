@@ -313,6 +313,65 @@ TEST_CASE("stale ids are refused", "[backend][contract]") {
   step_n(*w, 10);
 }
 
+TEST_CASE("set_body_states is set_body_pose then set_body_velocity per body, or nothing",
+          "[backend][contract]") {
+  const std::string backend = GENERATE(from_range(test::backends_under_test()));
+  INFO("backend " << backend);
+  // Two worlds with the same three boxes, in free fall: one moved body by body, the other in
+  // one call. Their states stay bit-identical, stepped and moved again.
+  auto build = [&](World& w) {
+    std::vector<BodyId> ids;
+    for (int i = 0; i < 3; ++i) {
+      Pose p;
+      p.position = {0.2 * i, 0, 0.5};
+      ids.push_back(add_box(w, {0.02, 0.03, 0.04}, 0.2 + 0.1 * i, p));
+    }
+    return ids;
+  };
+  auto w1 = default_registry().create(backend, {});
+  auto w2 = default_registry().create(backend, {});
+  const std::vector<BodyId> a = build(*w1), b = build(*w2);
+  std::vector<Pose> poses(3);
+  std::vector<Vec3> linear(3), angular(3);
+  for (int round = 0; round < 3; ++round) {
+    for (int i = 0; i < 3; ++i) {
+      poses[i].position = {0.1 * i - 0.05 * round, 0.02 * round, 0.6 + 0.01 * i};
+      poses[i].orientation = axis_angle(Vec3(1, 2 - i, 0.5), 0.2 * (i + round));
+      linear[i] = {0.1 * round, -0.2 * i, 0.3};
+      angular[i] = {1.0 * i, 0.5, -0.25 * round};
+      w1->set_body_pose(a[i], poses[i]);
+      w1->set_body_velocity(a[i], linear[i], angular[i]);
+    }
+    w2->set_body_states(b, poses, linear, angular);
+    CHECK(state_hash(*w1) == state_hash(*w2));
+    step_n(*w1, 20);
+    step_n(*w2, 20);
+    CHECK(state_hash(*w1) == state_hash(*w2));
+  }
+  // A refused call moves nothing, whichever entry is wrong.
+  const std::uint64_t before = state_hash(*w2);
+  std::vector<Pose> bad_pose = poses;
+  bad_pose[2].position.x() = std::nan("");
+  CHECK_THROWS_AS(w2->set_body_states(b, bad_pose, linear, angular), ConfigError);
+  std::vector<Vec3> bad_velocity = angular;
+  bad_velocity[1].z() = INFINITY;
+  CHECK_THROWS_AS(w2->set_body_states(b, poses, linear, bad_velocity), ConfigError);
+  CHECK_THROWS_AS(w2->set_body_states(b, std::span<const Pose>(poses).first(2), linear, angular),
+                  ConfigError);
+  CHECK(state_hash(*w2) == before);
+  std::vector<BodyId> stale = b;
+  w2->remove_body(b[1]);
+  const std::uint64_t removed = state_hash(*w2);
+  CHECK_THROWS_AS(w2->set_body_states(stale, poses, linear, angular), StaleIdError);
+  CHECK(state_hash(*w2) == removed);
+  stale.erase(stale.begin() + 1);
+  poses.pop_back();
+  linear.pop_back();
+  angular.pop_back();
+  CHECK_NOTHROW(w2->set_body_states(stale, poses, linear, angular));
+  CHECK(state_hash(*w2) != removed);
+}
+
 namespace {
 std::uint64_t run_scenario(World& w, double torque, int steps) {
   BodyId ground = add_ground(w);

@@ -57,6 +57,32 @@ def test_stale_body_id_raises(backend):
         w.set_body_pose(b, g.Pose())
 
 
+def test_set_body_states_moves_several_bodies_or_none(backend):
+    w = g.create_world(backend)
+    bodies = []
+    for i in range(3):
+        d = g.BodyDesc()
+        d.shape = g.Sphere(0.02)
+        d.pose = g.Pose([0.2 * i, 0.0, 1.0])
+        bodies.append(w.add_body(d))
+    poses = [g.Pose([0.1 * i, 0.3, 0.5]) for i in range(3)]
+    linear = np.array([[0.0, 0.0, 1.0], [0.5, 0.0, 0.0], [0.0, -0.5, 0.0]])
+    angular = np.zeros((3, 3))
+    w.set_body_states(bodies, poses, linear, angular)
+    states = g.BodyStates()
+    w.read_body_states(states)
+    assert states.position[:, 1] == pytest.approx([0.3, 0.3, 0.3])
+    assert states.linear_velocity == pytest.approx(linear)
+    bad = linear.copy()
+    bad[2, 0] = np.nan
+    with pytest.raises(g.ConfigError, match="set_body_states"):
+        w.set_body_states(bodies, [g.Pose([0.0, 0.0, 2.0])] * 3, bad, angular)
+    with pytest.raises(g.ConfigError, match="one pose and two velocities per body"):
+        w.set_body_states(bodies, poses[:2], linear, angular)
+    w.read_body_states(states)
+    assert states.position[:, 2] == pytest.approx([0.5, 0.5, 0.5])  # nothing moved
+
+
 def test_zero_mass_body_names_the_field(backend):
     w = g.create_world(backend)
     d = g.BodyDesc()

@@ -225,6 +225,16 @@ void expose_physics(py::module_& m) {
       .def("set_body_pose", &World::set_body_pose)
       .def("set_body_velocity", &World::set_body_velocity, py::arg("body"), py::arg("linear"),
            py::arg("angular"))
+      .def(
+          "set_body_states",
+          [](World& w, const std::vector<BodyId>& bodies, const std::vector<Pose>& poses,
+             const std::vector<Vec3>& linear, const std::vector<Vec3>& angular) {
+            w.set_body_states(bodies, poses, linear, angular);
+          },
+          py::arg("bodies"), py::arg("poses"), py::arg("linear"), py::arg("angular"),
+          "Sets several bodies' poses and velocities (m/s, rad/s; one pose and two 3-vectors "
+          "per body, e.g. (n, 3) arrays) as set_body_pose then set_body_velocity for each, in "
+          "order. Every id and value is checked first: a refused call moves nothing.")
       .def("apply_force", &World::apply_force, py::arg("body"), py::arg("force"), py::arg("point"))
       .def("set_body_motion", &World::set_body_motion)
       .def("set_pair_collision", &World::set_pair_collision)

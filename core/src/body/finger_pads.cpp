@@ -233,11 +233,17 @@ void FingerPads::carry(World& world, const Pad& pad, const BodyStates& states) {
   const std::uint32_t ph = pad.mount.phalanx.index;
   const Pose pose = states.pose_of(ph);
   const Vec3 v = states.linear_velocity_of(ph), w = states.angular_velocity_of(ph);
-  for (std::size_t i = 0; i < pad.cubes.size(); ++i) {
+  const std::size_t n = pad.cubes.size();
+  carry_poses_.resize(n);
+  carry_linear_.resize(n);
+  carry_angular_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
     const Vec3 r = pose.orientation * pad.rest[i];
-    world.set_body_pose(pad.cubes[i], {pose.position + r, pose.orientation});
-    world.set_body_velocity(pad.cubes[i], v + w.cross(r), w);
+    carry_poses_[i] = {pose.position + r, pose.orientation};
+    carry_linear_[i] = v + w.cross(r);
+    carry_angular_[i] = w;
   }
+  world.set_body_states(pad.cubes, carry_poses_, carry_linear_, carry_angular_);
   // The sleeping lattice's weight still hangs on the phalanx.
   const double mass = spec_.cube_mass * double(pad.cubes.size());
   world.apply_force(pad.mount.phalanx, mass * world.config().gravity,

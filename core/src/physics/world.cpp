@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <sstream>
+#include <string_view>
 
 #include <Eigen/Eigenvalues>
 
@@ -30,10 +31,11 @@ bool finite(const Pose& p) {
   return p.position.allFinite() && p.orientation.coeffs().allFinite();
 }
 
-void check_frame(const Pose& pose, const std::string& field) {
-  if (!finite(pose)) throw ConfigError(field, "frame has a non-finite value");
+// `field` is a view so that a per-step caller (set_body_pose) builds no string unless it throws.
+void check_frame(const Pose& pose, std::string_view field) {
+  if (!finite(pose)) throw ConfigError(std::string(field), "frame has a non-finite value");
   if (std::abs(pose.orientation.norm() - 1.0) > 1e-6)
-    throw ConfigError(field, "frame orientation is not a unit quaternion");
+    throw ConfigError(std::string(field), "frame orientation is not a unit quaternion");
 }
 
 void check_nonnegative(const Vec3& v, const std::string& field) {
@@ -327,6 +329,28 @@ void World::set_body_velocity(BodyId id, const Vec3& linear, const Vec3& angular
   if (!finite(linear) || !finite(angular))
     throw ConfigError("set_body_velocity", "velocities must be finite");
   do_set_body_velocity(slot, linear, angular);
+}
+
+void World::set_body_states(std::span<const BodyId> bodies, std::span<const Pose> poses,
+                            std::span<const Vec3> linear, std::span<const Vec3> angular) {
+  const Claim claim(*this, "set_body_states");
+  const std::size_t n = bodies.size();
+  if (poses.size() != n || linear.size() != n || angular.size() != n)
+    throw ConfigError("set_body_states", "needs one pose and two velocities per body, got " +
+                                             std::to_string(n) + " bodies, " +
+                                             std::to_string(poses.size()) + " poses, " +
+                                             std::to_string(linear.size()) + " and " +
+                                             std::to_string(angular.size()) + " velocities");
+  for (std::size_t i = 0; i < n; ++i) {
+    check(bodies[i], "set_body_states");
+    check_frame(poses[i], "set_body_states.poses");
+    if (!finite(linear[i]) || !finite(angular[i]))
+      throw ConfigError("set_body_states", "velocities must be finite");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    do_set_body_pose(bodies[i].index, poses[i]);
+    do_set_body_velocity(bodies[i].index, linear[i], angular[i]);
+  }
 }
 
 void World::apply_force(BodyId id, const Vec3& force, const Vec3& point) {

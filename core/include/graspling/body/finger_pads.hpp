@@ -144,6 +144,9 @@ class FingerPads {
   std::vector<Watched> watched_;
   std::vector<int> slot_pad_, slot_cube_;
   std::vector<char> touched_;  // per pad, scratch for update()
+  // Scratch for carry(): the cubes' poses and velocities, kept to avoid allocating each step.
+  std::vector<physics::Pose> carry_poses_;
+  std::vector<Vec3> carry_linear_, carry_angular_;
 };
 
 }  // namespace graspling::body

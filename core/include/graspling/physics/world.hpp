@@ -80,6 +80,13 @@ class World {
   void set_body_pose(BodyId id, const Pose& pose);
   /// Sets a body's linear (m/s) and angular (rad/s) velocity, world frame.
   void set_body_velocity(BodyId id, const Vec3& linear, const Vec3& angular);
+  /// Sets several bodies' poses and velocities in one call: for each i in order, the same as
+  /// set_body_pose(bodies[i], poses[i]) then set_body_velocity(bodies[i], linear[i],
+  /// angular[i]), with one thread claim and no allocation (a sleeping pad lattice carried
+  /// every step). The spans have one entry per body; every id and value is checked before
+  /// any body moves, so a refused call changes nothing.
+  void set_body_states(std::span<const BodyId> bodies, std::span<const Pose> poses,
+                       std::span<const Vec3> linear, std::span<const Vec3> angular);
   /// Adds a force (N, world frame) at a point (m, world frame) for the next step only.
   void apply_force(BodyId id, const Vec3& force, const Vec3& point);
   /// Changes a body between dynamic and kinematic (needs Capabilities::motion_type_switch).
