@@ -1,0 +1,167 @@
+// graspling's per-step path allocates nothing once warm: every heap allocation made while a
+// controlled step runs (PID, pads, the engine's step, touch readout) is counted and put down
+// to the engine when an engine library is on its call stack, to graspling otherwise.
+//
+// The count replaces malloc and its kin in this test executable (so every library's
+// allocations pass through it); it only counts while a thread has armed it, so every other
+// test runs as before.
+
+#include <catch2/catch.hpp>
+
+#include <dlfcn.h>
+#include <execinfo.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <string>
+
+#include "graspling/backends.hpp"
+#include "graspling/touch/grasp_scenario.hpp"
+#include "support/backends.hpp"
+
+namespace {
+
+thread_local bool g_armed = false;
+thread_local bool g_inside = false;  // the hook's own work (backtrace, dladdr) is not counted
+thread_local long g_engine = 0, g_own = 0;
+thread_local std::map<std::string, long>* g_own_sites = nullptr;
+
+bool in_engine_library(const char* path) {
+  return path && (std::strstr(path, "libBullet") || std::strstr(path, "libLinearMath") ||
+                  std::strstr(path, "libode"));
+}
+
+void count_allocation() {
+  if (!g_armed || g_inside) return;
+  g_inside = true;
+  void* frames[48];
+  const int n = backtrace(frames, 48);
+  bool engine = false;
+  std::string site;
+  for (int i = 2; i < n && !engine; ++i) {  // 0: this function, 1: malloc
+    Dl_info info{};
+    if (dladdr(frames[i], &info) == 0) continue;
+    if (in_engine_library(info.dli_fname)) engine = true;
+    if (site.empty() && info.dli_sname && std::strstr(info.dli_fname, "graspling"))
+      site = info.dli_sname;
+  }
+  if (engine) {
+    ++g_engine;
+  } else {
+    ++g_own;
+    if (g_own_sites) ++(*g_own_sites)[site.empty() ? "?" : site];
+  }
+  g_inside = false;
+}
+
+}  // namespace
+
+// glibc's own allocator, under the names it exports for this purpose.
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void __libc_free(void*);
+
+// Defined in the executable, these take the place of libc's for every library in the
+// process: the engines' allocators (Bullet's btAlignedAlloc, ODE's dAlloc), Eigen's and
+// operator new all end in them.
+void* malloc(std::size_t size) {
+  count_allocation();
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t n, std::size_t size) {
+  count_allocation();
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t size) {
+  count_allocation();
+  return __libc_realloc(p, size);
+}
+void* memalign(std::size_t alignment, std::size_t size) {
+  count_allocation();
+  return __libc_memalign(alignment, size);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t size) {
+  count_allocation();
+  return __libc_memalign(alignment, size);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
+  count_allocation();
+  void* p = __libc_memalign(alignment, size);
+  if (!p) return ENOMEM;
+  *out = p;
+  return 0;
+}
+void free(void* p) {
+  __libc_free(p);
+}
+}
+
+using namespace graspling;
+
+namespace {
+
+struct Counts {
+  long own = 0, engine = 0;
+  std::map<std::string, long> sites;
+};
+
+// `steps` controlled steps of `s`, counted.
+Counts count_steps(touch::GraspScenario& s, int steps) {
+  Counts c;
+  g_own = g_engine = 0;
+  g_own_sites = &c.sites;
+  g_armed = true;
+  for (int i = 0; i < steps; ++i) REQUIRE(s.step().ok());
+  g_armed = false;
+  g_own_sites = nullptr;
+  c.own = g_own;
+  c.engine = g_engine;
+  return c;
+}
+
+std::string describe(const Counts& c) {
+  std::string out =
+      std::to_string(c.own) + " by graspling, " + std::to_string(c.engine) + " by the engine;";
+  for (const auto& [site, n] : c.sites) out += " " + site + " x" + std::to_string(n);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a warm controlled step allocates nothing in graspling's code", "[backend][touch]") {
+  const std::string backend = GENERATE(from_range(test::backends_under_test()));
+  INFO("backend " << backend);
+  {
+    void* warm[4];
+    backtrace(warm, 4);  // loads what backtrace needs before anything is counted
+  }
+
+  SECTION("pads asleep, the arm reaching") {
+    touch::GraspScenarioConfig cfg;
+    cfg.sleep.enabled = true;
+    touch::GraspScenario s =
+        touch::GraspScenario::create(default_registry().create(backend, {}), cfg);
+    for (int i = 0; i < 50; ++i) REQUIRE(s.step().ok());  // warm: readouts sized
+    const Counts c = count_steps(s, 300);
+    INFO(describe(c));
+    CHECK(s.pads->awake_count() == 0);
+    CHECK(c.own == 0);
+  }
+  SECTION("pads awake, closed on the cylinder") {
+    touch::GraspScenarioConfig cfg;
+    cfg.sleep.enabled = false;
+    touch::GraspScenario s =
+        touch::GraspScenario::create(default_registry().create(backend, {}), cfg);
+    REQUIRE((s.reach() && s.present() && s.close()));
+    for (int i = 0; i < 50; ++i) REQUIRE(s.step().ok());
+    const Counts c = count_steps(s, 300);
+    INFO(describe(c));
+    CHECK(s.touch->contacts().size() > 10);
+    CHECK(c.own == 0);
+  }
+}
