@@ -6,6 +6,22 @@
 // allocations pass through it); it only counts while a thread has armed it, so every other
 // test runs as before.
 
+// Under AddressSanitizer or ThreadSanitizer (scripts/sanitize.sh) the sanitizer owns malloc,
+// so the file is empty there.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define GRASPLING_TEST_COUNTS_ALLOCATIONS 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+    __has_feature(memory_sanitizer)
+#define GRASPLING_TEST_COUNTS_ALLOCATIONS 0
+#endif
+#endif
+#ifndef GRASPLING_TEST_COUNTS_ALLOCATIONS
+#define GRASPLING_TEST_COUNTS_ALLOCATIONS 1
+#endif
+
+#if GRASPLING_TEST_COUNTS_ALLOCATIONS
+
 #include <catch2/catch.hpp>
 
 #include <dlfcn.h>
@@ -165,3 +181,5 @@ TEST_CASE("a warm controlled step allocates nothing in graspling's code", "[back
     CHECK(c.own == 0);
   }
 }
+
+#endif  // GRASPLING_TEST_COUNTS_ALLOCATIONS
