@@ -34,6 +34,9 @@
 #include <string>
 
 #include "graspling/backends.hpp"
+#include "graspling/experiment/grasp_trial.hpp"
+#include "graspling/experiment/stage1.hpp"
+#include "graspling/experiment/trial.hpp"
 #include "graspling/touch/grasp_scenario.hpp"
 #include "support/backends.hpp"
 
@@ -179,6 +182,96 @@ TEST_CASE("a warm controlled step allocates nothing in graspling's code", "[back
     INFO(describe(c));
     CHECK(s.touch->contacts().size() > 10);
     CHECK(c.own == 0);
+  }
+}
+
+namespace {
+
+// graspling's allocations while `run` runs: building the world and everything, then its steps.
+template <class F>
+long own_allocations(F&& run) {
+  g_own = g_engine = 0;
+  g_armed = true;
+  run();
+  g_armed = false;
+  return g_own;
+}
+
+}  // namespace
+
+// A whole trial allocates to build its world; if its steps allocated too, a longer trial
+// would allocate more. Two trials that differ only in how long they last must allocate the
+// same.
+TEST_CASE("a trial's allocations do not grow with its length", "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(test::backends_under_test()));
+  INFO("backend " << backend);
+  {
+    void* warm[4];
+    backtrace(warm, 4);
+  }
+  // The experiment's hand/arm, target, sampler and trial (Stage 1's defaults).
+  const experiment::Stage1Config defaults;
+  auto arm = std::make_shared<const body::ArmModel>(body::ArmModel::create(defaults.arm));
+  const auto sampler = scene::TargetSampler::create(arm, defaults.sampler);
+  auto stream = scene::TargetStream::training(3);
+  const auto targets = sampler.draw(stream, 8);
+
+  SECTION("a reach that misses, until its timeout (the reach loop, gap and touch each step)") {
+    long own[2] = {0, 0};
+    std::uint64_t steps[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      experiment::TrialConfig tc = defaults.trial;
+      tc.timeout = 1.0 + k;   // s: 1,000 or 2,000 steps
+      tc.settle_hold = 10.0;  // s: never settles, so it ends at the timeout
+      const auto setup =
+          experiment::TrialSetup::create(default_registry(), backend, arm, defaults.target, {}, tc);
+      const Eigen::Vector3d rest = arm->spec().rest.head<3>();  // stays far from the target
+      experiment::TrialResult r;
+      own[k] = own_allocations([&] {
+        r = experiment::run_trial(setup, targets[0], [&](const Eigen::Vector3d&) { return rest; });
+      });
+      REQUIRE(r.end == experiment::TrialEnd::timeout);
+      steps[k] = r.steps;
+    }
+    CHECK(steps[1] >= steps[0] + 900);
+    INFO("graspling's allocations: " << own[0] << " in " << steps[0] << " steps, " << own[1]
+                                     << " in " << steps[1]);
+    CHECK(own[1] == own[0]);
+  }
+  SECTION("a grasp trial with its grasp test (reflex, closing, release, lift, hold)") {
+    // The first training target whose trial reaches the grasp test, from its own motor state
+    // with the elbow opened (a perturbation that grasps at most grid points); the test runs
+    // to the hold's end, 0.5 or 1.5 s.
+    bool compared = false;
+    for (const auto& where : targets) {
+      long own[2] = {0, 0};
+      bool tested[2] = {false, false};
+      std::uint64_t steps[2] = {0, 0};
+      for (int k = 0; k < 2; ++k) {
+        experiment::GraspTrialConfig gc;
+        gc.test.stop_when_decided = false;
+        gc.test.hold_time = 0.5 + k;
+        const auto setup = experiment::TrialSetup::create(default_registry(), backend, arm,
+                                                          defaults.target, {}, defaults.trial);
+        const Eigen::Vector3d own_state = where.motor_state.head<3>();
+        experiment::GraspTrialResult r;
+        own[k] = own_allocations([&] {
+          r = experiment::run_grasp_trial(
+              setup, gc, where, [&](const Eigen::Vector3d&) { return own_state; },
+              [&](const Eigen::Vector3d&) { return Eigen::Vector3d(0, 0, 0.6); });
+        });
+        tested[k] = r.tested;
+        steps[k] = r.reach.steps;
+      }
+      if (!(tested[0] && tested[1])) continue;
+      CHECK(steps[1] >= steps[0] + 900);
+      INFO("graspling's allocations: " << own[0] << " in " << steps[0] << " steps, " << own[1]
+                                       << " in " << steps[1]);
+      CHECK(own[1] == own[0]);
+      compared = true;
+      break;
+    }
+    CHECK(compared);
   }
 }
 
