@@ -129,18 +129,32 @@ struct Counts {
   std::map<std::string, long> sites;
 };
 
-// `steps` controlled steps of `s`, counted.
-Counts count_steps(touch::GraspScenario& s, int steps) {
+// What `run` allocates, counted.
+template <class F>
+Counts counted(F&& run) {
   Counts c;
   g_own = g_engine = 0;
   g_own_sites = &c.sites;
   g_armed = true;
-  for (int i = 0; i < steps; ++i) REQUIRE(s.step().ok());
+  run();
   g_armed = false;
   g_own_sites = nullptr;
   c.own = g_own;
   c.engine = g_engine;
   return c;
+}
+
+// A backtrace loads what it needs the first time: once before anything is counted.
+void warm_backtrace() {
+  void* frames[4];
+  backtrace(frames, 4);
+}
+
+// `steps` controlled steps of `s`, counted.
+Counts count_steps(touch::GraspScenario& s, int steps) {
+  return counted([&] {
+    for (int i = 0; i < steps; ++i) REQUIRE(s.step().ok());
+  });
 }
 
 std::string describe(const Counts& c) {
@@ -155,10 +169,7 @@ std::string describe(const Counts& c) {
 TEST_CASE("a warm controlled step allocates nothing in graspling's code", "[backend][touch]") {
   const std::string backend = GENERATE(from_range(test::backends_under_test()));
   INFO("backend " << backend);
-  {
-    void* warm[4];
-    backtrace(warm, 4);  // loads what backtrace needs before anything is counted
-  }
+  warm_backtrace();
 
   SECTION("pads asleep, the arm reaching") {
     touch::GraspScenarioConfig cfg;
@@ -185,30 +196,13 @@ TEST_CASE("a warm controlled step allocates nothing in graspling's code", "[back
   }
 }
 
-namespace {
-
-// graspling's allocations while `run` runs: building the world and everything, then its steps.
-template <class F>
-long own_allocations(F&& run) {
-  g_own = g_engine = 0;
-  g_armed = true;
-  run();
-  g_armed = false;
-  return g_own;
-}
-
-}  // namespace
-
 // A whole trial allocates to build its world; if its steps allocated too, a longer trial
 // would allocate more. Two trials that differ only in how long they last must allocate the
 // same.
 TEST_CASE("a trial's allocations do not grow with its length", "[backend][experiment]") {
   const std::string backend = GENERATE(from_range(test::backends_under_test()));
   INFO("backend " << backend);
-  {
-    void* warm[4];
-    backtrace(warm, 4);
-  }
+  warm_backtrace();
   // The experiment's hand/arm, target, sampler and trial (Stage 1's defaults).
   const experiment::Stage1Config defaults;
   auto arm = std::make_shared<const body::ArmModel>(body::ArmModel::create(defaults.arm));
@@ -227,9 +221,10 @@ TEST_CASE("a trial's allocations do not grow with its length", "[backend][experi
           experiment::TrialSetup::create(default_registry(), backend, arm, defaults.target, {}, tc);
       const Eigen::Vector3d rest = arm->spec().rest.head<3>();  // stays far from the target
       experiment::TrialResult r;
-      own[k] = own_allocations([&] {
-        r = experiment::run_trial(setup, targets[0], [&](const Eigen::Vector3d&) { return rest; });
-      });
+      own[k] = counted([&] {
+                 r = experiment::run_trial(setup, targets[0],
+                                           [&](const Eigen::Vector3d&) { return rest; });
+               }).own;
       REQUIRE(r.end == experiment::TrialEnd::timeout);
       steps[k] = r.steps;
     }
@@ -255,11 +250,11 @@ TEST_CASE("a trial's allocations do not grow with its length", "[backend][experi
                                                           defaults.target, {}, defaults.trial);
         const Eigen::Vector3d own_state = where.motor_state.head<3>();
         experiment::GraspTrialResult r;
-        own[k] = own_allocations([&] {
-          r = experiment::run_grasp_trial(
-              setup, gc, where, [&](const Eigen::Vector3d&) { return own_state; },
-              [&](const Eigen::Vector3d&) { return Eigen::Vector3d(0, 0, 0.6); });
-        });
+        own[k] = counted([&] {
+                   r = experiment::run_grasp_trial(
+                       setup, gc, where, [&](const Eigen::Vector3d&) { return own_state; },
+                       [&](const Eigen::Vector3d&) { return Eigen::Vector3d(0, 0, 0.6); });
+                 }).own;
         tested[k] = r.tested;
         steps[k] = r.reach.steps;
       }
