@@ -352,10 +352,12 @@ TEST_CASE("set_body_states is set_body_pose then set_body_velocity per body, or 
   const std::uint64_t before = state_hash(*w2);
   std::vector<Pose> bad_pose = poses;
   bad_pose[2].position.x() = std::nan("");
-  CHECK_THROWS_AS(w2->set_body_states(b, bad_pose, linear, angular), ConfigError);
+  CHECK_THROWS_WITH(w2->set_body_states(b, bad_pose, linear, angular),
+                    Catch::Contains("set_body_states.poses[2]"));
   std::vector<Vec3> bad_velocity = angular;
   bad_velocity[1].z() = INFINITY;
-  CHECK_THROWS_AS(w2->set_body_states(b, poses, linear, bad_velocity), ConfigError);
+  CHECK_THROWS_WITH(w2->set_body_states(b, poses, linear, bad_velocity),
+                    Catch::Contains("set_body_states.angular[1]"));
   CHECK_THROWS_AS(w2->set_body_states(b, std::span<const Pose>(poses).first(2), linear, angular),
                   ConfigError);
   CHECK(state_hash(*w2) == before);

@@ -75,7 +75,7 @@ def test_set_body_states_moves_several_bodies_or_none(backend):
     assert states.linear_velocity == pytest.approx(linear)
     bad = linear.copy()
     bad[2, 0] = np.nan
-    with pytest.raises(g.ConfigError, match="set_body_states"):
+    with pytest.raises(g.ConfigError, match=r"set_body_states\.linear\[2\]"):
         w.set_body_states(bodies, [g.Pose([0.0, 0.0, 2.0])] * 3, bad, angular)
     with pytest.raises(g.ConfigError, match="one pose and two velocities per body"):
         w.set_body_states(bodies, poses[:2], linear, angular)

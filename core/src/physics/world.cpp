@@ -341,11 +341,16 @@ void World::set_body_states(std::span<const BodyId> bodies, std::span<const Pose
                                              std::to_string(poses.size()) + " poses, " +
                                              std::to_string(linear.size()) + " and " +
                                              std::to_string(angular.size()) + " velocities");
+  // The field names the entry (set_body_states.poses[2]), built only when it is refused.
+  auto entry = [](const char* what, std::size_t i) {
+    return std::string("set_body_states.") + what + "[" + std::to_string(i) + "]";
+  };
   for (std::size_t i = 0; i < n; ++i) {
     check(bodies[i], "set_body_states");
-    check_frame(poses[i], "set_body_states.poses");
-    if (!finite(linear[i]) || !finite(angular[i]))
-      throw ConfigError("set_body_states", "velocities must be finite");
+    if (!finite(poses[i]) || std::abs(poses[i].orientation.norm() - 1.0) > 1e-6)
+      check_frame(poses[i], entry("poses", i));
+    if (!finite(linear[i])) throw ConfigError(entry("linear", i), "velocities must be finite");
+    if (!finite(angular[i])) throw ConfigError(entry("angular", i), "velocities must be finite");
   }
   for (std::size_t i = 0; i < n; ++i) {
     do_set_body_pose(bodies[i].index, poses[i]);
