@@ -1,7 +1,10 @@
 #include "bullet_shapes.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <vector>
 
 #include <BulletCollision/CollisionShapes/btConvexPolyhedron.h>
@@ -81,6 +84,25 @@ btConvexPolyhedron box_polyhedron(const btVector3& h) {
   return p;
 }
 
+// box_polyhedron, built once per size in the process. Its initialize() searches for the
+// polyhedron's inner box by repeated containment tests, about 0.1 ms a box: for the ~65
+// boxes of a padded hand that was 4 % of a Stage 1 trial on Bullet, every trial building
+// the same few sizes again. The result depends only on `h`, so a copy of the first one is
+// the same polyhedron bit for bit. Sizes beyond kMaxCachedBoxes (a sweep over many sizes)
+// are built afresh rather than kept for the life of the process.
+constexpr std::size_t kMaxCachedBoxes = 256;
+
+btConvexPolyhedron cached_box_polyhedron(const btVector3& h) {
+  static std::mutex mutex;
+  static std::map<std::array<btScalar, 3>, btConvexPolyhedron> cache;
+  const std::array<btScalar, 3> key{h.x(), h.y(), h.z()};
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (const auto it = cache.find(key); it != cache.end()) return it->second;
+  btConvexPolyhedron p = box_polyhedron(h);
+  if (cache.size() < kMaxCachedBoxes) cache.emplace(key, p);
+  return p;
+}
+
 std::unique_ptr<btConvexHullShape> make_hull(const std::vector<Vec3>& points) {
   auto hull = std::make_unique<btConvexHullShape>();
   hull->setMargin(kHullMargin);
@@ -152,7 +174,7 @@ BodyShape make_body_shape(const physics::Shape& shape, const Mat3& inertia) {
   if (const auto* b = std::get_if<physics::Box>(&shape)) {
     auto box = std::make_unique<btBoxShape>(to_bt(b->half_extents));
     box->setMargin(collision_margin(b->half_extents.minCoeff()));
-    btConvexPolyhedron poly = box_polyhedron(to_bt(b->half_extents));
+    btConvexPolyhedron poly = cached_box_polyhedron(to_bt(b->half_extents));
     box->setPolyhedralFeatures(poly);
     local = std::move(box);
   } else if (const auto* c = std::get_if<physics::Capsule>(&shape)) {
