@@ -20,6 +20,7 @@
 #include "graspling/experiment/hand_gap.hpp"
 #include "graspling/experiment/stage1.hpp"
 #include "graspling/experiment/trial.hpp"
+#include "graspling/learn/random.hpp"
 
 using namespace graspling;
 using namespace graspling::experiment;
@@ -129,6 +130,70 @@ TEST_CASE("the hand-target gap on a built hand matches the engine-free geometry"
     if (want > 0.005) ++exercised;
   }
   CHECK(exercised >= 4);
+}
+
+TEST_CASE(
+    "the tracked hand-target gap equals the full running minimum at a fraction of the GJK runs",
+    "[backend][experiment]") {
+  // The hand's readout moved rigidly toward a target step by step (turning as it goes) with
+  // every pad cube jittered on top (a lattice deforming): HandGap::track gives the running
+  // minimum bit for bit as HandGap::distance does, with most parts skipped; a new target
+  // pose forgets the remembered bounds and is still exact.
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  auto arm_model = default_arm();
+  auto world = default_registry().create(backend, {});
+  const body::HandArm arm = body::HandArm::build(*world, arm_model, arm_model->spec().rest);
+  const body::FingerPads pads = body::FingerPads::build(*world, arm);
+  const scene::Target target = scene::Target::create();
+  HandGap gap = HandGap::create(arm, pads, target.shape());
+  physics::BodyStates rest;
+  world->read_body_states(rest);
+  const physics::Vec3 palm = rest.position_of(arm.palm_body().index);
+  const physics::Quat across = physics::axis_angle(physics::Vec3::UnitZ(), M_PI / 2);
+  std::vector<bool> is_cube(rest.size(), false);
+  for (const body::Pad& pad : pads.pads())
+    for (const physics::BodyId c : pad.cubes) is_cube[c.index] = true;
+
+  learn::Rng rng(20261223);
+  for (const physics::Vec3& off :
+       {physics::Vec3(0.02, 0.0, -0.12), physics::Vec3(0.1, 0.08, -0.05)}) {
+    const physics::Pose t{palm + off, across};
+    physics::BodyStates states = rest;
+    double full = gap.distance(states, t), tracked = gap.track(states, t);
+    REQUIRE(tracked == full);
+    const std::uint64_t runs_before = gap.tracked_gjk_runs();
+    const int steps = 400;
+    // Toward the target by 80 % of the first gap in all (never touching: the gap shrinks by
+    // no more than the hand moves), turning 0.05 degrees a step about the palm.
+    const double stride = 0.8 * full / steps;
+    int improved = 0;
+    for (int k = 1; k <= steps; ++k) {
+      const physics::Quat turn =
+          physics::axis_angle(physics::Vec3(0.3, 1, 0.2).normalized(), 0.05 * M_PI / 180 * k);
+      const physics::Vec3 shift = off.normalized() * stride * k;
+      for (std::size_t b = 0; b < rest.size(); ++b) {
+        physics::Vec3 p = palm + shift + turn * (rest.position_of(b) - palm);
+        if (is_cube[b])
+          p += 2e-4 * physics::Vec3(learn::uniform(rng, -1, 1), learn::uniform(rng, -1, 1),
+                                    learn::uniform(rng, -1, 1));
+        states.set(b, p, turn * rest.orientation_of(b), physics::Vec3::Zero(),
+                   physics::Vec3::Zero());
+      }
+      const double f = gap.distance(states, t, full);
+      const double g = gap.track(states, t, tracked);
+      INFO(backend << ": step " << k << ": tracked " << g << " m, full " << f << " m");
+      REQUIRE(g == f);
+      if (f < full) ++improved;
+      full = f;
+      tracked = g;
+    }
+    const double runs = double(gap.tracked_gjk_runs() - runs_before) / steps;
+    INFO(backend << ": " << runs << " GJK runs a step of " << gap.part_count() << " parts; gap "
+                 << full << " m, improved on " << improved << " steps");
+    CHECK(improved > steps / 4);  // the hand did approach: the minimum kept moving
+    CHECK(full > 0);
+    CHECK(runs < 0.25 * double(gap.part_count()));
+  }
 }
 
 TEST_CASE("a trial's world gets the backend's solver iterations unless the config sets them",

@@ -199,15 +199,24 @@ HandGap HandGap::create(const body::HandArm& arm, const body::FingerPads& pads,
   return g;
 }
 
-double HandGap::distance(const BodyStates& states, const Pose& target_pose, double above) const {
+// The minimum over the parts, each part first offered to `skip(k, at, pose, best)` (true:
+// it cannot beat `best`) and, when measured, reported to `done(k, lower bound, pose)`.
+template <class Skip, class Done>
+double HandGap::measure_all(const BodyStates& states, const Pose& target_pose, double above,
+                            Skip&& skip, Done&& done) const {
   double best = above;
-  auto measure = [&](const Part& p, const Vec3& at) {
+  auto measure = [&](std::size_t k, const Vec3& at) {
+    const Part& p = parts_[k];
     // The bounding spheres' gap is a lower bound: skip a part that cannot beat `best`.
     if ((at - target_pose.position).norm() - p.radius - target_radius_ >= best) return;
-    best = std::min(best, gjk(p.shape, states.pose_of(p.slot), target_, target_pose, best));
+    const Pose pose = states.pose_of(p.slot);
+    if (skip(k, pose, best)) return;
+    const double d = gjk(p.shape, pose, target_, target_pose, best);
+    done(k, d, pose);
+    best = std::min(best, d);
   };
   for (std::size_t i = 0; i < arm_parts_ && best > 0; ++i)
-    measure(parts_[i], states.position_of(parts_[i].slot));
+    measure(i, states.position_of(parts_[i].slot));
   for (const Group& grp : groups_) {
     if (best <= 0) break;
     // The pad's cubes as one sphere about the lattice centre, through their current places
@@ -218,9 +227,39 @@ double HandGap::distance(const BodyStates& states, const Pose& target_pose, doub
       r = std::max(r, (states.position_of(parts_[k].slot) - centre).norm() + parts_[k].radius);
     if ((centre - target_pose.position).norm() - r - target_radius_ >= best) continue;
     for (std::size_t k = grp.first; k < grp.first + grp.count && best > 0; ++k)
-      measure(parts_[k], states.position_of(parts_[k].slot));
+      measure(k, states.position_of(parts_[k].slot));
   }
   return best;
+}
+
+double HandGap::distance(const BodyStates& states, const Pose& target_pose, double above) const {
+  return measure_all(
+      states, target_pose, above, [](std::size_t, const Pose&, double) { return false; },
+      [](std::size_t, double, const Pose&) {});
+}
+
+double HandGap::track(const BodyStates& states, const Pose& target_pose, double above) {
+  const bool same_target = !bounds_.empty() && target_pose.position == tracked_target_.position &&
+                           target_pose.orientation.coeffs() == tracked_target_.orientation.coeffs();
+  if (!same_target) {
+    // Nothing known yet: every bound 0, which skips nothing.
+    bounds_.assign(parts_.size(), Bound{});
+    tracked_target_ = target_pose;
+  }
+  auto skip = [&](std::size_t k, const Pose& pose, double best) {
+    const Bound& b = bounds_[k];
+    if (b.lower <= 0) return false;
+    // Any point x (|x| <= radius) of the part moved by |dp + (R1 - R0) x|, and
+    // ||R1 - R0|| = 2 sin(theta / 2) = 2 |vec(q0^-1 q1)| for the rotation theta between.
+    const double chord = 2 * (b.pose.orientation.conjugate() * pose.orientation).vec().norm();
+    const double moved = (pose.position - b.pose.position).norm() + chord * parts_[k].radius;
+    return b.lower - moved >= best + kTrackMargin;
+  };
+  auto done = [&](std::size_t k, double lower, const Pose& pose) {
+    bounds_[k] = {lower, pose};
+    ++gjk_runs_;
+  };
+  return measure_all(states, target_pose, above, skip, done);
 }
 
 }  // namespace graspling::experiment

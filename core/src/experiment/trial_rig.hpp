@@ -140,8 +140,10 @@ class TrialRig {
   }
   double hand_point_distance() const { return (hand_point() - where_.position).norm(); }
   // m: the hand-target surface gap to the target as presented (HandGap); `limit` as there.
-  double gap(double limit = std::numeric_limits<double>::infinity()) const {
-    return gap_.distance(touch_.body_states(), presented_, limit);
+  // Tracked (HandGap::track): the same value, with the parts that cannot have come nearer
+  // than `limit` since they were last measured skipped.
+  double gap(double limit = std::numeric_limits<double>::infinity()) {
+    return gap_.track(touch_.body_states(), presented_, limit);
   }
   // m: from the hand point to the target's bounding-capsule axis (its body x, clamped to the
   // capsule's half length) where the target now is: about the target's radius when it lies
@@ -162,7 +164,7 @@ class TrialRig {
   // distance, the joints, the hand. The gap is to the target where it was presented: what
   // the retina saw and the network aims at; a shove by the arm neither shrinks nor grows a
   // miss (docs/experiment.md).
-  std::optional<Eigen::Vector3d> begin(TrialResult& r) const {
+  std::optional<Eigen::Vector3d> begin(TrialResult& r) {
     const auto seen = look();
     r.seen = seen.has_value();
     r.closest_distance = gap();
@@ -178,7 +180,7 @@ class TrialRig {
 
   // After a step: the closest approach so far (the gap, 0 from the first touch on, with the
   // joints where it was reached) and the hand point's.
-  void track_closest(TrialResult& r, bool touched) const {
+  void track_closest(TrialResult& r, bool touched) {
     const body::MotorState q = motor_state();
     r.closest_point_distance = std::min(r.closest_point_distance, hand_point_distance());
     r.target_max_shift = std::max(r.target_max_shift, target_shift());

@@ -6,6 +6,7 @@
 /// cylinder or convex hull), so the distance of each hand part to the target is exact (GJK on
 /// the shapes' support functions); the gap is their minimum. Units: metres.
 
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -39,8 +40,27 @@ class HandGap {
   double distance(const physics::BodyStates& states, const physics::Pose& target_pose,
                   double above = std::numeric_limits<double>::infinity()) const;
 
+  /// m: `distance(states, target_pose, above)` for a running minimum over a trial's steps,
+  /// with a memory that skips most of the GJK work. Each part keeps the last lower bound
+  /// found for its distance and its pose then; a part whose bound, less the furthest any
+  /// point of it can have moved since (its displacement plus its bounding radius times the
+  /// chord of its rotation), is still `kTrackMargin` beyond `above` cannot come nearer than
+  /// `above` and is skipped. So the result equals `distance`'s for the same arguments (a
+  /// skipped part's exact distance is further than GJK's 1e-9 m error can reach), at a
+  /// fraction of the cost while the hand approaches. A different `target_pose` than the
+  /// last call's forgets every bound. Never throws.
+  double track(const physics::BodyStates& states, const physics::Pose& target_pose,
+               double above = std::numeric_limits<double>::infinity());
+
+  /// m: how far beyond `above` a remembered bound must stay for `track` to skip its part.
+  static constexpr double kTrackMargin = 1e-6;
+
   /// Number of hand parts measured.
   std::size_t part_count() const { return parts_.size(); }
+
+  /// How many part distances (GJK runs) `track` has computed so far: what its skips save,
+  /// for the tests and benchmarks.
+  std::uint64_t tracked_gjk_runs() const { return gjk_runs_; }
 
  private:
   struct Part {
@@ -54,7 +74,18 @@ class HandGap {
     double radius;         // m, covers every cube's bounding sphere at rest plus tear slack
     std::size_t first, count;
   };
-  std::vector<Part> parts_;  // arm parts first, then each group's cubes
+  struct Bound {       // track's memory of one part
+    double lower = 0;  // m, a lower bound on its distance when it was at `pose`
+    physics::Pose pose;
+  };
+  template <class Skip, class Done>
+  double measure_all(const physics::BodyStates& states, const physics::Pose& target_pose,
+                     double above, Skip&& skip, Done&& done) const;
+
+  std::vector<Part> parts_;    // arm parts first, then each group's cubes
+  std::vector<Bound> bounds_;  // track's, one per part once it has run
+  physics::Pose tracked_target_;
+  std::uint64_t gjk_runs_ = 0;
   std::size_t arm_parts_ = 0;
   std::vector<Group> groups_;
   physics::Shape target_;
