@@ -3,7 +3,7 @@
 // dWorldQuickStep), no graspling World in between. It uses the ODE backend's settings
 // (backends/ode/src/ode_settings.hpp, included so the two cannot drift apart): the same
 // iterations, SOR factor, world and stop ERP/CFM, soft contact ERP/CFM, surface layer and
-// correcting velocity, hash-space levels, the core's mass and full inertia through
+// correcting velocity, the collision space, the core's mass and full inertia through
 // dMassSetParameters, capsules and cylinders turned onto the body x axis, damping as a
 // per-step scale, friction sqrt(fa fb), restitution max, contacts with feedback, the AND rule
 // of collision filtering and no collision across a hinge or spring. Torques go through
@@ -133,8 +133,7 @@ class OdeRawScene final : public RawScene {
     dWorldSetAutoDisableFlag(world_, 0);
     dWorldSetContactSurfaceLayer(world_, settings::kContactSurfaceLayer);
     dWorldSetContactMaxCorrectingVel(world_, settings::kContactMaxCorrectingVel);
-    space_ = dHashSpaceCreate(nullptr);
-    dHashSpaceSetLevels(space_, settings::kHashMinLevel, settings::kHashMaxLevel);
+    space_ = settings::create_space();
     contacts_ = dJointGroupCreate(0);
     const double h = config_.time_step, hk = h * settings::kContactStiffness;
     contact_erp_ = hk / (hk + settings::kContactDamping);

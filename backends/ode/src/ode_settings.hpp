@@ -1,7 +1,9 @@
 #pragma once
 // Solver and contact settings of the ODE backend, in one place so that the raw-ODE benchmark
-// scene (benchmarks/raw/ode_raw.cpp) steps with exactly the same numbers. Plain constants,
-// no ODE types: the values are converted to ERP/CFM for the world's time step where used.
+// scene (benchmarks/raw/ode_raw.cpp) steps with exactly the same numbers. Plain constants
+// (converted to ERP/CFM for the world's time step where used) and the collision space.
+
+#include <ode/ode.h>
 
 namespace graspling::ode::settings {
 
@@ -43,8 +45,16 @@ inline constexpr double kBounceVelocity = 0.01;
 /// Over-relaxation of dWorldQuickStep's SOR iterations: ODE's default, stated explicitly.
 inline constexpr double kQuickStepW = 1.3;
 
-/// Cells of the hash space from 2^-8 m (4 mm: pad cubes) to 2^4 m (16 m: floors).
-inline constexpr int kHashMinLevel = -8;
-inline constexpr int kHashMaxLevel = 4;
+/// The collision space: ODE's simple space, which tests every pair of bounding boxes. For
+/// the padded hand (about 70 geoms: 54 pad cubes of 6 mm, the arm, a target, a floor) that
+/// is ~2,400 box tests a step, cheaper than the hash space's walk over its cell levels
+/// (2^-8 m for the cubes to 2^4 m for a floor, 13 levels): with the hash space, its collide
+/// was a fifth of the short bench experiment's samples, and the experiment took 47 s of CPU
+/// against 26 s with the simple space (docs/results/2026-12-23-ode-space.md). The simple
+/// space's cost grows with the square of the geom count; at a few hundred bodies a hash or
+/// sweep-and-prune space would be cheaper again.
+inline dSpaceID create_space() {
+  return dSimpleSpaceCreate(nullptr);
+}
 
 }  // namespace graspling::ode::settings

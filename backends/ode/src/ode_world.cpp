@@ -55,8 +55,7 @@ OdeWorld::OdeWorld(const physics::WorldConfig& config) : World(config) {
   dWorldSetContactSurfaceLayer(world_, settings::kContactSurfaceLayer);
   dWorldSetContactMaxCorrectingVel(world_, settings::kContactMaxCorrectingVel);
 
-  space_ = dHashSpaceCreate(nullptr);
-  dHashSpaceSetLevels(space_, settings::kHashMinLevel, settings::kHashMaxLevel);
+  space_ = settings::create_space();
   contact_group_ = dJointGroupCreate(0);
 
   const double h = config.time_step;
