@@ -248,12 +248,14 @@ double HandGap::track(const BodyStates& states, const Pose& target_pose, double 
   }
   auto skip = [&](std::size_t k, const Pose& pose, double best) {
     const Bound& b = bounds_[k];
-    if (b.lower <= 0) return false;
+    const double room = b.lower - (best + kTrackMargin);  // how far it may have moved
+    if (room <= 0) return false;
+    const double shift = (pose.position - b.pose.position).norm();
+    if (shift >= room) return false;  // measured anyway: the rotation need not be
     // Any point x (|x| <= radius) of the part moved by |dp + (R1 - R0) x|, and
     // ||R1 - R0|| = 2 sin(theta / 2) = 2 |vec(q0^-1 q1)| for the rotation theta between.
     const double chord = 2 * (b.pose.orientation.conjugate() * pose.orientation).vec().norm();
-    const double moved = (pose.position - b.pose.position).norm() + chord * parts_[k].radius;
-    return b.lower - moved >= best + kTrackMargin;
+    return shift + chord * parts_[k].radius < room;
   };
   auto done = [&](std::size_t k, double lower, const Pose& pose) {
     bounds_[k] = {lower, pose};

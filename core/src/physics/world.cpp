@@ -31,10 +31,18 @@ bool finite(const Pose& p) {
   return p.position.allFinite() && p.orientation.coeffs().allFinite();
 }
 
+// A unit quaternion to within 1e-6 in its norm, tested on the squared norm (no square root
+// on the per-step path): |q| in [1 - 1e-6, 1 + 1e-6] exactly when |q|^2 is in these bounds.
+constexpr double kUnitLow = (1 - 1e-6) * (1 - 1e-6), kUnitHigh = (1 + 1e-6) * (1 + 1e-6);
+bool unit(const Quat& q) {
+  const double n2 = q.squaredNorm();
+  return n2 >= kUnitLow && n2 <= kUnitHigh;
+}
+
 // `field` is a view so that a per-step caller (set_body_pose) builds no string unless it throws.
 void check_frame(const Pose& pose, std::string_view field) {
   if (!finite(pose)) throw ConfigError(std::string(field), "frame has a non-finite value");
-  if (std::abs(pose.orientation.norm() - 1.0) > 1e-6)
+  if (!unit(pose.orientation))
     throw ConfigError(std::string(field), "frame orientation is not a unit quaternion");
 }
 
@@ -347,8 +355,7 @@ void World::set_body_states(std::span<const BodyId> bodies, std::span<const Pose
   };
   for (std::size_t i = 0; i < n; ++i) {
     check(bodies[i], "set_body_states");
-    if (!finite(poses[i]) || std::abs(poses[i].orientation.norm() - 1.0) > 1e-6)
-      check_frame(poses[i], entry("poses", i));
+    if (!finite(poses[i]) || !unit(poses[i].orientation)) check_frame(poses[i], entry("poses", i));
     if (!finite(linear[i])) throw ConfigError(entry("linear", i), "velocities must be finite");
     if (!finite(angular[i])) throw ConfigError(entry("angular", i), "velocities must be finite");
   }

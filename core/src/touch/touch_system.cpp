@@ -112,8 +112,11 @@ void TouchSystem::read(const World& world) {
   r.total_touch = 0;
   for (double t : r.part_touch) r.total_touch += t;
 
-  // Pacinian: each cube's deviation from rest in its phalanx's frame.
-  r.max_deviation = 0;
+  // Pacinian: each cube's deviation from rest in its phalanx's frame. Only the surface
+  // links' deviations are readings; the deeper cubes count for the largest deviation (the
+  // tear test), kept squared until the end: the square root of the largest square is the
+  // largest root, bit for bit, at one square root instead of one a cube.
+  double max_squared = 0;
   const auto& pads = pads_->pads();
   for (int p = 0; p < r.pads; ++p) {
     const body::Pad& pad = pads[p];
@@ -121,11 +124,12 @@ void TouchSystem::read(const World& world) {
     const Quat qi = ph.orientation.conjugate();
     for (std::size_t i = 0; i < pad.cubes.size(); ++i) {
       const Vec3 local = qi * (states_.position_of(pad.cubes[i].index) - ph.position);
-      const double dev = (local - pad.rest[i]).norm();
-      r.max_deviation = std::max(r.max_deviation, std::isfinite(dev) ? dev : 1e300);
-      if (int(i) < nl) r.pacinian[std::size_t(p) * nl + i] = dev;
+      const double dev2 = (local - pad.rest[i]).squaredNorm();
+      max_squared = std::max(max_squared, std::isfinite(dev2) ? dev2 : 1e300);
+      if (int(i) < nl) r.pacinian[std::size_t(p) * nl + i] = std::sqrt(dev2);
     }
   }
+  r.max_deviation = max_squared < 1e300 ? std::sqrt(max_squared) : 1e300;
   r.intact = r.max_deviation <= config_.tear_deviation && std::isfinite(r.total_touch) &&
              std::isfinite(r.max_slip);
 }
