@@ -91,3 +91,77 @@ def test_the_pad_table_reads_bench_touch_json():
     assert reach["readout_share_pct"] is None
     text = markdown({"date": "d", "command": "c", "version": "v", "overrides": [], "backends": [], "pads": rows})
     assert "| bullet | reach | 9000 | 600 | 6000 | 40.0 | — |" in text
+
+
+# perf script text (-F comm,ip,sym,dso with call graphs), leaf first, one sample per block.
+_PERF_TEXT = """\
+python3
+\t7f01 btSequentialImpulseConstraintSolver::solveSingleIteration+0x10 (/usr/lib/libBulletDynamics.so.3.24)
+\t7f02 graspling::bullet::BulletWorld::do_step (/x/libgraspling_bullet.so)
+\t7f03 graspling::physics::World::step (/x/libgraspling_core.so)
+\t7f04 graspling::experiment::run_trial (/x/libgraspling_core.so)
+\t7f05 graspling::experiment::Stage1::attempt (/x/libgraspling_core.so)
+
+python3
+\t7f01 btCollisionWorld::updateSingleAabb (/usr/lib/libBulletCollision.so.3.24)
+\t7f02 graspling::bullet::BulletWorld::do_set_body_pose (/x/libgraspling_bullet.so)
+\t7f04 graspling::experiment::run_trial (/x/libgraspling_core.so)
+\t7f05 graspling::experiment::Stage1::attempt (/x/libgraspling_core.so)
+
+python3
+\t7f01 __sin_fma (/usr/lib/x86_64-linux-gnu/libm.so.6)
+\t7f02 Eigen::QuaternionBase<Eigen::Quaternion<double, 0> >::_transformVector (inlined)
+\t7f03 graspling::body::FingerPads::carry (/x/libgraspling_core.so)
+\t7f04 graspling::experiment::run_trial (/x/libgraspling_core.so)
+\t7f05 graspling::experiment::Stage1::attempt (/x/libgraspling_core.so)
+
+python3
+\t7f01 btMatrix3x3::getRotation (inlined)
+\t7f02 graspling::bullet::BulletWorld::do_read_body_states (/x/libgraspling_bullet.so)
+\t7f04 graspling::experiment::run_grasp_trial (/x/libgraspling_core.so)
+\t7f05 graspling::experiment::Stage2::evaluate (/x/libgraspling_core.so)
+
+python3
+\t7f01 graspling::learn::Mlp::train (/x/libgraspling_core.so)
+\t7f05 graspling::experiment::Stage1::attempt (/x/libgraspling_core.so)
+
+python3
+\t7f01 _PyEval_EvalFrameDefault (/usr/lib/libpython3.11.so)
+"""
+
+
+def test_perf_split_sorts_trial_samples_by_kind_and_whose_code():
+    from graspling.perf_split import split_trials
+    s = split_trials(_PERF_TEXT)
+    assert s["samples"] == 6 and s["outside_trials"] == 2  # the learning and the Python samples
+    kinds = {k["kind"]: k for k in s["kinds"]}
+    assert set(kinds) == {"stage 1 training", "grid"}
+    s1 = kinds["stage 1 training"]
+    # One sample in the step, one in Bullet called outside it, one in graspling's carry (a libm
+    # leaf under inlined Eigen counts for its graspling caller).
+    assert s1["samples"] == 3
+    assert s1["engine step"] == pytest.approx(100 / 3)
+    assert s1["engine outside the step"] == pytest.approx(100 / 3)
+    assert s1["graspling"] == pytest.approx(100 / 3)
+    # Bullet's header math inlined into the backend is the engine's.
+    assert kinds["grid"]["engine outside the step"] == 100
+
+
+def test_the_bench_profile_table_and_csv_carry_the_split(tmp_path):
+    from graspling.bench import markdown, with_profile, write_csv
+    kinds = [{"kind": "stage 1 training", "trials": 2, "wall_ms": 100.0, "build_ms": 1.0, "reach_ms": 99.0,
+              "close_ms": 0.0, "test_ms": 0.0, "engine_pct": 90.0, "steps": 1000, "steps_per_s": 10000.0,
+              "real_time_factor": 10.0}]
+    split = {"kinds": [{"kind": "stage 1 training", "samples": 400, "engine step": 88.0,
+                        "engine outside the step": 7.5, "graspling": 4.5}]}
+    result = {"date": "d", "command": "c", "version": "v", "overrides": [],
+              "backends": [{"backend": "ode", "kinds": with_profile(kinds, split), "stages": [], "io_s": 0.0}]}
+    assert "| ode | stage 1 training | 400 | 88.0 | 7.5 | 4.5 |" in markdown(result)
+    write_csv(result, tmp_path / "b.csv")
+    rows = list(csv.DictReader(open(tmp_path / "b.csv")))
+    assert rows[0]["graspling_pct"] == "4.5" and rows[0]["profile_samples"] == "400"
+    # Without a profile the columns are empty and the table is left out.
+    plain = with_profile([dict(kinds[0])], None)
+    assert plain[0]["graspling_pct"] is None
+    result["backends"][0]["kinds"] = plain
+    assert "engine outside the step %" not in markdown(result)

@@ -8,7 +8,9 @@ part of it inside the backend's step (the engine's and the backend's per-step wo
 files. With ``--build-dir`` it also runs that build's ``bench_touch`` (steps per second with no
 pads, live pads and sleeping pads, and the touch readout's share of a pad step) and
 ``bench_physics --paired-only --paired-pads`` (steps per second through graspling and directly on the
-engine). It builds nothing.
+engine). With ``--profile`` it samples the short runs with Linux perf and splits each kind of
+trial into the engine's step, engine code called outside it and graspling's own code
+(perf_split). It builds nothing.
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ import tempfile
 from pathlib import Path
 
 from . import _graspling as g
+from . import perf_split
 from ._util import atomic_write
 from .study import StudyError, load_study_config, parse_backends
 
@@ -36,7 +39,11 @@ KINDS = [
 ]
 PHASES = ("build", "reach", "close", "test")
 CSV_FIELDS = ["backend", "kind", "trials", "wall_ms", "build_ms", "reach_ms", "close_ms", "test_ms", "engine_pct",
-              "steps", "steps_per_s", "real_time_factor"]
+              "steps", "steps_per_s", "real_time_factor",
+              # From --profile's sampling profile (empty without it): shares of the kind's samples.
+              "profile_samples", "engine_step_pct", "engine_outside_step_pct", "graspling_pct"]
+PROFILE_FIELDS = {"engine_step_pct": "engine step", "engine_outside_step_pct": "engine outside the step",
+                  "graspling_pct": "graspling"}
 
 
 def short_run_overrides(stage1_trials: int, stage2_trials: int, grid: str) -> list[str]:
@@ -91,18 +98,38 @@ def stage_split(rows: list[dict], timing: dict) -> list[dict]:
     return out
 
 
-def run_short(backend: str, config_json: str, work: Path) -> tuple[list[dict], dict]:
-    """Runs the short experiment in a child process; its trials.csv rows and report.json."""
+def run_short(backend: str, config_json: str, work: Path, profile: bool = False) -> tuple[list[dict], dict, dict | None]:
+    """Runs the short experiment in a child process; its trials.csv rows, report.json and, with
+    ``profile``, perf_split.split_trials of a sampling profile of it."""
     cfg_path = work / f"{backend}-config.json"
     cfg_path.write_text(config_json)
     out = work / backend
     cmd = [sys.executable, "-m", "graspling", "experiment", "--backend", backend, "--config", str(cfg_path),
            "--out", str(out), "--quiet"]
-    p = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    if p.returncode != 0:
-        raise StudyError(f"{' '.join(cmd)} exited {p.returncode}: {p.stderr.strip()[-2000:]}")
+    split = None
+    if profile:
+        try:
+            split = perf_split.split_trials(perf_split.profile_command(cmd, work / f"{backend}.perf.data"))
+        except RuntimeError as e:
+            raise StudyError(str(e)) from None
+        (work / f"{backend}.perf.data").unlink(missing_ok=True)
+    else:
+        p = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        if p.returncode != 0:
+            raise StudyError(f"{' '.join(cmd)} exited {p.returncode}: {p.stderr.strip()[-2000:]}")
     rows = list(csv.DictReader(io.StringIO((out / "trials.csv").read_text())))
-    return rows, json.loads((out / "report.json").read_text())
+    return rows, json.loads((out / "report.json").read_text()), split
+
+
+def with_profile(kinds: list[dict], split: dict | None) -> list[dict]:
+    """trial_kinds rows with the profile's shares per kind (None where there is no profile)."""
+    by_kind = {k["kind"]: k for k in (split or {}).get("kinds", [])}
+    for k in kinds:
+        p = by_kind.get(k["kind"])
+        k["profile_samples"] = p["samples"] if p else None
+        for field, part in PROFILE_FIELDS.items():
+            k[field] = p[part] if p else None
+    return kinds
 
 
 def benchmark_program(build_dir: Path, name: str) -> Path:
@@ -176,6 +203,19 @@ def markdown(result: dict) -> str:
             lines.append(f"| {b['backend']} | {k['kind']} | {k['trials']} | {k['wall_ms']:.0f} | {k['build_ms']:.0f} | "
                          f"{k['reach_ms']:.0f} | {k['close_ms']:.0f} | {k['test_ms']:.0f} | {k['engine_pct']:.1f} | "
                          f"{k['steps']:.0f} | {k['steps_per_s']:.0f} | {k['real_time_factor']:.2f} |")
+    if any(k.get("profile_samples") for b in result["backends"] for k in b["kinds"]):
+        lines += ["", "Whose code each kind of trial runs, from a sampling profile of the same run (`--profile`: "
+                  "perf at 250 Hz, which slows the run, so the wall times above include its cost): the engine's "
+                  "step, engine code called outside it (building the world, carrying sleeping pads), and "
+                  "graspling's own code, the overhead over the engine:", "",
+                  "| backend | kind | samples | engine step % | engine outside the step % | graspling % |",
+                  "|---|---|---|---|---|---|"]
+        for b in result["backends"]:
+            for k in b["kinds"]:
+                if k.get("profile_samples"):
+                    lines.append(f"| {b['backend']} | {k['kind']} | {k['profile_samples']} | "
+                                 f"{k['engine_step_pct']:.1f} | {k['engine_outside_step_pct']:.1f} | "
+                                 f"{k['graspling_pct']:.1f} |")
     lines += ["", "Per stage (s): its trials, learning from them, and the rest (bookkeeping, "
               "evaluation set-up); the run's file writing is `io`:", "",
               "| backend | stage | wall | trials | learning | rest | io (run) |", "|---|---|---|---|---|---|---|"]
@@ -205,7 +245,7 @@ def write_csv(result: dict, path: Path) -> None:
     w.writeheader()
     for b in result["backends"]:
         for k in b["kinds"]:
-            w.writerow({"backend": b["backend"], **{f: k[f] for f in CSV_FIELDS if f != "backend"}})
+            w.writerow({"backend": b["backend"], **{f: k.get(f) for f in CSV_FIELDS if f != "backend"}})
     atomic_write(path, buf.getvalue())
 
 
@@ -228,9 +268,9 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         for backend in backends:
             if not args.quiet:
                 print(f"bench: {backend}: a short experiment ...", file=sys.stderr, flush=True)
-            rows, rep = run_short(backend, cfg.to_json(), Path(tmp))
+            rows, rep, split = run_short(backend, cfg.to_json(), Path(tmp), args.profile)
             timing = rep.get("timing", {})
-            result["backends"].append({"backend": backend, "kinds": trial_kinds(rows, dt),
+            result["backends"].append({"backend": backend, "kinds": with_profile(trial_kinds(rows, dt), split),
                                        "stages": stage_split(rows, timing), "io_s": timing.get("io_s", 0.0),
                                        "wall_s": timing.get("wall_s")})
     if build_dir is not None:
@@ -265,6 +305,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--build-dir", default=None,
                    help="a CMake build tree with benchmarks: also run its bench_touch and bench_physics --paired-only --paired-pads")
     p.add_argument("--out", default="benchmarks/results", help="folder for the dated .md and .csv ('' for none)")
+    p.add_argument("--profile", action="store_true",
+                   help="also sample the short runs with Linux perf and split each kind of trial into the engine's "
+                        "step, engine code outside it and graspling's own code")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=_cmd_bench)
