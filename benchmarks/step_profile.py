@@ -11,7 +11,7 @@ engine. It prints a markdown table per backend.
     python3 benchmarks/step_profile.py --build-dir build/cmake [--backends bullet,ode]
         [--variant live|sleeping|none] [--frequency 400] [--keep DIR]
 
-Needs Linux `perf`. The shares are of the samples, so they do not depend on how busy the
+Needs Linux `perf` and the installed graspling package. The shares are of the samples, so they do not depend on how busy the
 machine is; the wall times `bench_touch` prints do.
 """
 
@@ -24,6 +24,8 @@ import subprocess
 import sys
 import tempfile
 from pathlib import Path
+
+from graspling import perf_split
 
 VARIANTS = {"none": 0, "live": 1, "sleeping": 2}
 
@@ -58,20 +60,10 @@ RULES = {
     ],
 }
 
-FRAME = re.compile(r"\s*[0-9a-f]+ (.*?)(\+0x[0-9a-f]+)? \((.*)\)$")
-
-
 def samples(script_output: str):
-    block: list[str] = []
-    for line in script_output.splitlines():
-        if line.strip():
-            block.append(line)
-            continue
-        if block:
-            yield [m.group(1) for l in block[1:] if (m := FRAME.match(l))]
-            block = []
-    if block:
-        yield [m.group(1) for l in block[1:] if (m := FRAME.match(l))]
+    """Each sample's function names, leaf first (graspling.perf_split parses perf's text)."""
+    for frames in perf_split.samples(script_output):
+        yield [name for name, _ in frames]
 
 
 def profile(bench: Path, backend: str, variant: str, frequency: int, keep: Path | None) -> str:
