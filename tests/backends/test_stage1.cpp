@@ -73,8 +73,22 @@ Stage1Config short_stage1() {
   return c;
 }
 
-// Environment overrides for the hidden probes below (PROBE_*), so one build can measure many
-// settings; unset, each probe runs the defaults.
+// The default hand/arm built at rest on `backend`, with its pads and the default target: the
+// hand-target gap tests' scene.
+struct RestingHand {
+  explicit RestingHand(const std::string& backend)
+      : model(default_arm()),
+        world(default_registry().create(backend, {})),
+        arm(body::HandArm::build(*world, model, model->spec().rest)),
+        pads(body::FingerPads::build(*world, arm)),
+        target(scene::Target::create()) {}
+  std::shared_ptr<const body::ArmModel> model;
+  std::unique_ptr<physics::World> world;
+  body::HandArm arm;
+  body::FingerPads pads;
+  scene::Target target;
+};
+
 }  // namespace
 
 TEST_CASE("the hand-target gap on a built hand matches the engine-free geometry",
@@ -83,11 +97,8 @@ TEST_CASE("the hand-target gap on a built hand matches the engine-free geometry"
   // convex_distance over the palm, the phalanges and every pad cube placed by the core's own
   // forward kinematics (no engine), and its pruned running minimum equals the full one.
   const std::string backend = GENERATE(from_range(backends_under_test()));
-  auto arm_model = default_arm();
-  auto world = default_registry().create(backend, {});
-  const body::HandArm arm = body::HandArm::build(*world, arm_model, arm_model->spec().rest);
-  const body::FingerPads pads = body::FingerPads::build(*world, arm);
-  const scene::Target target = scene::Target::create();
+  const RestingHand hand(backend);
+  const auto& [arm_model, world, arm, pads, target] = hand;
   const HandGap gap = HandGap::create(arm, pads, target.shape());
   CHECK(gap.part_count() == 1 + 6 + 3 * 18);
   physics::BodyStates states;
@@ -140,11 +151,8 @@ TEST_CASE(
   // minimum bit for bit as HandGap::distance does, with most parts skipped; a new target
   // pose forgets the remembered bounds and is still exact.
   const std::string backend = GENERATE(from_range(backends_under_test()));
-  auto arm_model = default_arm();
-  auto world = default_registry().create(backend, {});
-  const body::HandArm arm = body::HandArm::build(*world, arm_model, arm_model->spec().rest);
-  const body::FingerPads pads = body::FingerPads::build(*world, arm);
-  const scene::Target target = scene::Target::create();
+  const RestingHand hand(backend);
+  const auto& [arm_model, world, arm, pads, target] = hand;
   HandGap gap = HandGap::create(arm, pads, target.shape());
   physics::BodyStates rest;
   world->read_body_states(rest);
