@@ -59,6 +59,14 @@ def test_bench_refuses_bad_input_before_running(tmp_path, capsys):
     assert not out.exists()
 
 
+def test_bench_profile_without_perf_is_refused_before_running(tmp_path, capsys, monkeypatch):
+    monkeypatch.setenv("PATH", str(tmp_path))  # no perf on it
+    out = tmp_path / "results"
+    assert main(["bench", "--profile", "--out", str(out)]) == 2
+    assert "needs Linux perf" in capsys.readouterr().err
+    assert not out.exists()
+
+
 def test_the_timing_splits_are_in_report_json():
     # The keys the bench reads (docs/experiment_report.md), bound on the trial result too.
     assert {"build", "reach", "close", "test"} <= set(dir(g.TrialCost))

@@ -256,6 +256,8 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     overrides = short_run_overrides(args.stage1_trials, args.stage2_trials, args.grid)
     cfg = load_study_config(args.config, overrides + list(args.set))  # refused before anything runs
     build_dir = Path(args.build_dir) if args.build_dir else None
+    if args.profile and not perf_split.have_perf():
+        raise StudyError(perf_split.NO_PERF)
     if build_dir is not None:
         for name in ("bench_physics", "bench_touch"):
             benchmark_program(build_dir, name)  # names what is missing, before anything runs

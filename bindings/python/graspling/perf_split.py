@@ -89,11 +89,18 @@ def split_trials(script_output: str) -> dict:
     return {"samples": total, "outside_trials": outside, "kinds": kinds}
 
 
+NO_PERF = "--profile needs Linux perf on PATH (Debian: apt-get install linux-perf)"
+
+
+def have_perf() -> bool:
+    return shutil.which("perf") is not None
+
+
 def profile_command(cmd: list[str], data: Path, frequency: int = 250) -> str:
     """Runs ``cmd`` under ``perf record --call-graph dwarf`` and returns ``perf script``'s text.
     RuntimeError naming the problem when perf is missing or fails."""
-    if shutil.which("perf") is None:
-        raise RuntimeError("--profile needs Linux perf on PATH (Debian: apt-get install linux-perf)")
+    if not have_perf():
+        raise RuntimeError(NO_PERF)
     rec = subprocess.run(["perf", "record", "-q", "-F", str(frequency), "--call-graph", "dwarf,16384",
                           "-o", str(data), "--", *cmd], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     if rec.returncode != 0:
