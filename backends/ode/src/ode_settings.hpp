@@ -50,7 +50,7 @@ inline constexpr double kQuickStepW = 1.3;
 /// is ~2,400 box tests a step, cheaper than the hash space's walk over its cell levels
 /// (2^-8 m for the cubes to 2^4 m for a floor, 13 levels): with the hash space, its collide
 /// was a fifth of the short bench experiment's samples, and the experiment took 47 s of CPU
-/// against 26 s with the simple space (docs/results/2026-12-23-ode-space.md). The simple
+/// against 26 s with the simple space (docs/results/2026-12-23-trial-overhead.md). The simple
 /// space's cost grows with the square of the geom count; at a few hundred bodies a hash or
 /// sweep-and-prune space would be cheaper again.
 inline dSpaceID create_space() {
