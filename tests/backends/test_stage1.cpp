@@ -200,7 +200,8 @@ TEST_CASE(
                  << full << " m, improved on " << improved << " steps");
     CHECK(improved > steps / 4);  // the hand did approach: the minimum kept moving
     CHECK(full > 0);
-    CHECK(runs < 0.25 * double(gap.part_count()));
+    // Without the remembered bounds (spheres alone) it was 21-28 runs a step; with them 1.4-1.7.
+    CHECK(runs < 0.1 * double(gap.part_count()));
   }
 }
 

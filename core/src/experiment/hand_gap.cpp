@@ -199,7 +199,7 @@ HandGap HandGap::create(const body::HandArm& arm, const body::FingerPads& pads,
   return g;
 }
 
-// The minimum over the parts, each part first offered to `skip(k, at, pose, best)` (true:
+// The minimum over the parts, each part first offered to `skip(k, pose, best)` (true:
 // it cannot beat `best`) and, when measured, reported to `done(k, lower bound, pose)`.
 template <class Skip, class Done>
 double HandGap::measure_all(const BodyStates& states, const Pose& target_pose, double above,
