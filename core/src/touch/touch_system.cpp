@@ -113,9 +113,10 @@ void TouchSystem::read(const World& world) {
   for (double t : r.part_touch) r.total_touch += t;
 
   // Pacinian: each cube's deviation from rest in its phalanx's frame. Only the surface
-  // links' deviations are readings; the deeper cubes count for the largest deviation (the
-  // tear test), kept squared until the end: the square root of the largest square is the
-  // largest root, bit for bit, at one square root instead of one a cube.
+  // links' deviations are readings (a square root each); every cube counts for the largest
+  // deviation (the tear test), kept squared until the end: the square root of the largest
+  // square is the largest root, bit for bit, so the deeper cubes need no root. A deviation
+  // past 1e150 m, or NaN, makes the largest 1e300 (a torn lattice either way).
   double max_squared = 0;
   const auto& pads = pads_->pads();
   for (int p = 0; p < r.pads; ++p) {
