@@ -175,11 +175,24 @@ void BulletWorld::do_remove_body(std::uint32_t slot) {
 void BulletWorld::do_set_body_pose(std::uint32_t slot, const physics::Pose& pose) {
   Body& b = bodies_[slot];
   const btTransform t = to_bullet_pose(slot, pose);
-  // setCenterOfMassTransform also refreshes the world-frame inertia; velocities are kept.
-  b.rigid->setCenterOfMassTransform(t);
+  btRigidBody& r = *b.rigid;
+  if (b.motion == MotionType::kinematic) {
+    // What setCenterOfMassTransform does but the world-frame inverse inertia, which is zero
+    // for a body without mass whatever its rotation: a sleeping pad's cubes are placed so
+    // every step (FingerPads::carry).
+    r.setInterpolationLinearVelocity(r.getLinearVelocity());
+    r.setInterpolationAngularVelocity(r.getAngularVelocity());
+    r.setWorldTransform(t);
+  } else {
+    // Also refreshes the world-frame inertia; velocities are kept.
+    r.setCenterOfMassTransform(t);
+  }
   // A kinematic body's velocity is not derived from this jump: it starts here.
-  b.rigid->setInterpolationWorldTransform(t);
-  world_->updateSingleAabb(b.rigid.get());
+  r.setInterpolationWorldTransform(t);
+  // The step refreshes a moving body's bounds again before it looks for pairs, but leaving
+  // this one out changes how the broadphase tree grows, and with it the order of the pairs:
+  // not the same results bit for bit.
+  world_->updateSingleAabb(&r);
 }
 
 void BulletWorld::do_set_body_velocity(std::uint32_t slot, const physics::Vec3& linear,
