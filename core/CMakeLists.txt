@@ -7,8 +7,13 @@ find_package(assimp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 add_library(graspling::core ALIAS graspling_core)
 set_target_properties(graspling_core PROPERTIES EXPORT_NAME core OUTPUT_NAME graspling_core)
+# graspling/version.hpp, from the project version: the one place the version is written.
+set(GRASPLING_GENERATED_INCLUDE ${PROJECT_BINARY_DIR}/generated/include)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in
+               ${GRASPLING_GENERATED_INCLUDE}/graspling/version.hpp @ONLY)
 target_include_directories(graspling_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${GRASPLING_GENERATED_INCLUDE}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(graspling_core PUBLIC Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS} assimp::assimp

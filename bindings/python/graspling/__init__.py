@@ -157,4 +157,7 @@ from ._graspling import (  # noqa: F401  (the soak: issue 18)
 )
 from .reach import reach  # noqa: F401
 
-__version__ = "0.1.0"
+from ._graspling import VERSION as _VERSION  # noqa: E402
+
+# The C++ library's (graspling/version.hpp), generated from CMakeLists.txt like the wheel's.
+__version__: str = _VERSION

@@ -19,6 +19,7 @@
 #include "checkpoint.hpp"
 #include "detail.hpp"
 #include "graspling/experiment/grasp_ceiling.hpp"
+#include "graspling/version.hpp"
 #include "speculation.hpp"
 
 namespace graspling::experiment {
@@ -31,7 +32,7 @@ using detail::seconds_since;
 using enum detail::Phase;
 
 const char* version() {
-  return "0.1.0";
+  return GRASPLING_VERSION_STRING;
 }
 
 namespace {
