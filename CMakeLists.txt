@@ -130,9 +130,6 @@ endif()
 
 # --- install and package config ------------------------------------------------------------
 if(NOT SKBUILD)
-  install(DIRECTORY core/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(FILES ${PROJECT_BINARY_DIR}/generated/include/graspling/version.hpp
-          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/graspling)
   install(DIRECTORY backends/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(EXPORT grasplingTargets NAMESPACE graspling::
           DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspling)

@@ -11,6 +11,7 @@
 
 namespace {
 
+using namespace graspling;
 using namespace graspling::learn;
 
 Eigen::Vector3d random_location(Rng& rng) {

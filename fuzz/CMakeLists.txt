@@ -14,11 +14,13 @@ endforeach()
 # The mesh loader's reader process, built without the fuzz build's sanitizers and coverage
 # (scene/mesh.cpp runs it in the process it forks): it is crash-isolated, so instrumenting it
 # finds nothing, and under AddressSanitizer it was the mesh fuzzer's cost.
-add_executable(fuzz_mesh_reader mesh_reader.cpp ${PROJECT_SOURCE_DIR}/core/src/scene/mesh.cpp)
+add_executable(fuzz_mesh_reader mesh_reader.cpp ${PROJECT_SOURCE_DIR}/core/scene/src/mesh.cpp)
 set_property(TARGET fuzz_mesh_reader PROPERTY COMPILE_OPTIONS "")
 set_property(TARGET fuzz_mesh_reader PROPERTY LINK_OPTIONS "")
-target_include_directories(fuzz_mesh_reader PRIVATE ${PROJECT_SOURCE_DIR}/core/include
-                                                    ${PROJECT_SOURCE_DIR}/core/src)
+target_include_directories(fuzz_mesh_reader PRIVATE ${PROJECT_SOURCE_DIR}/core/scene/include
+                                                    ${PROJECT_SOURCE_DIR}/core/scene/src
+                                                    ${PROJECT_SOURCE_DIR}/core/physics/include
+                                                    ${PROJECT_SOURCE_DIR}/core/common/include)
 target_compile_features(fuzz_mesh_reader PRIVATE cxx_std_20)
 target_link_libraries(fuzz_mesh_reader PRIVATE Eigen3::Eigen assimp::assimp)
 add_dependencies(fuzz_mesh fuzz_mesh_reader)

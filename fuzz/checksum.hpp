@@ -1,8 +1,8 @@
 #pragma once
 // Every graspling checkpoint ends with the FNV-1a checksum of the bytes before it
-// (core/src/learn/binary_io.hpp). with_checksum() gives an input with its last 8 bytes
-// replaced by that checksum, so a fuzzer's mutations also reach what a reader does after it
-// accepts (the readers check the checksum last, after reading the whole body).
+// (core/common/include/graspling/common/binary_io.hpp). with_checksum() gives an input with its
+// last 8 bytes replaced by that checksum, so a fuzzer's mutations also reach what a reader does
+// after it accepts (the readers check the checksum last, after reading the whole body).
 
 #include <cstdint>
 #include <string>

@@ -6,11 +6,11 @@
 #include <memory>
 #include <optional>
 
+#include "graspling/common/errors.hpp"
 #include "graspling/experiment/config.hpp"
 #include "graspling/experiment/stage1.hpp"
 #include "graspling/experiment/stage2.hpp"
 #include "graspling/experiment/trial.hpp"
-#include "graspling/physics/errors.hpp"
 #include "graspling/physics/registry.hpp"
 
 namespace fuzz {

@@ -18,7 +18,7 @@
 #include <string>
 #include <string_view>
 
-#include "../core/src/experiment/checkpoint.hpp"
+#include "../core/experiment/src/checkpoint.hpp"
 #include "checksum.hpp"
 #include "fixture.hpp"
 #include "harness.hpp"
@@ -59,7 +59,7 @@ void check_stage2(const Stage2& s) {
 }
 
 // What run_experiment does with an accepted checkpoint's record when it resumes (see
-// core/src/experiment/experiment.cpp): any exception here is a finding.
+// core/experiment/src/experiment.cpp): any exception here is a finding.
 void use_record(const detail::Record& rec, std::size_t grid_size) {
   Json report;
   report["learning_curve"] = rec.curve;

@@ -23,6 +23,7 @@
 namespace {
 
 using namespace graspling::learn;
+using graspling::Rng;
 
 struct Readers {
   Rng rng{1};

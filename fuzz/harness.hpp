@@ -11,7 +11,7 @@
 #include <string>
 #include <typeinfo>
 
-#include "graspling/physics/errors.hpp"
+#include "graspling/common/errors.hpp"
 
 namespace fuzz {
 

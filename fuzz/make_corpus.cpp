@@ -25,7 +25,7 @@
 #include <string>
 #include <string_view>
 
-#include "../core/src/experiment/checkpoint.hpp"
+#include "../core/experiment/src/checkpoint.hpp"
 #include "fixture.hpp"
 #include "graspling/learn/mlp.hpp"
 #include "graspling/learn/perturbation_network.hpp"
@@ -95,7 +95,7 @@ void configs(const fs::path& fuzz_dir) {
 }
 
 void networks() {
-  learn::Rng rng(1);
+  Rng rng(1);
   write("network", "mlp.bin", learn::Mlp::create(learn::MlpConfig{}, rng).to_bytes());
   const std::string reach = learn::ReachNetwork::create({}, rng).to_bytes();
   write("network", "reach.bin", reach);

@@ -1,11 +1,11 @@
 // fuzz_mesh_reader: the mesh reader process of a fuzz build, built without sanitizers or
 // coverage (fuzz/CMakeLists.txt). load_mesh forks and runs this with the socket's descriptor
-// as its argument (scene/mesh.cpp, exec_uninstrumented_reader). Not for direct use.
+// as its argument (core/scene/src/mesh.cpp, exec_uninstrumented_reader). Not for direct use.
 
 #include <cstdio>
 #include <cstdlib>
 
-#include "scene/mesh_reader.hpp"
+#include "mesh_reader.hpp"
 
 int main(int argc, char** argv) {
   char* end = nullptr;

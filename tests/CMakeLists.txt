@@ -56,6 +56,53 @@ if(GRASPLING_WITH_BULLET_FOUND OR TARGET graspling_bullet)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/lint/bullet_default_constructed.cmake)
 endif()
 
+# The core's layers may not include an engine header (the build cannot see it: Debian puts the
+# engines' headers under /usr/include).
+add_test(NAME lint.core_engine_free
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_SOURCE_DIR}/core
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/lint/core_engine_free.cmake)
+
+# The layers (core/CMakeLists.txt, docs/architecture.md): a source of a layer that includes a
+# header of a layer it may not use does not build. Each probe is a one-line source of layer
+# <layer> including <header>, an object library left out of the normal build; the test builds
+# it (kind|layer|header). The forbidden ones pass only on the compiler's "not found" for that very header; the
+# allowed ones (a layer including what it uses) must build, so the probes themselves work.
+set(GRASPLING_LAYER_PROBES
+  "forbidden|common|physics/world.hpp"
+  "forbidden|physics|body/hand_arm.hpp"
+  "forbidden|body|touch/touch_system.hpp"
+  "forbidden|body|control/arm_controller.hpp"
+  "forbidden|control|touch/grasp_reflex.hpp"
+  "forbidden|vision|scene/target.hpp"
+  "forbidden|learn|physics/world.hpp"
+  "forbidden|scene|experiment/trial.hpp"
+  "forbidden|touch|experiment/hand_gap.hpp"
+  "allowed|touch|control/arm_controller.hpp"
+  "allowed|learn|common/random.hpp"
+  "allowed|experiment|scene/target.hpp")
+set(probe_index 0)
+foreach(probe ${GRASPLING_LAYER_PROBES})
+  string(REPLACE "|" ";" fields "${probe}")
+  list(GET fields 0 kind)
+  list(GET fields 1 layer)
+  list(GET fields 2 header)
+  math(EXPR probe_index "${probe_index} + 1")
+  set(target layer_probe_${probe_index}_${layer})
+  set(source ${CMAKE_CURRENT_BINARY_DIR}/layer_probes/${target}.cpp)
+  file(WRITE ${source} "// ${kind}: layer ${layer} includes ${header}\n#include \"graspling/${header}\"\n")
+  add_library(${target} OBJECT EXCLUDE_FROM_ALL ${source})
+  target_link_libraries(${target} PRIVATE graspling_${layer})
+  string(REPLACE "/" "." name "${header}")
+  add_test(NAME layers.${kind}.${layer}.${name}
+    COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${target})
+  if(kind STREQUAL "forbidden")
+    string(REPLACE "." "\\." header_re "${header}")
+    set_tests_properties(layers.${kind}.${layer}.${name} PROPERTIES
+      PASS_REGULAR_EXPRESSION "graspling/${header_re}: No such file")
+  endif()
+  set_tests_properties(layers.${kind}.${layer}.${name} PROPERTIES RUN_SERIAL TRUE LABELS layers)
+endforeach()
+
 # The consumer test: a tiny outside project finds the installed package with find_package.
 add_test(NAME install_consumer
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <mutex>
 
-#include "graspling/physics/errors.hpp"
+#include "graspling/common/errors.hpp"
 #ifdef GRASPLING_HAVE_BULLET
 #include "graspling/bullet/register.hpp"
 #endif

@@ -9,7 +9,7 @@
 #include <set>
 
 #include "graspling/backends.hpp"
-#include "graspling/physics/errors.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/physics/plugin.hpp"
 #include "support/backends.hpp"
 #include "support/scenes.hpp"

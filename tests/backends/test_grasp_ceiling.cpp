@@ -6,8 +6,8 @@
 #include "support/backends.hpp"
 
 #include "graspling/backends.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/experiment/grasp_ceiling.hpp"
-#include "graspling/physics/errors.hpp"
 
 using namespace graspling;
 using namespace graspling::experiment;

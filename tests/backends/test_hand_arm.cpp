@@ -8,8 +8,8 @@
 
 #include "graspling/backends.hpp"
 #include "graspling/body/hand_arm.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/control/reach.hpp"
-#include "graspling/physics/errors.hpp"
 #include "support/backends.hpp"
 
 using namespace graspling;

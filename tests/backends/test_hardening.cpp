@@ -12,8 +12,8 @@
 #include "graspling/backends.hpp"
 #include "graspling/body/finger_pads.hpp"
 #include "graspling/body/hand_arm.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/control/reach.hpp"
-#include "graspling/physics/errors.hpp"
 #include "support/backends.hpp"
 #include "support/scenes.hpp"
 

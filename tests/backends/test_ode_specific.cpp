@@ -10,8 +10,8 @@
 #include <thread>
 
 #include "graspling/backends.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/physics/convex_hull.hpp"
-#include "graspling/physics/errors.hpp"
 #include "support/scenes.hpp"
 
 using namespace graspling;

@@ -9,8 +9,8 @@
 #include <cstdio>
 
 #include "graspling/backends.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/experiment/speed_accuracy.hpp"
-#include "graspling/physics/errors.hpp"
 #include "support/backends.hpp"
 
 using namespace graspling;

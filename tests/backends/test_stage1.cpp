@@ -16,14 +16,16 @@
 #include "support/backends.hpp"
 
 #include "graspling/backends.hpp"
+#include "graspling/common/random.hpp"
 #include "graspling/experiment/grasp_trial.hpp"
 #include "graspling/experiment/hand_gap.hpp"
 #include "graspling/experiment/stage1.hpp"
 #include "graspling/experiment/trial.hpp"
-#include "graspling/learn/random.hpp"
+#include "graspling/physics/convex_distance.hpp"
 
 using namespace graspling;
 using namespace graspling::experiment;
+using graspling::physics::convex_distance;
 using graspling::test::backends_under_test;
 
 namespace {
@@ -162,7 +164,7 @@ TEST_CASE(
   for (const body::Pad& pad : pads.pads())
     for (const physics::BodyId c : pad.cubes) is_cube[c.index] = true;
 
-  learn::Rng rng(20261223);
+  Rng rng(20261223);
   for (const physics::Vec3& off :
        {physics::Vec3(0.02, 0.0, -0.12), physics::Vec3(0.1, 0.08, -0.05)}) {
     const physics::Pose t{palm + off, across};
@@ -182,8 +184,7 @@ TEST_CASE(
       for (std::size_t b = 0; b < rest.size(); ++b) {
         physics::Vec3 p = palm + shift + turn * (rest.position_of(b) - palm);
         if (is_cube[b])
-          p += 2e-4 * physics::Vec3(learn::uniform(rng, -1, 1), learn::uniform(rng, -1, 1),
-                                    learn::uniform(rng, -1, 1));
+          p += 2e-4 * physics::Vec3(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
         states.set(b, p, turn * rest.orientation_of(b), physics::Vec3::Zero(),
                    physics::Vec3::Zero());
       }

@@ -11,7 +11,7 @@
 #include "graspling/body/finger_pads.hpp"
 #include "graspling/body/hand_arm.hpp"
 #include "graspling/body/pad_spec.hpp"
-#include "graspling/physics/errors.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/touch/grasp_reflex.hpp"
 #include "graspling/touch/grasp_scenario.hpp"
 #include "graspling/touch/press_scenario.hpp"

@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "graspling/physics/errors.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/physics/registry.hpp"
 
 namespace graspling::test {

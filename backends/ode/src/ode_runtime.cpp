@@ -5,7 +5,7 @@
 
 #include <mutex>
 
-#include "graspling/physics/errors.hpp"
+#include "graspling/common/errors.hpp"
 
 #ifndef dDOUBLE
 #error "graspling's ODE backend needs ODE's double-precision build (dDOUBLE)"

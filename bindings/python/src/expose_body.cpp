@@ -2,7 +2,7 @@
 #include "common.hpp"
 
 #include "graspling/body/hand_arm.hpp"
-#include "graspling/physics/errors.hpp"
+#include "graspling/common/errors.hpp"
 
 namespace graspling::python {
 

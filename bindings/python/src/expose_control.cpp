@@ -2,9 +2,9 @@
 #include "common.hpp"
 
 #include "graspling/backends.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/control/pid_tuning.hpp"
 #include "graspling/control/reach.hpp"
-#include "graspling/physics/errors.hpp"
 
 namespace graspling::python {
 

@@ -2,9 +2,8 @@
 #include "common.hpp"
 
 #include "graspling/backends.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/experiment/experiment.hpp"
-#include "graspling/learn/format_error.hpp"
-#include "graspling/physics/errors.hpp"
 
 PYBIND11_MODULE(_graspling, m) {
   m.doc() = "graspling: infant-like reach-to-grasp learning from touch, on Bullet and ODE";
@@ -15,7 +14,7 @@ PYBIND11_MODULE(_graspling, m) {
   py::register_exception<graspling::BackendError>(m, "BackendError", PyExc_LookupError);
   py::register_exception<graspling::UnsupportedError>(m, "UnsupportedError", base.ptr());
   py::register_exception<graspling::ConcurrentUseError>(m, "ConcurrentUseError", base.ptr());
-  py::register_exception<graspling::learn::FormatError>(m, "FormatError", PyExc_ValueError);
+  py::register_exception<graspling::FormatError>(m, "FormatError", PyExc_ValueError);
   py::register_exception<graspling::experiment::OutputError>(m, "OutputError", base.ptr());
 
   graspling::python::expose_physics(m);

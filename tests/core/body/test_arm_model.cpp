@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "graspling/body/arm_model.hpp"
-#include "graspling/physics/errors.hpp"
+#include "graspling/common/errors.hpp"
 
 using namespace graspling;
 using namespace graspling::body;

@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "graspling/common/errors.hpp"
 #include "graspling/control/pid.hpp"
-#include "graspling/physics/errors.hpp"
 
 using namespace graspling;
 using namespace graspling::control;

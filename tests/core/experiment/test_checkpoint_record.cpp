@@ -8,11 +8,11 @@
 #include <memory>
 #include <string>
 
-#include "../../../core/src/experiment/checkpoint.hpp"
-#include "../../../core/src/learn/binary_io.hpp"
+#include "../../../core/experiment/src/checkpoint.hpp"
+#include "graspling/common/binary_io.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/experiment/experiment.hpp"
 #include "graspling/experiment/trial.hpp"
-#include "graspling/learn/format_error.hpp"
 #include "support/stub_backend.hpp"
 
 using namespace graspling;
@@ -47,7 +47,7 @@ TEST_CASE("a checkpoint's record is refused when a resumed run could not use it"
   for (std::uint32_t phase = detail::stage1_training; phase <= detail::done; ++phase)
     CHECK_NOTHROW(detail::check_record(record_at(phase, grid), grid, "cp"));
   auto refused = [&](detail::Record r) {
-    CHECK_THROWS_AS(detail::check_record(r, grid, "cp"), learn::FormatError);
+    CHECK_THROWS_AS(detail::check_record(r, grid, "cp"), FormatError);
   };
   detail::Record r = record_at(detail::stage1_training, grid);
   r.curve = 5;
@@ -94,7 +94,7 @@ TEST_CASE("resuming at the grasp ceiling from evaluations without their points i
   const auto dir = std::filesystem::temp_directory_path() / "graspling_test_resume_ceiling";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  learn::detail::atomic_write_file(dir / "checkpoint.bin", detail::to_bytes(c));
+  io::atomic_write_file(dir / "checkpoint.bin", detail::to_bytes(c));
   RunOptions options;
   options.out_dir = dir;
   options.resume = true;

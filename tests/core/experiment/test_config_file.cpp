@@ -8,8 +8,8 @@
 #include <fstream>
 #include <string>
 
+#include "graspling/common/errors.hpp"
 #include "graspling/experiment/config.hpp"
-#include "graspling/physics/errors.hpp"
 
 using namespace graspling;
 using namespace graspling::experiment;

@@ -1,8 +1,8 @@
-// The trials' minimum-jerk goal ramp (core/src/experiment/goal_ramp.hpp, private), engine-free.
+// The trials' minimum-jerk goal ramp (core/experiment/src/goal_ramp.hpp, private), engine-free.
 
 #include <catch2/catch.hpp>
 
-#include "../../../core/src/experiment/goal_ramp.hpp"
+#include "../../../core/experiment/src/goal_ramp.hpp"
 #include "graspling/body/arm_model.hpp"
 
 using graspling::body::MotorState;

@@ -2,8 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "graspling/common/errors.hpp"
 #include "graspling/experiment/grasp_ceiling.hpp"
-#include "graspling/physics/errors.hpp"
 
 using namespace graspling;
 using namespace graspling::experiment;

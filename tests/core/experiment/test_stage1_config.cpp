@@ -6,9 +6,9 @@
 #include <cmath>
 #include <string>
 
+#include "graspling/common/errors.hpp"
 #include "graspling/experiment/stage1.hpp"
 #include "graspling/experiment/trial.hpp"
-#include "graspling/physics/errors.hpp"
 
 using namespace graspling;
 using namespace graspling::experiment;

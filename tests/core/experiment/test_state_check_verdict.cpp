@@ -1,4 +1,4 @@
-// The final-state check's verdict (core/src/experiment/state_check.hpp, private) on made-up
+// The final-state check's verdict (core/experiment/src/state_check.hpp, private) on made-up
 // states: each refusal fires on the state it names and on no other, including those a real
 // trial almost never reaches (a non-finite state, a joint far past its stop), which the
 // backend test (tests/backends/test_state_check.cpp) cannot provoke.
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "../../../core/src/experiment/state_check.hpp"
+#include "../../../core/experiment/src/state_check.hpp"
 
 using namespace graspling;
 using graspling::experiment::StateCheckConfig;

@@ -3,9 +3,10 @@
 #include <cmath>
 #include <functional>
 
+#include "graspling/common/errors.hpp"
 #include "graspling/learn/annealing.hpp"
-#include "graspling/physics/errors.hpp"
 
+using namespace graspling;
 using namespace graspling::learn;
 using Catch::Detail::Approx;
 

@@ -6,12 +6,12 @@
 #include <fstream>
 #include <iostream>
 
-#include "graspling/learn/format_error.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/learn/mlp.hpp"
 #include "graspling/learn/trainer.hpp"
-#include "graspling/physics/errors.hpp"
 #include "temp_dir.hpp"
 
+using namespace graspling;
 using namespace graspling::learn;
 using graspling::ConfigError;
 

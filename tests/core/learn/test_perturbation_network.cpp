@@ -6,11 +6,11 @@
 #include <functional>
 #include <iostream>
 
-#include "graspling/learn/format_error.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/learn/perturbation_network.hpp"
-#include "graspling/physics/errors.hpp"
 #include "temp_dir.hpp"
 
+using namespace graspling;
 using namespace graspling::learn;
 
 namespace {

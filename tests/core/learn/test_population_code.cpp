@@ -5,10 +5,11 @@
 #include <functional>
 #include <iostream>
 
+#include "graspling/common/errors.hpp"
+#include "graspling/common/random.hpp"
 #include "graspling/learn/population_code.hpp"
-#include "graspling/learn/random.hpp"
-#include "graspling/physics/errors.hpp"
 
+using namespace graspling;
 using namespace graspling::learn;
 
 namespace {

@@ -9,11 +9,11 @@
 #include <iostream>
 #include <numbers>
 
-#include "graspling/learn/format_error.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/learn/reach_network.hpp"
-#include "graspling/physics/errors.hpp"
 #include "temp_dir.hpp"
 
+using namespace graspling;
 using namespace graspling::learn;
 
 namespace {

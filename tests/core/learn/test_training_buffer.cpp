@@ -4,11 +4,11 @@
 #include <fstream>
 #include <functional>
 
-#include "graspling/learn/format_error.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/learn/training_buffer.hpp"
-#include "graspling/physics/errors.hpp"
 #include "temp_dir.hpp"
 
+using namespace graspling;
 using namespace graspling::learn;
 using graspling::ConfigError;
 

@@ -5,7 +5,7 @@
 
 #include <limits>
 
-#include "graspling/physics/errors.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/physics/world.hpp"
 
 using namespace graspling;

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "graspling/backends.hpp"
-#include "graspling/physics/errors.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/physics/registry.hpp"
 
 using namespace graspling;

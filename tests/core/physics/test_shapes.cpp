@@ -3,8 +3,8 @@
 #include <map>
 #include <random>
 
+#include "graspling/common/errors.hpp"
 #include "graspling/physics/convex_hull.hpp"
-#include "graspling/physics/errors.hpp"
 #include "graspling/physics/shapes.hpp"
 
 using namespace graspling;

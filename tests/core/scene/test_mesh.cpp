@@ -8,7 +8,7 @@
 #include "graspling/scene/mesh.hpp"
 #include "graspling/scene/target.hpp"
 
-#include "../../../core/src/scene/mesh_reader.hpp"
+#include "../../../core/scene/src/mesh_reader.hpp"
 
 using namespace graspling;
 using namespace graspling::scene;

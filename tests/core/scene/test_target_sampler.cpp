@@ -2,7 +2,7 @@
 
 #include <memory>
 
-#include "graspling/physics/errors.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/scene/target_sampler.hpp"
 
 using namespace graspling;

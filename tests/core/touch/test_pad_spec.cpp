@@ -6,7 +6,7 @@
 
 #include "graspling/body/finger_pads.hpp"
 #include "graspling/body/pad_spec.hpp"
-#include "graspling/physics/errors.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/touch/grasp_reflex.hpp"
 #include "graspling/touch/grasp_test.hpp"
 #include "graspling/touch/touch_system.hpp"

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "graspling/physics/errors.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/touch/tactile_reward.hpp"
 
 using namespace graspling;

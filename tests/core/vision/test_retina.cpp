@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "graspling/physics/errors.hpp"
+#include "graspling/common/errors.hpp"
 #include "graspling/scene/target.hpp"
 #include "graspling/vision/retina.hpp"
 

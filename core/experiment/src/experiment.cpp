@@ -1,0 +1,546 @@
+#include "graspling/experiment/experiment.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <sstream>
+#include <system_error>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include <nlohmann/json.hpp>
+
+#include "checkpoint.hpp"
+#include "detail.hpp"
+#include "graspling/common/binary_io.hpp"
+#include "graspling/experiment/grasp_ceiling.hpp"
+#include "graspling/version.hpp"
+#include "speculation.hpp"
+
+namespace graspling::experiment {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+using detail::Checkpoint;
+using detail::Record;
+using detail::seconds_since;
+using enum detail::Phase;
+
+const char* version() {
+  return GRASPLING_VERSION_STRING;
+}
+
+namespace {
+
+constexpr const char* kCsvHeader =
+    "stage,phase,index,target_x,target_y,target_z,motor_yaw,motor_pitch,motor_elbow,goal_yaw,"
+    "goal_pitch,goal_elbow,pert_yaw,pert_pitch,pert_elbow,end,touched,opposition,grasped,"
+    "best_reward,closest_cm,steps,wall_s,build_s,reach_s,close_s,test_s,engine_s\n";
+
+// The files a run owns in its folder.
+const char* const kRunFiles[] = {"report.json", "trials.csv", "config.json", "checkpoint.bin"};
+
+Json vec(const Eigen::Vector3d& v) {
+  return Json::array({v[0], v[1], v[2]});
+}
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+void add_row(Record& rec, int stage, const char* phase, int index, const scene::TargetSample& where,
+             const TrialResult& r, const Eigen::Vector3d& perturbation, const std::string& end,
+             bool opposition, bool grasped) {
+  std::ostringstream o;
+  o << stage << ',' << phase << ',' << index;
+  for (int k = 0; k < 3; ++k) o << ',' << num(where.position[k]);
+  for (int k = 0; k < 3; ++k) o << ',' << num(where.motor_state[k]);
+  for (int k = 0; k < 3; ++k) o << ',' << num(r.goal[k]);
+  for (int k = 0; k < 3; ++k) o << ',' << num(perturbation[k]);
+  o << ',' << end << ',' << int(r.touched) << ',' << int(opposition) << ',' << int(grasped) << ','
+    << num(r.best_reward) << ',' << num(100 * r.closest_distance) << ',' << r.steps << ','
+    << num(r.wall_time);
+  const TrialCost& c = r.cost;
+  for (const PhaseCost* p : {&c.build, &c.reach, &c.close, &c.test}) o << ',' << num(p->wall);
+  o << ',' << num(c.build.engine + c.reach.engine + c.close.engine + c.test.engine) << '\n';
+  rec.csv += o.str();
+  rec.sim_steps += r.steps;
+}
+
+void add_stage1_rows(Record& rec, const char* phase, const std::vector<scene::TargetSample>& at,
+                     const Evaluation& e) {
+  for (std::size_t i = 0; i < e.results.size(); ++i)
+    add_row(rec, 1, phase, int(i), at[i], e.results[i], Eigen::Vector3d::Zero(),
+            to_string(e.results[i].end), false, false);
+}
+
+void add_stage2_rows(Record& rec, const char* phase, const GraspEvaluation& e) {
+  for (std::size_t i = 0; i < e.results.size(); ++i) {
+    const auto& r = e.results[i];
+    add_row(rec, 2, phase, int(i), e.locations[i], r.reach, r.perturbation, outcome(r),
+            r.opposition, r.grasped);
+  }
+}
+
+Json stage1_eval_json(const std::vector<scene::TargetSample>& at, const Evaluation& e) {
+  Json points = Json::array();
+  for (std::size_t i = 0; i < e.results.size(); ++i) {
+    const TrialResult& r = e.results[i];
+    points.push_back({{"target", vec(at[i].position)},
+                      {"motor", vec(at[i].motor_state.head<3>())},
+                      {"goal", vec(r.goal)},
+                      {"touched", r.touched},
+                      {"closest_cm", 100 * r.closest_distance},
+                      {"end", to_string(r.end)}});
+  }
+  int misses = 0;  // the misses the miss distance is over: not touched, not failed
+  for (const TrialResult& r : e.results) misses += !r.touched && r.end != TrialEnd::failed;
+  return {{"n", e.targets},
+          {"touched", e.touched},
+          {"touch_success_rate", e.success_rate},
+          {"failed", e.failed},
+          {"touched_then_failed", e.touched_then_failed},
+          {"rmse_cm", e.rmse_cm},
+          {"miss_distance_cm", {{"mean", e.miss_mean_cm}, {"sd", e.miss_sd_cm}, {"n", misses}}},
+          {"points", points},
+          {"wall_s", e.wall_time}};
+}
+
+Json stage2_eval_json(const GraspEvaluation& e) {
+  Json points = Json::array();
+  for (std::size_t i = 0; i < e.results.size(); ++i) {
+    const auto& r = e.results[i];
+    points.push_back({{"target", vec(e.locations[i].position)},
+                      {"motor", vec(e.locations[i].motor_state.head<3>())},
+                      {"goal", vec(r.reach.goal)},
+                      {"perturbation", vec(r.perturbation)},
+                      {"grasped", r.grasped},
+                      {"opposition", r.opposition},
+                      {"touched", r.reach.touched},
+                      {"end", outcome(r)}});
+  }
+  return {{"n", e.targets},
+          {"grasped", e.grasped},
+          {"grasp_success_rate", e.grasp_success_rate},
+          {"opposition_touch_rate", e.opposition_touch_rate},
+          {"touch_rate", e.touch_rate},
+          {"failed", e.failed},
+          {"points", points},
+          {"wall_s", e.wall_time}};
+}
+
+// The grasp ceiling of Stage 2's final reach network (Stage2Config::ceiling): the points
+// either evaluation grasped are graspable (their perturbation, learnt or none, is the
+// witness); the others are searched.
+Json stage2_ceiling_json(const Stage2& s2, const std::vector<scene::TargetSample>& grid,
+                         const Json& with, const Json& without, std::uint64_t& sim_steps) {
+  const Stage2Config& c2 = s2.config();
+  GraspCeilingConfig cc;
+  cc.points = c2.ceiling_points;
+  cc.span = c2.ceiling_span;
+  cc.threads = c2.threads;
+  cc.stop_at_first = true;
+  int learnt = 0, plain = 0, either = 0;
+  std::vector<std::size_t> left;
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const bool a = with["points"][i]["grasped"].get<bool>();
+    const bool b = without["points"][i]["grasped"].get<bool>();
+    learnt += a;
+    plain += b;
+    either += a || b;
+    if (!a && !b) left.push_back(i);
+  }
+  std::vector<scene::TargetSample> searched;
+  for (std::size_t i : left) searched.push_back(grid[i]);
+  CeilingReport r;
+  if (!searched.empty()) r = grasp_ceiling(s2.setup(), c2.trial, searched, s2.reach_network(), cc);
+  Json causes = Json::object();
+  for (int k = 1; k < kGraspFailures; ++k)
+    causes[to_string(GraspFailure(k))] = r.causes[std::size_t(k)];
+  for (const CeilingPoint& p : r.points)
+    for (const GraspTrialResult& t : p.trials) sim_steps += t.reach.steps;
+  Json points = Json::array();
+  for (std::size_t k = 0; k < r.points.size(); ++k)
+    points.push_back({{"index", left[k]},
+                      {"graspable", r.points[k].graspable},
+                      {"best", vec(r.points[k].best)},
+                      {"tried", r.points[k].tried}});
+  const int graspable = either + r.graspable;
+  const int n = int(grid.size());
+  return {{"ceiling", n ? double(graspable) / n : 0.0},
+          {"graspable", graspable},
+          {"n", n},
+          {"grasped_learnt", learnt},
+          {"grasped_plain", plain},
+          {"grasped_either", either},
+          {"searched", int(searched.size())},
+          {"found", r.graspable},
+          {"trials", r.trials},
+          {"candidates", int(ceiling_candidates(cc).size())},
+          {"points_per_dof", c2.ceiling_points},
+          {"span", c2.ceiling_span},
+          {"causes", causes},
+          {"points", points},
+          {"wall_s", r.wall_time}};
+}
+
+// Stage 2's learning curve: the opposition and grasp rates of each block of `interval`
+// training trials (the last block may be shorter; `trials` says how many it holds).
+Json stage2_curve(const std::string& outcomes, int interval) {
+  Json curve = Json::array();
+  if (interval <= 0) return curve;
+  for (std::size_t start = 0; start < outcomes.size(); start += std::size_t(interval)) {
+    const std::size_t n = std::min(outcomes.size() - start, std::size_t(interval));
+    int opposition = 0, grasped = 0;
+    for (std::size_t k = start; k < start + n; ++k) {
+      opposition += outcomes[k] != '.';
+      grasped += outcomes[k] == 'G';
+    }
+    curve.push_back({{"trial", start + n},
+                     {"trials", n},
+                     {"opposition_touch_rate", double(opposition) / double(n)},
+                     {"grasp_success_rate", double(grasped) / double(n)}});
+  }
+  return curve;
+}
+
+// ---- the output folder ----
+
+// An exclusive flock on dir/.graspling.lock (creating dir) while it lives; OutputError at once
+// when another process (or another open of it in this one) holds it. The kernel releases it
+// however the process ends.
+class FolderLock {
+ public:
+  explicit FolderLock(const fs::path& dir) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec)
+      throw OutputError("cannot create the output folder " + dir.string() + ": " + ec.message());
+    const fs::path p = dir / kLockFile;
+    fd_ = ::open(p.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw OutputError("cannot open " + p.string() + ": " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      const int err = errno;
+      ::close(fd_);
+      if (err == EWOULDBLOCK)
+        throw OutputError(dir.string() + " is in use by another run (it holds " + p.string() +
+                          "); wait for it to end, or choose another folder");
+      throw OutputError("cannot lock " + p.string() + ": " + std::strerror(err));
+    }
+  }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+  ~FolderLock() { ::close(fd_); }
+
+ private:
+  int fd_ = -1;
+};
+
+void prepare_folder(const fs::path& dir, const RunOptions& o) {
+  std::error_code ec;
+  if (o.resume && o.force)
+    throw OutputError("resume and force both given: resume continues the run in " + dir.string() +
+                      ", force discards it; choose one");
+  if (o.resume) return;  // checked against the checkpoint by the caller
+  std::vector<fs::path> present;
+  for (const char* f : kRunFiles)
+    if (fs::exists(dir / f, ec)) present.push_back(dir / f);
+  for (const auto& p : present)
+    if (!fs::is_regular_file(p, ec))
+      throw OutputError(p.string() +
+                        " is a folder or another non-file where a run's file belongs; "
+                        "remove it (nothing was changed)");
+  if (!present.empty() && !o.force)
+    throw OutputError(dir.string() + " holds another run's results (" +
+                      present.front().filename().string() +
+                      "); use --resume to continue that run or --force to overwrite it");
+  for (const auto& p : present) fs::remove(p, ec);
+  fs::create_directories(dir, ec);
+  if (ec)
+    throw OutputError("cannot create the output folder " + dir.string() + ": " + ec.message());
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  try {
+    io::atomic_write_file(p, text);
+  } catch (const Error& e) {
+    throw OutputError(std::string("cannot write ") + p.string() + ": " + e.what());
+  }
+}
+
+Json paper_numbers() {
+  return {{"stage1",
+           {{"touch_success_rate", 0.76}, {"miss_distance_cm", {{"mean", 3.5}, {"sd", 1.3}}}}},
+          {"stage2",
+           {{"grasp_success_rate", nullptr},
+            {"note", "the paper reports Stage 2 only as figures 5a and 5b"}}}};
+}
+
+}  // namespace
+
+std::string run_experiment(const ExperimentConfig& config_given,
+                           const physics::BackendRegistry& registry, const std::string& backend,
+                           const RunOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  validate(config_given);
+  (void)registry.info(backend);  // BackendError naming the backends there are
+  // The report and the checkpoint carry the numbers that ran: the backend's solver
+  // iterations where the config leaves them to the backend (0).
+  ExperimentConfig config = config_given;
+  if (config.stage1.trial.world.solver_iterations == 0)
+    config.stage1.trial.world.solver_iterations = default_solver_iterations(backend);
+  const fs::path dir = options.out_dir;
+  const std::string config_json = to_json(config);
+  std::optional<FolderLock> lock;
+  if (!options.folder_locked) lock.emplace(dir);
+  prepare_folder(dir, options);
+
+  const Stage1Config c1 = config.resolved_stage1();
+  const Stage2Config c2 = config.resolved_stage2();
+  Stage1 s1 = Stage1::create(c1, registry, backend);
+  double io_seconds = 0;  // s writing trials.csv and checkpoint.bin, this process
+  std::optional<Stage2> s2;
+  // Fingerprints of the networks (FNV-1a of their checkpoint bytes), so a report shows that
+  // learning changed them: initial, after Stage 1, at the end.
+  auto fingerprint = [](const std::string& bytes) {
+    char b[17];
+    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(io::fnv1a64(bytes)));
+    return std::string(b);
+  };
+  const std::string reach_initial = fingerprint(s1.network().to_bytes());
+  std::string perturbation_initial;
+  auto make_stage2 = [&] {
+    s2.emplace(Stage2::create(c2, s1));
+    perturbation_initial = fingerprint(s2->perturbation_network().to_bytes());
+  };
+  Record rec;
+
+  if (options.resume) {
+    const fs::path cp = dir / "checkpoint.bin";
+    std::error_code ec;
+    if (!fs::exists(cp, ec))
+      throw OutputError("nothing to resume in " + dir.string() + ": no checkpoint.bin");
+    Checkpoint c;
+    try {
+      c = detail::checkpoint_from_bytes(io::read_whole_file(cp), cp.string());
+    } catch (const Error& e) {
+      throw OutputError(std::string("cannot resume: ") + e.what());
+    }
+    if (c.backend != backend)
+      throw OutputError("cannot resume " + dir.string() + ": its run is on backend '" + c.backend +
+                        "', not '" + backend + "'");
+    if (c.config_json != config_json)
+      throw OutputError("cannot resume " + dir.string() +
+                        ": its run has another config (see its config.json); resume with that "
+                        "config, or start afresh with --force");
+    try {
+      const auto& g = c2.grid;
+      detail::check_record(c.record, std::size_t(g[0]) * std::size_t(g[1]) * std::size_t(g[2]),
+                           cp.string());
+      s1.restore(c.stage1_state, cp.string());
+      if (!c.stage2_state.empty()) {
+        make_stage2();
+        s2->restore(c.stage2_state, cp.string());
+      }
+    } catch (const Error& e) {
+      throw OutputError(std::string("cannot resume: ") + e.what());
+    }
+    rec = std::move(c.record);
+  } else {
+    write_text(dir / "config.json", config_json);
+  }
+
+  const double wall_before = rec.total_wall;
+  auto elapsed = [&] { return wall_before + seconds_since(t0); };
+  auto notify = [&](const char* phase, int d, int total) {
+    if (options.progress) options.progress(Progress{phase, d, total});
+  };
+  auto report = [&](bool complete) {
+    Json j;
+    j["format"] = "graspling-experiment-report";
+    j["format_version"] = 1;
+    j["graspling_version"] = version();
+    j["backend"] = backend;
+    j["seed"] = config.seed;
+    j["status"] = complete ? "complete" : "partial";
+    j["config"] = Json::parse(config_json);
+    Json st1;
+    st1["trials"] = s1.trials_done();
+    st1["rewarded_trials"] = s1.rewarded_trials();
+    st1["failed_trials"] = s1.failed_trials();
+    st1["learning_curve"] = rec.curve;
+    if (!rec.stage1_eval.is_null()) st1["eval"] = rec.stage1_eval;
+    st1["wall_s"] = rec.stage1_wall;
+    j["stage1"] = st1;
+    if (s2) {
+      Json st2;
+      st2["trials"] = s2->trials_done();
+      st2["rewarded_trials"] = s2->rewarded_trials();
+      st2["opposition_trials"] = s2->opposition_trials();
+      st2["stable_trials"] = s2->stable_trials();
+      st2["failed_trials"] = s2->failed_trials();
+      st2["learning_curve"] = stage2_curve(rec.stage2_outcomes, c2.curve_interval);
+      if (!rec.stage2_eval.is_null()) {
+        Json e = rec.stage2_eval;
+        if (!rec.stage2_eval_u.is_null()) e["without_perturbation"] = rec.stage2_eval_u;
+        st2["eval"] = e;
+      }
+      if (!rec.stage2_ceiling.is_null()) st2["ceiling"] = rec.stage2_ceiling;
+      st2["wall_s"] = rec.stage2_wall;
+      j["stage2"] = st2;
+    }
+    Json nets;
+    nets["reach_initial"] = reach_initial;
+    nets["reach_after_stage1"] = fingerprint(s1.network().to_bytes());
+    if (s2) {
+      nets["reach_final"] = fingerprint(s2->reach_network().to_bytes());
+      nets["perturbation_initial"] = perturbation_initial;
+      nets["perturbation_final"] = fingerprint(s2->perturbation_network().to_bytes());
+    }
+    j["networks"] = nets;
+    j["paper"] = paper_numbers();
+    j["timing"] = {{"wall_s", elapsed()},
+                   {"sim_steps", rec.sim_steps},
+                   {"stage1_wall_s", rec.stage1_wall},
+                   {"stage2_wall_s", rec.stage2_wall},
+                   {"threads", config.threads},
+                   {"stage1_learning_s", s1.learning_time()},
+                   {"stage2_learning_s", s2 ? s2->learning_time() : 0.0},
+                   {"io_s", io_seconds}};
+    return j.dump(2) + "\n";
+  };
+  auto save = [&] {
+    const detail::AddSeconds timed(io_seconds);
+    rec.total_wall = elapsed();
+    Checkpoint c{config_json, backend, rec, s1.state_bytes(), s2 ? s2->state_bytes() : ""};
+    write_text(dir / "trials.csv", std::string(kCsvHeader) + rec.csv);
+    write_text(dir / "checkpoint.bin", to_bytes(c));
+  };
+  auto trials_done = [&] { return long(s1.trials_done()) + (s2 ? s2->trials_done() : 0); };
+  auto interrupted = [&] { return options.stop_after >= 0 && trials_done() >= options.stop_after; };
+  auto stop = [&] {
+    save();
+    const std::string text = report(false);
+    write_text(dir / "report.json", text);
+    return text;
+  };
+
+  // Stage 1: training with its learning curve.
+  const auto curve_set = s1.held_out_targets(c1.curve_targets);
+  auto curve_point = [&] {
+    const Evaluation e = s1.evaluate(curve_set, c1.threads);
+    add_stage1_rows(rec, "curve", curve_set, e);
+    rec.curve.push_back(
+        {{"trial", s1.trials_done()}, {"rmse_cm", e.rmse_cm}, {"success_rate", e.success_rate}});
+  };
+  if (rec.phase == stage1_training) {
+    const auto t1 = std::chrono::steady_clock::now();
+    const double before = rec.stage1_wall;
+    if (c1.curve_interval > 0 && s1.trials_done() == 0 && rec.curve.empty()) curve_point();
+    while (s1.trials_done() < c1.trials) {
+      if (interrupted()) {
+        rec.stage1_wall = before + seconds_since(t1);
+        return stop();
+      }
+      // Up to the next multiple of kTrialsPerBatch trials per call, never past a curve point.
+      const int first = s1.trials_done();
+      long n = std::min(detail::kTrialsPerBatch - first % detail::kTrialsPerBatch,
+                        s1.trials_to_curve_point());
+      if (options.stop_after >= 0) n = std::clamp(options.stop_after - trials_done(), 1L, n);
+      const std::vector<TrialResult> batch = s1.run_batch(int(n));
+      for (std::size_t k = 0; k < batch.size(); ++k) {
+        const TrialResult& r = batch[k];
+        const int i = first + int(k);
+        add_row(rec, 1, "train", i, s1.training_target(i), r, Eigen::Vector3d::Zero(),
+                to_string(r.end), false, false);
+      }
+      if (c1.curve_interval > 0 &&
+          (s1.trials_done() % c1.curve_interval == 0 || s1.trials_done() == c1.trials))
+        curve_point();
+      rec.stage1_wall = before + seconds_since(t1);
+      save();
+      notify("stage1", s1.trials_done(), c1.trials);
+    }
+    rec.phase = stage1_eval;
+  }
+  if (rec.phase == stage1_eval) {
+    const auto t1 = std::chrono::steady_clock::now();
+    const auto targets = s1.held_out_targets(c1.eval_targets);
+    notify("stage1-eval", 0, int(targets.size()));
+    const Evaluation e = s1.evaluate(targets, c1.threads);
+    add_stage1_rows(rec, "eval", targets, e);
+    rec.stage1_eval = stage1_eval_json(targets, e);
+    rec.stage1_wall += seconds_since(t1);
+    rec.phase = stage2_training;
+    make_stage2();
+    save();
+    notify("stage1-eval", int(targets.size()), int(targets.size()));
+  }
+  if (!s2) make_stage2();
+  if (rec.phase == stage2_training) {
+    const auto t1 = std::chrono::steady_clock::now();
+    const double before = rec.stage2_wall;
+    while (s2->trials_done() < c2.trials) {
+      if (interrupted()) {
+        rec.stage2_wall = before + seconds_since(t1);
+        return stop();
+      }
+      const int first = s2->trials_done();
+      // Up to the next multiple of kTrialsPerBatch trials per call; a checkpoint follows.
+      long n = detail::kTrialsPerBatch - first % detail::kTrialsPerBatch;
+      if (options.stop_after >= 0) n = std::clamp(options.stop_after - trials_done(), 1L, n);
+      const std::vector<GraspTrialResult> batch = s2->run_batch(int(n));
+      for (std::size_t k = 0; k < batch.size(); ++k) {
+        const GraspTrialResult& r = batch[k];
+        const int i = first + int(k);
+        add_row(rec, 2, "train", i, s2->training_target(i), r.reach, r.perturbation, outcome(r),
+                r.opposition, r.grasped);
+        rec.stage2_outcomes += r.grasped ? 'G' : r.opposition ? 'o' : '.';
+      }
+      rec.stage2_wall = before + seconds_since(t1);
+      save();
+      notify("stage2", s2->trials_done(), c2.trials);
+    }
+    rec.phase = stage2_eval;
+  }
+  const auto grid = s2->grid();
+  // The grid, with the learnt perturbation and then without: each phase is checkpointed.
+  for (const bool perturbed : {true, false}) {
+    if (rec.phase != (perturbed ? stage2_eval : stage2_eval_unperturbed)) continue;
+    const char* phase = perturbed ? "stage2-eval" : "stage2-eval-unperturbed";
+    const auto t1 = std::chrono::steady_clock::now();
+    notify(phase, 0, int(grid.size()));
+    const GraspEvaluation e = s2->evaluate(grid, perturbed, c2.threads);
+    add_stage2_rows(rec, perturbed ? "eval" : "eval_noperturb", e);
+    (perturbed ? rec.stage2_eval : rec.stage2_eval_u) = stage2_eval_json(e);
+    rec.stage2_wall += seconds_since(t1);
+    rec.phase = perturbed ? stage2_eval_unperturbed : stage2_ceiling;
+    save();
+    notify(phase, int(grid.size()), int(grid.size()));
+  }
+  if (rec.phase == stage2_ceiling) {
+    if (c2.ceiling) {
+      const auto t1 = std::chrono::steady_clock::now();
+      notify("stage2-ceiling", 0, int(grid.size()));
+      rec.stage2_ceiling =
+          stage2_ceiling_json(*s2, grid, rec.stage2_eval, rec.stage2_eval_u, rec.sim_steps);
+      rec.stage2_wall += seconds_since(t1);
+      notify("stage2-ceiling", int(grid.size()), int(grid.size()));
+    }
+    rec.phase = done;
+    save();
+  }
+  const std::string text = report(true);
+  write_text(dir / "report.json", text);
+  save();  // the final wall time
+  return text;
+}
+
+}  // namespace graspling::experiment
