@@ -37,15 +37,21 @@ RULES = {
         ("row setup: pad springs (6-DOF spring constraints)", r"btGeneric6DofSpring2Constraint"),
         ("row setup: hinges", r"btHingeConstraint"),
         ("row setup: other joint work", r"convertJoint"),
-        ("row setup: contacts and friction",
-         r"convertContact|setupContactConstraint|setupFrictionConstraint|addFrictionConstraint"),
+        (
+            "row setup: contacts and friction",
+            r"convertContact|setupContactConstraint|setupFrictionConstraint|addFrictionConstraint",
+        ),
         ("solver: other (bodies, write-back)", r"solveGroup|solveConstraints"),
         ("collision: narrow phase", r"dispatchAllCollisionPairs"),
-        ("collision: broad phase and bounding boxes",
-         r"calculateOverlappingPairs|updateAabbs|btDbvt"),
-        ("integration and islands",
-         r"integrateTransforms|predictUnconstraintMotion|calculateSimulationIslands|"
-         r"updateActivationState|saveKinematicState|createPredictiveContacts"),
+        (
+            "collision: broad phase and bounding boxes",
+            r"calculateOverlappingPairs|updateAabbs|btDbvt",
+        ),
+        (
+            "integration and islands",
+            r"integrateTransforms|predictUnconstraintMotion|calculateSimulationIslands|"
+            r"updateActivationState|saveKinematicState|createPredictiveContacts",
+        ),
         ("backend code around the engine", r"graspling::bullet"),
     ],
     "ode": [
@@ -54,11 +60,14 @@ RULES = {
         ("solver: Jacobians and inverse masses", r"compute_invM_JT|multiplyAdd_J|multiply_J"),
         ("solver: per-step memory", r"dxReallocateWorldProcessContext|malloc|free"),
         ("backend: spring rows refreshed each step", r"update_springs"),
-        ("solver iterations and the rest of QuickStep",
-         r"dWorldQuickStep|dxQuickStep|dxStepIsland|dxProcessIslands|QuickStep"),
+        (
+            "solver iterations and the rest of QuickStep",
+            r"dWorldQuickStep|dxQuickStep|dxStepIsland|dxProcessIslands|QuickStep",
+        ),
         ("backend code around the engine", r"graspling::ode"),
     ],
 }
+
 
 def samples(script_output: str):
     """Each sample's function names, leaf first (graspling.perf_split parses perf's text)."""
@@ -72,12 +81,25 @@ def profile(bench: Path, backend: str, variant: str, frequency: int, keep: Path 
     data = out_dir / f"{backend}-{variant}.perf.data"
     bench_filter = f"Grasp/{backend}/{VARIANTS[variant]}/"
     run = subprocess.run(
-        ["perf", "record", "-q", "-F", str(frequency), "--call-graph", "dwarf,16384",
-         "-o", str(data), str(bench), f"--benchmark_filter={bench_filter}"],
-        capture_output=True, text=True)
+        [
+            "perf",
+            "record",
+            "-q",
+            "-F",
+            str(frequency),
+            "--call-graph",
+            "dwarf,16384",
+            "-o",
+            str(data),
+            str(bench),
+            f"--benchmark_filter={bench_filter}",
+        ],
+        capture_output=True,
+        text=True,
+    )
     if run.returncode != 0:
         raise SystemExit(f"step_profile: perf record on {bench} failed:\n{run.stderr}")
-    bench_line = next((l for l in run.stdout.splitlines() if l.startswith("Grasp/")), "")
+    bench_line = next((line for line in run.stdout.splitlines() if line.startswith("Grasp/")), "")
     script = subprocess.run(["perf", "script", "-i", str(data)], capture_output=True, text=True)
     if script.returncode != 0:
         raise SystemExit(f"step_profile: perf script failed:\n{script.stderr}")
@@ -88,15 +110,22 @@ def profile(bench: Path, backend: str, variant: str, frequency: int, keep: Path 
         if not any("World::step" in n for n in names):
             continue
         in_step += 1
-        part = next((p for p, pat in RULES[backend] if any(re.search(pat, n) for n in names)),
-                    "engine: other")
+        part = next(
+            (p for p, pat in RULES[backend] if any(re.search(pat, n) for n in names)),
+            "engine: other",
+        )
         counts[part] += 1
     if in_step == 0:
         raise SystemExit(f"step_profile: no samples inside World::step for {backend}")
-    lines = [f"### {backend}, pads {variant}", "",
-             f"`{bench_line.split()[0] if bench_line else bench_filter}`: {total} samples, "
-             f"{100 * in_step / total:.1f} % of them inside `World::step`.", "",
-             "| part of the step | share of the step's samples |", "|---|---|"]
+    lines = [
+        f"### {backend}, pads {variant}",
+        "",
+        f"`{bench_line.split()[0] if bench_line else bench_filter}`: {total} samples, "
+        f"{100 * in_step / total:.1f} % of them inside `World::step`.",
+        "",
+        "| part of the step | share of the step's samples |",
+        "|---|---|",
+    ]
     for part, n in counts.most_common():
         lines.append(f"| {part} | {100 * n / in_step:.1f} % |")
     if bench_line:
@@ -119,8 +148,11 @@ def main(argv: list[str] | None = None) -> int:
     backends = [b for b in a.backends.split(",") if b]
     unknown = [b for b in backends if b not in RULES]
     if unknown:
-        print(f"step_profile: no rules for backend(s) {', '.join(unknown)}; "
-              f"known: {', '.join(RULES)}", file=sys.stderr)
+        print(
+            f"step_profile: no rules for backend(s) {', '.join(unknown)}; "
+            f"known: {', '.join(RULES)}",
+            file=sys.stderr,
+        )
         return 2
     for b in backends:
         print(profile(bench, b, a.variant, a.frequency, a.keep))

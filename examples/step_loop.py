@@ -6,9 +6,8 @@ C++ memory, refreshed in place, and stepping releases the GIL.
 
 import sys
 
-import numpy as np
-
 import graspling as g
+import numpy as np
 
 backend = sys.argv[1] if len(sys.argv) > 1 else g.default_backend()
 world = g.create_world(backend)

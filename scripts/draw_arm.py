@@ -6,10 +6,8 @@ import sys
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
 import graspling as g  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
 
 out = sys.argv[1] if len(sys.argv) > 1 else "docs/images/arm.png"
 model = g.ArmModel()
@@ -33,17 +31,28 @@ for (label, q), colour in zip(poses.items(), ["tab:blue", "tab:orange", "tab:gre
     for ax, (a, b) in zip(axes, [(0, 2), (0, 1)]):
         for n, par in parent.items():
             i, j = idx[n], idx[par]
-            ax.plot([p[j, a], p[i, a]], [p[j, b], p[i, b]], "-", color=colour, lw=3 if "_" not in n or n in ("upper_arm",) else 1.5)
+            ax.plot(
+                [p[j, a], p[i, a]],
+                [p[j, b], p[i, b]],
+                "-",
+                color=colour,
+                lw=3 if "_" not in n or n in ("upper_arm",) else 1.5,
+            )
         ax.plot(p[:, a], p[:, b], "o", color=colour, ms=3)
         ax.plot([], [], "-", color=colour, label=label)
-for ax, title, (xl, yl) in zip(axes, ["side view (x-z)", "top view (x-y)"], [("x (m)", "z (m)"), ("x (m)", "y (m)")]):
+for ax, title, (xl, yl) in zip(
+    axes, ["side view (x-z)", "top view (x-y)"], [("x (m)", "z (m)"), ("x (m)", "y (m)")]
+):
     ax.set_title(title)
     ax.set_xlabel(xl)
     ax.set_ylabel(yl)
     ax.set_aspect("equal")
     ax.grid(alpha=0.3)
 axes[1].legend(loc="upper left", fontsize=8)
-fig.suptitle("graspling's default hand/arm from the core's forward kinematics (motor states in rad; closure 0..1)", fontsize=10)
+fig.suptitle(
+    "graspling's default hand/arm from the core's forward kinematics (motor states in rad; closure 0..1)",
+    fontsize=10,
+)
 fig.tight_layout()
 fig.savefig(out, dpi=110)
 print(out)

@@ -49,16 +49,47 @@ def prism(polygon, h):
 
 def icosphere(r, subdivisions=1):
     p = (1 + math.sqrt(5)) / 2
-    v = [(-1, p, 0), (1, p, 0), (-1, -p, 0), (1, -p, 0), (0, -1, p), (0, 1, p), (0, -1, -p),
-         (0, 1, -p), (p, 0, -1), (p, 0, 1), (-p, 0, -1), (-p, 0, 1)]
-    t = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4),
-         (11, 10, 2), (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8),
-         (3, 8, 9), (4, 9, 5), (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]
+    v = [
+        (-1, p, 0),
+        (1, p, 0),
+        (-1, -p, 0),
+        (1, -p, 0),
+        (0, -1, p),
+        (0, 1, p),
+        (0, -1, -p),
+        (0, 1, -p),
+        (p, 0, -1),
+        (p, 0, 1),
+        (-p, 0, -1),
+        (-p, 0, 1),
+    ]
+    t = [
+        (0, 11, 5),
+        (0, 5, 1),
+        (0, 1, 7),
+        (0, 7, 10),
+        (0, 10, 11),
+        (1, 5, 9),
+        (5, 11, 4),
+        (11, 10, 2),
+        (10, 7, 6),
+        (7, 1, 8),
+        (3, 9, 4),
+        (3, 4, 2),
+        (3, 2, 6),
+        (3, 6, 8),
+        (3, 8, 9),
+        (4, 9, 5),
+        (2, 4, 11),
+        (6, 2, 10),
+        (8, 6, 7),
+        (9, 8, 1),
+    ]
     v = [tuple(c / math.sqrt(sum(x * x for x in q)) for c in q) for q in v]
     for _ in range(subdivisions):
         mid = {}
 
-        def m(a, b):
+        def m(a, b, mid=mid):
             k = (min(a, b), max(a, b))
             if k not in mid:
                 q = [(x + y) / 2 for x, y in zip(v[a], v[b])]
@@ -110,9 +141,11 @@ def write_stl(path, v, t, comment):
 
 def write_ply(path, v, t, comment):
     with open(path, "w") as f:
-        f.write(f"ply\nformat ascii 1.0\ncomment {comment}\nelement vertex {len(v)}\n"
-                "property float x\nproperty float y\nproperty float z\n"
-                f"element face {len(t)}\nproperty list uchar int vertex_indices\nend_header\n")
+        f.write(
+            f"ply\nformat ascii 1.0\ncomment {comment}\nelement vertex {len(v)}\n"
+            "property float x\nproperty float y\nproperty float z\n"
+            f"element face {len(t)}\nproperty list uchar int vertex_indices\nend_header\n"
+        )
         for q in v:
             f.write(" ".join(fmt(x) for x in q) + "\n")
         for a, b, c in t:
@@ -129,20 +162,36 @@ def write_gltf(path, v, t, comment):
     lo = [min(q[k] for q in v) for k in range(3)]
     hi = [max(q[k] for q in v) for k in range(3)]
     doc = {
-        "asset": {"version": "2.0", "generator": "graspling scripts/make_test_meshes.py",
-                  "extras": {"comment": comment}},
+        "asset": {
+            "version": "2.0",
+            "generator": "graspling scripts/make_test_meshes.py",
+            "extras": {"comment": comment},
+        },
         "scene": 0,
         "scenes": [{"nodes": [0]}],
         "nodes": [{"mesh": 0}],
         "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "mode": 4}]}],
-        "buffers": [{"byteLength": len(buf),
-                     "uri": "data:application/octet-stream;base64," + base64.b64encode(buf).decode()}],
-        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": len(pos), "target": 34962},
-                        {"buffer": 0, "byteOffset": len(pos) + pad, "byteLength": len(idx),
-                         "target": 34963}],
-        "accessors": [{"bufferView": 0, "componentType": 5126, "count": len(v), "type": "VEC3",
-                       "min": lo, "max": hi},
-                      {"bufferView": 1, "componentType": 5123, "count": 3 * len(t), "type": "SCALAR"}],
+        "buffers": [
+            {
+                "byteLength": len(buf),
+                "uri": "data:application/octet-stream;base64," + base64.b64encode(buf).decode(),
+            }
+        ],
+        "bufferViews": [
+            {"buffer": 0, "byteOffset": 0, "byteLength": len(pos), "target": 34962},
+            {"buffer": 0, "byteOffset": len(pos) + pad, "byteLength": len(idx), "target": 34963},
+        ],
+        "accessors": [
+            {
+                "bufferView": 0,
+                "componentType": 5126,
+                "count": len(v),
+                "type": "VEC3",
+                "min": lo,
+                "max": hi,
+            },
+            {"bufferView": 1, "componentType": 5123, "count": 3 * len(t), "type": "SCALAR"},
+        ],
     }
     with open(path, "w") as f:
         json.dump(doc, f, indent=1)
@@ -153,17 +202,27 @@ def main(out):
     os.makedirs(out, exist_ok=True)
     v, t = box(0.03, 0.02, 0.015)
     write_obj(os.path.join(out, "box.obj"), v, t, "graspling test mesh: 6 x 4 x 3 cm box, metres")
-    write_obj(os.path.join(out, "open_box.obj"), v, [x for x in t if x not in [(4, 5, 7), (4, 7, 6)]],
-              "graspling test mesh: box with its top face missing (not closed), metres")
+    write_obj(
+        os.path.join(out, "open_box.obj"),
+        v,
+        [x for x in t if x not in [(4, 5, 7), (4, 7, 6)]],
+        "graspling test mesh: box with its top face missing (not closed), metres",
+    )
     hexagon = [(25 * math.cos(k * math.pi / 3), 25 * math.sin(k * math.pi / 3)) for k in range(6)]
     v, t = prism(hexagon, 50)
     write_stl(os.path.join(out, "hex_prism.stl"), v, t, "graspling hex prism r25 h50 mm")
     v, t = icosphere(0.03, 1)
-    write_ply(os.path.join(out, "icosphere.ply"), v, t, "graspling icosphere r 0.03 m, 1 subdivision")
+    write_ply(
+        os.path.join(out, "icosphere.ply"), v, t, "graspling icosphere r 0.03 m, 1 subdivision"
+    )
     v, t = prism([(-0.03, -0.02), (0.03, -0.02), (0.0, 0.02)], 0.03)
     # a triangular cross-section in the xy plane (6 cm base along x, 4 cm deep), 3 cm tall along z
     write_gltf(os.path.join(out, "wedge.gltf"), v, t, "graspling wedge, metres")
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "data", "meshes"))
+    main(
+        sys.argv[1]
+        if len(sys.argv) > 1
+        else os.path.join(os.path.dirname(__file__), "..", "data", "meshes")
+    )

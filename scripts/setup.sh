@@ -35,9 +35,12 @@ PY_PACKAGES=(
   "pybind11>=2.12" "scikit-build-core>=0.8" "numpy>=1.24" "matplotlib>=3.6"
   "pytest>=7" "tqdm>=4.60" "hypothesis>=6.0"
   "ray>=2.9"  # graspling[cluster]: studies on a Ray cluster (tests/python/test_cluster.py)
+  # The Python lint and format check (scripts/test.sh); pinned: formatting changes between
+  # releases.
+  "ruff==0.17.8"
 )
 if ! "$PY" -c 'import pybind11, scikit_build_core, numpy, matplotlib, pytest, tqdm, hypothesis, ray' \
-    2>/dev/null; then
+    2>/dev/null || [ "$("$PY" -m ruff --version 2>/dev/null)" != "ruff 0.17.8" ]; then
   echo "setup: installing Python packages"
   "$PY" -m pip install -q --disable-pip-version-check "${PY_PACKAGES[@]}"
 else

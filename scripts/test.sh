@@ -9,6 +9,10 @@ PY=${PYTHON:-python3}
 bash scripts/setup.sh
 
 jobs=$(nproc 2>/dev/null || echo 2)
+
+# Style first, in seconds: every C++ file as .clang-format has it, the Python linted (ruff's
+# checks in pyproject.toml) and formatted (docs/testing.md, "Style checks").
+bash scripts/check-style.sh
 cmake -S . -B build/cmake -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build/cmake -j "$jobs"
 ctest --test-dir build/cmake --output-on-failure -j "$jobs"

@@ -1,7 +1,6 @@
+import graspling as g
 import numpy as np
 import pytest
-
-import graspling as g
 
 
 def test_forward_kinematics_of_the_straight_arm():

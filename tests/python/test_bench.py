@@ -4,21 +4,44 @@ input is refused before anything runs."""
 import csv
 import json
 
-import pytest
-
 import graspling._graspling as g
+import pytest
 from graspling.cli import main
-
 from test_experiment import tiny  # noqa: F401  (the fixture)
 
-SMALL = ["--stage1-trials", "3", "--stage2-trials", "4", "--grid", "1,1,2",
-         "--set", "stage1.eval_targets=2", "--set", "stage1.curve_targets=2"]
+SMALL = [
+    "--stage1-trials",
+    "3",
+    "--stage2-trials",
+    "4",
+    "--grid",
+    "1,1,2",
+    "--set",
+    "stage1.eval_targets=2",
+    "--set",
+    "stage1.curve_targets=2",
+]
 
 
 def test_bench_splits_a_short_run_by_trial_kind_and_phase(backend, tiny, tmp_path, capsys):  # noqa: F811
     out = tmp_path / "results"
-    assert main(["bench", "--backends", backend, "--config", str(tiny), *SMALL, "--out", str(out), "--json",
-                 "--quiet"]) == 0
+    assert (
+        main(
+            [
+                "bench",
+                "--backends",
+                backend,
+                "--config",
+                str(tiny),
+                *SMALL,
+                "--out",
+                str(out),
+                "--json",
+                "--quiet",
+            ]
+        )
+        == 0
+    )
     result = json.loads(capsys.readouterr().out)
     assert result["command"].startswith("graspling bench --backends " + backend)
     (b,) = result["backends"]
@@ -76,28 +99,61 @@ def test_the_timing_splits_are_in_report_json():
 
 def test_the_pad_table_reads_bench_touch_json():
     from graspling.bench import markdown, pad_table
-    report = {"benchmarks": [
-        {"name": "Reach/bullet/0/iterations:3/real_time", "label": "no_pads", "items_per_second": 9000.0,
-         "run_type": "iteration"},
-        {"name": "Reach/bullet/1/iterations:3/real_time", "label": "pads_live", "items_per_second": 600.0,
-         "run_type": "iteration"},
-        {"name": "Reach/bullet/2/iterations:3/real_time", "label": "pads_sleeping", "items_per_second": 6000.0,
-         "run_type": "iteration"},
-        {"name": "Grasp/bullet/1/iterations:2/real_time", "label": "pads_live", "items_per_second": 500.0,
-         "run_type": "iteration"},
-        {"name": "Grasp/bullet/1/iterations:2/real_time_mean", "label": "pads_live", "items_per_second": 1.0,
-         "run_type": "aggregate"},
-        {"name": "TouchReadout/bullet", "real_time": 40.0, "time_unit": "us", "run_type": "iteration"},
-    ]}
+
+    report = {
+        "benchmarks": [
+            {
+                "name": "Reach/bullet/0/iterations:3/real_time",
+                "label": "no_pads",
+                "items_per_second": 9000.0,
+                "run_type": "iteration",
+            },
+            {
+                "name": "Reach/bullet/1/iterations:3/real_time",
+                "label": "pads_live",
+                "items_per_second": 600.0,
+                "run_type": "iteration",
+            },
+            {
+                "name": "Reach/bullet/2/iterations:3/real_time",
+                "label": "pads_sleeping",
+                "items_per_second": 6000.0,
+                "run_type": "iteration",
+            },
+            {
+                "name": "Grasp/bullet/1/iterations:2/real_time",
+                "label": "pads_live",
+                "items_per_second": 500.0,
+                "run_type": "iteration",
+            },
+            {
+                "name": "Grasp/bullet/1/iterations:2/real_time_mean",
+                "label": "pads_live",
+                "items_per_second": 1.0,
+                "run_type": "aggregate",
+            },
+            {
+                "name": "TouchReadout/bullet",
+                "real_time": 40.0,
+                "time_unit": "us",
+                "run_type": "iteration",
+            },
+        ]
+    }
     rows = pad_table(report)
-    assert [(r["backend"], r["workload"]) for r in rows] == [("bullet", "grasp"), ("bullet", "reach")]
+    assert [(r["backend"], r["workload"]) for r in rows] == [
+        ("bullet", "grasp"),
+        ("bullet", "reach"),
+    ]
     grasp, reach = rows
     assert reach["no_pads"] == 9000 and reach["pads_live"] == 600 and reach["pads_sleeping"] == 6000
     assert grasp["pads_live"] == 500 and "no_pads" not in grasp  # the aggregate row is not a run
     assert grasp["readout_us"] == pytest.approx(40.0)
     assert grasp["readout_share_pct"] == pytest.approx(100 * 40e-6 * 500)  # 2 % of a 2 ms step
     assert reach["readout_share_pct"] is None
-    text = markdown({"date": "d", "command": "c", "version": "v", "overrides": [], "backends": [], "pads": rows})
+    text = markdown(
+        {"date": "d", "command": "c", "version": "v", "overrides": [], "backends": [], "pads": rows}
+    )
     assert "| bullet | reach | 9000 | 600 | 6000 | 40.0 | — |" in text
 
 
@@ -140,6 +196,7 @@ python3
 
 def test_perf_split_sorts_trial_samples_by_kind_and_whose_code():
     from graspling.perf_split import split_trials
+
     s = split_trials(_PERF_TEXT)
     assert s["samples"] == 6 and s["outside_trials"] == 2  # the learning and the Python samples
     kinds = {k["kind"]: k for k in s["kinds"]}
@@ -157,13 +214,42 @@ def test_perf_split_sorts_trial_samples_by_kind_and_whose_code():
 
 def test_the_bench_profile_table_and_csv_carry_the_split(tmp_path):
     from graspling.bench import markdown, with_profile, write_csv
-    kinds = [{"kind": "stage 1 training", "trials": 2, "wall_ms": 100.0, "build_ms": 1.0, "reach_ms": 99.0,
-              "close_ms": 0.0, "test_ms": 0.0, "engine_pct": 90.0, "steps": 1000, "steps_per_s": 10000.0,
-              "real_time_factor": 10.0}]
-    split = {"kinds": [{"kind": "stage 1 training", "samples": 400, "engine step": 88.0,
-                        "engine outside the step": 7.5, "graspling": 4.5}]}
-    result = {"date": "d", "command": "c", "version": "v", "overrides": [],
-              "backends": [{"backend": "ode", "kinds": with_profile(kinds, split), "stages": [], "io_s": 0.0}]}
+
+    kinds = [
+        {
+            "kind": "stage 1 training",
+            "trials": 2,
+            "wall_ms": 100.0,
+            "build_ms": 1.0,
+            "reach_ms": 99.0,
+            "close_ms": 0.0,
+            "test_ms": 0.0,
+            "engine_pct": 90.0,
+            "steps": 1000,
+            "steps_per_s": 10000.0,
+            "real_time_factor": 10.0,
+        }
+    ]
+    split = {
+        "kinds": [
+            {
+                "kind": "stage 1 training",
+                "samples": 400,
+                "engine step": 88.0,
+                "engine outside the step": 7.5,
+                "graspling": 4.5,
+            }
+        ]
+    }
+    result = {
+        "date": "d",
+        "command": "c",
+        "version": "v",
+        "overrides": [],
+        "backends": [
+            {"backend": "ode", "kinds": with_profile(kinds, split), "stages": [], "io_s": 0.0}
+        ],
+    }
     assert "| ode | stage 1 training | 400 | 88.0 | 7.5 | 4.5 |" in markdown(result)
     write_csv(result, tmp_path / "b.csv")
     rows = list(csv.DictReader(open(tmp_path / "b.csv")))

@@ -2,8 +2,6 @@ import json
 import subprocess
 import sys
 
-import pytest
-
 from graspling.cli import main
 
 
@@ -14,7 +12,10 @@ def test_backends_command(capsys):
 
 
 def test_reach_command_json(backend, capsys):
-    assert main(["reach", "--backend", backend, "--goal", "0.3", "0.5", "1.2", "0.2", "0.6", "--json"]) == 0
+    assert (
+        main(["reach", "--backend", backend, "--goal", "0.3", "0.5", "1.2", "0.2", "0.6", "--json"])
+        == 0
+    )
     r = json.loads(capsys.readouterr().out)
     assert r["backend"] == backend
     assert r["settled"] and r["max_joint_error_rad"] < 0.01
@@ -38,5 +39,7 @@ def test_reach_command_rejects_goal_out_of_range(capsys):
 
 
 def test_console_script_is_installed():
-    r = subprocess.run([sys.executable, "-m", "graspling", "backends"], capture_output=True, text=True)
+    r = subprocess.run(
+        [sys.executable, "-m", "graspling", "backends"], capture_output=True, text=True
+    )
     assert r.returncode == 0 and "bullet" in r.stdout

@@ -12,14 +12,11 @@ import sys
 import time
 from pathlib import Path
 
-import pytest
-
 import graspling._graspling as g
+import pytest
 from graspling import cluster, study
 from graspling.cli import main
-
 from test_experiment import tiny_config, without_timing, write_config
-
 
 # ---- module-level job functions (picklable for worker processes and Ray) ----
 
@@ -50,7 +47,10 @@ def _die_once(job: dict) -> dict:
 
 
 def _jobs(n: int, **extra) -> list[dict]:
-    return [{"file": f"job{i}.json", "key": f"k{i}", "overrides": [], "value": i, **extra} for i in range(n)]
+    return [
+        {"file": f"job{i}.json", "key": f"k{i}", "overrides": [], "value": i, **extra}
+        for i in range(n)
+    ]
 
 
 # ---- local processes ----
@@ -61,7 +61,11 @@ def test_a_failed_job_is_reported_by_name_after_the_others_are_saved(tmp_path):
     jobs[1]["fail"] = True
     with pytest.raises(study.StudyRunError) as e:
         study._run_jobs(jobs, tmp_path, _echo, 2)
-    assert "1 of 3 runs failed" in str(e.value) and "job1.json" in str(e.value) and "told to fail" in str(e.value)
+    assert (
+        "1 of 3 runs failed" in str(e.value)
+        and "job1.json" in str(e.value)
+        and "told to fail" in str(e.value)
+    )
     assert sorted(p.name for p in tmp_path.glob("job*.json")) == ["job0.json", "job2.json"]
     # The same study again runs only the failed job.
     jobs[1]["fail"] = False
@@ -70,8 +74,19 @@ def test_a_failed_job_is_reported_by_name_after_the_others_are_saved(tmp_path):
 
 
 def test_a_failed_run_exits_1_naming_it(tmp_path, capsys, monkeypatch):
-    monkeypatch.setattr(cluster, "_local", lambda jobs, fn, processes: iter([(0, RuntimeError("no engine"))]))
-    rc = main(["study", "experiment", "--backends", g.available_backends()[0], "--out", str(tmp_path / "s")])
+    monkeypatch.setattr(
+        cluster, "_local", lambda jobs, fn, processes: iter([(0, RuntimeError("no engine"))])
+    )
+    rc = main(
+        [
+            "study",
+            "experiment",
+            "--backends",
+            g.available_backends()[0],
+            "--out",
+            str(tmp_path / "s"),
+        ]
+    )
     assert rc == 1
     err = capsys.readouterr().err
     assert "1 of 1 runs failed" in err and "experiment-" in err and "no engine" in err
@@ -141,29 +156,45 @@ RAY_ENV = {**os.environ, "RAY_AUTH_MODE": "token", "RAY_AUTH_TOKEN": secrets.tok
 
 def _ray_cli(*args: str, check: bool = True) -> subprocess.CompletedProcess:
     exe = shutil.which("ray") or str(Path(sys.executable).with_name("ray"))
-    return subprocess.run([exe, *args], capture_output=True, text=True, timeout=180, check=check, env=RAY_ENV)
+    return subprocess.run(
+        [exe, *args], capture_output=True, text=True, timeout=180, check=check, env=RAY_ENV
+    )
 
 
 @pytest.fixture(scope="module")
 def two_nodes():
     """A Ray head and one worker node on this machine, one CPU each; stopped afterwards."""
     common = ["--num-cpus=1", "--node-ip-address=127.0.0.1", "--disable-usage-stats"]
-    head = _ray_cli("start", "--head", f"--port={PORT}", "--include-dashboard=false", *common, check=False)
-    assert head.returncode == 0, (f"ray start --head --port={PORT} failed (a Ray left running? `ray stop` ends it): "
-                                  + head.stderr[-1500:])
+    head = _ray_cli(
+        "start", "--head", f"--port={PORT}", "--include-dashboard=false", *common, check=False
+    )
+    assert head.returncode == 0, (
+        f"ray start --head --port={PORT} failed (a Ray left running? `ray stop` ends it): "
+        + head.stderr[-1500:]
+    )
     try:
         _ray_cli("start", f"--address=127.0.0.1:{PORT}", *common)
         address = f"127.0.0.1:{PORT}"
         deadline = time.time() + 60
         while True:
-            probe = subprocess.run([sys.executable, "-c",
-                                    f"import ray; ray.init(address={address!r}, log_to_driver=False); "
-                                    "print(sum(1 for n in ray.nodes() if n['Alive']))"],
-                                   capture_output=True, text=True, timeout=120, env=RAY_ENV)
+            probe = subprocess.run(
+                [
+                    sys.executable,
+                    "-c",
+                    f"import ray; ray.init(address={address!r}, log_to_driver=False); "
+                    "print(sum(1 for n in ray.nodes() if n['Alive']))",
+                ],
+                capture_output=True,
+                text=True,
+                timeout=120,
+                env=RAY_ENV,
+            )
             if probe.stdout.strip().endswith("2") or time.time() > deadline:
                 break
             time.sleep(1)
-        assert probe.stdout.strip().endswith("2"), f"the cluster has not two nodes: {probe.stdout} {probe.stderr[-500:]}"
+        assert probe.stdout.strip().endswith("2"), (
+            f"the cluster has not two nodes: {probe.stdout} {probe.stderr[-500:]}"
+        )
         yield address
     finally:
         _ray_cli("stop", "--force", check=False)
@@ -172,14 +203,29 @@ def two_nodes():
 def _graspling(*args: str) -> subprocess.CompletedProcess:
     """The CLI in a process of its own: Ray never starts in the test process (later tests fork
     worker pools, which a process holding Ray's threads must not)."""
-    return subprocess.run([sys.executable, "-m", "graspling", *args], capture_output=True, text=True, timeout=900,
-                          env=RAY_ENV)
+    return subprocess.run(
+        [sys.executable, "-m", "graspling", *args],
+        capture_output=True,
+        text=True,
+        timeout=900,
+        env=RAY_ENV,
+    )
 
 
 def test_a_tiny_study_on_two_ray_nodes_gives_the_local_results(two_nodes, tmp_path):
     config = write_config(tmp_path, tiny_config())
     backends = ",".join(g.available_backends())
-    base = ["study", "experiment", "--backends", backends, "--seeds", "1", "--config", str(config), "--json"]
+    base = [
+        "study",
+        "experiment",
+        "--backends",
+        backends,
+        "--seeds",
+        "1",
+        "--config",
+        str(config),
+        "--json",
+    ]
     p = _graspling(*base, "--out", str(tmp_path / "local"), "--processes", "2")
     assert p.returncode == 0, p.stderr[-2000:]
     local = json.loads(p.stdout)
@@ -188,8 +234,9 @@ def test_a_tiny_study_on_two_ray_nodes_gives_the_local_results(two_nodes, tmp_pa
     remote = json.loads(p.stdout)
     assert [(r["backend"], r["seed"]) for r in remote] == [(r["backend"], r["seed"]) for r in local]
     for a, b in zip(local, remote):
-        assert {k: v for k, v in a["headline"].items() if k != "wall_s"} == \
-               {k: v for k, v in b["headline"].items() if k != "wall_s"}
+        assert {k: v for k, v in a["headline"].items() if k != "wall_s"} == {
+            k: v for k, v in b["headline"].items() if k != "wall_s"
+        }
         # Each run's folder is where a local run puts it, relative to the study's folder as given.
         assert Path(b["run_dir"]).parent == tmp_path / "ray" / "runs"
         ra = json.loads((Path(a["run_dir"]) / "report.json").read_text())
@@ -202,15 +249,20 @@ def test_a_tiny_study_on_two_ray_nodes_gives_the_local_results(two_nodes, tmp_pa
     assert p.returncode == 0 and "cached" in p.stderr
     # Shipped: every task takes its run folder to a temporary one and sends it back through
     # Ray, as for a worker that does not see the study's folder; the folders come out the same.
-    p = _graspling(*base, "--out", str(tmp_path / "shipped"), "--ray", two_nodes, "--ray-ship-folders")
+    p = _graspling(
+        *base, "--out", str(tmp_path / "shipped"), "--ray", two_nodes, "--ray-ship-folders"
+    )
     assert p.returncode == 0, p.stderr[-2000:]
     assert p.stderr.count("shipped:") == len(local), p.stderr[-2000:]
     shipped = json.loads(p.stdout)
     for a, b in zip(local, shipped):
-        assert {k: v for k, v in a["headline"].items() if k != "wall_s"} == \
-               {k: v for k, v in b["headline"].items() if k != "wall_s"}
+        assert {k: v for k, v in a["headline"].items() if k != "wall_s"} == {
+            k: v for k, v in b["headline"].items() if k != "wall_s"
+        }
         assert Path(b["run_dir"]).parent == tmp_path / "shipped" / "runs"  # not the worker's folder
-        assert sorted(p.name for p in Path(a["run_dir"]).iterdir()) == sorted(p.name for p in Path(b["run_dir"]).iterdir())
+        assert sorted(p.name for p in Path(a["run_dir"]).iterdir()) == sorted(
+            p.name for p in Path(b["run_dir"]).iterdir()
+        )
         ra = json.loads((Path(a["run_dir"]) / "report.json").read_text())
         rb = json.loads((Path(b["run_dir"]) / "report.json").read_text())
         assert without_timing(ra) == without_timing(rb)
@@ -248,8 +300,12 @@ print(json.dumps(report))
 
 
 def test_a_ray_task_whose_worker_dies_is_retried_or_reported(two_nodes, tmp_path):
-    script = RETRY_SCRIPT.format(tests=str(Path(__file__).parent), out=str(tmp_path), address=two_nodes)
-    p = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=600, env=RAY_ENV)
+    script = RETRY_SCRIPT.format(
+        tests=str(Path(__file__).parent), out=str(tmp_path), address=two_nodes
+    )
+    p = subprocess.run(
+        [sys.executable, "-c", script], capture_output=True, text=True, timeout=600, env=RAY_ENV
+    )
     assert p.returncode == 0, p.stderr[-3000:]
     report = json.loads(p.stdout.strip().splitlines()[-1])
     # Retried: each job's worker died once (its marker says so), and the study finished.

@@ -7,24 +7,39 @@ import json
 import struct
 from pathlib import Path
 
-import pytest
-
 import graspling._graspling as g
+import pytest
 from graspling.cli import main
 
-pytestmark = pytest.mark.skipif(not hasattr(g, "run_experiment"), reason="the C++ experiment runner is not bound yet")
+pytestmark = pytest.mark.skipif(
+    not hasattr(g, "run_experiment"), reason="the C++ experiment runner is not bound yet"
+)
 
 FIGURES = ("fig4a.png", "fig4b.png", "fig5a.png", "fig5b.png")
 RUNNER_FILES = ("report.json", "trials.csv", "config.json", "checkpoint.bin")
 
 # The keys report.json must have (docs/experiment_report.md).
 REPORT_KEYS = (
-    "backend", "seed", "config", "status",
-    "stage1.trials", "stage1.eval.n", "stage1.eval.touch_success_rate",
-    "stage1.eval.miss_distance_cm.mean", "stage1.eval.miss_distance_cm.sd", "stage1.learning_curve",
-    "stage2.trials", "stage2.eval.n", "stage2.eval.grasp_success_rate", "stage2.eval.opposition_touch_rate",
+    "backend",
+    "seed",
+    "config",
+    "status",
+    "stage1.trials",
+    "stage1.eval.n",
+    "stage1.eval.touch_success_rate",
+    "stage1.eval.miss_distance_cm.mean",
+    "stage1.eval.miss_distance_cm.sd",
+    "stage1.learning_curve",
+    "stage2.trials",
+    "stage2.eval.n",
+    "stage2.eval.grasp_success_rate",
+    "stage2.eval.opposition_touch_rate",
     "stage2.eval.without_perturbation.grasp_success_rate",
-    "timing.wall_s", "timing.sim_steps", "timing.stage1_learning_s", "timing.stage2_learning_s", "timing.io_s",
+    "timing.wall_s",
+    "timing.sim_steps",
+    "timing.stage1_learning_s",
+    "timing.stage2_learning_s",
+    "timing.io_s",
 )
 
 # The tiny experiment: a few trials per stage, targets from a small region of motor space
@@ -35,7 +50,9 @@ STAGE2 = {"trials": 6, "reach_phase": 2, "curve_interval": 4}  # two parts; bloc
 GRID = [2, 1, 2]
 SMALL_REGION = {
     "motor_ranges": [[-0.15, 0.15], [0.55, 0.85], [1.15, 1.45], [0.0, 0.0]],
-    "mean_distance": 0.11, "min_distance": 0.05, "arm_clearance": 0.05,
+    "mean_distance": 0.11,
+    "min_distance": 0.05,
+    "arm_clearance": 0.05,
 }
 
 
@@ -68,7 +85,19 @@ def tiny(tmp_path) -> Path:
 
 
 def experiment(backend, config: Path, out: Path, *extra) -> int:
-    return main(["experiment", "--backend", backend, "--config", str(config), "--out", str(out), "--quiet", *extra])
+    return main(
+        [
+            "experiment",
+            "--backend",
+            backend,
+            "--config",
+            str(config),
+            "--out",
+            str(out),
+            "--quiet",
+            *extra,
+        ]
+    )
 
 
 def get(d, path):
@@ -85,7 +114,11 @@ def snapshot(folder: Path) -> dict:
 def without_timing(node):
     """The report without what may differ between two equal runs: wall times."""
     if isinstance(node, dict):
-        return {k: without_timing(v) for k, v in node.items() if k != "timing" and not k.endswith("wall_s")}
+        return {
+            k: without_timing(v)
+            for k, v in node.items()
+            if k != "timing" and not k.endswith("wall_s")
+        }
     if isinstance(node, list):
         return [without_timing(v) for v in node]
     return node
@@ -101,7 +134,22 @@ def trials_rows(folder: Path) -> list:
 
 def test_experiment_writes_every_file_and_key(backend, tiny, tmp_path, capsys):
     out = tmp_path / "run"
-    assert main(["experiment", "--backend", backend, "--config", str(tiny), "--seed", "3", "--out", str(out)]) == 0
+    assert (
+        main(
+            [
+                "experiment",
+                "--backend",
+                backend,
+                "--config",
+                str(tiny),
+                "--seed",
+                "3",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
     text = capsys.readouterr().out
     assert "touch success" in text and str(out) in text  # the summary
     for name in RUNNER_FILES + FIGURES + ("report.md",):
@@ -115,7 +163,11 @@ def test_experiment_writes_every_file_and_key(backend, tiny, tmp_path, capsys):
     assert r["backend"] == backend and r["seed"] == 3 and r["status"] == "complete"
     assert r["stage1"]["trials"] == STAGE1["trials"] and r["stage2"]["trials"] == STAGE2["trials"]
     assert r["stage1"]["eval"]["n"] == STAGE1["eval_targets"] == len(r["stage1"]["eval"]["points"])
-    assert r["stage2"]["eval"]["n"] == GRID[0] * GRID[1] * GRID[2] == len(r["stage2"]["eval"]["points"])
+    assert (
+        r["stage2"]["eval"]["n"]
+        == GRID[0] * GRID[1] * GRID[2]
+        == len(r["stage2"]["eval"]["points"])
+    )
     curve = r["stage1"]["learning_curve"]
     assert curve and all(set(p) >= {"trial", "rmse_cm"} for p in curve)
     assert curve[0]["trial"] == 0 and curve[-1]["trial"] == STAGE1["trials"]
@@ -124,10 +176,16 @@ def test_experiment_writes_every_file_and_key(backend, tiny, tmp_path, capsys):
     curve2 = r["stage2"]["learning_curve"]
     assert [(p["trial"], p["trials"]) for p in curve2] == [(4, 4), (6, 2)]
     assert all(0 <= p["grasp_success_rate"] <= p["opposition_touch_rate"] <= 1 for p in curve2)
-    assert sum(round(p["opposition_touch_rate"] * p["trials"]) for p in curve2) == r["stage2"]["opposition_trials"]
+    assert (
+        sum(round(p["opposition_touch_rate"] * p["trials"]) for p in curve2)
+        == r["stage2"]["opposition_trials"]
+    )
     assert json.loads((out / "config.json").read_text())["seed"] == 3
     # The config's solver iterations (0: the backend's) are reported as the number that ran.
-    assert r["config"]["stage1"]["trial"]["world"]["solver_iterations"] == {"bullet": 30, "ode": 20}[backend]
+    assert (
+        r["config"]["stage1"]["trial"]["world"]["solver_iterations"]
+        == {"bullet": 30, "ode": 20}[backend]
+    )
     md = (out / "report.md").read_text()
     assert "76.0 %" in md and f"--backend {backend} --seed 3" in md
     # Learning changed the networks: Stage 1 trained the reach network after its touches,
@@ -146,7 +204,9 @@ def test_resumed_run_matches_an_uninterrupted_one(backend, tiny, tmp_path, capsy
     assert experiment(backend, tiny, parts, "--stop-after", "2") == 0
     assert json.loads((parts / "report.json").read_text())["status"] == "partial"
     assert (parts / "checkpoint.bin").is_file() and (parts / "report.md").is_file()
-    assert experiment(backend, tiny, parts, "--resume", "--stop-after", str(STAGE1["trials"] + 2)) == 0
+    assert (
+        experiment(backend, tiny, parts, "--resume", "--stop-after", str(STAGE1["trials"] + 2)) == 0
+    )
     assert experiment(backend, tiny, parts, "--resume") == 0
     a, b = (json.loads((d / "report.json").read_text()) for d in (whole, parts))
     assert b["status"] == "complete"
@@ -180,7 +240,9 @@ def test_batched_stage2_gives_the_same_run_on_any_threads_and_when_resumed(backe
     assert trials_rows(parts) == trials_rows(whole)
 
 
-def test_rerun_into_the_same_folder_refuses_and_leaves_it_untouched(backend, tiny, tmp_path, capsys):
+def test_rerun_into_the_same_folder_refuses_and_leaves_it_untouched(
+    backend, tiny, tmp_path, capsys
+):
     out = tmp_path / "run"
     assert experiment(backend, tiny, out) == 0
     before = snapshot(out)
@@ -221,15 +283,18 @@ def test_resume_from_an_older_checkpoint_format_is_refused_by_name(tiny, tmp_pat
     assert snapshot(out) == before  # nothing rewritten
 
 
-@pytest.mark.parametrize("edit, key", [
-    (lambda c: c.update(no_such_key=1), "no_such_key"),                        # unknown key
-    (lambda c: c["stage1"].update(no_such_field=1), "no_such_field"),          # unknown nested key
-    (lambda c: c["stage1"].update(trials="many"), "stage1.trials"),            # wrong type
-    (lambda c: c["stage1"].update(trials=-3), "stage1.trials"),                # out of range
-    (lambda c: c["stage2"].update(perturbation_rule="guess"), "stage2.perturbation_rule"),
-    (lambda c: c["stage2"].update(ceiling_points=[1, 0, 3]), "stage2.ceiling_points"),
-    (lambda c: c["stage2"].update(batch=0), "stage2.batch"),
-])
+@pytest.mark.parametrize(
+    "edit, key",
+    [
+        (lambda c: c.update(no_such_key=1), "no_such_key"),  # unknown key
+        (lambda c: c["stage1"].update(no_such_field=1), "no_such_field"),  # unknown nested key
+        (lambda c: c["stage1"].update(trials="many"), "stage1.trials"),  # wrong type
+        (lambda c: c["stage1"].update(trials=-3), "stage1.trials"),  # out of range
+        (lambda c: c["stage2"].update(perturbation_rule="guess"), "stage2.perturbation_rule"),
+        (lambda c: c["stage2"].update(ceiling_points=[1, 0, 3]), "stage2.ceiling_points"),
+        (lambda c: c["stage2"].update(batch=0), "stage2.batch"),
+    ],
+)
 def test_bad_config_exits_2_naming_the_key_and_writes_nothing(edit, key, tmp_path, capsys):
     cfg = tiny_config()
     edit(cfg)
@@ -239,7 +304,9 @@ def test_bad_config_exits_2_naming_the_key_and_writes_nothing(edit, key, tmp_pat
     assert not out.exists()
 
 
-def test_the_ceiling_phase_searches_the_points_neither_evaluation_grasped(backend, tmp_path, capsys):
+def test_the_ceiling_phase_searches_the_points_neither_evaluation_grasped(
+    backend, tmp_path, capsys
+):
     cfg = tiny_config()
     cfg["stage2"].update(ceiling=True, ceiling_points=[1, 1, 3], perturbation_rule="outcomes")
     out = tmp_path / "run"
@@ -252,11 +319,19 @@ def test_the_ceiling_phase_searches_the_points_neither_evaluation_grasped(backen
     either = sum(a["grasped"] or b["grasped"] for a, b in zip(with_, without))
     assert c["n"] == n and c["grasped_either"] == either and c["searched"] == n - either
     assert c["candidates"] == 3 and len(c["points"]) == c["searched"] >= 1  # tiny runs seldom grasp
-    assert {p["index"] for p in c["points"]} == {i for i in range(n) if not (with_[i]["grasped"] or without[i]["grasped"])}
-    assert c["graspable"] == either + c["found"] == either + sum(p["graspable"] for p in c["points"])
+    assert {p["index"] for p in c["points"]} == {
+        i for i in range(n) if not (with_[i]["grasped"] or without[i]["grasped"])
+    }
+    assert (
+        c["graspable"] == either + c["found"] == either + sum(p["graspable"] for p in c["points"])
+    )
     assert c["ceiling"] == pytest.approx(c["graspable"] / n)
     # Every searched point ran until its first grasp or all 3 candidates; each trial has a cause.
-    assert c["trials"] == sum(p["tried"] for p in c["points"]) == sum(c["causes"].values()) + c["found"]
+    assert (
+        c["trials"]
+        == sum(p["tried"] for p in c["points"])
+        == sum(c["causes"].values()) + c["found"]
+    )
     assert all(p["tried"] == 3 or p["graspable"] for p in c["points"])
     assert "grasp ceiling" in (out / "report.md").read_text()
     # The outcome rule trains after every trial that ran, grasped or not.

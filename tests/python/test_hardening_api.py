@@ -11,10 +11,9 @@ import subprocess
 import sys
 import textwrap
 
+import graspling as g
 import numpy as np
 import pytest
-
-import graspling as g
 
 PRELUDE = """
 import sys, threading
@@ -56,13 +55,19 @@ def run_isolated(code, backend):
         timeout=600,
         env={**os.environ, "PYTHONFAULTHANDLER": "1"},
     )
-    assert r.returncode == 0, f"exit {r.returncode} (negative: killed by a signal)\n{r.stdout}\n{r.stderr[-3000:]}"
+    assert r.returncode == 0, (
+        f"exit {r.returncode} (negative: killed by a signal)\n{r.stdout}\n{r.stderr[-3000:]}"
+    )
     return r.stdout
 
 
 # (expected exception, the call, what the message must contain)
 BAD_CALLS = {
-    "reach_in_an_empty_world": ("StaleIdError", "g.run_reach(g.create_world(BACKEND), arm, ctl, GOAL, short())", "another world"),
+    "reach_in_an_empty_world": (
+        "StaleIdError",
+        "g.run_reach(g.create_world(BACKEND), arm, ctl, GOAL, short())",
+        "another world",
+    ),
     "reach_in_a_world_with_its_own_arm": (
         "StaleIdError",
         "wb = g.create_world(BACKEND); g.HandArm.build(wb); g.run_reach(wb, arm, ctl, GOAL, short())",
@@ -83,11 +88,31 @@ BAD_CALLS = {
         "w.remove_joint(arm.joints[1]); g.run_reach(w, arm, ctl, GOAL, short())",
         "was removed",
     ),
-    "teleport_in_another_world": ("StaleIdError", "arm.teleport(g.create_world(BACKEND), GOAL)", "another world"),
-    "motor_state_of_an_empty_readout": ("ConfigError", "arm.motor_state(g.JointStates())", "joint readout"),
-    "hand_position_of_an_empty_readout": ("ConfigError", "arm.hand_position(g.BodyStates())", "body readout"),
-    "build_with_4_start_values": ("ConfigError", "g.HandArm.build(w, g.ArmSpec(), [0, 1, 1.6, 0])", "got 4"),
-    "build_with_6_start_values": ("ConfigError", "g.HandArm.build(w, g.ArmSpec(), np.zeros(6))", "got 6"),
+    "teleport_in_another_world": (
+        "StaleIdError",
+        "arm.teleport(g.create_world(BACKEND), GOAL)",
+        "another world",
+    ),
+    "motor_state_of_an_empty_readout": (
+        "ConfigError",
+        "arm.motor_state(g.JointStates())",
+        "joint readout",
+    ),
+    "hand_position_of_an_empty_readout": (
+        "ConfigError",
+        "arm.hand_position(g.BodyStates())",
+        "body readout",
+    ),
+    "build_with_4_start_values": (
+        "ConfigError",
+        "g.HandArm.build(w, g.ArmSpec(), [0, 1, 1.6, 0])",
+        "got 4",
+    ),
+    "build_with_6_start_values": (
+        "ConfigError",
+        "g.HandArm.build(w, g.ArmSpec(), np.zeros(6))",
+        "got 6",
+    ),
     "build_with_a_wrong_type": ("TypeError", "g.HandArm.build(w, 'x')", "incompatible"),
     "pads_with_a_wrong_type": ("TypeError", "g.FingerPads.build(w, 'x')", "incompatible"),
     "update_with_an_empty_readout": (
@@ -95,20 +120,48 @@ BAD_CALLS = {
         "ctl.update(g.JointStates(), 0.001, np.zeros(w.joint_slot_count))",
         "joint readout",
     ),
-    "update_into_a_short_array": ("ConfigError", "ctl.update(w.read_joint_states(), 0.001, np.zeros(2))", "too few"),
+    "update_into_a_short_array": (
+        "ConfigError",
+        "ctl.update(w.read_joint_states(), 0.001, np.zeros(2))",
+        "too few",
+    ),
     "update_into_float32": (
         "ConfigError",
         "ctl.update(w.read_joint_states(), 0.001, np.zeros(w.joint_slot_count, np.float32))",
         "float64",
     ),
-    "update_with_nan_dt": ("ConfigError", "ctl.update(w.read_joint_states(), float('nan'), np.zeros(w.joint_slot_count))", "dt"),
-    "update_with_zero_dt": ("ConfigError", "ctl.update(w.read_joint_states(), 0.0, np.zeros(w.joint_slot_count))", "dt"),
-    "nan_torque": ("ConfigError", "t = np.zeros(w.joint_slot_count); t[0] = np.nan; w.set_joint_torques(t)", "finite"),
-    "inf_torque": ("ConfigError", "t = np.zeros(w.joint_slot_count); t[3] = -np.inf; w.set_joint_torques(t)", "finite"),
+    "update_with_nan_dt": (
+        "ConfigError",
+        "ctl.update(w.read_joint_states(), float('nan'), np.zeros(w.joint_slot_count))",
+        "dt",
+    ),
+    "update_with_zero_dt": (
+        "ConfigError",
+        "ctl.update(w.read_joint_states(), 0.0, np.zeros(w.joint_slot_count))",
+        "dt",
+    ),
+    "nan_torque": (
+        "ConfigError",
+        "t = np.zeros(w.joint_slot_count); t[0] = np.nan; w.set_joint_torques(t)",
+        "finite",
+    ),
+    "inf_torque": (
+        "ConfigError",
+        "t = np.zeros(w.joint_slot_count); t[3] = -np.inf; w.set_joint_torques(t)",
+        "finite",
+    ),
     # Found by test_property_api.py: these read past the array (SIGSEGV).
-    "winner_of_a_short_activity": ("ConfigError", "g.PopulationCode().winner(np.zeros(3))", "the bank has 21 units"),
+    "winner_of_a_short_activity": (
+        "ConfigError",
+        "g.PopulationCode().winner(np.zeros(3))",
+        "the bank has 21 units",
+    ),
     "decode_of_an_empty_activity": ("ConfigError", "g.PopulationCode().decode([])", "has 0 values"),
-    "preferred_unit_out_of_range": ("ConfigError", "g.PopulationCode().preferred(21)", "must be in [0, 21)"),
+    "preferred_unit_out_of_range": (
+        "ConfigError",
+        "g.PopulationCode().preferred(21)",
+        "must be in [0, 21)",
+    ),
 }
 
 

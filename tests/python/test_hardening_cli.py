@@ -11,12 +11,10 @@ import subprocess
 import sys
 from pathlib import Path
 
-import pytest
-
 import graspling._graspling as g
+import pytest
 from graspling._util import LOCK_FILE, folder_lock
 from graspling.cli import main
-
 from test_experiment import experiment, snapshot, tiny, tiny_config, write_config  # noqa: F401 (tiny: a fixture)
 
 RUN_FILES = ("report.json", "trials.csv", "config.json", "checkpoint.bin")
@@ -24,8 +22,13 @@ RUN_FILES = ("report.json", "trials.csv", "config.json", "checkpoint.bin")
 
 def cli(*argv: str) -> subprocess.CompletedProcess:
     """``python -m graspling ...`` in a child process: a crash there fails the test, not pytest."""
-    return subprocess.run([sys.executable, "-m", "graspling", *argv], capture_output=True, text=True,
-                          errors="backslashreplace", timeout=600)
+    return subprocess.run(
+        [sys.executable, "-m", "graspling", *argv],
+        capture_output=True,
+        text=True,
+        errors="backslashreplace",
+        timeout=600,
+    )
 
 
 def one_line_error(err: str) -> bool:
@@ -42,6 +45,7 @@ def fake_run(folder: Path) -> dict:
 
 
 # ---- 4: nesting depth and size limits ----
+
 
 def deep_config(tmp_path: Path, depth: int) -> Path:
     text = '{"stage1": {"network": {"hidden_layers": ' + "[" * depth + "]" * depth + "}}}"
@@ -86,17 +90,25 @@ def test_a_config_over_the_size_limit_is_refused_and_one_under_it_is_read(tmp_pa
 # ---- 6: every check before the out dir is touched, named by key and file ----
 
 BAD_COMPONENTS = [
-    (lambda c: c["stage1"]["network"].update(input_min=[0.5, 0, 0], input_max=[0.5, 1, 1]),
-     "stage1.network.input_m"),
-    (lambda c: c["stage2"]["network"].update(perturbation_min=[0.3, -0.3, -0.3], perturbation_max=[0.1, 0.3, 0.3]),
-     "stage2.network.perturbation_m"),
+    (
+        lambda c: c["stage1"]["network"].update(input_min=[0.5, 0, 0], input_max=[0.5, 1, 1]),
+        "stage1.network.input_m",
+    ),
+    (
+        lambda c: c["stage2"]["network"].update(
+            perturbation_min=[0.3, -0.3, -0.3], perturbation_max=[0.1, 0.3, 0.3]
+        ),
+        "stage2.network.perturbation_m",
+    ),
     (lambda c: c["stage1"]["sampler"].update(min_distance=100), "stage1.sampler.min_distance"),
     (lambda c: c["stage1"]["sampler"].update(motor_ranges=[[0, 0]] * 4), "stage1.sampler."),
 ]
 
 
 @pytest.mark.parametrize("edit, key", BAD_COMPONENTS)
-def test_a_config_the_components_refuse_writes_nothing_and_names_key_and_file(edit, key, tmp_path, capsys):
+def test_a_config_the_components_refuse_writes_nothing_and_names_key_and_file(
+    edit, key, tmp_path, capsys
+):
     cfg = tiny_config()
     edit(cfg)
     path = write_config(tmp_path, cfg)
@@ -129,6 +141,7 @@ def test_the_runner_checks_the_components_before_the_out_dir(tmp_path):
 
 
 # ---- 7: a lock on the run folder ----
+
 
 def test_a_second_run_into_a_locked_folder_is_refused_and_loses_nothing(tiny, tmp_path, capsys):
     out = tmp_path / "run"
@@ -164,10 +177,20 @@ def test_a_run_holds_the_lock_in_another_process(tiny, tmp_path):
     # The lock is the kernel's (flock): a process holding it refuses this one.
     out = tmp_path / "run"
     out.mkdir()
-    holder = subprocess.Popen([sys.executable, "-c", (
-        "import sys, fcntl, os; fd = os.open(sys.argv[1], os.O_RDWR | os.O_CREAT); "
-        "fcntl.flock(fd, fcntl.LOCK_EX); print('locked', flush=True); sys.stdin.read()"), str(out / LOCK_FILE)],
-        stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+    holder = subprocess.Popen(
+        [
+            sys.executable,
+            "-c",
+            (
+                "import sys, fcntl, os; fd = os.open(sys.argv[1], os.O_RDWR | os.O_CREAT); "
+                "fcntl.flock(fd, fcntl.LOCK_EX); print('locked', flush=True); sys.stdin.read()"
+            ),
+            str(out / LOCK_FILE),
+        ],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        text=True,
+    )
     try:
         assert holder.stdout.readline().strip() == "locked"
         r = cli("experiment", "--config", str(tiny), "--out", str(out), "--quiet")
@@ -188,13 +211,23 @@ def test_a_second_study_into_a_locked_folder_is_refused(tmp_path, capsys):
 
 # ---- 8: a timeout no step count reaches ----
 
-@pytest.mark.parametrize("edit, key", [
-    (lambda c: c["stage1"]["trial"].update(timeout=1e19), "stage1.trial.timeout"),
-    (lambda c: c["stage1"]["trial"].update(timeout=1e7), "stage1.trial.timeout"),  # 1e10 steps of 1 ms
-    (lambda c: c["stage1"]["trial"].update(settle_hold=1e19), "stage1.trial.settle_hold"),
-    (lambda c: c["stage1"]["trial"].update(touch_window=1e300), "stage1.trial.touch_window"),
-    (lambda c: c["stage2"]["trial"]["test"].update(hold_time=1e19), "stage2.trial.test.hold_time"),
-])
+
+@pytest.mark.parametrize(
+    "edit, key",
+    [
+        (lambda c: c["stage1"]["trial"].update(timeout=1e19), "stage1.trial.timeout"),
+        (
+            lambda c: c["stage1"]["trial"].update(timeout=1e7),
+            "stage1.trial.timeout",
+        ),  # 1e10 steps of 1 ms
+        (lambda c: c["stage1"]["trial"].update(settle_hold=1e19), "stage1.trial.settle_hold"),
+        (lambda c: c["stage1"]["trial"].update(touch_window=1e300), "stage1.trial.touch_window"),
+        (
+            lambda c: c["stage2"]["trial"]["test"].update(hold_time=1e19),
+            "stage2.trial.test.hold_time",
+        ),
+    ],
+)
 def test_a_duration_no_step_count_reaches_is_refused(edit, key, tmp_path, capsys):
     cfg = tiny_config()
     edit(cfg)
@@ -213,6 +246,7 @@ def test_a_long_but_reachable_timeout_is_accepted():
 
 # ---- 9: seeds, one-line errors, empty names, zoom, --force's figures ----
 
+
 @pytest.mark.parametrize("seed", [2**63, 2**63 + 12345, 2**64 - 1])
 def test_a_seed_at_or_above_2_63_reads_back_from_its_own_config(seed, tmp_path, capsys):
     assert main(["experiment", "--seed", str(seed), "--print-config"]) == 0
@@ -230,8 +264,24 @@ def test_a_run_with_a_seed_above_2_63_resumes(tiny, tmp_path, capsys):
     assert experiment(g.default_backend(), tiny, out, "--seed", seed, "--stop-after", "1") == 0
     assert json.loads((out / "config.json").read_text())["seed"] == int(seed)
     capsys.readouterr()
-    assert main(["experiment", "--backend", g.default_backend(), "--out", str(out), "--quiet", "--resume",
-                 "--seed", seed, "--stop-after", "2"]) == 0, capsys.readouterr().err
+    assert (
+        main(
+            [
+                "experiment",
+                "--backend",
+                g.default_backend(),
+                "--out",
+                str(out),
+                "--quiet",
+                "--resume",
+                "--seed",
+                seed,
+                "--stop-after",
+                "2",
+            ]
+        )
+        == 0
+    ), capsys.readouterr().err
 
 
 @pytest.mark.parametrize("seed", ["-1", str(2**64)])
@@ -245,11 +295,14 @@ def test_study_seeds_outside_0_to_2_64_are_refused(capsys):
     assert "2^64" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("text, words", [
-    ('{"stage1": {"trial": {"timeout": 1e309}}}', "not valid JSON"),
-    (b'{"stage1": \xff\xfe}', "not valid JSON"),
-    (b'{"stage1": {"trials": "\xe9"}}', "not valid JSON"),
-])
+@pytest.mark.parametrize(
+    "text, words",
+    [
+        ('{"stage1": {"trial": {"timeout": 1e309}}}', "not valid JSON"),
+        (b'{"stage1": \xff\xfe}', "not valid JSON"),
+        (b'{"stage1": {"trials": "\xe9"}}', "not valid JSON"),
+    ],
+)
 def test_an_unparsable_number_or_byte_is_one_line(text, words, tmp_path, capsys):
     path = tmp_path / "bad.json"
     (path.write_bytes if isinstance(text, bytes) else path.write_text)(text)
@@ -288,21 +341,26 @@ def test_a_folder_where_the_checkpoint_should_be_is_one_line(tiny, tmp_path, cap
     assert (out / "checkpoint.bin" / "x").read_text() == "x"
 
 
-@pytest.mark.parametrize("argv", [
-    ["experiment", "--backend", "", "--print-config"],
-    ["experiment", "--out", "", "--print-config"],
-    ["experiment", "--config", "", "--print-config"],
-    ["reach", "--backend", ""],
-    ["retina", "--backend", ""],
-    ["retina", "--zoom", "-3"],
-    ["retina", "--zoom", "0"],
-    ["retina", "--png", ""],
-    ["stage1", "--backend", ""],
-    ["touch-demo", "--out", ""],
-    ["tune-pid", "--out", ""],
-    ["study", "experiment", "--out", ""],
-])
-def test_an_empty_name_or_a_senseless_zoom_is_refused_not_defaulted(argv, tmp_path, capsys, monkeypatch):
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["experiment", "--backend", "", "--print-config"],
+        ["experiment", "--out", "", "--print-config"],
+        ["experiment", "--config", "", "--print-config"],
+        ["reach", "--backend", ""],
+        ["retina", "--backend", ""],
+        ["retina", "--zoom", "-3"],
+        ["retina", "--zoom", "0"],
+        ["retina", "--png", ""],
+        ["stage1", "--backend", ""],
+        ["touch-demo", "--out", ""],
+        ["tune-pid", "--out", ""],
+        ["study", "experiment", "--out", ""],
+    ],
+)
+def test_an_empty_name_or_a_senseless_zoom_is_refused_not_defaulted(
+    argv, tmp_path, capsys, monkeypatch
+):
     monkeypatch.chdir(tmp_path)  # so that nothing a fallback wrote could land in the repository
     with pytest.raises(SystemExit) as e:
         main(argv)
@@ -330,6 +388,17 @@ def test_force_removes_the_replaced_runs_figures(tiny, tmp_path, capsys):
 
 
 def test_a_set_value_nested_too_deep_for_python_is_one_line(capsys):
-    assert main(["study", "experiment", "--set", "stage1.trials=" + "[" * 50_000 + "]" * 50_000,
-                 "--out", "/nonexistent/x"]) == 2
+    assert (
+        main(
+            [
+                "study",
+                "experiment",
+                "--set",
+                "stage1.trials=" + "[" * 50_000 + "]" * 50_000,
+                "--out",
+                "/nonexistent/x",
+            ]
+        )
+        == 2
+    )
     assert one_line_error(capsys.readouterr().err)

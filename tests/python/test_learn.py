@@ -1,7 +1,6 @@
+import graspling as g
 import numpy as np
 import pytest
-
-import graspling as g
 
 
 def test_population_code_picks_one_of_two_bumps():
@@ -47,11 +46,15 @@ def test_an_exploration_width_narrows_the_picks_and_stage2_config_carries_it():
     net = g.PerturbationNetwork(g.PerturbationNetworkConfig(), g.Rng(1))
     flat, narrow = g.Rng(2), g.Rng(2)
     f = [abs(net.sample([0.2, 0.5, 1.0], 0.5, flat).perturbation[0]) for _ in range(400)]
-    w = [abs(net.sample([0.2, 0.5, 1.0], 0.5, narrow, [0.05, 0, 0]).perturbation[0]) for _ in range(400)]
+    w = [
+        abs(net.sample([0.2, 0.5, 1.0], 0.5, narrow, [0.05, 0, 0]).perturbation[0])
+        for _ in range(400)
+    ]
     assert np.mean(w) < 0.1 < 0.2 < np.mean(f)
     with pytest.raises(g.ConfigError, match="width"):
         net.sample([0.2, 0.5, 1.0], 0.5, g.Rng(3), [0, -1, 0])
     from graspling.study import apply_overrides
+
     assert list(g.ExperimentConfig().stage2.exploration_width) == [0, 0, 0]
     c = apply_overrides(g.ExperimentConfig().to_json(), ["stage2.exploration_width=[0.1,0.4,0.4]"])
     assert list(c.stage2.exploration_width) == [0.1, 0.4, 0.4]

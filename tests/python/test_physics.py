@@ -1,7 +1,6 @@
+import graspling as g
 import numpy as np
 import pytest
-
-import graspling as g
 
 
 def test_available_backends_lists_both_engines():

@@ -20,12 +20,11 @@ import tempfile
 import time
 import warnings
 
+import graspling as g
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-
-import graspling as g
 
 BACKEND = "bullet"  # set by main() in the subprocess
 T0 = time.monotonic()
@@ -43,9 +42,32 @@ SETTINGS = settings(
 
 # ---- what is thrown ----------------------------------------------------------------------
 
-ODD_FLOATS = [0.0, -0.0, 1.0, -1.0, 1e-300, 5e-324, 1e308, -1e308, 1e19, float("nan"), float("inf"), -float("inf")]
+ODD_FLOATS = [
+    0.0,
+    -0.0,
+    1.0,
+    -1.0,
+    1e-300,
+    5e-324,
+    1e308,
+    -1e308,
+    1e19,
+    float("nan"),
+    float("inf"),
+    -float("inf"),
+]
 FLOATS = st.one_of(st.sampled_from(ODD_FLOATS), st.floats(allow_nan=True, allow_infinity=True))
-DTYPES = [np.float64, np.float32, np.float16, np.int64, np.int32, np.uint8, np.bool_, np.complex128, object]
+DTYPES = [
+    np.float64,
+    np.float32,
+    np.float16,
+    np.int64,
+    np.int32,
+    np.uint8,
+    np.bool_,
+    np.complex128,
+    object,
+]
 
 
 def as_array(values, dtype):
@@ -75,8 +97,29 @@ def arrays(draw, max_len=12):
     return a
 
 
-FOREIGN = [None, "x", "", b"\xff", 0, -1, 2**70, 1.5, float("nan"), [], [[1, 2], [3]], {}, {"a": 1}, object(), g, len,
-           g.JointStates(), g.BodyStates(), g.Pose(), g.BodyId(), g.ArmSpec()]
+FOREIGN = [
+    None,
+    "x",
+    "",
+    b"\xff",
+    0,
+    -1,
+    2**70,
+    1.5,
+    float("nan"),
+    [],
+    [[1, 2], [3]],
+    {},
+    {"a": 1},
+    object(),
+    g,
+    len,
+    g.JointStates(),
+    g.BodyStates(),
+    g.Pose(),
+    g.BodyId(),
+    g.ArmSpec(),
+]
 
 
 def junk(max_len=12):
@@ -201,13 +244,22 @@ def prop_stale_ids_and_foreign_worlds(data):
         ("check_world", lambda w, b, j: arm.check_world(w)),
         ("motor_state", lambda w, b, j: arm.motor_state(w.read_joint_states())),
         ("hand_position", lambda w, b, j: arm.hand_position(w.read_body_states())),
-        ("update", lambda w, b, j: ctl.update(w.read_joint_states(), 0.001, np.zeros(w.joint_slot_count))),
+        (
+            "update",
+            lambda w, b, j: ctl.update(w.read_joint_states(), 0.001, np.zeros(w.joint_slot_count)),
+        ),
         ("controller", lambda w, b, j: g.ArmController(arm)),
         ("pads", lambda w, b, j: g.FingerPads.build(w, arm)),
         ("remove_body", lambda w, b, j: w.remove_body(b)),
         ("remove_joint", lambda w, b, j: w.remove_joint(j)),
-        ("set_body_pose", lambda w, b, j: w.set_body_pose(b, g.Pose([0.0, 0.0, 1.0], [1.0, 0.0, 0.0, 0.0]))),
-        ("set_body_velocity", lambda w, b, j: w.set_body_velocity(b, [0.0, 0.0, 1.0], [0.0, 0.0, 0.0])),
+        (
+            "set_body_pose",
+            lambda w, b, j: w.set_body_pose(b, g.Pose([0.0, 0.0, 1.0], [1.0, 0.0, 0.0, 0.0])),
+        ),
+        (
+            "set_body_velocity",
+            lambda w, b, j: w.set_body_velocity(b, [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]),
+        ),
         ("apply_force", lambda w, b, j: w.apply_force(b, [0.0, 0.0, 1.0], [0.0, 0.0, 0.0])),
         ("set_body_motion", lambda w, b, j: w.set_body_motion(b, g.MotionType.kinematic)),
         ("set_pair_collision", lambda w, b, j: w.set_pair_collision(b, bodies[0], False)),
@@ -218,7 +270,13 @@ def prop_stale_ids_and_foreign_worlds(data):
     ]
     for _ in range(data.draw(st.integers(1, 8))):
         name, op = data.draw(st.sampled_from(ops))
-        call(name, op, data.draw(worlds), data.draw(st.sampled_from(bodies)), data.draw(st.sampled_from(joints)))
+        call(
+            name,
+            op,
+            data.draw(worlds),
+            data.draw(st.sampled_from(bodies)),
+            data.draw(st.sampled_from(joints)),
+        )
     still_works(wa)
     still_works(wb)
 
@@ -269,8 +327,19 @@ def prop_descriptions(data):
         for field in ["mass", "friction", "restitution", "linear_damping", "angular_damping"]:
             if data.draw(st.booleans()):
                 put(d, field, data.draw(FLOATS))
-        put(d, "motion", data.draw(st.sampled_from([g.MotionType.dynamic, g.MotionType.kinematic, g.MotionType.fixed])))
-        pose = call("pose", lambda: g.Pose(list(data.draw(vec3)), list(data.draw(st.tuples(FLOATS, FLOATS, FLOATS, FLOATS)))))
+        put(
+            d,
+            "motion",
+            data.draw(
+                st.sampled_from([g.MotionType.dynamic, g.MotionType.kinematic, g.MotionType.fixed])
+            ),
+        )
+        pose = call(
+            "pose",
+            lambda: g.Pose(
+                list(data.draw(vec3)), list(data.draw(st.tuples(FLOATS, FLOATS, FLOATS, FLOATS)))
+            ),
+        )
         if pose is not None:
             put(d, "pose", pose)
         for field in ["linear_velocity", "angular_velocity", "inertia"]:
@@ -299,7 +368,12 @@ def prop_descriptions(data):
             s = g.SpringDesc()
             put(s, "a", a)
             put(s, "b", b)
-            for field in ["linear_stiffness", "linear_damping", "angular_stiffness", "angular_damping"]:
+            for field in [
+                "linear_stiffness",
+                "linear_damping",
+                "angular_stiffness",
+                "angular_damping",
+            ]:
                 put(s, field, list(data.draw(vec3)))
             call("add_spring", w.add_spring, s)
     call("torques", w.set_joint_torques, np.full(w.joint_slot_count, data.draw(FLOATS)))
@@ -336,7 +410,18 @@ def prop_readout_views(data):
         elif op == "read_joints":
             call("read_joint_states", w.read_joint_states, js)
         elif op == "view":
-            name = data.draw(st.sampled_from(["position", "orientation", "linear_velocity", "angular_velocity", "angle", "velocity"]))
+            name = data.draw(
+                st.sampled_from(
+                    [
+                        "position",
+                        "orientation",
+                        "linear_velocity",
+                        "angular_velocity",
+                        "angle",
+                        "velocity",
+                    ]
+                )
+            )
             v = call("view " + name, getattr, js if name in ("angle", "velocity") else bs, name)
             if v is not None:
                 views.append(v)
@@ -363,10 +448,16 @@ def prop_learning_and_config(data):
     buf = call("buffer", g.TrainingBuffer, bc) or g.TrainingBuffer()
     for _ in range(data.draw(st.integers(0, 4))):
         call("log", buf.log, data.draw(junk(6)), data.draw(junk(6)), data.draw(FLOATS))
-    call("getitem", lambda: buf[data.draw(st.integers(-2**63, 2**63 - 1))])
+    call("getitem", lambda: buf[data.draw(st.integers(-(2**63), 2**63 - 1))])
     rc = g.ReachNetworkConfig()
     if data.draw(st.booleans()):
-        call("hidden", setattr, rc, "hidden_layers", data.draw(st.lists(st.integers(-2, 32), max_size=3)))
+        call(
+            "hidden",
+            setattr,
+            rc,
+            "hidden_layers",
+            data.draw(st.lists(st.integers(-2, 32), max_size=3)),
+        )
         call("input_min", setattr, rc, "input_min", data.draw(junk(4)))
     reach = call("reach", g.ReachNetwork, rc, rng)
     if reach is not None:
@@ -388,13 +479,13 @@ def prop_learning_and_config(data):
         call("encode", code.encode, data.draw(junk()))
         call("winner", code.winner, data.draw(junk(40)))
         call("decode", code.decode, data.draw(junk(40)))
-        call("preferred", code.preferred, data.draw(st.integers(-2**31, 2**31)))
+        call("preferred", code.preferred, data.draw(st.integers(-(2**31), 2**31)))
     ac = g.AnnealingConfig()
     call("initial", setattr, ac, "initial", data.draw(FLOATS))
     call("time_constant", setattr, ac, "time_constant", data.draw(FLOATS))
     sched = call("schedule", g.AnnealingSchedule, ac)
     if sched is not None:
-        call("value", sched.value, data.draw(st.integers(-2**31, 2**31 - 1)))
+        call("value", sched.value, data.draw(st.integers(-(2**31), 2**31 - 1)))
     raw = data.draw(st.binary(max_size=200))
     with tempfile.TemporaryDirectory() as d:
         path = os.path.join(d, "file.bin")
@@ -406,7 +497,14 @@ def prop_learning_and_config(data):
         if pert is not None:
             call("perturbation_load", pert.load, path)
         call("buffer_load_folder", buf.load, d)
-    text = data.draw(st.one_of(st.text(max_size=80), st.sampled_from(['{"seed": -1}', '{"seed": 1e400}', "[" * 70, '{"stage1": {"trials": "x"}}', "{}"])))
+    text = data.draw(
+        st.one_of(
+            st.text(max_size=80),
+            st.sampled_from(
+                ['{"seed": -1}', '{"seed": 1e400}', "[" * 70, '{"stage1": {"trials": "x"}}', "{}"]
+            ),
+        )
+    )
     call("from_json", g.ExperimentConfig.from_json, text)
 
 
@@ -416,7 +514,14 @@ def prop_scene_and_vision(data):
     """Targets of any size, mesh files of random bytes, the sampler and the retina fed
     anything."""
     call("cylinder", g.Target.cylinder, data.draw(FLOATS), data.draw(FLOATS), data.draw(FLOATS))
-    raw = data.draw(st.one_of(st.binary(max_size=300), st.sampled_from([b"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"])))
+    raw = data.draw(
+        st.one_of(
+            st.binary(max_size=300),
+            st.sampled_from(
+                [b"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"]
+            ),
+        )
+    )
     ext = data.draw(st.sampled_from(["obj", "stl", "ply", "gltf", "off", "xyz"]))
     with tempfile.TemporaryDirectory() as d:
         path = os.path.join(d, "mesh." + ext)
@@ -429,8 +534,17 @@ def prop_scene_and_vision(data):
     sampler = SAMPLER
     call("touch_point", sampler.touch_point, data.draw(junk(6)))
     call("in_set", sampler.in_set, data.draw(junk(4)), g.TargetSet.training)
-    call("grid", sampler.grid, list(data.draw(st.tuples(st.integers(-2, 6), st.integers(-2, 6), st.integers(-2, 6)))))
-    call("draw_many", sampler.draw_many, g.TargetStream.training(data.draw(st.integers(0, 2**64 - 1))), data.draw(st.integers(-3, 5)))
+    call(
+        "grid",
+        sampler.grid,
+        list(data.draw(st.tuples(st.integers(-2, 6), st.integers(-2, 6), st.integers(-2, 6)))),
+    )
+    call(
+        "draw_many",
+        sampler.draw_many,
+        g.TargetStream.training(data.draw(st.integers(0, 2**64 - 1))),
+        data.draw(st.integers(-3, 5)),
+    )
     retina = RETINA
     call("project", retina.project, data.draw(junk(4)))
     call("to_camera", retina.to_camera, data.draw(junk(4)))
@@ -439,14 +553,17 @@ def prop_scene_and_vision(data):
 
 SAMPLER = None
 RETINA = None
-PROPERTIES = {p.__name__: p for p in [
-    prop_arrays_into_arm_and_world,
-    prop_stale_ids_and_foreign_worlds,
-    prop_descriptions,
-    prop_readout_views,
-    prop_learning_and_config,
-    prop_scene_and_vision,
-]}
+PROPERTIES = {
+    p.__name__: p
+    for p in [
+        prop_arrays_into_arm_and_world,
+        prop_stale_ids_and_foreign_worlds,
+        prop_descriptions,
+        prop_readout_views,
+        prop_learning_and_config,
+        prop_scene_and_vision,
+    ]
+}
 
 
 def main(backend, name):

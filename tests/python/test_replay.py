@@ -6,17 +6,17 @@ import csv
 import json
 from pathlib import Path
 
-import pytest
-
 import graspling._graspling as g
+import pytest
 from graspling import replay
 from graspling.cli import main
-
 from test_experiment import experiment, tiny_config, write_config
 
-HEADER = ("stage,phase,index,target_x,target_y,target_z,motor_yaw,motor_pitch,motor_elbow,goal_yaw,goal_pitch,"
-          "goal_elbow,pert_yaw,pert_pitch,pert_elbow,end,touched,opposition,grasped,best_reward,closest_cm,steps,"
-          "wall_s,build_s,reach_s,close_s,test_s,engine_s").split(",")
+HEADER = (
+    "stage,phase,index,target_x,target_y,target_z,motor_yaw,motor_pitch,motor_elbow,goal_yaw,goal_pitch,"
+    "goal_elbow,pert_yaw,pert_pitch,pert_elbow,end,touched,opposition,grasped,best_reward,closest_cm,steps,"
+    "wall_s,build_s,reach_s,close_s,test_s,engine_s"
+).split(",")
 
 
 def fake_run(folder: Path, reach_phase: int = 2, n: int = 12, **stage2) -> Path:
@@ -31,19 +31,41 @@ def fake_run(folder: Path, reach_phase: int = 2, n: int = 12, **stage2) -> Path:
         grasped = i % 3 == 0
         end = "failed" if i == 9 else ("grasped" if grasped else "no_opposition")
         row = dict.fromkeys(HEADER, "0")
-        row.update({"stage": "2", "phase": "train", "index": str(i), "end": end, "grasped": "1" if grasped else "0",
-                    "best_reward": "0.5" if i == 4 else "0",
-                    "goal_yaw": f"{0.1 * (i % 4) - 0.15:.17g}", "goal_pitch": f"{0.5 + 0.05 * i:.17g}",
-                    "goal_elbow": f"{1.2 + 0.03 * i:.17g}", "pert_yaw": "0.1", "pert_pitch": f"{-0.4 + 0.1 * (i % 5):.17g}",
-                    "pert_elbow": "0.5"})
+        row.update(
+            {
+                "stage": "2",
+                "phase": "train",
+                "index": str(i),
+                "end": end,
+                "grasped": "1" if grasped else "0",
+                "best_reward": "0.5" if i == 4 else "0",
+                "goal_yaw": f"{0.1 * (i % 4) - 0.15:.17g}",
+                "goal_pitch": f"{0.5 + 0.05 * i:.17g}",
+                "goal_elbow": f"{1.2 + 0.03 * i:.17g}",
+                "pert_yaw": "0.1",
+                "pert_pitch": f"{-0.4 + 0.1 * (i % 5):.17g}",
+                "pert_elbow": "0.5",
+            }
+        )
         rows.append(row)
-    rows.insert(0, {**dict.fromkeys(HEADER, "0"), "stage": "1", "phase": "train", "index": "0", "grasped": "1"})
+    rows.insert(
+        0,
+        {
+            **dict.fromkeys(HEADER, "0"),
+            "stage": "1",
+            "phase": "train",
+            "index": "0",
+            "grasped": "1",
+        },
+    )
     with open(folder / "trials.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=HEADER)
         w.writeheader()
         w.writerows(rows)
-    points = [{"goal": [0.0, 0.7, 1.3], "perturbation": [0.1, -0.2, 0.5], "grasped": True},
-              {"goal": [0.2, 0.9, 1.5], "perturbation": [0.0, 0.0, 0.0], "grasped": False}]
+    points = [
+        {"goal": [0.0, 0.7, 1.3], "perturbation": [0.1, -0.2, 0.5], "grasped": True},
+        {"goal": [0.2, 0.9, 1.5], "perturbation": [0.0, 0.0, 0.0], "grasped": False},
+    ]
     (folder / "report.json").write_text(json.dumps({"stage2": {"eval": {"points": points}}}))
     return folder
 
@@ -66,19 +88,38 @@ def test_a_replay_learns_from_the_rows_stage_2_learns_from_and_is_deterministic(
     # A lower min_reward adds the touch (row 4, reward 0.5).
     c = run_replay(run, tmp_path / "c", "--seeds", "1-2", "--set", "stage2.min_reward=0.4")
     assert c["items"] == 3
-    assert "Replay of a run's Stage 2 perturbation items" in (tmp_path / "a" / "summary.md").read_text()
+    assert (
+        "Replay of a run's Stage 2 perturbation items"
+        in (tmp_path / "a" / "summary.md").read_text()
+    )
 
 
 def test_the_learning_rate_factor_scales_the_rate_as_stage_2_does(tmp_path):
     run = fake_run(tmp_path / "run")
     plain = run_replay(run, tmp_path / "p", "--seeds", "1-2")
-    halved = run_replay(run, tmp_path / "h", "--seeds", "1-2", "--set", "stage2.train.learning_rate=0.2",
-                        "--set", "stage2.learning_rate_factor.initial=0.5")
+    halved = run_replay(
+        run,
+        tmp_path / "h",
+        "--seeds",
+        "1-2",
+        "--set",
+        "stage2.train.learning_rate=0.2",
+        "--set",
+        "stage2.learning_rate_factor.initial=0.5",
+    )
     assert halved["choices"] == plain["choices"]  # 0.2 x 0.5 is 0.1 to the bit
-    decayed = run_replay(run, tmp_path / "d", "--seeds", "1-2",
-                         "--set", "stage2.learning_rate_factor.shape=exponential",
-                         "--set", "stage2.learning_rate_factor.final_value=0.01",
-                         "--set", "stage2.learning_rate_factor.time_constant=1")
+    decayed = run_replay(
+        run,
+        tmp_path / "d",
+        "--seeds",
+        "1-2",
+        "--set",
+        "stage2.learning_rate_factor.shape=exponential",
+        "--set",
+        "stage2.learning_rate_factor.final_value=0.01",
+        "--set",
+        "stage2.learning_rate_factor.time_constant=1",
+    )
     assert decayed["choices"] != plain["choices"]
 
 
@@ -113,11 +154,18 @@ def test_a_real_runs_files_replay(tmp_path):
     assert all(len(c) == report["stage2"]["eval"]["n"] for c in r["choices"].values())
     assert r["trials"] == report["stage2"]["trials"]
     # As many items as Stage 2's perturbation part logged (the tiny config learns from any touch).
-    learnt = sum(1 for row in csv.DictReader(open(tmp_path / "run" / "trials.csv"))
-                 if row["stage"] == "2" and row["phase"] == "train"
-                 and int(row["index"]) >= report["config"]["stage2"]["reach_phase"]
-                 and row["end"] not in ("failed", "unseen")
-                 and (row["grasped"] == "1" or float(row["best_reward"]) >= report["config"]["stage2"]["min_reward"]))
+    learnt = sum(
+        1
+        for row in csv.DictReader(open(tmp_path / "run" / "trials.csv"))
+        if row["stage"] == "2"
+        and row["phase"] == "train"
+        and int(row["index"]) >= report["config"]["stage2"]["reach_phase"]
+        and row["end"] not in ("failed", "unseen")
+        and (
+            row["grasped"] == "1"
+            or float(row["best_reward"]) >= report["config"]["stage2"]["min_reward"]
+        )
+    )
     assert r["items"] == learnt
 
 
@@ -130,7 +178,11 @@ def test_the_comparison_counts_what_it_says():
     }
     c = replay.compare(choices, own, grasped, [0.1, 0.3, 0.3])
     assert c["between_replays_rad"] == pytest.approx([0.05 / 3, 1.2 / 3, 0.0])
-    assert c["split_points"] == pytest.approx(1 / 3)  # point 0 is within 0.1 / 0.3 / 0.3, point 1 not
+    assert c["split_points"] == pytest.approx(
+        1 / 3
+    )  # point 0 is within 0.1 / 0.3 / 0.3, point 1 not
     assert c["to_run_rad"] == pytest.approx([0.025 / 3, 0.6 / 3, 0.0])
     assert c["run_grasped_points"] == 2
-    assert c["keeps_run_grasps"] == pytest.approx((1.0 + 0.5) / 2)  # seed 1 keeps both, seed 2 one of two
+    assert c["keeps_run_grasps"] == pytest.approx(
+        (1.0 + 0.5) / 2
+    )  # seed 1 keeps both, seed 2 one of two

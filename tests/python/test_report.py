@@ -25,36 +25,75 @@ _spec.loader.exec_module(report)
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
-def make_report(backend="bullet", seed=1, touch=0.6, miss=(12.0, 4.0), grasp=0.45, grasp0=0.2,
-                stage2=True, n1=30, grid=(7, 1, 7)):
+def make_report(
+    backend="bullet",
+    seed=1,
+    touch=0.6,
+    miss=(12.0, 4.0),
+    grasp=0.45,
+    grasp0=0.2,
+    stage2=True,
+    n1=30,
+    grid=(7, 1, 7),
+):
     """A report.json dict valid per docs/experiment_report.md, with made-up numbers."""
     rng = random.Random(seed)
     points1 = []
     for i in range(n1):
         motor = [rng.uniform(-0.6, 0.9), rng.uniform(0.2, 1.2), rng.uniform(0.3, 2.4)]
         touched = i < round(touch * n1)
-        points1.append({"target": [0.3, 0.1 * i, 0.2], "motor": motor,
-                        "goal": [c + rng.gauss(0, 0.05) for c in motor], "touched": touched,
-                        "closest_cm": 0.0 if touched else miss[0], "end": "touched" if touched else "settled"})
+        points1.append(
+            {
+                "target": [0.3, 0.1 * i, 0.2],
+                "motor": motor,
+                "goal": [c + rng.gauss(0, 0.05) for c in motor],
+                "touched": touched,
+                "closest_cm": 0.0 if touched else miss[0],
+                "end": "touched" if touched else "settled",
+            }
+        )
     r = {
-        "format": "graspling-experiment-report", "format_version": 1, "graspling_version": "0.1.0",
-        "backend": backend, "seed": seed, "status": "complete" if stage2 else "partial",
+        "format": "graspling-experiment-report",
+        "format_version": 1,
+        "graspling_version": "0.1.0",
+        "backend": backend,
+        "seed": seed,
+        "status": "complete" if stage2 else "partial",
         "config": {"seed": seed, "stage1": {"trials": 300}, "stage2": {"trials": 300}},
         "stage1": {
-            "trials": 300, "rewarded_trials": 41, "failed_trials": 3,
-            "learning_curve": [{"trial": t, "rmse_cm": 40.0 - 0.1 * t, "success_rate": t / 600}
-                               for t in range(0, 301, 50)],
-            "eval": {"n": n1, "touched": round(touch * n1), "touch_success_rate": touch, "failed": 1,
-                     "touched_then_failed": 0, "rmse_cm": 9.87,
-                     "miss_distance_cm": {"mean": miss[0], "sd": miss[1], "n": n1 - round(touch * n1)},
-                     "points": points1},
+            "trials": 300,
+            "rewarded_trials": 41,
+            "failed_trials": 3,
+            "learning_curve": [
+                {"trial": t, "rmse_cm": 40.0 - 0.1 * t, "success_rate": t / 600}
+                for t in range(0, 301, 50)
+            ],
+            "eval": {
+                "n": n1,
+                "touched": round(touch * n1),
+                "touch_success_rate": touch,
+                "failed": 1,
+                "touched_then_failed": 0,
+                "rmse_cm": 9.87,
+                "miss_distance_cm": {"mean": miss[0], "sd": miss[1], "n": n1 - round(touch * n1)},
+                "points": points1,
+            },
             "wall_s": 35.2,
         },
-        "paper": {"stage1": {"touch_success_rate": 0.76, "miss_distance_cm": {"mean": 3.5, "sd": 1.3}},
-                  "stage2": {"grasp_success_rate": None,
-                             "note": "the paper reports Stage 2 only as figures 5a, 5b"}},
-        "timing": {"wall_s": 300.1 if stage2 else 40.0, "sim_steps": 1234567, "stage1_wall_s": 35.2,
-                   "stage2_wall_s": 250.0, "threads": 2},
+        "paper": {
+            "stage1": {"touch_success_rate": 0.76, "miss_distance_cm": {"mean": 3.5, "sd": 1.3}},
+            "stage2": {
+                "grasp_success_rate": None,
+                "note": "the paper reports Stage 2 only as figures 5a, 5b",
+            },
+        },
+        "timing": {
+            "wall_s": 300.1 if stage2 else 40.0,
+            "sim_steps": 1234567,
+            "stage1_wall_s": 35.2,
+            "stage2_wall_s": 250.0,
+            "threads": 2,
+        },
     }
     if not stage2:
         return r
@@ -63,23 +102,56 @@ def make_report(backend="bullet", seed=1, touch=0.6, miss=(12.0, 4.0), grasp=0.4
         pts = []
         ny, npitch, ne = grid
         for i in range(ny * npitch * ne):
-            yaw, pitch, elbow = -0.6 + 0.2 * (i % ny), 0.7 + 0.1 * ((i // ny) % npitch), 0.6 + 0.25 * (i // (ny * npitch))
+            yaw, pitch, elbow = (
+                -0.6 + 0.2 * (i % ny),
+                0.7 + 0.1 * ((i // ny) % npitch),
+                0.6 + 0.25 * (i // (ny * npitch)),
+            )
             grasped = i < round(rate * ny * npitch * ne)
-            pert = [0.1 * math.sin(yaw), 0.05 * math.cos(elbow), -0.1 * yaw] if perturbed else [0.0, 0.0, 0.0]
-            pts.append({"target": [0.3, 0.0, 0.2], "motor": [yaw, pitch, elbow], "goal": [yaw, pitch, elbow],
-                        "perturbation": pert, "grasped": grasped, "opposition": grasped or i % 2 == 0,
-                        "touched": True, "end": "grasped" if grasped else "touched"})
+            pert = (
+                [0.1 * math.sin(yaw), 0.05 * math.cos(elbow), -0.1 * yaw]
+                if perturbed
+                else [0.0, 0.0, 0.0]
+            )
+            pts.append(
+                {
+                    "target": [0.3, 0.0, 0.2],
+                    "motor": [yaw, pitch, elbow],
+                    "goal": [yaw, pitch, elbow],
+                    "perturbation": pert,
+                    "grasped": grasped,
+                    "opposition": grasped or i % 2 == 0,
+                    "touched": True,
+                    "end": "grasped" if grasped else "touched",
+                }
+            )
         return pts
 
     n2 = grid[0] * grid[1] * grid[2]
     r["stage2"] = {
-        "trials": 300, "rewarded_trials": 120, "opposition_trials": 90, "stable_trials": 30, "failed_trials": 4,
-        "learning_curve": [{"trial": 0, "grasp_success_rate": 0.1, "opposition_touch_rate": 0.3},
-                           {"trial": 300, "grasp_success_rate": grasp, "opposition_touch_rate": 0.7}],
-        "eval": {"n": n2, "grasp_success_rate": grasp, "opposition_touch_rate": 0.7, "touch_rate": 0.9,
-                 "points": grid_points(grasp, True),
-                 "without_perturbation": {"n": n2, "grasp_success_rate": grasp0, "opposition_touch_rate": 0.5,
-                                          "touch_rate": 0.9, "points": grid_points(grasp0, False)}},
+        "trials": 300,
+        "rewarded_trials": 120,
+        "opposition_trials": 90,
+        "stable_trials": 30,
+        "failed_trials": 4,
+        "learning_curve": [
+            {"trial": 0, "grasp_success_rate": 0.1, "opposition_touch_rate": 0.3},
+            {"trial": 300, "grasp_success_rate": grasp, "opposition_touch_rate": 0.7},
+        ],
+        "eval": {
+            "n": n2,
+            "grasp_success_rate": grasp,
+            "opposition_touch_rate": 0.7,
+            "touch_rate": 0.9,
+            "points": grid_points(grasp, True),
+            "without_perturbation": {
+                "n": n2,
+                "grasp_success_rate": grasp0,
+                "opposition_touch_rate": 0.5,
+                "touch_rate": 0.9,
+                "points": grid_points(grasp0, False),
+            },
+        },
         "wall_s": 250.0,
     }
     return r
@@ -119,7 +191,12 @@ def test_partial_report_without_stage2_skips_its_figures_and_says_so(tmp_path):
 
 
 def test_empty_report_draws_nothing_and_still_writes_markdown(tmp_path):
-    r = {"backend": "ode", "seed": 3, "status": "partial", "stage1": {"learning_curve": [], "eval": {"points": []}}}
+    r = {
+        "backend": "ode",
+        "seed": 3,
+        "status": "partial",
+        "stage1": {"learning_curve": [], "eval": {"points": []}},
+    }
     assert report.write_figures(r, tmp_path) == []
     md = report.write_markdown(r, tmp_path, []).read_text()
     assert "# graspling experiment: ode, seed 3" in md and "fig4a.png: not drawn" in md
@@ -132,8 +209,12 @@ def test_markdown_sets_our_numbers_beside_the_papers(tmp_path):
     for s in ("bullet", "seed 1", "0.1.0", "complete"):  # identity
         assert s in md
     assert "| Stage 1 touch success (held-out) | 60.0 % | 76.0 % |" in md
-    assert "| Stage 1 misses: closest approach, mean ± SD | 12.34 ± 4.56 cm | 3.50 ± 1.30 cm |" in md
-    assert "| Stage 2 grasp success, with perturbation | 45.0 % | not reported (Fig. 5 only) |" in md
+    assert (
+        "| Stage 1 misses: closest approach, mean ± SD | 12.34 ± 4.56 cm | 3.50 ± 1.30 cm |" in md
+    )
+    assert (
+        "| Stage 2 grasp success, with perturbation | 45.0 % | not reported (Fig. 5 only) |" in md
+    )
     assert "| Stage 2 grasp success, without perturbation | 20.0 % |" in md
     assert "Stage 2 opposition touches, with perturbation | 70.0 %" in md
     assert "paper gives no Stage 2 numbers" in md
@@ -146,18 +227,27 @@ def test_markdown_sets_our_numbers_beside_the_papers(tmp_path):
 
 def test_compare_gives_mean_and_sd_per_backend():
     touches = {"bullet": [0.5, 0.6, 0.7], "ode": [0.4, 0.8]}
-    reports = [make_report(backend=b, seed=i + 1, touch=t, miss=(10.0 + i, 3.0), n1=10)
-               for b, ts in touches.items() for i, t in enumerate(ts)]
+    reports = [
+        make_report(backend=b, seed=i + 1, touch=t, miss=(10.0 + i, 3.0), n1=10)
+        for b, ts in touches.items()
+        for i, t in enumerate(ts)
+    ]
     reports.append(make_report(backend="ode", seed=9, touch=0.9, miss=(15.0, 3.0), stage2=False))
     table = report.compare(reports)
     row = next(line for line in table.splitlines() if line.startswith("| Stage 1 touch success"))
     cells = [c.strip() for c in row.strip("|").split("|")]
-    assert cells[1] == f"60.0 ± {100 * statistics.stdev([0.5, 0.6, 0.7]):.1f} %"  # bullet: 60.0 ± 10.0
-    assert cells[2] == f"70.0 ± {100 * statistics.stdev([0.4, 0.8, 0.9]):.1f} %"  # ode, partial run included
+    assert (
+        cells[1] == f"60.0 ± {100 * statistics.stdev([0.5, 0.6, 0.7]):.1f} %"
+    )  # bullet: 60.0 ± 10.0
+    assert (
+        cells[2] == f"70.0 ± {100 * statistics.stdev([0.4, 0.8, 0.9]):.1f} %"
+    )  # ode, partial run included
     assert cells[3] == "76.0 %"
     miss = next(line for line in table.splitlines() if "closest approach, mean" in line)
     sd_ode = statistics.stdev([10.0, 11.0, 15.0])
-    assert f"| 11.00 ± 1.00 cm | 12.00 ± {sd_ode:.2f} cm | 3.50 cm |" in miss  # bullet 10, 11, 12; ode 10, 11, 15
+    assert (
+        f"| 11.00 ± 1.00 cm | 12.00 ± {sd_ode:.2f} cm | 3.50 cm |" in miss
+    )  # bullet 10, 11, 12; ode 10, 11, 15
     grasp = next(line for line in table.splitlines() if "grasp success, with perturbation" in line)
     assert "45.0 ± 0.0 % (n=2)" in grasp  # the partial ode run has no Stage 2
     header = table.splitlines()[0]
@@ -230,6 +320,12 @@ def test_markdown_says_where_a_two_part_stage2_starts_teaching_the_perturbation(
     assert "learning shows after trial 150" in md
     # One part (the paper's, reach_phase 0 or absent): no such note.
     r["config"]["stage2"]["reach_phase"] = 0
-    assert "teach only the reach network" not in report.write_markdown(r, tmp_path / "one", []).read_text()
+    assert (
+        "teach only the reach network"
+        not in report.write_markdown(r, tmp_path / "one", []).read_text()
+    )
     del r["config"]["stage2"]["reach_phase"]
-    assert "teach only the reach network" not in report.write_markdown(r, tmp_path / "old", []).read_text()
+    assert (
+        "teach only the reach network"
+        not in report.write_markdown(r, tmp_path / "old", []).read_text()
+    )

@@ -6,10 +6,9 @@ import math
 import pathlib
 import zlib
 
+import graspling as g
 import numpy as np
 import pytest
-
-import graspling as g
 from graspling.cli import main
 
 MESHES = pathlib.Path(__file__).resolve().parents[2] / "data" / "meshes"
@@ -27,8 +26,10 @@ def test_default_target_is_the_cylinder():
     assert (t.capsule_half_length, t.capsule_radius) == pytest.approx((0.06, 0.03))
 
 
-@pytest.mark.parametrize("name,scale", [("box.obj", 1.0), ("hex_prism.stl", 0.001),
-                                        ("icosphere.ply", 1.0), ("wedge.gltf", 1.0)])
+@pytest.mark.parametrize(
+    "name,scale",
+    [("box.obj", 1.0), ("hex_prism.stl", 0.001), ("icosphere.ply", 1.0), ("wedge.gltf", 1.0)],
+)
 def test_shipped_meshes_load(name, scale):
     v, tri = g.load_mesh(str(MESHES / name), scale)
     assert len(tri) >= 8 and np.abs(v).max() < 0.05  # metres
@@ -110,8 +111,23 @@ def test_retina_spec_is_validated():
 
 def test_retina_command_writes_a_png(backend, tmp_path, capsys):
     png = tmp_path / "retina.png"
-    assert main(["retina", "--backend", backend, "--target", "0.35", "0.1", "-0.2",
-                 "--png", str(png), "--json"]) == 0
+    assert (
+        main(
+            [
+                "retina",
+                "--backend",
+                backend,
+                "--target",
+                "0.35",
+                "0.1",
+                "-0.2",
+                "--png",
+                str(png),
+                "--json",
+            ]
+        )
+        == 0
+    )
     out = json.loads(capsys.readouterr().out)
     assert out["seen"] and out["backend"] == backend
     assert out["depth_m"] == pytest.approx(0.95, abs=1e-3)
@@ -121,8 +137,8 @@ def test_retina_command_writes_a_png(backend, tmp_path, capsys):
     assert (w, h) == (4 * out["image_size_px"][0], 4 * out["image_size_px"][1])
     # Decode the single IDAT: the centroid cross is red.
     start = data.index(b"IDAT") + 4
-    length = int.from_bytes(data[start - 8:start - 4], "big")
-    raw = zlib.decompress(data[start:start + length])
+    length = int.from_bytes(data[start - 8 : start - 4], "big")
+    raw = zlib.decompress(data[start : start + length])
     rows = np.frombuffer(raw, np.uint8).reshape(h, 1 + 3 * w)[:, 1:].reshape(h, w, 3)
     u, v = (int(c * 4) for c in out["centroid_px"])
     assert tuple(rows[v, u]) == (255, 0, 0)

@@ -4,9 +4,8 @@ plot and cache, and its refusals before anything runs."""
 import csv
 import json
 
-import pytest
-
 import graspling._graspling as g
+import pytest
 from graspling.cli import main
 
 
@@ -40,18 +39,49 @@ def test_the_scenes_run_from_python_and_a_saved_trace_compares_as_the_original()
         g.free_swing(backend, world(0.001), s)
 
 
-def test_a_tiny_study_tabulates_each_setting_against_the_reference_and_reruns_from_its_cache(tmp_path, capsys):
+def test_a_tiny_study_tabulates_each_setting_against_the_reference_and_reruns_from_its_cache(
+    tmp_path, capsys
+):
     out = tmp_path / "sa"
     backend = g.available_backends()[0]
-    args = ["study", "speed-accuracy", "--backends", backend, "--time-steps", "0.002", "--iterations", "20",
-            "--reference", "0.001,20", "--grid", "1,1,1", "--points", "1,1,1", "--span", "0,0,0",
-            "--center", "0,0,0", "--processes", "2", "--out", str(out), "--json"]
+    args = [
+        "study",
+        "speed-accuracy",
+        "--backends",
+        backend,
+        "--time-steps",
+        "0.002",
+        "--iterations",
+        "20",
+        "--reference",
+        "0.001,20",
+        "--grid",
+        "1,1,1",
+        "--points",
+        "1,1,1",
+        "--span",
+        "0,0,0",
+        "--center",
+        "0,0,0",
+        "--processes",
+        "2",
+        "--out",
+        str(out),
+        "--json",
+    ]
     assert main(args) == 0
     rows = json.loads(capsys.readouterr().out)
-    assert [(r["time_step"], r["iterations"], r["reference"]) for r in rows] == [(0.001, 20, True), (0.002, 20, False)]
+    assert [(r["time_step"], r["iterations"], r["reference"]) for r in rows] == [
+        (0.001, 20, True),
+        (0.002, 20, False),
+    ]
     ref, coarse = rows
     # The reference against itself: no error, every outcome the same.
-    assert ref["reach_consistency"] == 0 and ref["swing_consistency"] == 0 and ref["grasp_consistency"] == 0
+    assert (
+        ref["reach_consistency"] == 0
+        and ref["swing_consistency"] == 0
+        and ref["grasp_consistency"] == 0
+    )
     assert ref["grid_agree"] == ref["grid_trials"] == 1 and ref["grasp_outcome_same"]
     assert coarse["reach_consistency"] > 0 and coarse["swing_consistency"] > 0
     assert coarse["grid_trials"] == 1 and 0 <= coarse["grid_agree"] <= 1
@@ -65,7 +95,11 @@ def test_a_tiny_study_tabulates_each_setting_against_the_reference_and_reruns_fr
     assert (out / "speed-accuracy.png").stat().st_size > 0
     saved = json.loads(next(out.glob("speed-accuracy-*-0.002s-20it.json")).read_text())
     assert saved["scenes"]["swing"]["states"] and saved["grid"]["trials"] == 1
-    assert coarse["grid_grasps"] == saved["grid"]["outcomes"].count("grasped") == saved["grid"]["grasps"]
+    assert (
+        coarse["grid_grasps"]
+        == saved["grid"]["outcomes"].count("grasped")
+        == saved["grid"]["grasps"]
+    )
     assert set(saved["grid"]["outcomes"]) <= set(g.GRASP_FAILURES)
     # Rerun: nothing runs again, the same rows come back from the cache.
     assert main(args) == 0
@@ -74,15 +108,18 @@ def test_a_tiny_study_tabulates_each_setting_against_the_reference_and_reruns_fr
     assert json.loads(captured.out) == rows
 
 
-@pytest.mark.parametrize("extra, words", [
-    (["--reference", "0.001"], "--reference"),
-    (["--reference", "0.002,20", "--time-steps", "0.001"], "below every --time-steps"),
-    (["--time-steps", "0,0.001"], "--time-steps"),
-    (["--iterations", "-3"], "solver_iterations"),
-    (["--iterations", "x"], "--iterations"),
-    (["--grid", "1,1"], "--grid"),
-    (["--set", "stage2.trail.close_time=1"], "stage2.trail"),
-])
+@pytest.mark.parametrize(
+    "extra, words",
+    [
+        (["--reference", "0.001"], "--reference"),
+        (["--reference", "0.002,20", "--time-steps", "0.001"], "below every --time-steps"),
+        (["--time-steps", "0,0.001"], "--time-steps"),
+        (["--iterations", "-3"], "solver_iterations"),
+        (["--iterations", "x"], "--iterations"),
+        (["--grid", "1,1"], "--grid"),
+        (["--set", "stage2.trail.close_time=1"], "stage2.trail"),
+    ],
+)
 def test_bad_arguments_are_refused_before_anything_runs(tmp_path, capsys, extra, words):
     out = tmp_path / "sa"
     assert main(["study", "speed-accuracy", "--out", str(out)] + extra) == 2

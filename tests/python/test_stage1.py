@@ -1,10 +1,9 @@
 import json
 import math
 
+import graspling as g
 import numpy as np
 import pytest
-
-import graspling as g
 from graspling.cli import main
 
 
@@ -32,7 +31,8 @@ def test_stage1_runs_trials_and_evaluates(backend):
     assert e.targets == 2 and len(e.results) == 2
     assert 0.0 <= e.success_rate <= 1.0
     assert e.rmse_cm == pytest.approx(
-        (sum((100 * t.closest_distance) ** 2 for t in e.results) / 2) ** 0.5)
+        (sum((100 * t.closest_distance) ** 2 for t in e.results) / 2) ** 0.5
+    )
 
 
 def test_solver_iterations_are_the_backends_unless_set():
@@ -92,8 +92,21 @@ def test_stage1_config_errors_name_the_field():
 
 
 def test_stage1_command_prints_the_numbers(backend, capsys):
-    argv = ["stage1", "--backend", backend, "--trials", "3", "--eval-targets", "2",
-            "--curve-interval", "2", "--curve-targets", "1", "--timeout", "0.5"]
+    argv = [
+        "stage1",
+        "--backend",
+        backend,
+        "--trials",
+        "3",
+        "--eval-targets",
+        "2",
+        "--curve-interval",
+        "2",
+        "--curve-targets",
+        "1",
+        "--timeout",
+        "0.5",
+    ]
     assert main(argv + ["--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["backend"] == backend and d["trials"] == 3 and d["held_out_targets"] == 2

@@ -7,35 +7,44 @@ import signal
 import subprocess
 import sys
 import time
-from pathlib import Path
-
-import pytest
 
 import graspling._graspling as g
+import pytest
 from graspling import study
 from graspling.cli import main
 
 
 def test_an_override_sets_the_key_its_path_names():
-    cfg = study.apply_overrides(g.ExperimentConfig().to_json(),
-                                ["stage2.trials=900", "stage1.trial.world.solver_iterations=50",
-                                 'stage2.trial.arm_at_reflex="stop"', "stage2.grid=[3,1,2]"])
+    cfg = study.apply_overrides(
+        g.ExperimentConfig().to_json(),
+        [
+            "stage2.trials=900",
+            "stage1.trial.world.solver_iterations=50",
+            'stage2.trial.arm_at_reflex="stop"',
+            "stage2.grid=[3,1,2]",
+        ],
+    )
     assert cfg.stage2.trials == 900
     assert cfg.stage1.trial.world.solver_iterations == 50
     assert cfg.stage2.trial.arm_at_reflex == g.ArmAtReflex.stop
     assert list(cfg.stage2.grid) == [3, 1, 2]
     # A value that is not JSON is taken as a string: a choice's name needs no quotes.
-    cfg = study.apply_overrides(g.ExperimentConfig().to_json(), ["stage2.trial.arm_at_reflex=until_palm"])
+    cfg = study.apply_overrides(
+        g.ExperimentConfig().to_json(), ["stage2.trial.arm_at_reflex=until_palm"]
+    )
     assert cfg.stage2.trial.arm_at_reflex == g.ArmAtReflex.until_palm
 
 
-@pytest.mark.parametrize("item, words", [
-    ("stage2.trails=3", ["stage2.trails", "did you mean", "stage2.trials"]),
-    ("stage2.trial.nope=1", ["stage2.trial.nope", "unknown key"]),
-    ("stage2.trials=many", ["stage2.trials", "must be a number"]),
-    ("stage2.trials=-4", ["stage2.trials", "-4"]),
-    ("stage1.trial=3", ["stage1.trial", "section"]),
-])
+@pytest.mark.parametrize(
+    "item, words",
+    [
+        ("stage2.trails=3", ["stage2.trails", "did you mean", "stage2.trials"]),
+        ("stage2.trial.nope=1", ["stage2.trial.nope", "unknown key"]),
+        ("stage2.trials=many", ["stage2.trials", "must be a number"]),
+        ("stage2.trials=-4", ["stage2.trials", "-4"]),
+        ("stage1.trial=3", ["stage1.trial", "section"]),
+    ],
+)
 def test_a_bad_override_is_refused_naming_its_path(item, words):
     with pytest.raises(g.ConfigError) as e:
         study.apply_overrides(g.ExperimentConfig().to_json(), [item])
@@ -66,8 +75,23 @@ def test_the_command_refuses_a_bad_override_before_anything_runs(tmp_path, capsy
 
 def test_the_ceiling_study_searches_a_tiny_grid_and_reruns_from_its_cache(tmp_path, capsys):
     out = tmp_path / "ceiling"
-    args = ["study", "ceiling", "--backends", g.available_backends()[0], "--set", "stage2.grid=[2,1,1]",
-            "--points", "1,2,1", "--span", "0,0.3,0", "--threads", "1", "--out", str(out), "--json"]
+    args = [
+        "study",
+        "ceiling",
+        "--backends",
+        g.available_backends()[0],
+        "--set",
+        "stage2.grid=[2,1,1]",
+        "--points",
+        "1,2,1",
+        "--span",
+        "0,0.3,0",
+        "--threads",
+        "1",
+        "--out",
+        str(out),
+        "--json",
+    ]
     assert main(args) == 0
     first = json.loads(capsys.readouterr().out)
     assert len(first) == 1
@@ -91,8 +115,24 @@ def test_the_ceiling_study_searches_a_tiny_grid_and_reruns_from_its_cache(tmp_pa
 
 def test_a_full_ceiling_map_tabulates_each_perturbation_on_its_own(tmp_path, capsys):
     out = tmp_path / "map"
-    args = ["study", "ceiling", "--backends", g.available_backends()[0], "--set", "stage2.grid=[2,1,1]",
-            "--points", "1,2,1", "--span", "0,0.3,0", "--all", "--threads", "1", "--out", str(out), "--json"]
+    args = [
+        "study",
+        "ceiling",
+        "--backends",
+        g.available_backends()[0],
+        "--set",
+        "stage2.grid=[2,1,1]",
+        "--points",
+        "1,2,1",
+        "--span",
+        "0,0.3,0",
+        "--all",
+        "--threads",
+        "1",
+        "--out",
+        str(out),
+        "--json",
+    ]
     assert main(args) == 0
     r = json.loads(capsys.readouterr().out)[0]
     assert r["trials"] == 4  # 2 points x 2 candidates, none skipped
@@ -100,7 +140,9 @@ def test_a_full_ceiling_map_tabulates_each_perturbation_on_its_own(tmp_path, cap
     per = {}
     for p in saved["points"]:
         for t in p["trials"]:
-            per[tuple(t["perturbation"])] = per.get(tuple(t["perturbation"]), 0) + (t["failure"] == "grasped")
+            per[tuple(t["perturbation"])] = per.get(tuple(t["perturbation"]), 0) + (
+                t["failure"] == "grasped"
+            )
     summary = (out / "summary.md").read_text()
     assert "## Each perturbation on its own" in summary
     rows = [line for line in summary.splitlines() if line.count("|") == 6 and "of 2" in line]
@@ -121,55 +163,121 @@ def _fake_run(folder, backend, goals, grasped):
     (folder / "config.json").write_text(json.dumps(cfg))
     points = [{"goal": goal, "grasped": False} for goal in goals]
     without = [{"goal": goal, "grasped": was} for goal, was in zip(goals, grasped)]
-    (folder / "report.json").write_text(json.dumps(
-        {"backend": backend, "seed": 1, "stage2": {"eval": {"points": points, "without_perturbation": {"points": without}}}}))
+    (folder / "report.json").write_text(
+        json.dumps(
+            {
+                "backend": backend,
+                "seed": 1,
+                "stage2": {"eval": {"points": points, "without_perturbation": {"points": without}}},
+            }
+        )
+    )
     return folder
 
 
 def test_the_ceiling_from_a_run_searches_from_the_goals_its_report_gives(tmp_path, capsys):
     backend = g.available_backends()[0]
     grid = ["--points", "1,1,1", "--span", "0,0,0", "--threads", "1", "--json"]
-    assert main(["study", "ceiling", "--backends", backend, "--set", "stage2.grid=[2,1,1]", *grid,
-                 "--out", str(tmp_path / "own")]) == 0
+    assert (
+        main(
+            [
+                "study",
+                "ceiling",
+                "--backends",
+                backend,
+                "--set",
+                "stage2.grid=[2,1,1]",
+                *grid,
+                "--out",
+                str(tmp_path / "own"),
+            ]
+        )
+        == 0
+    )
     capsys.readouterr()
     own = json.loads(next((tmp_path / "own").glob("ceiling-*.json")).read_text())
     goals = [p["motor_state"] for p in own["points"]]
     grasped = [p["outcomes"][0] == "grasped" for p in own["points"]]
     run = _fake_run(tmp_path / "run", backend, goals, grasped)
     out = tmp_path / "fromrun"
-    assert main(["study", "ceiling", "--from", "run", "--run", str(run), *grid, "--out", str(out)]) == 0
+    assert (
+        main(["study", "ceiling", "--from", "run", "--run", str(run), *grid, "--out", str(out)])
+        == 0
+    )
     r = json.loads(capsys.readouterr().out)[0]
     assert (r["backend"], r["start"], r["run"]) == (backend, "run", str(run))
     saved = json.loads(next(out.glob(f"ceiling-{backend}-run-seed1.json")).read_text())
-    assert [x for p in saved["points"] for x in p["goal"]] == pytest.approx([x for goal in goals for x in goal])
+    assert [x for p in saved["points"] for x in p["goal"]] == pytest.approx(
+        [x for goal in goals for x in goal]
+    )
     assert [p["outcomes"] for p in saved["points"]] == [p["outcomes"] for p in own["points"]]
-    assert "its unperturbed goal grasped again at 2 of 2 grid points" in (out / "summary.md").read_text()
+    assert (
+        "its unperturbed goal grasped again at 2 of 2 grid points"
+        in (out / "summary.md").read_text()
+    )
     # Goals off the targets' own states are searched from as given, not from the own states.
     moved = [[goal[0] + 0.05, goal[1] - 0.1, goal[2] + 0.2] for goal in goals]
     run2 = _fake_run(tmp_path / "run2", backend, moved, grasped)
     report = json.loads((run2 / "report.json").read_text())
-    del report["stage2"]["eval"]["without_perturbation"]  # a report without that evaluation: no check
+    del report["stage2"]["eval"][
+        "without_perturbation"
+    ]  # a report without that evaluation: no check
     (run2 / "report.json").write_text(json.dumps(report))
-    assert main(["study", "ceiling", "--from", "run", "--run", str(run2), *grid, "--out", str(tmp_path / "m")]) == 0
+    assert (
+        main(
+            [
+                "study",
+                "ceiling",
+                "--from",
+                "run",
+                "--run",
+                str(run2),
+                *grid,
+                "--out",
+                str(tmp_path / "m"),
+            ]
+        )
+        == 0
+    )
     capsys.readouterr()
     saved = json.loads(next((tmp_path / "m").glob("ceiling-*.json")).read_text())
-    assert [x for p in saved["points"] for x in p["goal"]] == pytest.approx([x for goal in moved for x in goal])
+    assert [x for p in saved["points"] for x in p["goal"]] == pytest.approx(
+        [x for goal in moved for x in goal]
+    )
     assert all(p["run_unperturbed_grasped"] is None for p in saved["points"])
-    assert "no evaluation without the perturbation to check" in (tmp_path / "m" / "summary.md").read_text()
+    assert (
+        "no evaluation without the perturbation to check"
+        in (tmp_path / "m" / "summary.md").read_text()
+    )
 
 
-@pytest.mark.parametrize("extra, message", [
-    ([], "--from run: name the run folder with --run DIR"),
-    (["--run", "RUN", "--backends", "ode"], "--backends: with --from run"),
-    (["--run", "RUN", "--seeds", "2"], "--seeds: with --from run"),
-    (["--run", "RUN", "--set", "stage2.grid=[3,1,1]"], "the config's stage2.grid [3, 1, 1] has 3"),
-    (["--run", "MISSING"], "not a folder"),
-    (["--run", "EMPTY"], "report.json"),
-])
+@pytest.mark.parametrize(
+    "extra, message",
+    [
+        ([], "--from run: name the run folder with --run DIR"),
+        (["--run", "RUN", "--backends", "ode"], "--backends: with --from run"),
+        (["--run", "RUN", "--seeds", "2"], "--seeds: with --from run"),
+        (
+            ["--run", "RUN", "--set", "stage2.grid=[3,1,1]"],
+            "the config's stage2.grid [3, 1, 1] has 3",
+        ),
+        (["--run", "MISSING"], "not a folder"),
+        (["--run", "EMPTY"], "report.json"),
+    ],
+)
 def test_the_ceiling_from_a_run_refuses_what_does_not_fit_it(tmp_path, capsys, extra, message):
-    run = _fake_run(tmp_path / "run", g.available_backends()[0], [[0, 0.7, 1.0], [0.1, 0.7, 1.0]], [False, False])
+    run = _fake_run(
+        tmp_path / "run",
+        g.available_backends()[0],
+        [[0, 0.7, 1.0], [0.1, 0.7, 1.0]],
+        [False, False],
+    )
     (tmp_path / "empty").mkdir()
-    names = {"RUN": str(run), "MISSING": str(tmp_path / "missing"), "EMPTY": str(tmp_path / "empty")}
+    names = {
+        "RUN": str(run),
+        "MISSING": str(tmp_path / "missing"),
+        "EMPTY": str(tmp_path / "empty"),
+    }
     extra = [names.get(a, a) for a in extra]
     out = tmp_path / "out"
     assert main(["study", "ceiling", "--from", "run", *extra, "--out", str(out)]) == 2
@@ -178,18 +286,37 @@ def test_the_ceiling_from_a_run_refuses_what_does_not_fit_it(tmp_path, capsys, e
 
 
 def test_a_run_folder_belongs_to_the_ceiling_from_a_run_only(tmp_path, capsys):
-    assert main(["study", "ceiling", "--from", "own", "--run", str(tmp_path), "--out", str(tmp_path / "o")]) == 2
+    assert (
+        main(
+            [
+                "study",
+                "ceiling",
+                "--from",
+                "own",
+                "--run",
+                str(tmp_path),
+                "--out",
+                str(tmp_path / "o"),
+            ]
+        )
+        == 2
+    )
     assert "--run: only with --from run" in capsys.readouterr().err
 
 
 def test_the_neighbour_choice_takes_the_neighbours_best_and_breaks_ties_to_the_first_tried():
     def point(yaw, outcomes):
-        return {"motor_state": [yaw, 0.7, 1.0],
-                "trials": [{"failure": "grasped" if ok else "dropped"} for ok in outcomes]}
+        return {
+            "motor_state": [yaw, 0.7, 1.0],
+            "trials": [{"failure": "grasped" if ok else "dropped"} for ok in outcomes],
+        }
+
     # Candidates in the order tried: A, B. Three points in a row along yaw.
-    points = [point(0.0, [False, True]),   # neighbours' best is B (from the next): B grasps here, a hit
-              point(0.3, [False, True]),   # A and B tie over both neighbours: A, which fails here
-              point(0.6, [True, False])]   # neighbours' best is B: it fails here
+    points = [
+        point(0.0, [False, True]),  # neighbours' best is B (from the next): B grasps here, a hit
+        point(0.3, [False, True]),  # A and B tie over both neighbours: A, which fails here
+        point(0.6, [True, False]),
+    ]  # neighbours' best is B: it fails here
     assert study.neighbour_choice(points) == 1
     points[1]["trials"][0]["failure"] = "grasped"  # now A grasps at the middle point
     assert study.neighbour_choice(points) == 2
@@ -219,9 +346,25 @@ def _alive(pid: int) -> bool:
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="PR_SET_PDEATHSIG is Linux's")
 def test_a_killed_study_stops_the_runs_it_started(tmp_path):
     out = tmp_path / "study"
-    study = subprocess.Popen([sys.executable, "-m", "graspling", "study", "experiment", "--backends", "bullet",
-                              "--seeds", "1", "--processes", "1", "--out", str(out)],
-                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    study = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "graspling",
+            "study",
+            "experiment",
+            "--backends",
+            "bullet",
+            "--seeds",
+            "1",
+            "--processes",
+            "1",
+            "--out",
+            str(out),
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
     try:
         # The study's pool worker, then the run it started.
         run, deadline = None, time.time() + 120

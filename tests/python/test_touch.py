@@ -1,9 +1,8 @@
 import json
 
+import graspling as g
 import numpy as np
 import pytest
-
-import graspling as g
 from graspling.cli import main
 
 

@@ -1,8 +1,7 @@
 import json
 
-import pytest
-
 import graspling as g
+import pytest
 from graspling.cli import main
 
 
@@ -16,7 +15,22 @@ def test_reach_measure_combines_speed_and_accuracy(backend):
 
 def test_tune_pid_command_writes_gains(backend, tmp_path, capsys):
     out = tmp_path / "gains.json"
-    assert main(["tune-pid", "--backend", backend, "--evaluations", "12", "--goals", "2", "--out", str(out)]) == 0
+    assert (
+        main(
+            [
+                "tune-pid",
+                "--backend",
+                backend,
+                "--evaluations",
+                "12",
+                "--goals",
+                "2",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
     text = capsys.readouterr().out
     assert "measure before" in text and "measure after" in text
     data = json.loads(out.read_text())

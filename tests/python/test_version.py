@@ -33,6 +33,8 @@ def test_no_other_file_writes_the_version_down():
         files = [path] if path.is_file() else [p for p in path.rglob("*") if p.is_file()]
         for f in files:
             if f.suffix in {".cpp", ".hpp", ".py", ".toml", ".in", ".txt", ".cmake"}:
-                if pattern.search(f.read_text(errors="replace")) or f'return "{v}"' in f.read_text(errors="replace"):
+                if pattern.search(f.read_text(errors="replace")) or f'return "{v}"' in f.read_text(
+                    errors="replace"
+                ):
                     written.append(str(f.relative_to(ROOT)))
     assert written == [], f"the version {v} is written down outside CMakeLists.txt in {written}"

@@ -7,8 +7,9 @@ import argparse
 import contextlib
 import os
 import tempfile
+from collections.abc import Iterator
 from pathlib import Path
-from typing import Callable, Iterator
+from typing import Callable
 
 try:
     import fcntl
@@ -27,7 +28,11 @@ def atomic_write(path: Path | str, data: str | bytes) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
-        with os.fdopen(fd, "wb" if isinstance(data, bytes) else "w", **({} if isinstance(data, bytes) else {"newline": ""})) as f:
+        with os.fdopen(
+            fd,
+            "wb" if isinstance(data, bytes) else "w",
+            **({} if isinstance(data, bytes) else {"newline": ""}),
+        ) as f:
             f.write(data)
         os.replace(tmp, path)
     except BaseException:
@@ -84,8 +89,10 @@ def folder_lock(folder: Path, what: str = "run") -> Iterator[None]:
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
-            raise LockedError(f"{folder} is in use by another {what} (it holds {folder / LOCK_FILE}); "
-                              f"wait for it to end, or choose another folder") from None
+            raise LockedError(
+                f"{folder} is in use by another {what} (it holds {folder / LOCK_FILE}); "
+                f"wait for it to end, or choose another folder"
+            ) from None
         yield
     finally:
         os.close(fd)  # releases the lock

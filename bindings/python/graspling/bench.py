@@ -38,12 +38,30 @@ KINDS = [
     ("grid", "2", ("eval", "eval_noperturb")),
 ]
 PHASES = ("build", "reach", "close", "test")
-CSV_FIELDS = ["backend", "kind", "trials", "wall_ms", "build_ms", "reach_ms", "close_ms", "test_ms", "engine_pct",
-              "steps", "steps_per_s", "real_time_factor",
-              # From --profile's sampling profile (empty without it): shares of the kind's samples.
-              "profile_samples", "engine_step_pct", "engine_outside_step_pct", "graspling_pct"]
-PROFILE_FIELDS = {"engine_step_pct": "engine step", "engine_outside_step_pct": "engine outside the step",
-                  "graspling_pct": "graspling"}
+CSV_FIELDS = [
+    "backend",
+    "kind",
+    "trials",
+    "wall_ms",
+    "build_ms",
+    "reach_ms",
+    "close_ms",
+    "test_ms",
+    "engine_pct",
+    "steps",
+    "steps_per_s",
+    "real_time_factor",
+    # From --profile's sampling profile (empty without it): shares of the kind's samples.
+    "profile_samples",
+    "engine_step_pct",
+    "engine_outside_step_pct",
+    "graspling_pct",
+]
+PROFILE_FIELDS = {
+    "engine_step_pct": "engine step",
+    "engine_outside_step_pct": "engine outside the step",
+    "graspling_pct": "graspling",
+}
 
 
 def short_run_overrides(stage1_trials: int, stage2_trials: int, grid: str) -> list[str]:
@@ -93,23 +111,45 @@ def stage_split(rows: list[dict], timing: dict) -> list[dict]:
             continue
         trials = sum(float(r["wall_s"]) for r in rows if r["stage"] == stage)
         learning = timing.get(f"stage{stage}_learning_s", 0.0)
-        out.append({"stage": int(stage), "wall_s": wall, "trials_s": trials, "learning_s": learning,
-                    "rest_s": wall - trials - learning})
+        out.append(
+            {
+                "stage": int(stage),
+                "wall_s": wall,
+                "trials_s": trials,
+                "learning_s": learning,
+                "rest_s": wall - trials - learning,
+            }
+        )
     return out
 
 
-def run_short(backend: str, config_json: str, work: Path, profile: bool = False) -> tuple[list[dict], dict, dict | None]:
+def run_short(
+    backend: str, config_json: str, work: Path, profile: bool = False
+) -> tuple[list[dict], dict, dict | None]:
     """Runs the short experiment in a child process; its trials.csv rows, report.json and, with
     ``profile``, perf_split.split_trials of a sampling profile of it."""
     cfg_path = work / f"{backend}-config.json"
     cfg_path.write_text(config_json)
     out = work / backend
-    cmd = [sys.executable, "-m", "graspling", "experiment", "--backend", backend, "--config", str(cfg_path),
-           "--out", str(out), "--quiet"]
+    cmd = [
+        sys.executable,
+        "-m",
+        "graspling",
+        "experiment",
+        "--backend",
+        backend,
+        "--config",
+        str(cfg_path),
+        "--out",
+        str(out),
+        "--quiet",
+    ]
     split = None
     if profile:
         try:
-            split = perf_split.split_trials(perf_split.profile_command(cmd, work / f"{backend}.perf.data"))
+            split = perf_split.split_trials(
+                perf_split.profile_command(cmd, work / f"{backend}.perf.data")
+            )
         except RuntimeError as e:
             raise StudyError(str(e)) from None
         (work / f"{backend}.perf.data").unlink(missing_ok=True)
@@ -136,8 +176,10 @@ def benchmark_program(build_dir: Path, name: str) -> Path:
     """The benchmark program ``name`` of a CMake build tree; StudyError naming it if absent."""
     exe = build_dir / "benchmarks" / name
     if not exe.exists():
-        raise StudyError(f"--build-dir {build_dir}: no benchmarks/{name} there "
-                         "(configure with -DGRASPLING_BUILD_BENCHMARKS=ON and build)")
+        raise StudyError(
+            f"--build-dir {build_dir}: no benchmarks/{name} there "
+            "(configure with -DGRASPLING_BUILD_BENCHMARKS=ON and build)"
+        )
     return exe
 
 
@@ -146,7 +188,9 @@ def run_benchmark(build_dir: Path, name: str, *args: str) -> str:
     exe = benchmark_program(build_dir, name)
     p = subprocess.run([str(exe), *args], capture_output=True, text=True)
     if p.returncode != 0:
-        raise StudyError(f"{exe} {' '.join(args)} exited {p.returncode}: {p.stderr.strip()[-2000:]}")
+        raise StudyError(
+            f"{exe} {' '.join(args)} exited {p.returncode}: {p.stderr.strip()[-2000:]}"
+        )
     return p.stdout
 
 
@@ -172,7 +216,9 @@ def pad_table(report: dict) -> list[dict]:
             continue
         parts = b["name"].split("/")
         if parts[0] in ("Reach", "Grasp") and b.get("label") in PAD_VARIANTS:
-            row = rows.setdefault((parts[1], parts[0].lower()), {"backend": parts[1], "workload": parts[0].lower()})
+            row = rows.setdefault(
+                (parts[1], parts[0].lower()), {"backend": parts[1], "workload": parts[0].lower()}
+            )
             row[b["label"]] = float(b["items_per_second"])
         elif parts[0] == "TouchReadout":
             readout[parts[1]] = float(b["real_time"]) * scale[b.get("time_unit", "ns")]
@@ -181,7 +227,9 @@ def pad_table(report: dict) -> list[dict]:
         t = readout.get(backend)
         row["readout_us"] = 1e6 * t if t is not None else None
         live = row.get("pads_live")
-        row["readout_share_pct"] = 100 * t * live if t is not None and live and workload == "grasp" else None
+        row["readout_share_pct"] = (
+            100 * t * live if t is not None and live and workload == "grasp" else None
+        )
         out.append(row)
     return out
 
@@ -192,50 +240,86 @@ def pad_steps(build_dir: Path) -> list[dict]:
 
 
 def markdown(result: dict) -> str:
-    lines = [f"# graspling bench, {result['date']}", "", f"`{result['command']}`", "",
-             f"graspling {result['version']}; a short experiment per backend on one thread "
-             f"(the defaults with: {', '.join(result['overrides'])}).", "",
-             "Per trial (ms of wall clock) by phase, and the engine's share:", "",
-             "| backend | kind | trials | wall ms | build | reach | close | test | engine % | steps | steps/s | real-time factor |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = [
+        f"# graspling bench, {result['date']}",
+        "",
+        f"`{result['command']}`",
+        "",
+        f"graspling {result['version']}; a short experiment per backend on one thread "
+        f"(the defaults with: {', '.join(result['overrides'])}).",
+        "",
+        "Per trial (ms of wall clock) by phase, and the engine's share:",
+        "",
+        "| backend | kind | trials | wall ms | build | reach | close | test | engine % | steps | steps/s | real-time factor |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
     for b in result["backends"]:
         for k in b["kinds"]:
-            lines.append(f"| {b['backend']} | {k['kind']} | {k['trials']} | {k['wall_ms']:.0f} | {k['build_ms']:.0f} | "
-                         f"{k['reach_ms']:.0f} | {k['close_ms']:.0f} | {k['test_ms']:.0f} | {k['engine_pct']:.1f} | "
-                         f"{k['steps']:.0f} | {k['steps_per_s']:.0f} | {k['real_time_factor']:.2f} |")
+            lines.append(
+                f"| {b['backend']} | {k['kind']} | {k['trials']} | {k['wall_ms']:.0f} | {k['build_ms']:.0f} | "
+                f"{k['reach_ms']:.0f} | {k['close_ms']:.0f} | {k['test_ms']:.0f} | {k['engine_pct']:.1f} | "
+                f"{k['steps']:.0f} | {k['steps_per_s']:.0f} | {k['real_time_factor']:.2f} |"
+            )
     if any(k.get("profile_samples") for b in result["backends"] for k in b["kinds"]):
-        lines += ["", "Whose code each kind of trial runs, from a sampling profile of the same run (`--profile`: "
-                  "perf at 250 Hz, which slows the run, so the wall times above include its cost): the engine's "
-                  "step, engine code called outside it (building the world, carrying sleeping pads), and "
-                  "graspling's own code, the overhead over the engine:", "",
-                  "| backend | kind | samples | engine step % | engine outside the step % | graspling % |",
-                  "|---|---|---|---|---|---|"]
+        lines += [
+            "",
+            "Whose code each kind of trial runs, from a sampling profile of the same run (`--profile`: "
+            "perf at 250 Hz, which slows the run, so the wall times above include its cost): the engine's "
+            "step, engine code called outside it (building the world, carrying sleeping pads), and "
+            "graspling's own code, the overhead over the engine:",
+            "",
+            "| backend | kind | samples | engine step % | engine outside the step % | graspling % |",
+            "|---|---|---|---|---|---|",
+        ]
         for b in result["backends"]:
             for k in b["kinds"]:
                 if k.get("profile_samples"):
-                    lines.append(f"| {b['backend']} | {k['kind']} | {k['profile_samples']} | "
-                                 f"{k['engine_step_pct']:.1f} | {k['engine_outside_step_pct']:.1f} | "
-                                 f"{k['graspling_pct']:.1f} |")
-    lines += ["", "Per stage (s): its trials, learning from them, and the rest (bookkeeping, "
-              "evaluation set-up); the run's file writing is `io`:", "",
-              "| backend | stage | wall | trials | learning | rest | io (run) |", "|---|---|---|---|---|---|---|"]
+                    lines.append(
+                        f"| {b['backend']} | {k['kind']} | {k['profile_samples']} | "
+                        f"{k['engine_step_pct']:.1f} | {k['engine_outside_step_pct']:.1f} | "
+                        f"{k['graspling_pct']:.1f} |"
+                    )
+    lines += [
+        "",
+        "Per stage (s): its trials, learning from them, and the rest (bookkeeping, "
+        "evaluation set-up); the run's file writing is `io`:",
+        "",
+        "| backend | stage | wall | trials | learning | rest | io (run) |",
+        "|---|---|---|---|---|---|---|",
+    ]
     for b in result["backends"]:
         for s in b["stages"]:
-            lines.append(f"| {b['backend']} | {s['stage']} | {s['wall_s']:.1f} | {s['trials_s']:.1f} | "
-                         f"{s['learning_s']:.3f} | {s['rest_s']:.2f} | {b['io_s']:.3f} |")
+            lines.append(
+                f"| {b['backend']} | {s['stage']} | {s['wall_s']:.1f} | {s['trials_s']:.1f} | "
+                f"{s['learning_s']:.3f} | {s['rest_s']:.2f} | {b['io_s']:.3f} |"
+            )
     if result.get("pads"):
-        lines += ["", "`bench_touch` (steps per wall second of the hand/arm: the reach with nothing near "
-                  "the pads, the grasp closing on the cylinder; one touch readout with the hand closed):", "",
-                  "| backend | workload | no pads | live pads | sleeping pads | touch readout µs | "
-                  "readout % of a live-pad step |", "|---|---|---|---|---|---|---|"]
+        lines += [
+            "",
+            "`bench_touch` (steps per wall second of the hand/arm: the reach with nothing near "
+            "the pads, the grasp closing on the cylinder; one touch readout with the hand closed):",
+            "",
+            "| backend | workload | no pads | live pads | sleeping pads | touch readout µs | "
+            "readout % of a live-pad step |",
+            "|---|---|---|---|---|---|---|",
+        ]
         fmt = lambda v, f: "—" if v is None else format(v, f)
         for r in result["pads"]:
-            lines.append(f"| {r['backend']} | {r['workload']} | {fmt(r.get('no_pads'), '.0f')} | "
-                         f"{fmt(r.get('pads_live'), '.0f')} | {fmt(r.get('pads_sleeping'), '.0f')} | "
-                         f"{fmt(r['readout_us'], '.1f')} | {fmt(r['readout_share_pct'], '.1f')} |")
+            lines.append(
+                f"| {r['backend']} | {r['workload']} | {fmt(r.get('no_pads'), '.0f')} | "
+                f"{fmt(r.get('pads_live'), '.0f')} | {fmt(r.get('pads_sleeping'), '.0f')} | "
+                f"{fmt(r['readout_us'], '.1f')} | {fmt(r['readout_share_pct'], '.1f')} |"
+            )
     if result.get("physics"):
-        lines += ["", "`bench_physics --paired-only --paired-pads` (the hand/arm without pads and with "
-                  "live pads, through graspling and directly on the engine):", "", "```", result["physics"], "```"]
+        lines += [
+            "",
+            "`bench_physics --paired-only --paired-pads` (the hand/arm without pads and with "
+            "live pads, through graspling and directly on the engine):",
+            "",
+            "```",
+            result["physics"],
+            "```",
+        ]
     return "\n".join(lines) + "\n"
 
 
@@ -245,7 +329,9 @@ def write_csv(result: dict, path: Path) -> None:
     w.writeheader()
     for b in result["backends"]:
         for k in b["kinds"]:
-            w.writerow({"backend": b["backend"], **{f: k.get(f) for f in CSV_FIELDS if f != "backend"}})
+            w.writerow(
+                {"backend": b["backend"], **{f: k.get(f) for f in CSV_FIELDS if f != "backend"}}
+            )
     atomic_write(path, buf.getvalue())
 
 
@@ -263,18 +349,28 @@ def _cmd_bench(args: argparse.Namespace) -> int:
             benchmark_program(build_dir, name)  # names what is missing, before anything runs
     dt = cfg.stage1.trial.world.time_step
     now = datetime.datetime.now()
-    result = {"date": now.strftime("%Y-%m-%d %H:%M"), "version": g.VERSION,
-              "command": " ".join(["graspling", "bench", *getattr(args, "argv", [])[1:]]),
-              "overrides": overrides + list(args.set), "backends": []}
+    result = {
+        "date": now.strftime("%Y-%m-%d %H:%M"),
+        "version": g.VERSION,
+        "command": " ".join(["graspling", "bench", *getattr(args, "argv", [])[1:]]),
+        "overrides": overrides + list(args.set),
+        "backends": [],
+    }
     with tempfile.TemporaryDirectory(prefix="graspling-bench-") as tmp:
         for backend in backends:
             if not args.quiet:
                 print(f"bench: {backend}: a short experiment ...", file=sys.stderr, flush=True)
             rows, rep, split = run_short(backend, cfg.to_json(), Path(tmp), args.profile)
             timing = rep.get("timing", {})
-            result["backends"].append({"backend": backend, "kinds": with_profile(trial_kinds(rows, dt), split),
-                                       "stages": stage_split(rows, timing), "io_s": timing.get("io_s", 0.0),
-                                       "wall_s": timing.get("wall_s")})
+            result["backends"].append(
+                {
+                    "backend": backend,
+                    "kinds": with_profile(trial_kinds(rows, dt), split),
+                    "stages": stage_split(rows, timing),
+                    "io_s": timing.get("io_s", 0.0),
+                    "wall_s": timing.get("wall_s"),
+                }
+            )
     if build_dir is not None:
         if not args.quiet:
             print("bench: bench_touch and bench_physics ...", file=sys.stderr, flush=True)
@@ -294,22 +390,56 @@ def _cmd_bench(args: argparse.Namespace) -> int:
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("bench", help="where an experiment's time goes: per trial and phase, engine against "
-                                     "graspling, learning and I/O, per backend")
-    p.add_argument("--backends", default=None, help="comma-separated backends (default: all of this build)")
-    p.add_argument("--config", default=None, help="an experiment config file to start from (default: the defaults)")
-    p.add_argument("--set", action="append", default=[], metavar="PATH=VALUE",
-                   help="a config override by dotted path, after the bench's own (repeatable)")
-    p.add_argument("--stage1-trials", type=int, default=60, help="Stage 1 training trials of the short run")
-    p.add_argument("--stage2-trials", type=int, default=40,
-                   help="Stage 2 training trials (half of them the reach part)")
-    p.add_argument("--grid", default="3,1,3", help="Stage 2's evaluation grid of the short run (yaw,pitch,elbow)")
-    p.add_argument("--build-dir", default=None,
-                   help="a CMake build tree with benchmarks: also run its bench_touch and bench_physics --paired-only --paired-pads")
-    p.add_argument("--out", default="benchmarks/results", help="folder for the dated .md and .csv ('' for none)")
-    p.add_argument("--profile", action="store_true",
-                   help="also sample the short runs with Linux perf and split each kind of trial into the engine's "
-                        "step, engine code outside it and graspling's own code")
+    p = sub.add_parser(
+        "bench",
+        help="where an experiment's time goes: per trial and phase, engine against "
+        "graspling, learning and I/O, per backend",
+    )
+    p.add_argument(
+        "--backends", default=None, help="comma-separated backends (default: all of this build)"
+    )
+    p.add_argument(
+        "--config",
+        default=None,
+        help="an experiment config file to start from (default: the defaults)",
+    )
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="PATH=VALUE",
+        help="a config override by dotted path, after the bench's own (repeatable)",
+    )
+    p.add_argument(
+        "--stage1-trials", type=int, default=60, help="Stage 1 training trials of the short run"
+    )
+    p.add_argument(
+        "--stage2-trials",
+        type=int,
+        default=40,
+        help="Stage 2 training trials (half of them the reach part)",
+    )
+    p.add_argument(
+        "--grid",
+        default="3,1,3",
+        help="Stage 2's evaluation grid of the short run (yaw,pitch,elbow)",
+    )
+    p.add_argument(
+        "--build-dir",
+        default=None,
+        help="a CMake build tree with benchmarks: also run its bench_touch and bench_physics --paired-only --paired-pads",
+    )
+    p.add_argument(
+        "--out",
+        default="benchmarks/results",
+        help="folder for the dated .md and .csv ('' for none)",
+    )
+    p.add_argument(
+        "--profile",
+        action="store_true",
+        help="also sample the short runs with Linux perf and split each kind of trial into the engine's "
+        "step, engine code outside it and graspling's own code",
+    )
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=_cmd_bench)

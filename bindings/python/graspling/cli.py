@@ -7,13 +7,18 @@ import json
 import sys
 
 from . import _graspling as g
-from . import retina_cmd, stage1_cmd, tune_pid_cmd
-from . import experiment_cmd
-from . import touch_demo
-from . import cluster, study
-from . import bench
-from .reach import reach
+from . import (
+    bench,
+    cluster,
+    experiment_cmd,
+    retina_cmd,
+    stage1_cmd,
+    study,
+    touch_demo,
+    tune_pid_cmd,
+)
 from ._util import LockedError, nonempty
+from .reach import reach
 
 DEFAULT_GOAL = [0.4, 0.6, 1.2, 0.3, 0.5]
 
@@ -34,14 +39,23 @@ def _cmd_reach(args: argparse.Namespace) -> int:
         print(json.dumps(r, indent=2))
         return 0 if r["settled"] else 1
     names = g.DOF_NAMES
-    print(f"reach on {r['backend']} to goal " + ", ".join(f"{n}={v:.3f}" for n, v in zip(names, r["goal"])))
-    print(f"  settled: {'yes' if r['settled'] else 'NO'} after {r['settle_time_s']:.3f} s simulated "
-          f"({r['steps']} steps, {r['wall_s']:.2f} s wall)")
+    print(
+        f"reach on {r['backend']} to goal "
+        + ", ".join(f"{n}={v:.3f}" for n, v in zip(names, r["goal"]))
+    )
+    print(
+        f"  settled: {'yes' if r['settled'] else 'NO'} after {r['settle_time_s']:.3f} s simulated "
+        f"({r['steps']} steps, {r['wall_s']:.2f} s wall)"
+    )
     print("  final error: " + ", ".join(f"{n}={e:+.5f}" for n, e in zip(names, r["final_error"])))
     print(f"  largest joint error: {r['max_joint_error_rad']:.5f} rad")
-    print("  overshoot (rad): " + ", ".join(f"{n}={o:.4f}" for n, o in zip(names, r["overshoot_rad"])))
+    print(
+        "  overshoot (rad): " + ", ".join(f"{n}={o:.4f}" for n, o in zip(names, r["overshoot_rad"]))
+    )
     x, y, z = r["hand_position_m"]
-    print(f"  hand position: ({x:.4f}, {y:.4f}, {z:.4f}) m; forward kinematics agrees within {r['fk_gap_mm']:.3f} mm")
+    print(
+        f"  hand position: ({x:.4f}, {y:.4f}, {z:.4f}) m; forward kinematics agrees within {r['fk_gap_mm']:.3f} mm"
+    )
     return 0 if r["settled"] else 1
 
 
@@ -53,11 +67,23 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--json", action="store_true")
     b.set_defaults(func=_cmd_backends)
 
-    r = sub.add_parser("reach", help="drive the hand/arm from rest to a goal motor state with the PID")
-    r.add_argument("--backend", type=nonempty("a backend"), default=None, help="physics backend (default: %s)" % g.default_backend())
-    r.add_argument("--goal", type=float, nargs=5, default=DEFAULT_GOAL,
-                   metavar=("YAW", "PITCH", "ELBOW", "TWIST", "CLOSURE"),
-                   help="goal motor state: four angles in rad and the closure in [0, 1] (default: %(default)s)")
+    r = sub.add_parser(
+        "reach", help="drive the hand/arm from rest to a goal motor state with the PID"
+    )
+    r.add_argument(
+        "--backend",
+        type=nonempty("a backend"),
+        default=None,
+        help="physics backend (default: %s)" % g.default_backend(),
+    )
+    r.add_argument(
+        "--goal",
+        type=float,
+        nargs=5,
+        default=DEFAULT_GOAL,
+        metavar=("YAW", "PITCH", "ELBOW", "TWIST", "CLOSURE"),
+        help="goal motor state: four angles in rad and the closure in [0, 1] (default: %(default)s)",
+    )
     r.add_argument("--timeout", type=float, default=4.0, help="simulated seconds before giving up")
     r.add_argument("--json", action="store_true", help="print the result as JSON")
     r.set_defaults(func=_cmd_reach)
@@ -78,8 +104,14 @@ def main(argv: list[str] | None = None) -> int:
     args.argv = list(sys.argv[1:] if argv is None else argv)  # as typed, for reports
     try:
         return args.func(args)
-    except (g.ConfigError, g.BackendError, g.UnsupportedError, study.StudyError, LockedError,
-            cluster.ClusterError) as e:
+    except (
+        g.ConfigError,
+        g.BackendError,
+        g.UnsupportedError,
+        study.StudyError,
+        LockedError,
+        cluster.ClusterError,
+    ) as e:
         print(f"graspling: error: {e}", file=sys.stderr)
         return 2
     except study.StudyRunError as e:  # some runs failed; the rest are saved

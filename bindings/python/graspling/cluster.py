@@ -35,9 +35,10 @@ import secrets
 import shutil
 import sys
 import tempfile
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Iterator
+from typing import Callable
 
 from ._util import atomic_write
 
@@ -63,16 +64,35 @@ class RayOptions:
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     """The ``--ray`` options every study kind takes."""
-    p.add_argument("--ray", nargs="?", const="", default=None, metavar="ADDRESS",
-                   help="run each job as a Ray task: a local Ray instance with the CPUs the study would use locally when no "
-                        f"ADDRESS is given, else the cluster at ADDRESS (auto, HOST:PORT); needs {INSTALL_HINT}")
-    p.add_argument("--ray-cpus", type=float, default=1.0, metavar="N",
-                   help="with --ray: CPUs each task asks for (default: %(default)s)")
-    p.add_argument("--ray-retries", type=int, default=2, metavar="N",
-                   help="with --ray: times a task whose worker or node died is run again (default: %(default)s)")
-    p.add_argument("--ray-ship-folders", action="store_true",
-                   help="with --ray: send each job's folders with its task and back even to a worker that sees the "
-                        "study's folder (a filesystem the workers share but should not write to)")
+    p.add_argument(
+        "--ray",
+        nargs="?",
+        const="",
+        default=None,
+        metavar="ADDRESS",
+        help="run each job as a Ray task: a local Ray instance with the CPUs the study would use locally when no "
+        f"ADDRESS is given, else the cluster at ADDRESS (auto, HOST:PORT); needs {INSTALL_HINT}",
+    )
+    p.add_argument(
+        "--ray-cpus",
+        type=float,
+        default=1.0,
+        metavar="N",
+        help="with --ray: CPUs each task asks for (default: %(default)s)",
+    )
+    p.add_argument(
+        "--ray-retries",
+        type=int,
+        default=2,
+        metavar="N",
+        help="with --ray: times a task whose worker or node died is run again (default: %(default)s)",
+    )
+    p.add_argument(
+        "--ray-ship-folders",
+        action="store_true",
+        help="with --ray: send each job's folders with its task and back even to a worker that sees the "
+        "study's folder (a filesystem the workers share but should not write to)",
+    )
 
 
 def options(args: argparse.Namespace, processes: int) -> RayOptions | None:
@@ -87,12 +107,22 @@ def options(args: argparse.Namespace, processes: int) -> RayOptions | None:
         raise ValueError(f"--ray-cpus: must be > 0, got {args.ray_cpus}")
     if args.ray_retries < 0:
         raise ValueError(f"--ray-retries: must be >= 0, got {args.ray_retries}")
-    return RayOptions(address=address or None, cpus_per_task=args.ray_cpus, retries=args.ray_retries,
-                      local_cpus=max(1, processes), ship_folders=bool(getattr(args, "ray_ship_folders", False)))
+    return RayOptions(
+        address=address or None,
+        cpus_per_task=args.ray_cpus,
+        retries=args.ray_retries,
+        local_cpus=max(1, processes),
+        ship_folders=bool(getattr(args, "ray_ship_folders", False)),
+    )
 
 
-def execute(jobs: list[dict], fn: Callable[[dict], dict], processes: int, out: Path,
-            ray: RayOptions | None = None) -> Iterator[tuple[int, dict | BaseException]]:
+def execute(
+    jobs: list[dict],
+    fn: Callable[[dict], dict],
+    processes: int,
+    out: Path,
+    ray: RayOptions | None = None,
+) -> Iterator[tuple[int, dict | BaseException]]:
     """Runs every job and yields (its index in ``jobs``, its result or the exception that ended
     it), in the order they finish."""
     if not jobs:
@@ -133,16 +163,27 @@ def _ray(jobs, fn, out: Path, opts: RayOptions):
                 ray.init(num_cpus=opts.local_cpus, include_dashboard=False, log_to_driver=False)
             else:
                 ray.init(address=opts.address, log_to_driver=False)
-        except Exception as e:  # ConnectionError, ValueError, RuntimeError, depending on the version
-            raise ClusterError(f"--ray {opts.address or ''}: cannot start or reach Ray: {e}".replace("  ", " ")) from None
-    task = ray.remote(num_cpus=opts.cpus_per_task, max_retries=opts.retries, retry_exceptions=False)(run_task)
+        except (
+            Exception
+        ) as e:  # ConnectionError, ValueError, RuntimeError, depending on the version
+            raise ClusterError(
+                f"--ray {opts.address or ''}: cannot start or reach Ray: {e}".replace("  ", " ")
+            ) from None
+    task = ray.remote(
+        num_cpus=opts.cpus_per_task, max_retries=opts.retries, retry_exceptions=False
+    )(run_task)
     refs = {}
     pending: list = []
     try:
         for i, job in enumerate(jobs):
             absolute = absolute_folders(job)
-            ref = task.remote(fn, absolute, str(token_path), None if opts.ship_folders else token,
-                              pack_folders(absolute))
+            ref = task.remote(
+                fn,
+                absolute,
+                str(token_path),
+                None if opts.ship_folders else token,
+                pack_folders(absolute),
+            )
             refs[ref] = i
             pending.append(ref)
         while pending:
@@ -151,13 +192,18 @@ def _ray(jobs, fn, out: Path, opts: RayOptions):
                 i = refs[ref]
                 try:
                     reply = ray.get(ref)
-                except Exception as e:  # RayTaskError (the run raised), WorkerCrashedError after the retries, ...
+                except (
+                    Exception
+                ) as e:  # RayTaskError (the run raised), WorkerCrashedError after the retries, ...
                     yield i, RuntimeError(_short(e))
                     continue
                 if reply["files"] is not None:
                     files = [b for f in reply["files"].values() for b in f.values()]
-                    print(f"  shipped: {jobs[i].get('file', i)}: {len(files)} files, "
-                          f"{sum(map(len, files)) / 1e6:.1f} MB back", file=sys.stderr)
+                    print(
+                        f"  shipped: {jobs[i].get('file', i)}: {len(files)} files, "
+                        f"{sum(map(len, files)) / 1e6:.1f} MB back",
+                        file=sys.stderr,
+                    )
                 yield i, unpack_reply(jobs[i], reply)
     finally:
         for ref in pending:  # only tasks still running (an interrupt): a finished one is left alone
@@ -186,8 +232,15 @@ def pack_folders(job: dict) -> dict[str, dict[str, bytes]]:
     for key in FOLDER_KEYS:
         if job.get(key):
             root = Path(job[key])
-            packed[key] = ({str(p.relative_to(root)): p.read_bytes() for p in sorted(root.rglob("*")) if p.is_file()}
-                           if root.is_dir() else {})
+            packed[key] = (
+                {
+                    str(p.relative_to(root)): p.read_bytes()
+                    for p in sorted(root.rglob("*"))
+                    if p.is_file()
+                }
+                if root.is_dir()
+                else {}
+            )
     return packed
 
 
@@ -199,8 +252,13 @@ def _write_files(root: Path, files: dict[str, bytes]) -> None:
         atomic_write(path, data)
 
 
-def run_task(fn: Callable[[dict], dict], job: dict, token_path: str, token: str | None,
-             packed: dict[str, dict[str, bytes]]) -> dict:
+def run_task(
+    fn: Callable[[dict], dict],
+    job: dict,
+    token_path: str,
+    token: str | None,
+    packed: dict[str, dict[str, bytes]],
+) -> dict:
     """The body of one Ray task (a plain function, so it is tested without Ray): the job in
     place when this worker sees the study's folder, else (or when ``token`` is None) in a
     temporary copy of its folders, whose files go back with the result. The reply names the
@@ -220,7 +278,11 @@ def run_task(fn: Callable[[dict], dict], job: dict, token_path: str, token: str 
             Path(local[key]).mkdir(parents=True, exist_ok=True)
             _write_files(Path(local[key]), files)
         result = fn(local)
-        return {"result": result, "files": pack_folders(local), "folders": {k: local[k] for k in packed}}
+        return {
+            "result": result,
+            "files": pack_folders(local),
+            "folders": {k: local[k] for k in packed},
+        }
     finally:
         shutil.rmtree(work, ignore_errors=True)
 

@@ -29,8 +29,11 @@ from ._util import LockedError, folder_lock, nonempty
 # The errors a user can cause (a bad config, an output folder holding another run, a missing
 # checkpoint, an unknown backend): reported in one line, exit code 2. OutputError is looked up
 # by name so this module also loads against a build that predates it.
-USER_ERRORS = tuple(getattr(g, n) for n in ("ConfigError", "OutputError", "BackendError", "UnsupportedError")
-                    if hasattr(g, n))
+USER_ERRORS = tuple(
+    getattr(g, n)
+    for n in ("ConfigError", "OutputError", "BackendError", "UnsupportedError")
+    if hasattr(g, n)
+)
 
 
 MAX_SEED = 2**64 - 1  # ExperimentConfig.seed: a whole number in [0, 2^64 - 1]
@@ -41,7 +44,7 @@ def _error(message: str) -> int:
     return 2
 
 
-def load_config(args: argparse.Namespace, backend: str) -> "g.ExperimentConfig":
+def load_config(args: argparse.Namespace, backend: str) -> g.ExperimentConfig:
     """The experiment config: ``--config`` (validated strictly), else with ``--resume`` the run's
     own ``config.json`` in ``--out``, else the defaults; then ``--seed``."""
     if args.config:
@@ -50,7 +53,11 @@ def load_config(args: argparse.Namespace, backend: str) -> "g.ExperimentConfig":
         seed = args.seed if args.seed is not None else 1
         out = Path(args.out) if args.out else Path("runs") / f"{backend}-seed{seed}"
         own = out / "config.json"
-        cfg = g.ExperimentConfig.load(str(own)) if args.resume and own.exists() else g.ExperimentConfig()
+        cfg = (
+            g.ExperimentConfig.load(str(own))
+            if args.resume and own.exists()
+            else g.ExperimentConfig()
+        )
     if args.seed is not None:
         if not 0 <= args.seed <= MAX_SEED:
             raise g.ConfigError(f"--seed {args.seed}: must be a whole number in [0, 2^64 - 1]")
@@ -84,8 +91,15 @@ class Progress:
             self.close()
             self.phase = event.phase
             if self.tqdm is not None:
-                self.bar = self.tqdm(total=event.total, desc=f"{event.phase:12s}", unit="trial",
-                                     initial=event.done, file=sys.stderr, leave=True, dynamic_ncols=True)
+                self.bar = self.tqdm(
+                    total=event.total,
+                    desc=f"{event.phase:12s}",
+                    unit="trial",
+                    initial=event.done,
+                    file=sys.stderr,
+                    leave=True,
+                    dynamic_ncols=True,
+                )
         if self.bar is not None:
             self.bar.n = event.done
             self.bar.refresh()
@@ -103,8 +117,10 @@ def write_outputs(report: dict, out_dir: Path) -> tuple[list[Path], Path]:
     try:
         figures = rep.write_figures(report, out_dir)
     except ImportError:
-        print("graspling: matplotlib is not installed (pip install graspling[plots]); no figures",
-              file=sys.stderr)
+        print(
+            "graspling: matplotlib is not installed (pip install graspling[plots]); no figures",
+            file=sys.stderr,
+        )
         figures = []
     return figures, rep.write_markdown(report, out_dir, figures)
 
@@ -114,10 +130,16 @@ def print_summary(report: dict, out_dir: Path, figures: list[Path], markdown: Pa
     print(f"experiment: {rep.identity(report)}")
     width = max((len(label) for label, _, _ in rep.headline(report)), default=0)
     for label, ours, paper in rep.headline(report):
-        print(f"  {label:{width}s}  {ours:>18s}" + (f"   (paper: {paper})" if paper[:1].isdigit() else ""))
+        print(
+            f"  {label:{width}s}  {ours:>18s}"
+            + (f"   (paper: {paper})" if paper[:1].isdigit() else "")
+        )
     for name, why in rep.skipped_figures(report).items():
         print(f"  {name} not drawn: {why}")
-    print(f"  report: {markdown}" + (f" (figures {', '.join(p.name for p in figures)})" if figures else ""))
+    print(
+        f"  report: {markdown}"
+        + (f" (figures {', '.join(p.name for p in figures)})" if figures else "")
+    )
     print(f"  data: {out_dir}/report.json, trials.csv, config.json, checkpoint.bin")
     if report.get("status") != "complete":
         print(f"  the run is not complete: continue it with --resume --out {out_dir}")
@@ -132,9 +154,13 @@ def _replaced_outputs(out_dir: Path) -> list[Path]:
 def run(args: argparse.Namespace) -> int:
     backend = args.backend if args.backend is not None else g.default_backend()
     if backend not in g.available_backends():
-        return _error(f"unknown backend '{backend}' (this build has: {', '.join(g.available_backends())})")
+        return _error(
+            f"unknown backend '{backend}' (this build has: {', '.join(g.available_backends())})"
+        )
     if args.resume and args.force:
-        return _error("--resume and --force exclude each other (continue the run, or start it afresh)")
+        return _error(
+            "--resume and --force exclude each other (continue the run, or start it afresh)"
+        )
     try:
         cfg = load_config(args, backend)  # before any trial and before anything is written
         cfg.validate()  # the components' own checks too, with --seed applied
@@ -200,30 +226,62 @@ def run_compare(args: argparse.Namespace) -> int:
 
 
 def add_parser(sub) -> None:
-    p = sub.add_parser("experiment", help="the paper's experiment: Stage 1 and Stage 2, figures and report.md",
-                       description="Run Stage 1 (reach-to-touch) and Stage 2 (reach-to-grasp), then draw the "
-                       "paper's Fig. 4a, 4b, 5a, 5b and write report.md into the output folder. The config is "
-                       "validated before any trial; an interrupted run continues with --resume.")
-    p.add_argument("--backend", type=nonempty("a backend"), default=None,
-                   help="physics backend (default: %s)" % g.default_backend())
-    p.add_argument("--config", type=nonempty("a config file", Path), default=None,
-                   help="experiment config (JSON; e.g. a run's config.json); default: the paper's experiment")
-    p.add_argument("--seed", type=int, default=None,
-                   help="the run's seed, overriding the config's: a whole number in [0, 2^64 - 1]")
-    p.add_argument("--out", type=nonempty("a folder"), default=None,
-                   help="output folder (default: runs/<backend>-seed<N>)")
-    p.add_argument("--resume", action="store_true", help="continue the interrupted run in --out from its checkpoint")
+    p = sub.add_parser(
+        "experiment",
+        help="the paper's experiment: Stage 1 and Stage 2, figures and report.md",
+        description="Run Stage 1 (reach-to-touch) and Stage 2 (reach-to-grasp), then draw the "
+        "paper's Fig. 4a, 4b, 5a, 5b and write report.md into the output folder. The config is "
+        "validated before any trial; an interrupted run continues with --resume.",
+    )
+    p.add_argument(
+        "--backend",
+        type=nonempty("a backend"),
+        default=None,
+        help="physics backend (default: %s)" % g.default_backend(),
+    )
+    p.add_argument(
+        "--config",
+        type=nonempty("a config file", Path),
+        default=None,
+        help="experiment config (JSON; e.g. a run's config.json); default: the paper's experiment",
+    )
+    p.add_argument(
+        "--seed",
+        type=int,
+        default=None,
+        help="the run's seed, overriding the config's: a whole number in [0, 2^64 - 1]",
+    )
+    p.add_argument(
+        "--out",
+        type=nonempty("a folder"),
+        default=None,
+        help="output folder (default: runs/<backend>-seed<N>)",
+    )
+    p.add_argument(
+        "--resume",
+        action="store_true",
+        help="continue the interrupted run in --out from its checkpoint",
+    )
     p.add_argument("--force", action="store_true", help="replace the results already in --out")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
-    p.add_argument("--print-config", action="store_true",
-                   help="print the whole config (defaults, --config and --seed applied) as a config file, and exit")
+    p.add_argument(
+        "--print-config",
+        action="store_true",
+        help="print the whole config (defaults, --config and --seed applied) as a config file, and exit",
+    )
     # Tests only: stop after this many trials in total, as if interrupted (-1: run to the end).
     p.add_argument("--stop-after", type=int, default=-1, help=argparse.SUPPRESS)
     p.set_defaults(func=run)
 
 
 def add_compare_parser(sub) -> None:
-    p = sub.add_parser("compare", help="a markdown table of several runs' numbers, mean ± SD per backend")
-    p.add_argument("dirs", nargs="+", metavar="DIR",
-                   help="run folders (with report.json), report.json files, or folders of run folders")
+    p = sub.add_parser(
+        "compare", help="a markdown table of several runs' numbers, mean ± SD per backend"
+    )
+    p.add_argument(
+        "dirs",
+        nargs="+",
+        metavar="DIR",
+        help="run folders (with report.json), report.json files, or folders of run folders",
+    )
     p.set_defaults(func=run_compare)

@@ -49,7 +49,11 @@ def samples(script_output: str):
             block.append(line)
             continue
         if block:
-            yield [(m.group(1), m.group(3).rsplit("/", 1)[-1]) for l in block[1:] if (m := FRAME.match(l))]
+            yield [
+                (m.group(1), m.group(3).rsplit("/", 1)[-1])
+                for line in block[1:]
+                if (m := FRAME.match(line))
+            ]
             block = []
 
 
@@ -85,7 +89,9 @@ def split_trials(script_output: str) -> dict:
     for kind, _ in KINDS:
         n = sum(counts[kind].values())
         if n:
-            kinds.append({"kind": kind, "samples": n, **{p: 100 * counts[kind][p] / n for p in PARTS}})
+            kinds.append(
+                {"kind": kind, "samples": n, **{p: 100 * counts[kind][p] / n for p in PARTS}}
+            )
     return {"samples": total, "outside_trials": outside, "kinds": kinds}
 
 
@@ -101,12 +107,33 @@ def profile_command(cmd: list[str], data: Path, frequency: int = 250) -> str:
     RuntimeError naming the problem when perf is missing or fails."""
     if not have_perf():
         raise RuntimeError(NO_PERF)
-    rec = subprocess.run(["perf", "record", "-q", "-F", str(frequency), "--call-graph", "dwarf,16384",
-                          "-o", str(data), "--", *cmd], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    rec = subprocess.run(
+        [
+            "perf",
+            "record",
+            "-q",
+            "-F",
+            str(frequency),
+            "--call-graph",
+            "dwarf,16384",
+            "-o",
+            str(data),
+            "--",
+            *cmd,
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     if rec.returncode != 0:
-        raise RuntimeError(f"perf record {' '.join(cmd)} exited {rec.returncode}: {rec.stderr.strip()[-2000:]}")
-    script = subprocess.run(["perf", "script", "-F", "comm,ip,sym,dso", "-i", str(data)],
-                            capture_output=True, text=True)
+        raise RuntimeError(
+            f"perf record {' '.join(cmd)} exited {rec.returncode}: {rec.stderr.strip()[-2000:]}"
+        )
+    script = subprocess.run(
+        ["perf", "script", "-F", "comm,ip,sym,dso", "-i", str(data)], capture_output=True, text=True
+    )
     if script.returncode != 0:
-        raise RuntimeError(f"perf script exited {script.returncode}: {script.stderr.strip()[-2000:]}")
+        raise RuntimeError(
+            f"perf script exited {script.returncode}: {script.stderr.strip()[-2000:]}"
+        )
     return script.stdout

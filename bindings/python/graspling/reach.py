@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import time
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -14,7 +14,7 @@ def reach(
     goal: Sequence[float],
     backend: str | None = None,
     timeout: float = 4.0,
-    spec: "g.ArmSpec | None" = None,
+    spec: g.ArmSpec | None = None,
 ) -> dict:
     """Builds the default arm on `backend`, drives it from rest to `goal` (shoulder yaw,
     shoulder pitch, elbow, forearm twist in rad; closure in [0, 1]) and returns the result
@@ -23,7 +23,9 @@ def reach(
     backend = backend if backend is not None else g.default_backend()
     goal = np.asarray(goal, dtype=float)
     if goal.shape != (5,):
-        raise g.ConfigError(f"goal: expected 5 values (one per DOF: {', '.join(g.DOF_NAMES)}), got {goal.size}")
+        raise g.ConfigError(
+            f"goal: expected 5 values (one per DOF: {', '.join(g.DOF_NAMES)}), got {goal.size}"
+        )
     world = g.create_world(backend)
     arm = g.HandArm.build(world, spec or g.ArmSpec())
     arm_model = g.ArmModel(spec or g.ArmSpec())
@@ -45,7 +47,9 @@ def reach(
         "overshoot_rad": list(r.overshoot),
         "hand_position_m": np.asarray(r.hand_position).tolist(),
         "hand_position_fk_m": np.asarray(r.hand_position_fk).tolist(),
-        "fk_gap_mm": float(np.linalg.norm(np.asarray(r.hand_position) - np.asarray(r.hand_position_fk)) * 1e3),
+        "fk_gap_mm": float(
+            np.linalg.norm(np.asarray(r.hand_position) - np.asarray(r.hand_position_fk)) * 1e3
+        ),
         "steps": r.steps,
         "simulated_s": r.duration,
         "wall_s": wall,

@@ -19,9 +19,10 @@ from __future__ import annotations
 import json
 import math
 import statistics
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable, Iterable, Sequence
+from typing import Any, Callable
 
 FIGURES = ("fig4a.png", "fig4b.png", "fig5a.png", "fig5b.png")
 
@@ -29,7 +30,10 @@ FIGURES = ("fig4a.png", "fig4b.png", "fig5a.png", "fig5b.png")
 # its own "paper" section.
 PAPER = {
     "stage1": {"touch_success_rate": 0.76, "miss_distance_cm": {"mean": 3.5, "sd": 1.3}},
-    "stage2": {"grasp_success_rate": None, "note": "the paper reports Stage 2 only as figures 5a, 5b"},
+    "stage2": {
+        "grasp_success_rate": None,
+        "note": "the paper reports Stage 2 only as figures 5a, 5b",
+    },
 }
 
 MOTOR_LABELS = ("shoulder yaw (rad)", "shoulder pitch (rad)", "elbow (rad)")
@@ -74,21 +78,45 @@ class Metric:
 
 
 METRICS = (
-    Metric("Stage 1 touch success (held-out)", "stage1.eval.touch_success_rate", "rate",
-           "stage1.touch_success_rate"),
-    Metric("Stage 1 misses: closest approach, mean", "stage1.eval.miss_distance_cm.mean", "cm",
-           "stage1.miss_distance_cm.mean"),
-    Metric("Stage 1 misses: closest approach, SD", "stage1.eval.miss_distance_cm.sd", "cm",
-           "stage1.miss_distance_cm.sd"),
+    Metric(
+        "Stage 1 touch success (held-out)",
+        "stage1.eval.touch_success_rate",
+        "rate",
+        "stage1.touch_success_rate",
+    ),
+    Metric(
+        "Stage 1 misses: closest approach, mean",
+        "stage1.eval.miss_distance_cm.mean",
+        "cm",
+        "stage1.miss_distance_cm.mean",
+    ),
+    Metric(
+        "Stage 1 misses: closest approach, SD",
+        "stage1.eval.miss_distance_cm.sd",
+        "cm",
+        "stage1.miss_distance_cm.sd",
+    ),
     Metric("Stage 1 RMSE of closest approach (all)", "stage1.eval.rmse_cm", "cm"),
-    Metric("Stage 2 grasp success, with perturbation", "stage2.eval.grasp_success_rate", "rate",
-           "stage2.grasp_success_rate"),
-    Metric("Stage 2 grasp success, without perturbation",
-           "stage2.eval.without_perturbation.grasp_success_rate", "rate"),
+    Metric(
+        "Stage 2 grasp success, with perturbation",
+        "stage2.eval.grasp_success_rate",
+        "rate",
+        "stage2.grasp_success_rate",
+    ),
+    Metric(
+        "Stage 2 grasp success, without perturbation",
+        "stage2.eval.without_perturbation.grasp_success_rate",
+        "rate",
+    ),
     Metric("Stage 2 grasp ceiling (some perturbation grasps)", "stage2.ceiling.ceiling", "rate"),
-    Metric("Stage 2 opposition touches, with perturbation", "stage2.eval.opposition_touch_rate", "rate"),
-    Metric("Stage 2 opposition touches, without perturbation",
-           "stage2.eval.without_perturbation.opposition_touch_rate", "rate"),
+    Metric(
+        "Stage 2 opposition touches, with perturbation", "stage2.eval.opposition_touch_rate", "rate"
+    ),
+    Metric(
+        "Stage 2 opposition touches, without perturbation",
+        "stage2.eval.without_perturbation.opposition_touch_rate",
+        "rate",
+    ),
     Metric("Wall time", "timing.wall_s", "s"),
     Metric("Simulation steps", "timing.sim_steps", "count"),
 )
@@ -115,7 +143,9 @@ def _fmt_mean_sd(values: Sequence[float], kind: str) -> str:
     if len(values) == 1:
         return fmt(mean, kind)
     sd = statistics.stdev(values)
-    scale, unit, digits = {"rate": (100, " %", 1), "cm": (1, " cm", 2), "s": (1, " s", 1)}.get(kind, (1, "", 0))
+    scale, unit, digits = {"rate": (100, " %", 1), "cm": (1, " cm", 2), "s": (1, " s", 1)}.get(
+        kind, (1, "", 0)
+    )
     return f"{scale * mean:,.{digits}f} ± {scale * sd:,.{digits}f}{unit}"
 
 
@@ -146,7 +176,11 @@ def headline(report: dict) -> list[tuple[str, str, str]]:
         if sd is not None:
             label = m.label.rsplit(",", 1)[0] + ", mean ± SD"
             ours = _with_sd(v, sd.value(report), m.kind)
-            paper = _with_sd(m.paper(report), sd.paper(report), m.kind) if m.paper(report) is not None else "—"
+            paper = (
+                _with_sd(m.paper(report), sd.paper(report), m.kind)
+                if m.paper(report) is not None
+                else "—"
+            )
             rows.append((label, ours, paper))
         else:
             rows.append((m.label, ours, paper))
@@ -159,9 +193,11 @@ def _with_sd(mean: float, sd: float | None, kind: str) -> str:
 
 
 def identity(report: dict) -> str:
-    """"bullet, seed 1, graspling 0.1.0, complete": which run a report is."""
-    return (f"{report.get('backend', '?')}, seed {report.get('seed', '?')}, "
-            f"graspling {report.get('graspling_version', '?')}, {report.get('status', '?')}")
+    """ "bullet, seed 1, graspling 0.1.0, complete": which run a report is."""
+    return (
+        f"{report.get('backend', '?')}, seed {report.get('seed', '?')}, "
+        f"graspling {report.get('graspling_version', '?')}, {report.get('status', '?')}"
+    )
 
 
 # --- figures -------------------------------------------------------------------------------
@@ -190,7 +226,10 @@ def write_figures(report: dict, out_dir: str | Path) -> list[Path]:
     out.mkdir(parents=True, exist_ok=True)
     skipped = skipped_figures(report)
     drawers: dict[str, Callable[[dict], Any]] = {
-        "fig4a.png": _fig4a, "fig4b.png": _fig4b, "fig5a.png": _fig5a, "fig5b.png": _fig5b,
+        "fig4a.png": _fig4a,
+        "fig4b.png": _fig4b,
+        "fig5a.png": _fig5a,
+        "fig5b.png": _fig5b,
     }
     written = []
     for name in FIGURES:
@@ -228,8 +267,15 @@ def _hit_miss(ax, points: list[dict], flag: str, x: int, y: int, hit: str, miss:
     m = _motor(points)
     for value, label, size, colour in ((True, hit, 70, "tab:blue"), (False, miss, 12, "tab:red")):
         sel = [c for c, p in zip(m, points) if bool(p.get(flag)) == value]
-        ax.scatter([c[x] for c in sel], [c[y] for c in sel], s=size, c=colour, alpha=0.8,
-                   edgecolors="none", label=f"{label} ({len(sel)})")
+        ax.scatter(
+            [c[x] for c in sel],
+            [c[y] for c in sel],
+            s=size,
+            c=colour,
+            alpha=0.8,
+            edgecolors="none",
+            label=f"{label} ({len(sel)})",
+        )
     ax.set_xlabel(MOTOR_LABELS[x])
     ax.set_ylabel(MOTOR_LABELS[y])
     ax.set_xlim(*_limits([c[x] for c in m]))
@@ -246,9 +292,12 @@ def _fig4a(report: dict):
         _hit_miss(ax, points, "touched", x, y, "touched", "missed")
         ax.set_title(f"{MOTOR_LABELS[y].split(' (')[0]} against yaw")
     axes[0].legend(loc="best")
-    fig.suptitle(f"Fig. 4a — Stage 1 coverage of the trained reach network, in motor coordinates\n"
-                 f"{len(points)} held-out targets at their own motor state; large = touched, small = missed; "
-                 f"touch success {fmt(rate, 'rate')} ({identity(report)})", fontsize=10)
+    fig.suptitle(
+        f"Fig. 4a — Stage 1 coverage of the trained reach network, in motor coordinates\n"
+        f"{len(points)} held-out targets at their own motor state; large = touched, small = missed; "
+        f"touch success {fmt(rate, 'rate')} ({identity(report)})",
+        fontsize=10,
+    )
     return fig
 
 
@@ -257,8 +306,13 @@ def _fig4b(report: dict):
     trials = [p["trial"] for p in curve]
     fig = _new_figure(7.5, 4.8)
     ax = fig.subplots()
-    ax.plot(trials, [p.get("rmse_cm", math.nan) for p in curve], "o-", color="tab:blue",
-            label="RMSE of closest approach, held-out targets")
+    ax.plot(
+        trials,
+        [p.get("rmse_cm", math.nan) for p in curve],
+        "o-",
+        color="tab:blue",
+        label="RMSE of closest approach, held-out targets",
+    )
     final = get(report, "stage1.eval.rmse_cm")
     if final is not None:
         ax.axhline(final, color="tab:blue", ls=":", label=f"final evaluation ({final:.1f} cm)")
@@ -269,15 +323,23 @@ def _fig4b(report: dict):
     handles, labels = ax.get_legend_handles_labels()
     if any("success_rate" in p for p in curve):
         ax2 = ax.twinx()
-        ax2.plot(trials, [100 * p.get("success_rate", math.nan) for p in curve], "s--", color="tab:green",
-                 label="touch success (held-out)")
+        ax2.plot(
+            trials,
+            [100 * p.get("success_rate", math.nan) for p in curve],
+            "s--",
+            color="tab:green",
+            label="touch success (held-out)",
+        )
         ax2.set_ylabel("touch success (%)")
         ax2.set_ylim(0, 100)
         h2, l2 = ax2.get_legend_handles_labels()
         handles, labels = handles + h2, labels + l2
     ax.legend(handles, labels, loc="upper right", fontsize=8)
-    ax.set_title(f"Fig. 4b — Stage 1 learning curve: error on unseen targets during training\n"
-                 f"({identity(report)})", fontsize=10)
+    ax.set_title(
+        f"Fig. 4b — Stage 1 learning curve: error on unseen targets during training\n"
+        f"({identity(report)})",
+        fontsize=10,
+    )
     return fig
 
 
@@ -306,23 +368,46 @@ def _fig5a(report: dict):
     for ax, (pitch, pts) in zip(axes, levels):
         m = _motor(pts)
         d = [list(p.get("perturbation") or [0.0, 0.0, 0.0]) for p in pts]
-        ax.scatter([c[YAW] for c in m], [c[ELBOW] for c in m], s=12, c="black", zorder=3,
-                   label="grid point (its motor state)")
-        q = ax.quiver([c[YAW] for c in m], [c[ELBOW] for c in m], [v[YAW] for v in d], [v[ELBOW] for v in d],
-                      [v[PITCH] for v in d], cmap="coolwarm", clim=(-lim, lim),
-                      angles="xy", scale_units="xy", scale=1, width=0.005)
+        ax.scatter(
+            [c[YAW] for c in m],
+            [c[ELBOW] for c in m],
+            s=12,
+            c="black",
+            zorder=3,
+            label="grid point (its motor state)",
+        )
+        q = ax.quiver(
+            [c[YAW] for c in m],
+            [c[ELBOW] for c in m],
+            [v[YAW] for v in d],
+            [v[ELBOW] for v in d],
+            [v[PITCH] for v in d],
+            cmap="coolwarm",
+            clim=(-lim, lim),
+            angles="xy",
+            scale_units="xy",
+            scale=1,
+            width=0.005,
+        )
         ax.set_xlabel(MOTOR_LABELS[YAW])
         ax.set_ylabel(MOTOR_LABELS[ELBOW])
         # Arrows are drawn to scale (rad on both axes), so the limits include their tips.
-        ax.set_xlim(*_limits([c[YAW] for c in all_m] + [c[YAW] + v[YAW] for c, v in zip(all_m, pert)]))
-        ax.set_ylim(*_limits([c[ELBOW] for c in all_m] + [c[ELBOW] + v[ELBOW] for c, v in zip(all_m, pert)]))
+        ax.set_xlim(
+            *_limits([c[YAW] for c in all_m] + [c[YAW] + v[YAW] for c, v in zip(all_m, pert)])
+        )
+        ax.set_ylim(
+            *_limits([c[ELBOW] for c in all_m] + [c[ELBOW] + v[ELBOW] for c, v in zip(all_m, pert)])
+        )
         ax.set_title(_pitch_title(pitch))
         ax.grid(alpha=0.3)
     fig.colorbar(q, ax=list(axes), label="pitch perturbation (rad)")
     axes[0].legend(loc="best", fontsize=8)
-    fig.suptitle("Fig. 5a — Stage 2 perturbation applied at each grid point, in motor coordinates\n"
-                 "arrow = (yaw, elbow) perturbation, to scale in rad; colour = pitch perturbation\n"
-                 f"{len(points)} grid points ({identity(report)})", fontsize=10)
+    fig.suptitle(
+        "Fig. 5a — Stage 2 perturbation applied at each grid point, in motor coordinates\n"
+        "arrow = (yaw, elbow) perturbation, to scale in rad; colour = pitch perturbation\n"
+        f"{len(points)} grid points ({identity(report)})",
+        fontsize=10,
+    )
     return fig
 
 
@@ -331,7 +416,9 @@ def _fig5b(report: dict):
     runs = [("with perturbation", ev["points"], ev.get("grasp_success_rate"))]
     without = get(ev, "without_perturbation.points")
     if without:
-        runs.append(("without perturbation", without, get(ev, "without_perturbation.grasp_success_rate")))
+        runs.append(
+            ("without perturbation", without, get(ev, "without_perturbation.grasp_success_rate"))
+        )
     levels = [_pitch_levels(pts) for _, pts, _ in runs]
     rows = len(levels[0])
     fig = _new_figure(1.0 + 5.0 * len(runs), 0.8 + 4.4 * rows)
@@ -340,10 +427,15 @@ def _fig5b(report: dict):
         for row, (pitch, pts) in enumerate(lv[:rows]):
             ax = axes[row][col]
             _hit_miss(ax, pts, "grasped", YAW, ELBOW, "grasped", "not grasped")
-            ax.set_title(f"{name}: grasp success {fmt(rate, 'rate')}\n{_pitch_title(pitch)}", fontsize=9)
+            ax.set_title(
+                f"{name}: grasp success {fmt(rate, 'rate')}\n{_pitch_title(pitch)}", fontsize=9
+            )
             ax.legend(loc="best", fontsize=8)
-    fig.suptitle("Fig. 5b — Stage 2 grasp coverage of the trained perturbation network, in motor "
-                 f"coordinates\nlarge = stable grasp, small = no grasp ({identity(report)})", fontsize=10)
+    fig.suptitle(
+        "Fig. 5b — Stage 2 grasp coverage of the trained perturbation network, in motor "
+        f"coordinates\nlarge = stable grasp, small = no grasp ({identity(report)})",
+        fontsize=10,
+    )
     return fig
 
 
@@ -351,11 +443,11 @@ def _fig5b(report: dict):
 
 _CAPTIONS = {
     "fig4a.png": "Fig. 4a — coverage of the trained reach network in motor coordinates "
-                 "(large dots = touches, small = misses).",
+    "(large dots = touches, small = misses).",
     "fig4b.png": "Fig. 4b — RMSE (cm) of the closest approach to unseen targets during Stage 1 training.",
     "fig5a.png": "Fig. 5a — the perturbation applied at each Stage 2 grid point, in motor coordinates.",
     "fig5b.png": "Fig. 5b — grasp coverage of the trained perturbation network in motor coordinates "
-                 "(large dots = grasps, small = misses), with and without the perturbation.",
+    "(large dots = grasps, small = misses), with and without the perturbation.",
 }
 
 
@@ -376,8 +468,11 @@ def _thin(rows: list, most: int = _MAX_CURVE_ROWS) -> list:
 def goal_error(points: list[dict]) -> list[tuple[float, float]] | None:
     """(mean, SD) of goal − the target's own motor state (rad) per arm DOF over grid points that
     have both, or None. The SD is the population SD over the grid, not over seeds."""
-    diffs = [[g - m for g, m in zip(p["goal"][:3], p["motor"][:3])] for p in points
-             if len(p.get("goal") or []) >= 3 and len(p.get("motor") or []) >= 3]
+    diffs = [
+        [g - m for g, m in zip(p["goal"][:3], p["motor"][:3])]
+        for p in points
+        if len(p.get("goal") or []) >= 3 and len(p.get("motor") or []) >= 3
+    ]
     if not diffs:
         return None
     out = []
@@ -393,8 +488,11 @@ def goal_scale(points: list[dict]) -> list[float | None] | None:
     points that have both (None for a DOF the points do not vary in), or None without 3 such
     points. 1: the goals span the targets' range; below 1 they are drawn towards its middle
     (0.7: a target 0.1 rad from the middle gets a goal 0.07 rad from it)."""
-    pairs = [(p["goal"][:3], p["motor"][:3]) for p in points
-             if len(p.get("goal") or []) >= 3 and len(p.get("motor") or []) >= 3]
+    pairs = [
+        (p["goal"][:3], p["motor"][:3])
+        for p in points
+        if len(p.get("goal") or []) >= 3 and len(p.get("motor") or []) >= 3
+    ]
     if len(pairs) < 3:
         return None
     out: list[float | None] = []
@@ -403,8 +501,7 @@ def goal_scale(points: list[dict]) -> list[float | None] | None:
         m = [b[d] for _, b in pairs]
         gm, mm = sum(g) / len(g), sum(m) / len(m)
         var = sum((x - mm) ** 2 for x in m)
-        out.append(None if var <= 1e-12 else
-                   sum((x - mm) * (y - gm) for x, y in zip(m, g)) / var)
+        out.append(None if var <= 1e-12 else sum((x - mm) * (y - gm) for x, y in zip(m, g)) / var)
     return out
 
 
@@ -414,13 +511,18 @@ def goal_error_section(s2: dict, s1: dict | None = None) -> list[str]:
     err = goal_error(get(s2, "eval.points") or [])
     if err is None:
         return []
-    L = ["", "## Reach goals at the grid", "",
-         "The reach network's goal at each grid point, less the target's own motor state (where "
-         "the target lies in the open hand), over the grid: a perturbation learnt for one target "
-         "is only right for the next if these are alike. The scale is the slope of the goal on "
-         "the target's own state: 1 when the goals span the targets' range, below 1 when they "
-         "are drawn towards its middle, so that the targets at the edges of the space are "
-         "reached short.", ""]
+    L = [
+        "",
+        "## Reach goals at the grid",
+        "",
+        "The reach network's goal at each grid point, less the target's own motor state (where "
+        "the target lies in the open hand), over the grid: a perturbation learnt for one target "
+        "is only right for the next if these are alike. The scale is the slope of the goal on "
+        "the target's own state: 1 when the goals span the targets' range, below 1 when they "
+        "are drawn towards its middle, so that the targets at the edges of the space are "
+        "reached short.",
+        "",
+    ]
     fmt = lambda v: "—" if v is None else f"{v:.2f}"  # noqa: E731
     rows = [
         ("mean (rad)", *[f"{m:+.3f}" for m, _ in err]),
@@ -443,59 +545,110 @@ def write_markdown(report: dict, out_dir: str | Path, figures: Iterable[str | Pa
     s1, s2, t = report.get("stage1") or {}, report.get("stage2") or {}, report.get("timing") or {}
     backend, seed = report.get("backend", "?"), report.get("seed", "?")
     L = [f"# graspling experiment: {backend}, seed {seed}", ""]
-    L += _table(("", ""), [
-        ("backend", backend), ("seed", seed), ("graspling version", report.get("graspling_version", "?")),
-        ("status", report.get("status", "?")),
-        ("report format", f"{report.get('format', '?')} v{report.get('format_version', '?')}"),
-    ])
+    L += _table(
+        ("", ""),
+        [
+            ("backend", backend),
+            ("seed", seed),
+            ("graspling version", report.get("graspling_version", "?")),
+            ("status", report.get("status", "?")),
+            ("report format", f"{report.get('format', '?')} v{report.get('format_version', '?')}"),
+        ],
+    )
     if report.get("status") != "complete":
-        L += ["", "**This run is not complete**: the numbers below are what it had reached when it "
-                  "stopped; continue it with `graspling experiment ... --resume` and the same `--out`."]
+        L += [
+            "",
+            "**This run is not complete**: the numbers below are what it had reached when it "
+            "stopped; continue it with `graspling experiment ... --resume` and the same `--out`.",
+        ]
 
     L += ["", "## Results against the paper", ""]
     L += _table(("quantity", "this run", "paper"), headline(report))
     n1, miss_n = get(s1, "eval.n"), get(s1, "eval.miss_distance_cm.n")
     if n1 is not None:
-        L += ["", f"Stage 1: {get(s1, 'eval.touched', '?')} of {n1} held-out targets touched; the miss "
-                  f"distance is the closest approach (the hand–target surface gap) over the "
-                  f"{miss_n if miss_n is not None else '?'} misses that ran to their end; "
-                  f"{get(s1, 'eval.failed', 0)} trials failed (a torn pad lattice) and count as not touched."]
-    L += ["", "The paper gives no Stage 2 numbers: it reports Stage 2 only as Fig. 5a and 5b "
-              "(perturbations over a grid, and where grasps were achieved)."
-              + (f" Stage 2 here: {get(s2, 'eval.n')} grid points, each reached with and without the "
-                 "learnt perturbation." if get(s2, "eval.n") is not None else "")]
+        L += [
+            "",
+            f"Stage 1: {get(s1, 'eval.touched', '?')} of {n1} held-out targets touched; the miss "
+            f"distance is the closest approach (the hand–target surface gap) over the "
+            f"{miss_n if miss_n is not None else '?'} misses that ran to their end; "
+            f"{get(s1, 'eval.failed', 0)} trials failed (a torn pad lattice) and count as not touched.",
+        ]
+    L += [
+        "",
+        "The paper gives no Stage 2 numbers: it reports Stage 2 only as Fig. 5a and 5b "
+        "(perturbations over a grid, and where grasps were achieved)."
+        + (
+            f" Stage 2 here: {get(s2, 'eval.n')} grid points, each reached with and without the "
+            "learnt perturbation."
+            if get(s2, "eval.n") is not None
+            else ""
+        ),
+    ]
 
     L += ["", "## Training", ""]
-    L += _table(("stage", "trials", "rewarded", "opposition", "stable grasps", "failed"), [
-        (name, get(s, "trials", "—"), get(s, "rewarded_trials", "—"), get(s, "opposition_trials", "—"),
-         get(s, "stable_trials", "—"), get(s, "failed_trials", "—"))
-        for name, s in (("Stage 1", s1), ("Stage 2", s2)) if s])
+    L += _table(
+        ("stage", "trials", "rewarded", "opposition", "stable grasps", "failed"),
+        [
+            (
+                name,
+                get(s, "trials", "—"),
+                get(s, "rewarded_trials", "—"),
+                get(s, "opposition_trials", "—"),
+                get(s, "stable_trials", "—"),
+                get(s, "failed_trials", "—"),
+            )
+            for name, s in (("Stage 1", s1), ("Stage 2", s2))
+            if s
+        ],
+    )
 
     curve = s1.get("learning_curve") or []
     if curve:
         L += ["", "## Learning curve", "", "Stage 1, held-out targets (Fig. 4b):", ""]
-        L += _table(("trial", "RMSE", "touch success"), [
-            (p.get("trial"), fmt(p.get("rmse_cm"), "cm"), fmt(p.get("success_rate"), "rate")) for p in _thin(curve)])
+        L += _table(
+            ("trial", "RMSE", "touch success"),
+            [
+                (p.get("trial"), fmt(p.get("rmse_cm"), "cm"), fmt(p.get("success_rate"), "rate"))
+                for p in _thin(curve)
+            ],
+        )
     curve2 = s2.get("learning_curve") or []
     if curve2:
         L += ["", "Stage 2, training trials in blocks (exploration noise on):", ""]
         phase = get(report.get("config") or {}, "stage2.reach_phase", 0) or 0
         if phase > 0:
-            L += [f"(Stage 2 in two parts: its first {phase} trials teach only the reach network, "
-                  "their perturbations drawn nearly at random; the rest teach only the perturbation "
-                  "network, so its learning shows after trial " f"{phase}.)", ""]
-        L += _table(("trial", "grasp success", "opposition touches"), [
-            (p.get("trial"), fmt(p.get("grasp_success_rate"), "rate"), fmt(p.get("opposition_touch_rate"), "rate"))
-            for p in _thin(curve2)])
+            L += [
+                f"(Stage 2 in two parts: its first {phase} trials teach only the reach network, "
+                "their perturbations drawn nearly at random; the rest teach only the perturbation "
+                "network, so its learning shows after trial "
+                f"{phase}.)",
+                "",
+            ]
+        L += _table(
+            ("trial", "grasp success", "opposition touches"),
+            [
+                (
+                    p.get("trial"),
+                    fmt(p.get("grasp_success_rate"), "rate"),
+                    fmt(p.get("opposition_touch_rate"), "rate"),
+                )
+                for p in _thin(curve2)
+            ],
+        )
 
     L += goal_error_section(s2, s1)
 
     L += ["", "## Timing", ""]
-    L += _table(("", ""), [
-        ("wall time", fmt(t.get("wall_s"), "s")), ("Stage 1", fmt(t.get("stage1_wall_s"), "s")),
-        ("Stage 2", fmt(t.get("stage2_wall_s"), "s")), ("simulation steps", fmt(t.get("sim_steps"), "count")),
-        ("threads", t.get("threads", "—")),
-    ])
+    L += _table(
+        ("", ""),
+        [
+            ("wall time", fmt(t.get("wall_s"), "s")),
+            ("Stage 1", fmt(t.get("stage1_wall_s"), "s")),
+            ("Stage 2", fmt(t.get("stage2_wall_s"), "s")),
+            ("simulation steps", fmt(t.get("sim_steps"), "count")),
+            ("threads", t.get("threads", "—")),
+        ],
+    )
 
     L += ["", "## Figures", ""]
     skipped = skipped_figures(report)
@@ -505,12 +658,19 @@ def write_markdown(report: dict, out_dir: str | Path, figures: Iterable[str | Pa
         else:
             L += [f"*{name}: not drawn — {skipped.get(name, 'matplotlib was not available')}.*", ""]
 
-    L += ["## Files and rerun", "",
-          "`report.json` (every number above), `trials.csv` (one row per trial), `config.json` (the "
-          "resolved config), `checkpoint.bin` (resume state); see docs/experiment_report.md.", "",
-          "Rerun this experiment from this folder (into a new folder; the same one needs `--force`):", "",
-          "```sh", f"graspling experiment --backend {backend} --seed {seed} --config config.json --out rerun",
-          "```", ""]
+    L += [
+        "## Files and rerun",
+        "",
+        "`report.json` (every number above), `trials.csv` (one row per trial), `config.json` (the "
+        "resolved config), `checkpoint.bin` (resume state); see docs/experiment_report.md.",
+        "",
+        "Rerun this experiment from this folder (into a new folder; the same one needs `--force`):",
+        "",
+        "```sh",
+        f"graspling experiment --backend {backend} --seed {seed} --config config.json --out rerun",
+        "```",
+        "",
+    ]
     path = out / "report.md"
     path.write_text("\n".join(L), encoding="utf-8")
     return path
@@ -539,7 +699,9 @@ def find_reports(paths: Iterable[str | Path]) -> list[Path]:
         else:
             inner = sorted(path.glob("*/report.json")) if path.is_dir() else []
             if not inner:
-                raise FileNotFoundError(f"{path}: no report.json (not a run folder, nor a folder of runs)")
+                raise FileNotFoundError(
+                    f"{path}: no report.json (not a run folder, nor a folder of runs)"
+                )
             found += inner
     return found
 
@@ -552,9 +714,14 @@ def compare(reports: list[dict]) -> str:
     for r in reports:
         by_backend.setdefault(str(r.get("backend", "?")), []).append(r)
     names = sorted(by_backend)
-    header = ["quantity"] + [
-        f"{b} (n={len(by_backend[b])}; seeds {', '.join(str(r.get('seed', '?')) for r in by_backend[b])})"
-        for b in names] + ["paper"]
+    header = (
+        ["quantity"]
+        + [
+            f"{b} (n={len(by_backend[b])}; seeds {', '.join(str(r.get('seed', '?')) for r in by_backend[b])})"
+            for b in names
+        ]
+        + ["paper"]
+    )
     rows = []
     for m in METRICS:
         cells = []
@@ -568,7 +735,11 @@ def compare(reports: list[dict]) -> str:
             continue
         rows.append([m.label] + cells + [_paper_text(m, reports[0] if reports else {})])
     lines = _table(header, rows)
-    partial = [f"{r.get('backend', '?')} seed {r.get('seed', '?')}" for r in reports if r.get("status") != "complete"]
+    partial = [
+        f"{r.get('backend', '?')} seed {r.get('seed', '?')}"
+        for r in reports
+        if r.get("status") != "complete"
+    ]
     lines += ["", "Mean ± sample SD over runs (seeds) per backend."]
     if partial:
         lines += [f"Not complete (partial numbers): {'; '.join(partial)}."]

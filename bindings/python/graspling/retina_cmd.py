@@ -28,7 +28,12 @@ def write_png(path: str, rgb: np.ndarray) -> None:
     raw = b"".join(b"\x00" + rgb[i].tobytes() for i in range(h))  # filter type 0 per row
 
     def chunk(tag: bytes, data: bytes) -> bytes:
-        return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", zlib.crc32(tag + data) & 0xFFFFFFFF)
+        return (
+            struct.pack(">I", len(data))
+            + tag
+            + data
+            + struct.pack(">I", zlib.crc32(tag + data) & 0xFFFFFFFF)
+        )
 
     with open(path, "wb") as f:
         f.write(b"\x89PNG\r\n\x1a\n")
@@ -37,7 +42,7 @@ def write_png(path: str, rgb: np.ndarray) -> None:
         f.write(chunk(b"IEND", b""))
 
 
-def retina_image(frame: "g.RetinaFrame", scale: int = 4) -> np.ndarray:
+def retina_image(frame: g.RetinaFrame, scale: int = 4) -> np.ndarray:
     """The frame as an RGB array, `scale` x enlarged, target white, centroid a red cross."""
     img = np.asarray(frame.image)
     rgb = np.full(img.shape + (3,), 40, dtype=np.uint8)
@@ -56,15 +61,18 @@ def retina_image(frame: "g.RetinaFrame", scale: int = 4) -> np.ndarray:
     return rgb
 
 
-def look(backend: str | None, position, mesh: str | None = None, scale: float = 1.0,
-         steps: int = 10) -> tuple["g.RetinaFrame", "g.Retina", dict]:
+def look(
+    backend: str | None, position, mesh: str | None = None, scale: float = 1.0, steps: int = 10
+) -> tuple[g.RetinaFrame, g.Retina, dict]:
     """Presents the target at `position` (m) on `backend` and looks at it; returns the frame,
     the retina and a summary dict."""
     backend = backend if backend is not None else g.default_backend()
     world = g.create_world(backend)
     target = g.Target.from_mesh(mesh, scale) if mesh else g.Target()
     presenter = g.Presenter()
-    body = presenter.present(world, target, g.Pose(np.asarray(position, float), np.array([1.0, 0, 0, 0])))
+    body = presenter.present(
+        world, target, g.Pose(np.asarray(position, float), np.array([1.0, 0, 0, 0]))
+    )
     states = g.BodyStates()
     for _ in range(steps):
         world.read_body_states(states)
@@ -112,13 +120,38 @@ def _cmd_retina(args: argparse.Namespace) -> int:
 
 def add_parser(subparsers) -> None:
     """Registers ``graspling retina`` on the CLI's subparsers."""
-    r = subparsers.add_parser("retina", help="present a target and write the retina image with its centroid")
-    r.add_argument("--backend", type=nonempty("a backend"), default=None, help="physics backend (default: %s)" % g.default_backend())
-    r.add_argument("--target", type=float, nargs=3, default=[0.4, 0.0, -0.1], metavar=("X", "Y", "Z"),
-                   help="target position in m, world frame (default: %(default)s)")
-    r.add_argument("--mesh", type=nonempty("a mesh file"), default=None, help="a mesh file as the target (default: the cylinder)")
+    r = subparsers.add_parser(
+        "retina", help="present a target and write the retina image with its centroid"
+    )
+    r.add_argument(
+        "--backend",
+        type=nonempty("a backend"),
+        default=None,
+        help="physics backend (default: %s)" % g.default_backend(),
+    )
+    r.add_argument(
+        "--target",
+        type=float,
+        nargs=3,
+        default=[0.4, 0.0, -0.1],
+        metavar=("X", "Y", "Z"),
+        help="target position in m, world frame (default: %(default)s)",
+    )
+    r.add_argument(
+        "--mesh",
+        type=nonempty("a mesh file"),
+        default=None,
+        help="a mesh file as the target (default: the cylinder)",
+    )
     r.add_argument("--scale", type=float, default=1.0, help="m per mesh file unit (default: 1)")
-    r.add_argument("--png", type=nonempty("a PNG file"), default=None, help="write the retina image to this PNG file")
-    r.add_argument("--zoom", type=int_in(1, 64), default=4, help="enlargement of the PNG, 1 to 64 (default: 4)")
+    r.add_argument(
+        "--png",
+        type=nonempty("a PNG file"),
+        default=None,
+        help="write the retina image to this PNG file",
+    )
+    r.add_argument(
+        "--zoom", type=int_in(1, 64), default=4, help="enlargement of the PNG, 1 to 64 (default: 4)"
+    )
     r.add_argument("--json", action="store_true", help="print the result as JSON")
     r.set_defaults(func=_cmd_retina)

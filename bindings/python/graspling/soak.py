@@ -26,7 +26,7 @@ from . import study as st
 from ._util import atomic_write, folder_lock
 
 
-def _soak_config(job: dict) -> "g.SoakConfig":
+def _soak_config(job: dict) -> g.SoakConfig:
     c = g.SoakConfig()
     c.trials, c.seed, c.threads = job["trials"], job["seed"], job["threads"]
     c.fast_probability, c.stop_probability = job["fast"], job["stops"]
@@ -41,47 +41,79 @@ def _soak_job(job: dict) -> dict:
     stage1 = g.Stage1(cfg.resolved_stage1(), backend)
     t0 = time.perf_counter()
 
-    def progress(r: "g.SoakResult") -> None:
+    def progress(r: g.SoakResult) -> None:
         mib = r.memory[-1][1]
-        print(f"  {backend}: {r.trials} trials, {len(r.detected)} blow-ups detected, "
-              f"{len(r.undetected)} undetected, {mib:.0f} MiB, {r.wall_time:.0f} s", file=sys.stderr, flush=True)
+        print(
+            f"  {backend}: {r.trials} trials, {len(r.detected)} blow-ups detected, "
+            f"{len(r.undetected)} undetected, {mib:.0f} MiB, {r.wall_time:.0f} s",
+            file=sys.stderr,
+            flush=True,
+        )
 
     r = g.run_soak(stage1, cfg.resolved_stage2(), _soak_config(job), progress)
-    failure = lambda f: {"trial": f.trial, "trial_seed": f.trial_seed, "cause": f.cause, "fast": f.fast,
-                         "goal": [float(x) for x in f.goal], "perturbation": [float(x) for x in f.perturbation]}
+    failure = lambda f: {
+        "trial": f.trial,
+        "trial_seed": f.trial_seed,
+        "cause": f.cause,
+        "fast": f.fast,
+        "goal": [float(x) for x in f.goal],
+        "perturbation": [float(x) for x in f.perturbation],
+    }
     memory = [[n, mib] for n, mib in r.memory]
     after_first = [mib for n, mib in memory if n >= job["interval"]]
     return {
-        "kind": "soak", "backend": backend, "seed": job["seed"], "trials": r.trials,
-        "outcomes": dict(r.outcomes), "failure_causes": dict(r.failure_causes),
-        "detected": [failure(f) for f in r.detected], "undetected": [failure(f) for f in r.undetected],
-        "fast_trials": r.fast_trials, "stop_goals": r.stop_goals, "wild_goals": r.wild_goals,
-        "grasp_tests": r.grasp_tests, "sim_steps": r.sim_steps, "memory_mib": memory,
+        "kind": "soak",
+        "backend": backend,
+        "seed": job["seed"],
+        "trials": r.trials,
+        "outcomes": dict(r.outcomes),
+        "failure_causes": dict(r.failure_causes),
+        "detected": [failure(f) for f in r.detected],
+        "undetected": [failure(f) for f in r.undetected],
+        "fast_trials": r.fast_trials,
+        "stop_goals": r.stop_goals,
+        "wild_goals": r.wild_goals,
+        "grasp_tests": r.grasp_tests,
+        "sim_steps": r.sim_steps,
+        "memory_mib": memory,
         # From the first block's end on (the first block loads the engine and warms the caches).
         "memory_growth_mib": (after_first[-1] - after_first[0]) if len(after_first) > 1 else 0.0,
-        "wall_s": time.perf_counter() - t0, "build": st.build_key(),
+        "wall_s": time.perf_counter() - t0,
+        "build": st.build_key(),
     }
 
 
 def soak_summary(results: list[dict], command: str) -> str:
     outcomes = sorted({k for r in results for k in r["outcomes"]})
-    lines = ["# Soak", "", f"`{command}`", "",
-             "| backend | seed | trials | " + " | ".join(outcomes) +
-             " | blow-ups detected | undetected | fast | goals at a stop | anywhere | grasp tests | "
-             "memory (MiB, after the first block → end) | wall s |",
-             "|---|---|---|" + "---|" * len(outcomes) + "---|---|---|---|---|---|---|---|"]
+    lines = [
+        "# Soak",
+        "",
+        f"`{command}`",
+        "",
+        "| backend | seed | trials | "
+        + " | ".join(outcomes)
+        + " | blow-ups detected | undetected | fast | goals at a stop | anywhere | grasp tests | "
+        "memory (MiB, after the first block → end) | wall s |",
+        "|---|---|---|" + "---|" * len(outcomes) + "---|---|---|---|---|---|---|---|",
+    ]
     for r in results:
-        mem = [m for n, m in r["memory_mib"] if n >= min(r["trials"], r["memory_mib"][1][0])] or [0.0]
+        mem = [m for n, m in r["memory_mib"] if n >= min(r["trials"], r["memory_mib"][1][0])] or [
+            0.0
+        ]
         causes = ", ".join(f"{k} {v}" for k, v in sorted(r["failure_causes"].items())) or "none"
-        lines.append(f"| {r['backend']} | {r['seed']} | {r['trials']} | " +
-                     " | ".join(str(r["outcomes"].get(k, 0)) for k in outcomes) +
-                     f" | {len(r['detected'])} ({causes}) | {len(r['undetected'])} | {r['fast_trials']} | "
-                     f"{r['stop_goals']} | {r['wild_goals']} | {r['grasp_tests']} | "
-                     f"{mem[0]:.0f} → {mem[-1]:.0f} | {r['wall_s']:.0f} |")
+        lines.append(
+            f"| {r['backend']} | {r['seed']} | {r['trials']} | "
+            + " | ".join(str(r["outcomes"].get(k, 0)) for k in outcomes)
+            + f" | {len(r['detected'])} ({causes}) | {len(r['undetected'])} | {r['fast_trials']} | "
+            f"{r['stop_goals']} | {r['wild_goals']} | {r['grasp_tests']} | "
+            f"{mem[0]:.0f} → {mem[-1]:.0f} | {r['wall_s']:.0f} |"
+        )
     for r in results:
         for f in r["detected"][:20] + r["undetected"]:
             kind = "undetected" if f in r["undetected"] else "detected"
-            lines.append(f"- {r['backend']} trial {f['trial']} (seed {f['trial_seed']}, {kind}): {f['cause']}")
+            lines.append(
+                f"- {r['backend']} trial {f['trial']} (seed {f['trial_seed']}, {kind}): {f['cause']}"
+            )
     lines.append("")
     return "\n".join(lines)
 
@@ -93,7 +125,11 @@ def _cmd_soak(args: argparse.Namespace) -> int:
     ray = st.ray_options(args, 1)
     probe = g.SoakConfig()
     probe.trials, probe.threads, probe.memory_interval = args.trials, args.threads, args.interval
-    probe.fast_probability, probe.stop_probability, probe.wild_goal_probability = args.fast, args.stops, args.wild
+    probe.fast_probability, probe.stop_probability, probe.wild_goal_probability = (
+        args.fast,
+        args.stops,
+        args.wild,
+    )
     try:
         probe.validate()  # before anything runs
     except g.ConfigError as e:
@@ -102,23 +138,48 @@ def _cmd_soak(args: argparse.Namespace) -> int:
     if args.rerun is not None:
         for backend in backends:
             probe.seed = seeds[0]
-            d = g.soak_trial(g.Stage1(cfg.resolved_stage1(), backend), cfg.resolved_stage2(), probe, args.rerun)
-            print(json.dumps({"backend": backend, "trial_seed": args.rerun,
-                              **{k: (list(map(float, v)) if k in ("goal", "perturbation") else v)
-                                 for k, v in d.items()}}))
+            d = g.soak_trial(
+                g.Stage1(cfg.resolved_stage1(), backend), cfg.resolved_stage2(), probe, args.rerun
+            )
+            print(
+                json.dumps(
+                    {
+                        "backend": backend,
+                        "trial_seed": args.rerun,
+                        **{
+                            k: (list(map(float, v)) if k in ("goal", "perturbation") else v)
+                            for k, v in d.items()
+                        },
+                    }
+                )
+            )
         return 0
     out = Path(args.out or "studies/soak")
     with folder_lock(out, "study"):
         build = st.build_key()
         jobs = []
         for backend, seed, text in st.runs(cfg, backends, seeds):
-            job = {"config": text, "backend": backend, "seed": seed, "trials": args.trials, "threads": args.threads,
-                   "fast": args.fast, "stops": args.stops, "wild": args.wild, "interval": args.interval,
-                   "file": f"soak-{backend}-seed{seed}.json", "overrides": list(args.set)}
-            job["key"] = st.cache_key(text, backend, json.dumps({k: v for k, v in job.items() if k != "config"}), build)
+            job = {
+                "config": text,
+                "backend": backend,
+                "seed": seed,
+                "trials": args.trials,
+                "threads": args.threads,
+                "fast": args.fast,
+                "stops": args.stops,
+                "wild": args.wild,
+                "interval": args.interval,
+                "file": f"soak-{backend}-seed{seed}.json",
+                "overrides": list(args.set),
+            }
+            job["key"] = st.cache_key(
+                text, backend, json.dumps({k: v for k, v in job.items() if k != "config"}), build
+            )
             jobs.append(job)
         results = st._run_jobs(jobs, out, _soak_job, 1, ray)  # each soak uses --threads cores
-        command = "graspling study soak " + " ".join(sys.argv[3:] if sys.argv[1:3] == ["study", "soak"] else [])
+        command = "graspling study soak " + " ".join(
+            sys.argv[3:] if sys.argv[1:3] == ["study", "soak"] else []
+        )
         summary = soak_summary(results, command.strip())
         atomic_write(out / "summary.md", summary)
     print(json.dumps(results, indent=2) if args.json else summary)
@@ -126,20 +187,49 @@ def _cmd_soak(args: argparse.Namespace) -> int:
 
 
 def add_parser(kinds: argparse._SubParsersAction, common) -> None:
-    s = kinds.add_parser("soak", help="many random grasp trials: blow-ups detected and undetected, memory",
-                         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    s = kinds.add_parser(
+        "soak",
+        help="many random grasp trials: blow-ups detected and undetected, memory",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     common(s, "studies/soak")
     d = g.SoakConfig()
-    s.add_argument("--trials", type=int, default=d.trials, help="per backend and seed (default: %(default)s)")
-    s.add_argument("--threads", type=int, default=d.threads, help="trials at once (default: %(default)s)")
-    s.add_argument("--fast", type=float, default=d.fast_probability,
-                   help=f"share of fast reaches ({d.fast_reach_time} s goal ramp; default: %(default)s)")
-    s.add_argument("--stops", type=float, default=d.stop_probability,
-                   help="per arm DOF, the chance its goal is at a joint stop (default: %(default)s)")
-    s.add_argument("--wild", type=float, default=d.wild_goal_probability,
-                   help="share of goals drawn anywhere in the joints' ranges (default: %(default)s)")
-    s.add_argument("--interval", type=int, default=d.memory_interval,
-                   help="trials between memory samples and progress lines (default: %(default)s)")
-    s.add_argument("--rerun", type=int, default=None, metavar="TRIAL_SEED",
-                   help="rerun one trial by the seed a summary gives, print it as JSON, and stop")
+    s.add_argument(
+        "--trials", type=int, default=d.trials, help="per backend and seed (default: %(default)s)"
+    )
+    s.add_argument(
+        "--threads", type=int, default=d.threads, help="trials at once (default: %(default)s)"
+    )
+    s.add_argument(
+        "--fast",
+        type=float,
+        default=d.fast_probability,
+        help=f"share of fast reaches ({d.fast_reach_time} s goal ramp; default: %(default)s)",
+    )
+    s.add_argument(
+        "--stops",
+        type=float,
+        default=d.stop_probability,
+        help="per arm DOF, the chance its goal is at a joint stop (default: %(default)s)",
+    )
+    s.add_argument(
+        "--wild",
+        type=float,
+        default=d.wild_goal_probability,
+        help="share of goals drawn anywhere in the joints' ranges (default: %(default)s)",
+    )
+    s.add_argument(
+        "--interval",
+        type=int,
+        default=d.memory_interval,
+        help="trials between memory samples and progress lines (default: %(default)s)",
+    )
+    s.add_argument(
+        "--rerun",
+        type=int,
+        default=None,
+        metavar="TRIAL_SEED",
+        help="rerun one trial by the seed a summary gives, print it as JSON, and stop",
+    )
     s.set_defaults(func=_cmd_soak)

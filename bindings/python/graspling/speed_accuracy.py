@@ -56,7 +56,7 @@ def parse_list(text: str, kind: type, what: str) -> list:
     return v
 
 
-def world_config(time_step: float, iterations: int) -> "g.WorldConfig":
+def world_config(time_step: float, iterations: int) -> g.WorldConfig:
     w = g.WorldConfig()
     w.time_step, w.solver_iterations = time_step, iterations
     return w
@@ -64,21 +64,36 @@ def world_config(time_step: float, iterations: int) -> "g.WorldConfig":
 
 def setting_config(config_json: str, time_step: float, iterations: int) -> str:
     """The experiment config at one setting: its world's step and iterations."""
-    return st.apply_overrides(config_json, [f"stage1.trial.world.time_step={time_step!r}",
-                                            f"stage1.trial.world.solver_iterations={iterations}"],
-                              "the setting").to_json()
+    return st.apply_overrides(
+        config_json,
+        [
+            f"stage1.trial.world.time_step={time_step!r}",
+            f"stage1.trial.world.solver_iterations={iterations}",
+        ],
+        "the setting",
+    ).to_json()
 
 
-def trace_dict(t: "g.SimTrace") -> dict:
-    return {"time_step": t.time_step, "solver_iterations": t.solver_iterations, "steps": t.steps,
-            "simulated_s": t.simulated, "wall_s": t.wall, "engine_s": t.engine,
-            "wall_per_sim_s": t.wall_per_simulated_second, "ok": bool(t.status),
-            "status": str(t.status.code).split(".")[-1], "outcome": t.outcome,
-            "times": list(t.times), "states": [[float(x) for x in s] for s in t.states],
-            "energy": list(t.energy), "kinetic": list(t.kinetic)}
+def trace_dict(t: g.SimTrace) -> dict:
+    return {
+        "time_step": t.time_step,
+        "solver_iterations": t.solver_iterations,
+        "steps": t.steps,
+        "simulated_s": t.simulated,
+        "wall_s": t.wall,
+        "engine_s": t.engine,
+        "wall_per_sim_s": t.wall_per_simulated_second,
+        "ok": bool(t.status),
+        "status": str(t.status.code).split(".")[-1],
+        "outcome": t.outcome,
+        "times": list(t.times),
+        "states": [[float(x) for x in s] for s in t.states],
+        "energy": list(t.energy),
+        "kinetic": list(t.kinetic),
+    }
 
 
-def trace_from(d: dict) -> "g.SimTrace":
+def trace_from(d: dict) -> g.SimTrace:
     t = g.SimTrace()
     t.times, t.energy, t.kinetic = d["times"], d["energy"], d["kinetic"]
     t.states = [list(s) for s in d["states"]]
@@ -92,9 +107,11 @@ def _setting_job(job: dict) -> dict:
     world = world_config(dt, iters)
     t0 = time.perf_counter()
     scene = g.GraspScenarioConfig()
-    scenes = {"swing": trace_dict(g.free_swing(backend, world)),
-              "reach": trace_dict(g.reach_trace(backend, world)),
-              "grasp": trace_dict(g.grasp_trace(backend, world, scene))}
+    scenes = {
+        "swing": trace_dict(g.free_swing(backend, world)),
+        "reach": trace_dict(g.reach_trace(backend, world)),
+        "grasp": trace_dict(g.grasp_trace(backend, world, scene)),
+    }
     cc = g.GraspCeilingConfig()
     cc.points, cc.span, cc.center = job["points"], job["span"], job["center"]
     cc.stop_at_first, cc.threads = False, 1
@@ -104,12 +121,25 @@ def _setting_job(job: dict) -> dict:
     grid_wall = time.perf_counter() - t1
     outcomes = [o for p in rep.points for o in p.outcomes]
     steps = sum(t.reach.steps for p in rep.points for t in p.trials)
-    return {"kind": "speed-accuracy", "backend": backend, "time_step": dt, "iterations": iters,
-            "reference": job["reference"], "scenes": scenes,
-            "grid": {"trials": len(outcomes), "outcomes": outcomes, "grasps": outcomes.count(GRASPED),
-                     "causes": dict(rep.causes), "steps": steps, "wall_s": grid_wall,
-                     "wall_per_sim_s": grid_wall / (steps * dt) if steps else 0.0},
-            "wall_s": time.perf_counter() - t0, "build": st.build_key()}
+    return {
+        "kind": "speed-accuracy",
+        "backend": backend,
+        "time_step": dt,
+        "iterations": iters,
+        "reference": job["reference"],
+        "scenes": scenes,
+        "grid": {
+            "trials": len(outcomes),
+            "outcomes": outcomes,
+            "grasps": outcomes.count(GRASPED),
+            "causes": dict(rep.causes),
+            "steps": steps,
+            "wall_s": grid_wall,
+            "wall_per_sim_s": grid_wall / (steps * dt) if steps else 0.0,
+        },
+        "wall_s": time.perf_counter() - t0,
+        "build": st.build_key(),
+    }
 
 
 def compare(results: list[dict]) -> list[dict]:
@@ -118,14 +148,21 @@ def compare(results: list[dict]) -> list[dict]:
     rows = []
     for r in results:
         ref = refs[r["backend"]]
-        row = {"backend": r["backend"], "time_step": r["time_step"], "iterations": r["iterations"],
-               "reference": r["reference"]}
+        row = {
+            "backend": r["backend"],
+            "time_step": r["time_step"],
+            "iterations": r["iterations"],
+            "reference": r["reference"],
+        }
         for scene in SCENES:
             s, rs = r["scenes"][scene], ref["scenes"][scene]
             row[f"{scene}_wall_per_sim_s"] = s["wall_per_sim_s"]
             row[f"{scene}_ok"] = s["ok"]
-            row[f"{scene}_consistency"] = (g.consistency_error(trace_from(s), trace_from(rs))
-                                           if s["states"] and rs["states"] else math.nan)
+            row[f"{scene}_consistency"] = (
+                g.consistency_error(trace_from(s), trace_from(rs))
+                if s["states"] and rs["states"]
+                else math.nan
+            )
         row["swing_energy_drift"] = g.energy_drift(trace_from(r["scenes"]["swing"]))
         row["grasp_outcome"] = r["scenes"]["grasp"]["outcome"]
         row["grasp_outcome_same"] = row["grasp_outcome"] == ref["scenes"]["grasp"]["outcome"]
@@ -141,30 +178,52 @@ def compare(results: list[dict]) -> list[dict]:
     return rows
 
 
-CSV_FIELDS = ["backend", "time_step", "iterations", "reference", "swing_wall_per_sim_s", "swing_consistency",
-              "swing_energy_drift", "reach_wall_per_sim_s", "reach_consistency", "grasp_wall_per_sim_s",
-              "grasp_consistency", "grasp_outcome", "grasp_outcome_same", "grid_trials", "grid_agree",
-              "grid_grasp_agree", "grid_grasps", "grid_wall_per_sim_s"]
+CSV_FIELDS = [
+    "backend",
+    "time_step",
+    "iterations",
+    "reference",
+    "swing_wall_per_sim_s",
+    "swing_consistency",
+    "swing_energy_drift",
+    "reach_wall_per_sim_s",
+    "reach_consistency",
+    "grasp_wall_per_sim_s",
+    "grasp_consistency",
+    "grasp_outcome",
+    "grasp_outcome_same",
+    "grid_trials",
+    "grid_agree",
+    "grid_grasp_agree",
+    "grid_grasps",
+    "grid_wall_per_sim_s",
+]
 
 
 def summary(rows: list[dict], command: str) -> str:
-    lines = ["# Speed against accuracy", "", f"`{command}`", "",
-             "Wall time per simulated second (s/s, one core) and accuracy against each backend's "
-             "reference run (the first row of each backend). Consistency: RMS state error against "
-             "the reference (swing and reach: rad of hinge angle; grasp: mm). Energy drift: the "
-             "free swing's largest |E(t) − E(0)| over its largest kinetic energy. Grid: trials "
-             "whose outcome (a stable grasp or the failure's cause) is the reference's; in "
-             "brackets, those whose grasped-or-not is.", "",
-             "| backend | step ms | iterations | swing s/s | swing rad | energy drift | reach s/s | "
-             "reach rad | grasp s/s | grasp mm | grasp outcome | grid s/s | grid same | grid grasps |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = [
+        "# Speed against accuracy",
+        "",
+        f"`{command}`",
+        "",
+        "Wall time per simulated second (s/s, one core) and accuracy against each backend's "
+        "reference run (the first row of each backend). Consistency: RMS state error against "
+        "the reference (swing and reach: rad of hinge angle; grasp: mm). Energy drift: the "
+        "free swing's largest |E(t) − E(0)| over its largest kinetic energy. Grid: trials "
+        "whose outcome (a stable grasp or the failure's cause) is the reference's; in "
+        "brackets, those whose grasped-or-not is.",
+        "",
+        "| backend | step ms | iterations | swing s/s | swing rad | energy drift | reach s/s | "
+        "reach rad | grasp s/s | grasp mm | grasp outcome | grid s/s | grid same | grid grasps |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
 
     def num(v: float, fmt: str) -> str:
         return "—" if v is None or (isinstance(v, float) and math.isnan(v)) else format(v, fmt)
 
     for r in rows:
         ref = " (reference)" if r["reference"] else ""
-        bad = lambda s: "" if r[f"{s}_ok"] else " failed"
+        bad = lambda s, r=r: "" if r[f"{s}_ok"] else " failed"
         lines.append(
             f"| {r['backend']} | {1e3 * r['time_step']:g}{ref} | {r['iterations']} | "
             f"{num(r['swing_wall_per_sim_s'], '.3f')}{bad('swing')} | {num(r['swing_consistency'], '.2e')} | "
@@ -172,7 +231,8 @@ def summary(rows: list[dict], command: str) -> str:
             f"{num(r['reach_consistency'], '.2e')} | {num(r['grasp_wall_per_sim_s'], '.3f')}{bad('grasp')} | "
             f"{num(1e3 * r['grasp_consistency'], '.2f')} | {r['grasp_outcome']} | "
             f"{num(r['grid_wall_per_sim_s'], '.3f')} | {r['grid_agree']} of {r['grid_trials']} "
-            f"({r['grid_grasp_agree']}) | {r['grid_grasps']} |")
+            f"({r['grid_grasp_agree']}) | {r['grid_grasps']} |"
+        )
     lines.append("")
     return "\n".join(lines)
 
@@ -182,13 +242,16 @@ def plot(rows: list[dict], path: Path) -> None:
     swing's energy drift, and the grid trials whose outcome differs from the reference's. One
     line per backend and iteration count, through the time steps."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
-    panels = [("reach_consistency", "reach_wall_per_sim_s", "reach: RMS hinge error (rad)", True),
-              ("swing_energy_drift", "swing_wall_per_sim_s", "free swing: energy drift", True),
-              ("grid_differ", "grid_wall_per_sim_s", "grid trials with another outcome", False)]
+    panels = [
+        ("reach_consistency", "reach_wall_per_sim_s", "reach: RMS hinge error (rad)", True),
+        ("swing_energy_drift", "swing_wall_per_sim_s", "free swing: energy drift", True),
+        ("grid_differ", "grid_wall_per_sim_s", "grid trials with another outcome", False),
+    ]
     colours = {}
     for ax, (y, x, title, log) in zip(axes, panels):
         groups: dict[tuple, list[dict]] = {}
@@ -200,11 +263,18 @@ def plot(rows: list[dict], path: Path) -> None:
             xs = [r[x] for r in rs]
             ys = [r[y] if not (log and r[y] <= 0) else math.nan for r in rs]
             colour = colours.setdefault(backend, f"C{len(colours)}")
-            style = ["-", "--", ":", "-."][sorted({k[1] for k in groups if k[0] == backend}).index(iters) % 4]
+            style = ["-", "--", ":", "-."][
+                sorted({k[1] for k in groups if k[0] == backend}).index(iters) % 4
+            ]
             ax.plot(xs, ys, style, marker="o", color=colour, label=f"{backend}, {iters} iterations")
             for r, xv, yv in zip(rs, xs, ys):
-                ax.annotate(f"{1e3 * r['time_step']:g} ms", (xv, yv), fontsize=7, xytext=(3, 3),
-                            textcoords="offset points")
+                ax.annotate(
+                    f"{1e3 * r['time_step']:g} ms",
+                    (xv, yv),
+                    fontsize=7,
+                    xytext=(3, 3),
+                    textcoords="offset points",
+                )
         ax.set_xscale("log")
         if log:
             ax.set_yscale("log")
@@ -237,7 +307,9 @@ def _cmd_speed_accuracy(args: argparse.Namespace) -> int:
         raise st.StudyError(f"--time-steps {args.time_steps!r}: every time step must be > 0 s")
     ref = parse_list(args.reference, float, "--reference")
     if len(ref) != 2 or not (ref[0] > 0 and math.isfinite(ref[0])) or ref[1] != int(ref[1]):
-        raise st.StudyError(f"--reference {args.reference!r}: must be TIME_STEP,ITERATIONS, e.g. 0.00025,50")
+        raise st.StudyError(
+            f"--reference {args.reference!r}: must be TIME_STEP,ITERATIONS, e.g. 0.00025,50"
+        )
     ref_step, ref_iters = ref[0], int(ref[1])
     ray = st.ray_options(args, args.processes)
     points = st.parse_triple(args.points, int, "--points")
@@ -247,29 +319,48 @@ def _cmd_speed_accuracy(args: argparse.Namespace) -> int:
     cc.points, cc.span, cc.center = points, span, center
     try:
         g.ceiling_candidates(cc)
-        settings = [(ref_step, ref_iters, True)] + [(s, i, False) for s in steps for i in iterations]
-        configs = {(s, i): setting_config(cfg.to_json(), s, i) for s, i, _ in settings}  # validates each
+        settings = [(ref_step, ref_iters, True)] + [
+            (s, i, False) for s in steps for i in iterations
+        ]
+        configs = {
+            (s, i): setting_config(cfg.to_json(), s, i) for s, i, _ in settings
+        }  # validates each
         for s, i, _ in settings:
             g.create_world(backends[0], world_config(s, i))
     except g.ConfigError as e:
         raise st.StudyError(f"{e}") from None
     if any(s <= ref_step for s in steps):
-        raise st.StudyError(f"--reference {args.reference!r}: its time step must be below every --time-steps value")
+        raise st.StudyError(
+            f"--reference {args.reference!r}: its time step must be below every --time-steps value"
+        )
     out = Path(args.out or "studies/speed-accuracy")
     with folder_lock(out, "study"):
         build = st.build_key()
         jobs = []
         for backend in backends:
             for s, i, is_ref in settings:
-                job = {"config": configs[(s, i)], "backend": backend, "time_step": s, "iterations": i,
-                       "reference": is_ref, "grid": grid, "points": points, "span": span, "center": center,
-                       "file": f"speed-accuracy-{backend}-{s:g}s-{i}it.json", "overrides": list(args.set)}
-                job["key"] = st.cache_key(json.dumps({k: v for k, v in job.items() if k != "overrides"}), build)
+                job = {
+                    "config": configs[(s, i)],
+                    "backend": backend,
+                    "time_step": s,
+                    "iterations": i,
+                    "reference": is_ref,
+                    "grid": grid,
+                    "points": points,
+                    "span": span,
+                    "center": center,
+                    "file": f"speed-accuracy-{backend}-{s:g}s-{i}it.json",
+                    "overrides": list(args.set),
+                }
+                job["key"] = st.cache_key(
+                    json.dumps({k: v for k, v in job.items() if k != "overrides"}), build
+                )
                 jobs.append(job)
         results = st._run_jobs(jobs, out, _setting_job, args.processes, ray)
         rows = compare(results)
         command = "graspling study speed-accuracy " + " ".join(
-            sys.argv[3:] if sys.argv[1:3] == ["study", "speed-accuracy"] else [])
+            sys.argv[3:] if sys.argv[1:3] == ["study", "speed-accuracy"] else []
+        )
         text = summary(rows, command.strip())
         atomic_write(out / "summary.md", text)
         write_csv(rows, out / "speed-accuracy.csv")
@@ -279,19 +370,48 @@ def _cmd_speed_accuracy(args: argparse.Namespace) -> int:
 
 
 def add_parser(kinds: argparse._SubParsersAction) -> None:
-    s = kinds.add_parser("speed-accuracy", help="wall time per simulated second against accuracy, per engine",
-                         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    s = kinds.add_parser(
+        "speed-accuracy",
+        help="wall time per simulated second against accuracy, per engine",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     # No --seeds: nothing here is drawn at random (the grid trials are noise-free).
     st.add_common_arguments(s, "studies/speed-accuracy", seeds=False)
-    s.add_argument("--time-steps", default="0.0005,0.001,0.002", help="s, comma-separated (default: %(default)s)")
-    s.add_argument("--iterations", default="10,20,40", help="solver iterations, comma-separated (default: %(default)s)")
-    s.add_argument("--reference", default="0.00025,50",
-                   help="the fine setting everything is compared with: TIME_STEP,ITERATIONS (default: %(default)s)")
-    s.add_argument("--grid", default="3,1,3",
-                   help="grid points yaw,pitch,elbow of the grid trials (stage2.grid; default: %(default)s)")
-    s.add_argument("--points", default="1,1,2", help="perturbations per DOF of the grid trials (default: %(default)s)")
-    s.add_argument("--span", default="0,0,0.3", help="rad, as in study ceiling (default: %(default)s)")
-    s.add_argument("--center", default="0,0,0.3",
-                   help="rad; with the defaults the grid trials perturb the elbow by 0 and +0.6 rad (default: %(default)s)")
-    s.add_argument("--processes", type=int, default=2, help="settings run at once (default: %(default)s)")
+    s.add_argument(
+        "--time-steps",
+        default="0.0005,0.001,0.002",
+        help="s, comma-separated (default: %(default)s)",
+    )
+    s.add_argument(
+        "--iterations",
+        default="10,20,40",
+        help="solver iterations, comma-separated (default: %(default)s)",
+    )
+    s.add_argument(
+        "--reference",
+        default="0.00025,50",
+        help="the fine setting everything is compared with: TIME_STEP,ITERATIONS (default: %(default)s)",
+    )
+    s.add_argument(
+        "--grid",
+        default="3,1,3",
+        help="grid points yaw,pitch,elbow of the grid trials (stage2.grid; default: %(default)s)",
+    )
+    s.add_argument(
+        "--points",
+        default="1,1,2",
+        help="perturbations per DOF of the grid trials (default: %(default)s)",
+    )
+    s.add_argument(
+        "--span", default="0,0,0.3", help="rad, as in study ceiling (default: %(default)s)"
+    )
+    s.add_argument(
+        "--center",
+        default="0,0,0.3",
+        help="rad; with the defaults the grid trials perturb the elbow by 0 and +0.6 rad (default: %(default)s)",
+    )
+    s.add_argument(
+        "--processes", type=int, default=2, help="settings run at once (default: %(default)s)"
+    )
     s.set_defaults(func=_cmd_speed_accuracy)

@@ -17,7 +17,7 @@ from . import _graspling as g
 from ._util import nonempty
 
 
-def report_to_dict(rep: "g.Stage1Report", config: "g.Stage1Config", wall_s: float) -> dict:
+def report_to_dict(rep: g.Stage1Report, config: g.Stage1Config, wall_s: float) -> dict:
     e = rep.final_evaluation
     return {
         "backend": rep.backend,
@@ -34,7 +34,8 @@ def report_to_dict(rep: "g.Stage1Report", config: "g.Stage1Config", wall_s: floa
         "evaluation_failed": e.failed,
         "evaluation_touched_then_failed": e.touched_then_failed,
         "learning_curve": [
-            {"trials": p.trials, "rmse_cm": p.rmse_cm, "success_rate": p.success_rate} for p in rep.curve
+            {"trials": p.trials, "rmse_cm": p.rmse_cm, "success_rate": p.success_rate}
+            for p in rep.curve
         ],
         "training_wall_s": rep.training_wall_time,
         "evaluation_wall_s": e.wall_time,
@@ -57,43 +58,90 @@ def run(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     stage = g.Stage1(c, backend)
 
-    def progress(i: int, r: "g.TrialResult") -> None:
+    def progress(i: int, r: g.TrialResult) -> None:
         if not args.json and not args.quiet and (i + 1) % 25 == 0:
-            print(f"  trial {i + 1}/{c.trials}: {stage.rewarded_trials} touched so far", file=sys.stderr)
+            print(
+                f"  trial {i + 1}/{c.trials}: {stage.rewarded_trials} touched so far",
+                file=sys.stderr,
+            )
 
     rep = stage.run(progress)
     d = report_to_dict(rep, c, time.perf_counter() - t0)
     if args.json:
         print(json.dumps(d, indent=2))
         return 0
-    print(f"Stage 1 (reach-to-touch) on {d['backend']}, seed {d['seed']}: {d['trials']} trials, "
-          f"{d['rewarded_trials']} touched and trained, {d['failed_trials']} failed")
-    print(f"  held-out targets: {d['held_out_targets']}; touch success {100 * d['touch_success_rate']:.1f} %")
+    print(
+        f"Stage 1 (reach-to-touch) on {d['backend']}, seed {d['seed']}: {d['trials']} trials, "
+        f"{d['rewarded_trials']} touched and trained, {d['failed_trials']} failed"
+    )
+    print(
+        f"  held-out targets: {d['held_out_targets']}; touch success {100 * d['touch_success_rate']:.1f} %"
+    )
     if d["evaluation_failed"]:
-        print(f"  {d['evaluation_failed']} held-out trials failed (torn pads), "
-              f"{d['evaluation_touched_then_failed']} of them after touching (counted as misses)")
-    print(f"  misses: closest distance mean {d['miss_mean_cm']:.2f} cm, SD {d['miss_sd_cm']:.2f} cm; "
-          f"RMSE over all {d['rmse_cm']:.2f} cm")
+        print(
+            f"  {d['evaluation_failed']} held-out trials failed (torn pads), "
+            f"{d['evaluation_touched_then_failed']} of them after touching (counted as misses)"
+        )
+    print(
+        f"  misses: closest distance mean {d['miss_mean_cm']:.2f} cm, SD {d['miss_sd_cm']:.2f} cm; "
+        f"RMSE over all {d['rmse_cm']:.2f} cm"
+    )
     if d["learning_curve"]:
-        print("  learning curve (trials: RMSE cm, success %): " + ", ".join(
-            f"{p['trials']}: {p['rmse_cm']:.1f}, {100 * p['success_rate']:.0f}" for p in d["learning_curve"]))
-    print(f"  wall time {d['wall_s']:.1f} s (training {d['training_wall_s']:.1f} s, "
-          f"final evaluation {d['evaluation_wall_s']:.1f} s on {d['threads']} threads)")
+        print(
+            "  learning curve (trials: RMSE cm, success %): "
+            + ", ".join(
+                f"{p['trials']}: {p['rmse_cm']:.1f}, {100 * p['success_rate']:.0f}"
+                for p in d["learning_curve"]
+            )
+        )
+    print(
+        f"  wall time {d['wall_s']:.1f} s (training {d['training_wall_s']:.1f} s, "
+        f"final evaluation {d['evaluation_wall_s']:.1f} s on {d['threads']} threads)"
+    )
     return 0
 
 
 def add_parser(sub) -> None:
-    p = sub.add_parser("stage1", help="Stage 1: learn to reach to touch, then evaluate on held-out targets")
-    p.add_argument("--backend", type=nonempty("a backend"), default=None, help="physics backend (default: %s)" % g.default_backend())
-    p.add_argument("--trials", type=int, default=300, help="training trials (default: %(default)s, paper §5)")
+    p = sub.add_parser(
+        "stage1", help="Stage 1: learn to reach to touch, then evaluate on held-out targets"
+    )
+    p.add_argument(
+        "--backend",
+        type=nonempty("a backend"),
+        default=None,
+        help="physics backend (default: %s)" % g.default_backend(),
+    )
+    p.add_argument(
+        "--trials", type=int, default=300, help="training trials (default: %(default)s, paper §5)"
+    )
     p.add_argument("--seed", type=int, default=1, help="the run's seed (default: %(default)s)")
-    p.add_argument("--eval-targets", type=int, default=100, help="held-out targets at the end (default: %(default)s)")
-    p.add_argument("--curve-interval", type=int, default=50,
-                   help="trials between learning-curve points, 0 for none (default: %(default)s)")
-    p.add_argument("--curve-targets", type=int, default=20,
-                   help="held-out targets per learning-curve point (default: %(default)s)")
-    p.add_argument("--threads", type=int, default=2, help="threads for held-out evaluation (default: %(default)s)")
-    p.add_argument("--timeout", type=float, default=None, help="simulated seconds per reach (default: 3)")
+    p.add_argument(
+        "--eval-targets",
+        type=int,
+        default=100,
+        help="held-out targets at the end (default: %(default)s)",
+    )
+    p.add_argument(
+        "--curve-interval",
+        type=int,
+        default=50,
+        help="trials between learning-curve points, 0 for none (default: %(default)s)",
+    )
+    p.add_argument(
+        "--curve-targets",
+        type=int,
+        default=20,
+        help="held-out targets per learning-curve point (default: %(default)s)",
+    )
+    p.add_argument(
+        "--threads",
+        type=int,
+        default=2,
+        help="threads for held-out evaluation (default: %(default)s)",
+    )
+    p.add_argument(
+        "--timeout", type=float, default=None, help="simulated seconds per reach (default: 3)"
+    )
     p.add_argument("--quiet", action="store_true", help="no progress lines")
     p.add_argument("--json", action="store_true", help="print the numbers as JSON")
     p.set_defaults(func=run)

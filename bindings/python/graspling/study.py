@@ -36,8 +36,9 @@ import statistics
 import subprocess
 import sys
 import time
+from collections.abc import Iterable
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any
 
 from . import _graspling as g
 from . import cluster
@@ -60,7 +61,9 @@ def _parse_value(text: str) -> Any:
         raise StudyError(f"--set value {text[:40]!r}...: nested too deep") from None
 
 
-def apply_overrides(config_json: str, sets: Iterable[str], source: str = "--set") -> "g.ExperimentConfig":
+def apply_overrides(
+    config_json: str, sets: Iterable[str], source: str = "--set"
+) -> g.ExperimentConfig:
     """The config of ``config_json`` with each ``PATH=VALUE`` of ``sets`` applied, validated
     strictly (ConfigError naming the path). The path must name an existing key."""
     tree = json.loads(config_json)
@@ -88,10 +91,12 @@ def apply_overrides(config_json: str, sets: Iterable[str], source: str = "--set"
     return g.ExperimentConfig.from_json(json.dumps(tree), source)
 
 
-def load_study_config(config: str | None, sets: Iterable[str]) -> "g.ExperimentConfig":
+def load_study_config(config: str | None, sets: Iterable[str]) -> g.ExperimentConfig:
     """The experiment config of ``--config`` (or the defaults) with ``--set`` overrides."""
     base = g.ExperimentConfig.load(config) if config else g.ExperimentConfig()
-    return apply_overrides(base.to_json(), list(sets), "--set" if not config else f"--set on {config}")
+    return apply_overrides(
+        base.to_json(), list(sets), "--set" if not config else f"--set on {config}"
+    )
 
 
 MAX_SEED = 2**64 - 1  # a seed is a whole number in [0, 2^64 - 1], as ExperimentConfig.seed
@@ -155,7 +160,7 @@ def cache_key(*parts: str) -> str:
     return h.hexdigest()[:16]
 
 
-def runs(cfg: "g.ExperimentConfig", backends: list[str], seeds: list[int]):
+def runs(cfg: g.ExperimentConfig, backends: list[str], seeds: list[int]):
     """(backend, seed, the resolved config's JSON) for every run of a study."""
     for backend in backends:
         for seed in seeds:
@@ -181,7 +186,9 @@ def run_report(run: Path) -> dict:
     """A finished experiment run's report.json, checked to hold Stage 2's grid evaluation
     (``report["stage2"]["eval"]["points"]``, one per grid point, each with its ``goal``)."""
     if not run.is_dir():
-        raise StudyError(f"--run {run}: not a folder (an experiment's run folder, with report.json and config.json)")
+        raise StudyError(
+            f"--run {run}: not a folder (an experiment's run folder, with report.json and config.json)"
+        )
     path = run / "report.json"
     try:
         report = json.loads(path.read_text())
@@ -191,16 +198,22 @@ def run_report(run: Path) -> dict:
     except OSError as e:
         raise StudyError(f"--run {run}: cannot read report.json ({e.strerror})") from None
     except (json.JSONDecodeError, KeyError, TypeError):
-        raise StudyError(f"--run {run}: report.json has no Stage 2 grid evaluation (a run that finished Stage 2)") from None
+        raise StudyError(
+            f"--run {run}: report.json has no Stage 2 grid evaluation (a run that finished Stage 2)"
+        ) from None
     return report
 
 
-def trained_stage1(cfg: "g.ExperimentConfig", backend: str, cache_dir: Path) -> "g.Stage1":
+def trained_stage1(cfg: g.ExperimentConfig, backend: str, cache_dir: Path) -> g.Stage1:
     """Stage 1 of ``cfg`` trained on ``backend``: from the cache when this config and build
     trained it before, else trained now and cached."""
     s1cfg = cfg.resolved_stage1()
-    key = cache_key(json.dumps(json.loads(cfg.to_json())["stage1"], sort_keys=True), str(cfg.seed), backend,
-                    build_key())
+    key = cache_key(
+        json.dumps(json.loads(cfg.to_json())["stage1"], sort_keys=True),
+        str(cfg.seed),
+        backend,
+        build_key(),
+    )
     path = cache_dir / f"stage1-{backend}-seed{cfg.seed}-{key}.bin"
     stage = g.Stage1(s1cfg, backend)
     if path.exists():
@@ -212,7 +225,7 @@ def trained_stage1(cfg: "g.ExperimentConfig", backend: str, cache_dir: Path) -> 
     return stage
 
 
-def trial_summary(t: "g.GraspTrialResult") -> dict:
+def trial_summary(t: g.GraspTrialResult) -> dict:
     """What a study keeps of one grasp trial: enough to tell how it went."""
     return {
         "perturbation": [round(float(x), 4) for x in t.perturbation],
@@ -240,42 +253,66 @@ def _ceiling_job(job: dict) -> dict:
     cfg = g.ExperimentConfig.from_json(job["config"], "study")
     backend, start = job["backend"], job["start"]
     cc = g.GraspCeilingConfig()
-    cc.points, cc.span, cc.stop_at_first, cc.threads = job["points"], job["span"], job["stop_at_first"], job["threads"]
+    cc.points, cc.span, cc.stop_at_first, cc.threads = (
+        job["points"],
+        job["span"],
+        job["stop_at_first"],
+        job["threads"],
+    )
     cc.center = job["center"]
     t0 = time.perf_counter()
-    stage1 = (trained_stage1(cfg, backend, Path(job["cache_dir"])) if start == "network"
-              else g.Stage1(cfg.resolved_stage1(), backend))
+    stage1 = (
+        trained_stage1(cfg, backend, Path(job["cache_dir"]))
+        if start == "network"
+        else g.Stage1(cfg.resolved_stage1(), backend)
+    )
     if start == "run":  # the goals the run's final reach network gave at its grid
         rep = g.grasp_ceiling(stage1, cfg.resolved_stage2(), job["goals"], cc)
     else:
         rep = g.grasp_ceiling(stage1, cfg.resolved_stage2(), getattr(g.CeilingStart, start), cc)
-    points = [{
-        "motor_state": [float(x) for x in p.where.motor_state[:3]],
-        "position": [float(x) for x in p.where.position],
-        "goal": [float(x) for x in p.goal],
-        "graspable": p.graspable,
-        "best": [float(x) for x in p.best],
-        "tried": p.tried,
-        "grasps": p.grasps,
-        "outcomes": list(p.outcomes),
-        "trials": [trial_summary(t) for t in p.trials],
-    } for p in rep.points]
-    if start == "run":  # the unperturbed candidate against the run's own evaluation of the same goals
+    points = [
+        {
+            "motor_state": [float(x) for x in p.where.motor_state[:3]],
+            "position": [float(x) for x in p.where.position],
+            "goal": [float(x) for x in p.goal],
+            "graspable": p.graspable,
+            "best": [float(x) for x in p.best],
+            "tried": p.tried,
+            "grasps": p.grasps,
+            "outcomes": list(p.outcomes),
+            "trials": [trial_summary(t) for t in p.trials],
+        }
+        for p in rep.points
+    ]
+    if (
+        start == "run"
+    ):  # the unperturbed candidate against the run's own evaluation of the same goals
         for p, was in zip(points, job["run_grasped"]):
             p["run_unperturbed_grasped"] = was
     return {
-        "kind": "ceiling", "backend": backend, "seed": cfg.seed, "start": start, "run": job.get("run"),
-        "grid": list(cfg.stage2.grid), "points_per_dof": list(cc.points), "span": list(cc.span),
+        "kind": "ceiling",
+        "backend": backend,
+        "seed": cfg.seed,
+        "start": start,
+        "run": job.get("run"),
+        "grid": list(cfg.stage2.grid),
+        "points_per_dof": list(cc.points),
+        "span": list(cc.span),
         "center": list(cc.center),
         "stop_at_first": cc.stop_at_first,
-        "ceiling": rep.ceiling, "graspable": rep.graspable, "locations": len(rep.points),
-        "unperturbed_grasps": rep.unperturbed_grasps, "trials": rep.trials,
-        "causes": dict(rep.causes), "wall_s": time.perf_counter() - t0, "build": build_key(),
+        "ceiling": rep.ceiling,
+        "graspable": rep.graspable,
+        "locations": len(rep.points),
+        "unperturbed_grasps": rep.unperturbed_grasps,
+        "trials": rep.trials,
+        "causes": dict(rep.causes),
+        "wall_s": time.perf_counter() - t0,
+        "build": build_key(),
         "points": points,
     }
 
 
-def ray_options(args: argparse.Namespace, processes: int) -> "cluster.RayOptions | None":
+def ray_options(args: argparse.Namespace, processes: int) -> cluster.RayOptions | None:
     """``--ray``'s options, checked before anything runs."""
     try:
         return cluster.options(args, processes)
@@ -287,7 +324,9 @@ class StudyRunError(RuntimeError):
     """Some of a study's runs failed; the others finished and are cached."""
 
 
-def _run_jobs(jobs: list[dict], out: Path, fn, processes: int, ray: "cluster.RayOptions | None" = None) -> list[dict]:
+def _run_jobs(
+    jobs: list[dict], out: Path, fn, processes: int, ray: cluster.RayOptions | None = None
+) -> list[dict]:
     """Runs each job not already cached in ``out`` (``job["file"]``), ``processes`` at once
     (or as Ray tasks, ``ray``), writing each result as it finishes; returns every result in
     job order. A job that fails is reported by name once the others have finished, and runs
@@ -319,17 +358,24 @@ def _run_jobs(jobs: list[dict], out: Path, fn, processes: int, ray: "cluster.Ray
         results[i] = r
         print(f"  done: {jobs[i]['file']} ({r.get('wall_s', 0):.0f} s)", file=sys.stderr)
     if failed:
-        raise StudyRunError(f"{len(failed)} of {len(jobs)} runs failed (the {len(results)} others are saved in {out}; "
-                            "the same command runs the failed ones again):\n  " + "\n  ".join(failed))
+        raise StudyRunError(
+            f"{len(failed)} of {len(jobs)} runs failed (the {len(results)} others are saved in {out}; "
+            "the same command runs the failed ones again):\n  " + "\n  ".join(failed)
+        )
     return [results[i] for i in range(len(jobs))]
 
 
 def ceiling_summary(results: list[dict], command: str) -> str:
     causes = list(g.GRASP_FAILURES)
-    lines = ["# Grasp ceiling", "", f"`{command}`", "",
-             "| backend | start | seeds | ceiling (grid points with a grasping perturbation) | "
-             "unperturbed grasps | trials | " + " | ".join(causes) + " |",
-             "|---|---|---|---|---|---|" + "---|" * len(causes)]
+    lines = [
+        "# Grasp ceiling",
+        "",
+        f"`{command}`",
+        "",
+        "| backend | start | seeds | ceiling (grid points with a grasping perturbation) | "
+        "unperturbed grasps | trials | " + " | ".join(causes) + " |",
+        "|---|---|---|---|---|---|" + "---|" * len(causes),
+    ]
     groups: dict[tuple, list[dict]] = {}
     for r in results:
         groups.setdefault((r["backend"], r["start"]), []).append(r)
@@ -337,25 +383,38 @@ def ceiling_summary(results: list[dict], command: str) -> str:
         seeds = ",".join(str(r["seed"]) for r in rs) if start in ("network", "run") else "—"
         n = rs[0]["locations"]
         cnt = " ".join(f"{r['graspable']}" for r in rs)
-        unp = " ".join(f"{r['unperturbed_grasps']}" if not any(r.get("center", [0, 0, 0])) else "—" for r in rs)
+        unp = " ".join(
+            f"{r['unperturbed_grasps']}" if not any(r.get("center", [0, 0, 0])) else "—" for r in rs
+        )
         tot = {c: sum(r["causes"][c] for r in rs) for c in causes}
-        lines.append(f"| {backend} | {start} | {seeds} | {fmt_pct([r['ceiling'] for r in rs])} ({cnt} of {n}) | "
-                     f"{unp} | {sum(r['trials'] for r in rs)} | " + " | ".join(str(tot[c]) for c in causes) + " |")
+        lines.append(
+            f"| {backend} | {start} | {seeds} | {fmt_pct([r['ceiling'] for r in rs])} ({cnt} of {n}) | "
+            f"{unp} | {sum(r['trials'] for r in rs)} | "
+            + " | ".join(str(tot[c]) for c in causes)
+            + " |"
+        )
     lines.append("")
-    lines.append("Causes count every trial of the search by the first thing that went wrong "
-                 "(docs/study.md).")
+    lines.append(
+        "Causes count every trial of the search by the first thing that went wrong (docs/study.md)."
+    )
     for r in results:
         if r["start"] != "run" or any(r.get("center", [0, 0, 0])):
             continue
-        pairs = [(p["outcomes"][0] == "grasped", p.get("run_unperturbed_grasped")) for p in r["points"]]
+        pairs = [
+            (p["outcomes"][0] == "grasped", p.get("run_unperturbed_grasped")) for p in r["points"]
+        ]
         pairs = [(a, b) for a, b in pairs if b is not None]
         if not pairs:
-            lines.append(f"- From run `{r['run']}`: its report has no evaluation without the perturbation to "
-                         "check the search against.")
+            lines.append(
+                f"- From run `{r['run']}`: its report has no evaluation without the perturbation to "
+                "check the search against."
+            )
             continue
-        lines.append(f"- From run `{r['run']}`: its unperturbed goal grasped again at "
-                     f"{sum(a == b for a, b in pairs)} of {len(pairs)} grid points as in the run's own evaluation "
-                     f"without the perturbation ({sum(b for _, b in pairs)} grasped there, {sum(a for a, _ in pairs)} here).")
+        lines.append(
+            f"- From run `{r['run']}`: its unperturbed goal grasped again at "
+            f"{sum(a == b for a, b in pairs)} of {len(pairs)} grid points as in the run's own evaluation "
+            f"without the perturbation ({sum(b for _, b in pairs)} grasped there, {sum(a for a, _ in pairs)} here)."
+        )
     lines += perturbation_table(results)
     return "\n".join(lines) + "\n"
 
@@ -367,9 +426,13 @@ def perturbation_table(results: list[dict]) -> list[str]:
     full = [r for r in results if not r["stop_at_first"]]
     if not full:
         return []
-    lines = ["", "## Each perturbation on its own", "",
-             "| backend | start | perturbation (yaw, pitch, elbow) rad | grid points grasped | rate |",
-             "|---|---|---|---|---|"]
+    lines = [
+        "",
+        "## Each perturbation on its own",
+        "",
+        "| backend | start | perturbation (yaw, pitch, elbow) rad | grid points grasped | rate |",
+        "|---|---|---|---|---|",
+    ]
     groups: dict[tuple, list[dict]] = {}
     for r in full:
         groups.setdefault((r["backend"], r["start"]), []).append(r)
@@ -383,12 +446,18 @@ def perturbation_table(results: list[dict]) -> list[str]:
                     key = tuple(round(x, 4) for x in t["perturbation"])
                     counts[key] = counts.get(key, 0) + (t["failure"] == "grasped")
         for key, c in sorted(counts.items(), key=lambda kv: -kv[1]):
-            lines.append(f"| {backend} | {start} | ({', '.join(f'{x:+.2f}' for x in key)}) | {c} of {n} | "
-                         f"{100.0 * c / max(1, n):.1f} % |")
-    lines += ["", "How smooth the map is over the grid: at each point, the perturbation that grasped at "
-              "most of its neighbours (the other points within one grid step in every DOF, ties to the "
-              "smaller perturbation) tried there. A learner that generalises from nearby targets can "
-              "reach about this; the ceiling needs the right value at every point.", ""]
+            lines.append(
+                f"| {backend} | {start} | ({', '.join(f'{x:+.2f}' for x in key)}) | {c} of {n} | "
+                f"{100.0 * c / max(1, n):.1f} % |"
+            )
+    lines += [
+        "",
+        "How smooth the map is over the grid: at each point, the perturbation that grasped at "
+        "most of its neighbours (the other points within one grid step in every DOF, ties to the "
+        "smaller perturbation) tried there. A learner that generalises from nearby targets can "
+        "reach about this; the ceiling needs the right value at every point.",
+        "",
+    ]
     for (backend, start), rs in groups.items():
         hits = sum(neighbour_choice(r["points"]) for r in rs)
         n = sum(len(r["points"]) for r in rs)
@@ -398,16 +467,22 @@ def perturbation_table(results: list[dict]) -> list[str]:
 
 def neighbour_choice(points: list[dict]) -> int:
     """Grid points whose neighbours' best perturbation (see perturbation_table) grasps there."""
+
     def index(d: int) -> list[int]:
         values = sorted({round(p["motor_state"][d], 6) for p in points})
         return [values.index(round(p["motor_state"][d], 6)) for p in points]
+
     idx = list(zip(index(0), index(1), index(2)))
     outcome = [[t["failure"] == "grasped" for t in p["trials"]] for p in points]
     hits = 0
-    for i, p in enumerate(points):
+    for i in range(len(points)):
         score = [0] * len(outcome[i])
         for j in range(len(points)):
-            if j != i and max(abs(a - b) for a, b in zip(idx[i], idx[j])) <= 1 and len(outcome[j]) == len(score):
+            if (
+                j != i
+                and max(abs(a - b) for a, b in zip(idx[i], idx[j])) <= 1
+                and len(outcome[j]) == len(score)
+            ):
                 score = [s + o for s, o in zip(score, outcome[j])]
         if score:
             hits += outcome[i][score.index(max(score))]
@@ -417,13 +492,42 @@ def neighbour_choice(points: list[dict]) -> int:
 def write_ceiling_csv(results: list[dict], path: Path) -> None:
     buf = io.StringIO(newline="")
     w = csv.writer(buf)
-    w.writerow(["backend", "start", "seed", "yaw", "pitch", "elbow", "goal_yaw", "goal_pitch", "goal_elbow",
-                "graspable", "best_yaw", "best_pitch", "best_elbow", "tried", "grasps", "outcomes"])
+    w.writerow(
+        [
+            "backend",
+            "start",
+            "seed",
+            "yaw",
+            "pitch",
+            "elbow",
+            "goal_yaw",
+            "goal_pitch",
+            "goal_elbow",
+            "graspable",
+            "best_yaw",
+            "best_pitch",
+            "best_elbow",
+            "tried",
+            "grasps",
+            "outcomes",
+        ]
+    )
     for r in results:
         for p in r["points"]:
-            w.writerow([r["backend"], r["start"], r["seed"], *[f"{x:.4f}" for x in p["motor_state"]],
-                        *[f"{x:.4f}" for x in p["goal"]], int(p["graspable"]),
-                        *[f"{x:.3f}" for x in p["best"]], p["tried"], p["grasps"], " ".join(p["outcomes"])])
+            w.writerow(
+                [
+                    r["backend"],
+                    r["start"],
+                    r["seed"],
+                    *[f"{x:.4f}" for x in p["motor_state"]],
+                    *[f"{x:.4f}" for x in p["goal"]],
+                    int(p["graspable"]),
+                    *[f"{x:.3f}" for x in p["best"]],
+                    p["tried"],
+                    p["grasps"],
+                    " ".join(p["outcomes"]),
+                ]
+            )
     atomic_write(path, buf.getvalue())
 
 
@@ -439,12 +543,17 @@ def _cmd_ceiling(args: argparse.Namespace) -> int:
         cfg = load_study_config(args.config or str(Path(args.run) / "config.json"), args.set)
         if not isinstance(report.get("backend"), str) or not report["backend"]:
             raise StudyError(f"--run {args.run}: report.json names no backend")
-        backends, seeds = parse_backends(report["backend"]), [cfg.seed]  # one this build lacks: refused by name
+        backends, seeds = (
+            parse_backends(report["backend"]),
+            [cfg.seed],
+        )  # one this build lacks: refused by name
         grid = list(cfg.stage2.grid)
         n = grid[0] * grid[1] * grid[2]
         if len(report["stage2"]["eval"]["points"]) != n:
-            raise StudyError(f"--run {args.run}: its report has {len(report['stage2']['eval']['points'])} grid "
-                             f"points, the config's stage2.grid {grid} has {n}")
+            raise StudyError(
+                f"--run {args.run}: its report has {len(report['stage2']['eval']['points'])} grid "
+                f"points, the config's stage2.grid {grid} has {n}"
+            )
     else:
         if args.run is not None:
             raise StudyError(f"--run: only with --from run (not --from {args.start})")
@@ -466,18 +575,40 @@ def _cmd_ceiling(args: argparse.Namespace) -> int:
     ray = ray_options(args, processes)
     out = Path(args.out or "studies/ceiling")
     with folder_lock(out, "study"):
-        return _ceiling_locked(args, cfg, backends, seeds, points, span, center, out, processes, ray, report)
+        return _ceiling_locked(
+            args, cfg, backends, seeds, points, span, center, out, processes, ray, report
+        )
 
 
-def _ceiling_locked(args, cfg, backends, seeds, points, span, center, out: Path, processes: int, ray,
-                    report: dict | None = None) -> int:
+def _ceiling_locked(
+    args,
+    cfg,
+    backends,
+    seeds,
+    points,
+    span,
+    center,
+    out: Path,
+    processes: int,
+    ray,
+    report: dict | None = None,
+) -> int:
     build = build_key()
     jobs = []
     for backend, seed, text in runs(cfg, backends, seeds):
-        job = {"config": text, "backend": backend, "start": args.start, "points": points, "span": span,
-               "center": center,
-               "stop_at_first": not args.all, "threads": args.threads, "cache_dir": str(out / "cache"),
-               "file": f"ceiling-{backend}-{args.start}-seed{seed}.json", "overrides": list(args.set)}
+        job = {
+            "config": text,
+            "backend": backend,
+            "start": args.start,
+            "points": points,
+            "span": span,
+            "center": center,
+            "stop_at_first": not args.all,
+            "threads": args.threads,
+            "cache_dir": str(out / "cache"),
+            "file": f"ceiling-{backend}-{args.start}-seed{seed}.json",
+            "overrides": list(args.set),
+        }
         extra = ""
         if report is not None:
             evaluated = report["stage2"]["eval"]
@@ -485,19 +616,35 @@ def _ceiling_locked(args, cfg, backends, seeds, points, span, center, out: Path,
             job["run"] = str(args.run)
             # None where the run has no evaluation without the perturbation: nothing to check against.
             without = evaluated.get("without_perturbation", {}).get("points", [])
-            job["run_grasped"] = ([bool(p["grasped"]) for p in without] if len(without) == len(job["goals"])
-                                  else [None] * len(job["goals"]))
+            job["run_grasped"] = (
+                [bool(p["grasped"]) for p in without]
+                if len(without) == len(job["goals"])
+                else [None] * len(job["goals"])
+            )
             extra = json.dumps(job["goals"])
-        job["key"] = cache_key(text, backend, args.start, str(points), str(span), str(center), str(not args.all),
-                               build, extra)
+        job["key"] = cache_key(
+            text,
+            backend,
+            args.start,
+            str(points),
+            str(span),
+            str(center),
+            str(not args.all),
+            build,
+            extra,
+        )
         jobs.append(job)
     results = _run_jobs(jobs, out, _ceiling_job, processes, ray)
-    command = "graspling study ceiling " + " ".join(sys.argv[3:] if sys.argv[1:3] == ["study", "ceiling"] else [])
+    command = "graspling study ceiling " + " ".join(
+        sys.argv[3:] if sys.argv[1:3] == ["study", "ceiling"] else []
+    )
     summary = ceiling_summary(results, command.strip())
     atomic_write(out / "summary.md", summary)
     write_ceiling_csv(results, out / "ceiling.csv")
     if args.json:
-        print(json.dumps([{k: v for k, v in r.items() if k != "points"} for r in results], indent=2))
+        print(
+            json.dumps([{k: v for k, v in r.items() if k != "points"} for r in results], indent=2)
+        )
     else:
         print(summary)
     return 0
@@ -513,6 +660,7 @@ def _stop_with_parent() -> None:
     if sys.platform.startswith("linux"):
         try:
             import ctypes
+
             ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
         except (OSError, AttributeError):
             pass
@@ -525,20 +673,42 @@ def _experiment_job(job: dict) -> dict:
     run_dir.mkdir(parents=True, exist_ok=True)
     cfg_path = run_dir / "study-config.json"
     atomic_write(cfg_path, job["config"])
-    cmd = [sys.executable, "-m", "graspling", "experiment", "--backend", job["backend"], "--config", str(cfg_path),
-           "--out", str(run_dir), "--quiet"]
+    cmd = [
+        sys.executable,
+        "-m",
+        "graspling",
+        "experiment",
+        "--backend",
+        job["backend"],
+        "--config",
+        str(cfg_path),
+        "--out",
+        str(run_dir),
+        "--quiet",
+    ]
     if (run_dir / "checkpoint.bin").exists():
         cmd.append("--resume")
     elif (run_dir / "report.json").exists():
         cmd.append("--force")
     t0 = time.perf_counter()
-    p = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
-                       preexec_fn=_stop_with_parent)
+    p = subprocess.run(
+        cmd,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+        preexec_fn=_stop_with_parent,
+    )
     if p.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} exited {p.returncode}: {p.stderr.strip()[-2000:]}")
     rep = json.loads((run_dir / "report.json").read_text())
-    return {"kind": "experiment", "backend": job["backend"], "seed": job["seed"], "run_dir": str(run_dir),
-            "wall_s": time.perf_counter() - t0, "headline": headline(rep)}
+    return {
+        "kind": "experiment",
+        "backend": job["backend"],
+        "seed": job["seed"],
+        "run_dir": str(run_dir),
+        "wall_s": time.perf_counter() - t0,
+        "headline": headline(rep),
+    }
 
 
 def headline(rep: dict) -> dict:
@@ -563,17 +733,25 @@ def headline(rep: dict) -> dict:
 
 
 def experiment_summary(results: list[dict], command: str) -> str:
-    cols = [("stage1_touch_success", "Stage 1 touch success", True),
-            ("stage1_miss_mean_cm", "misses' gap (cm)", False),
-            ("grasp_with", "grid grasps with perturbation", True),
-            ("grasp_without", "without", True),
-            ("ceiling", "grasp ceiling", True),
-            ("opposition_with", "opposition with", True),
-            ("opposition_without", "without", True),
-            ("stage2_stable", "Stage 2 stable grasps in training", False),
-            ("stage2_failed", "failed (torn) training trials", False)]
-    lines = ["# Experiment study", "", f"`{command}`", "",
-             "| backend | seeds | " + " | ".join(c[1] for c in cols) + " |", "|---|---|" + "---|" * len(cols)]
+    cols = [
+        ("stage1_touch_success", "Stage 1 touch success", True),
+        ("stage1_miss_mean_cm", "misses' gap (cm)", False),
+        ("grasp_with", "grid grasps with perturbation", True),
+        ("grasp_without", "without", True),
+        ("ceiling", "grasp ceiling", True),
+        ("opposition_with", "opposition with", True),
+        ("opposition_without", "without", True),
+        ("stage2_stable", "Stage 2 stable grasps in training", False),
+        ("stage2_failed", "failed (torn) training trials", False),
+    ]
+    lines = [
+        "# Experiment study",
+        "",
+        f"`{command}`",
+        "",
+        "| backend | seeds | " + " | ".join(c[1] for c in cols) + " |",
+        "|---|---|" + "---|" * len(cols),
+    ]
     groups: dict[str, list[dict]] = {}
     for r in results:
         groups.setdefault(r["backend"], []).append(r)
@@ -588,14 +766,26 @@ def experiment_summary(results: list[dict], command: str) -> str:
             else:
                 m, s = mean_sd([float(v) for v in vals])
                 cells.append(f"{m:.2f} ± {s:.2f}")
-        lines.append(f"| {backend} | {','.join(str(r['seed']) for r in rs)} | " + " | ".join(cells) + " |")
-    lines += ["", "Per run:", "", "| backend | seed | " + " | ".join(c[0] for c in cols) + " | wall s |",
-              "|---|---|" + "---|" * (len(cols) + 1)]
+        lines.append(
+            f"| {backend} | {','.join(str(r['seed']) for r in rs)} | " + " | ".join(cells) + " |"
+        )
+    lines += [
+        "",
+        "Per run:",
+        "",
+        "| backend | seed | " + " | ".join(c[0] for c in cols) + " | wall s |",
+        "|---|---|" + "---|" * (len(cols) + 1),
+    ]
     for r in results:
         h = r["headline"]
-        lines.append(f"| {r['backend']} | {r['seed']} | " + " | ".join(
-            "—" if h.get(k) is None else (f"{100 * h[k]:.1f} %" if p else f"{h[k]:.2f}") for k, _, p in cols)
-            + f" | {r['wall_s']:.0f} |")
+        lines.append(
+            f"| {r['backend']} | {r['seed']} | "
+            + " | ".join(
+                "—" if h.get(k) is None else (f"{100 * h[k]:.1f} %" if p else f"{h[k]:.2f}")
+                for k, _, p in cols
+            )
+            + f" | {r['wall_s']:.0f} |"
+        )
     return "\n".join(lines) + "\n"
 
 
@@ -614,11 +804,21 @@ def _experiment_locked(args, cfg, backends, seeds, out: Path, ray) -> int:
     jobs = []
     for backend, seed, text in runs(cfg, backends, seeds):
         key = cache_key(text, backend, build)
-        jobs.append({"config": text, "backend": backend, "seed": seed,
-                     "run_dir": str(out / "runs" / f"{backend}-seed{seed}-{key[:8]}"),
-                     "file": f"experiment-{backend}-seed{seed}.json", "key": key, "overrides": list(args.set)})
+        jobs.append(
+            {
+                "config": text,
+                "backend": backend,
+                "seed": seed,
+                "run_dir": str(out / "runs" / f"{backend}-seed{seed}-{key[:8]}"),
+                "file": f"experiment-{backend}-seed{seed}.json",
+                "key": key,
+                "overrides": list(args.set),
+            }
+        )
     results = _run_jobs(jobs, out, _experiment_job, args.processes, ray)
-    command = "graspling study experiment " + " ".join(sys.argv[3:] if sys.argv[1:3] == ["study", "experiment"] else [])
+    command = "graspling study experiment " + " ".join(
+        sys.argv[3:] if sys.argv[1:3] == ["study", "experiment"] else []
+    )
     summary = experiment_summary(results, command.strip())
     atomic_write(out / "summary.md", summary)
     buf = io.StringIO(newline="")
@@ -632,58 +832,117 @@ def _experiment_locked(args, cfg, backends, seeds, out: Path, ray) -> int:
     return 0
 
 
-def add_common_arguments(q: argparse.ArgumentParser, out: str, seeds: bool = True, from_run: bool = False) -> None:
+def add_common_arguments(
+    q: argparse.ArgumentParser, out: str, seeds: bool = True, from_run: bool = False
+) -> None:
     """The arguments every study kind takes: backends, seeds (where anything is drawn at
     random), the config and its overrides, the output folder, JSON, and --ray. With
     ``from_run`` the backends and seeds default to None (the command resolves them: a run
     folder brings its own)."""
     tail = "; with --from run: the run's" if from_run else ""
-    q.add_argument("--backends", default=None if from_run else g.default_backend(),
-                   help=f"comma-separated (default: {g.default_backend()}{tail})")
+    q.add_argument(
+        "--backends",
+        default=None if from_run else g.default_backend(),
+        help=f"comma-separated (default: {g.default_backend()}{tail})",
+    )
     if seeds:
-        q.add_argument("--seeds", default=None if from_run else "1", help=f"e.g. 1-5 or 1,3 (default: 1{tail})")
-    q.add_argument("--config", type=nonempty("a config file"), default=None,
-                   help="an experiment config file (default: the defaults)")
-    q.add_argument("--set", action="append", default=[], metavar="PATH=VALUE",
-                   help="override one config key by its dotted path (repeatable)")
-    q.add_argument("--out", type=nonempty("a folder"), default=None, help=f"the study's folder (default: {out})")
+        q.add_argument(
+            "--seeds", default=None if from_run else "1", help=f"e.g. 1-5 or 1,3 (default: 1{tail})"
+        )
+    q.add_argument(
+        "--config",
+        type=nonempty("a config file"),
+        default=None,
+        help="an experiment config file (default: the defaults)",
+    )
+    q.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="PATH=VALUE",
+        help="override one config key by its dotted path (repeatable)",
+    )
+    q.add_argument(
+        "--out",
+        type=nonempty("a folder"),
+        default=None,
+        help=f"the study's folder (default: {out})",
+    )
     q.add_argument("--json", action="store_true", help="print the results as JSON")
     cluster.add_arguments(q)
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("study", help="rerun part of the experiment over seeds and backends, with config overrides",
-                       description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = sub.add_parser(
+        "study",
+        help="rerun part of the experiment over seeds and backends, with config overrides",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     kinds = p.add_subparsers(dest="study", required=True)
     common = add_common_arguments
 
-    c = kinds.add_parser("ceiling", help="search each grid point for a perturbation that grasps (the grasp ceiling)")
+    c = kinds.add_parser(
+        "ceiling", help="search each grid point for a perturbation that grasps (the grasp ceiling)"
+    )
     common(c, "studies/ceiling", from_run=True)
-    c.add_argument("--from", dest="start", choices=["own", "network", "run"], default="own",
-                   help="start each search at the target's own motor state, a trained Stage 1 "
-                        "network's goal, or the goal a finished run's final reach network gave "
-                        "(report.json; with --run) (default: %(default)s; --seeds only matters for network)")
-    c.add_argument("--run", type=nonempty("a run folder"), default=None,
-                   help="with --from run: an experiment's run folder (report.json, config.json); its "
-                        "backend, seed and config (--config replaces it, --set applies on top)")
-    c.add_argument("--points", default="1,5,5", help="candidates per DOF yaw,pitch,elbow (default: %(default)s)")
-    c.add_argument("--span", default="0.4,0.6,0.6", help="largest perturbation per DOF, rad (default: %(default)s)")
-    c.add_argument("--center", default="0,0,0",
-                   help="the perturbation the candidates are spread around, rad (default: %(default)s)")
-    c.add_argument("--all", action="store_true", help="try every candidate, not only up to the first grasp")
-    c.add_argument("--threads", type=int, default=2, help="trials at once per search (default: %(default)s)")
+    c.add_argument(
+        "--from",
+        dest="start",
+        choices=["own", "network", "run"],
+        default="own",
+        help="start each search at the target's own motor state, a trained Stage 1 "
+        "network's goal, or the goal a finished run's final reach network gave "
+        "(report.json; with --run) (default: %(default)s; --seeds only matters for network)",
+    )
+    c.add_argument(
+        "--run",
+        type=nonempty("a run folder"),
+        default=None,
+        help="with --from run: an experiment's run folder (report.json, config.json); its "
+        "backend, seed and config (--config replaces it, --set applies on top)",
+    )
+    c.add_argument(
+        "--points",
+        default="1,5,5",
+        help="candidates per DOF yaw,pitch,elbow (default: %(default)s)",
+    )
+    c.add_argument(
+        "--span",
+        default="0.4,0.6,0.6",
+        help="largest perturbation per DOF, rad (default: %(default)s)",
+    )
+    c.add_argument(
+        "--center",
+        default="0,0,0",
+        help="the perturbation the candidates are spread around, rad (default: %(default)s)",
+    )
+    c.add_argument(
+        "--all", action="store_true", help="try every candidate, not only up to the first grasp"
+    )
+    c.add_argument(
+        "--threads", type=int, default=2, help="trials at once per search (default: %(default)s)"
+    )
     c.set_defaults(func=_cmd_ceiling)
 
-    e = kinds.add_parser("experiment", help="the whole experiment per (backend, seed), summarised mean ± SD")
+    e = kinds.add_parser(
+        "experiment", help="the whole experiment per (backend, seed), summarised mean ± SD"
+    )
     common(e, "studies/experiment")
-    e.add_argument("--processes", type=int, default=1,
-                   help="runs at once (each uses the config's threads for its evaluations; default: %(default)s)")
+    e.add_argument(
+        "--processes",
+        type=int,
+        default=1,
+        help="runs at once (each uses the config's threads for its evaluations; default: %(default)s)",
+    )
     e.set_defaults(func=_cmd_experiment)
 
     from . import soak  # its own module: the soak is a study of the trial, not of learning
+
     soak.add_parser(kinds, common)
     from . import speed_accuracy  # its own module: a study of the engines, not of learning
+
     speed_accuracy.add_parser(kinds)
     from . import replay  # its own module: a study of the learner alone, no physics
-    replay.add_parser(kinds)
 
+    replay.add_parser(kinds)

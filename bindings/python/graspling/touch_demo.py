@@ -22,9 +22,15 @@ def press_pad(backend: str, light: float = LIGHT_DEPTH, firm: float = FIRM_DEPTH
     """Presses one pad to the two depths on `backend`; returns the readings."""
     s = g.PressScenario(backend)
     spec = s.pad_spec
-    out = {"backend": backend, "rows": spec.rows, "columns": spec.columns,
-           "cube_size_m": spec.cube_size, "pitch_m": spec.pitch, "presser": "sphere r 0.02 m",
-           "presses": {}}
+    out = {
+        "backend": backend,
+        "rows": spec.rows,
+        "columns": spec.columns,
+        "cube_size_m": spec.cube_size,
+        "pitch_m": spec.pitch,
+        "presser": "sphere r 0.02 m",
+        "presses": {},
+    }
     for name, depth in (("light", light), ("firm", firm)):
         out["presses"][name] = s.press(depth)
     return out
@@ -44,17 +50,35 @@ def draw(result: dict, name: str, path: Path, force_max: float, deform_max: floa
     for i in range(rows):
         for j in range(cols):
             k = i * cols + j
-            ax.add_patch(Rectangle((j, i), 1, 1, facecolor=grey(0.85 * r["pacinian_m"][k] / deform_max),
-                                   edgecolor="k", linewidth=0.5))
-            ax.add_patch(Circle((j + 0.5, i + 0.5), 0.33, facecolor=grey(r["meissner_n"][k] / force_max),
-                                edgecolor="k", linewidth=0.8))
+            ax.add_patch(
+                Rectangle(
+                    (j, i),
+                    1,
+                    1,
+                    facecolor=grey(0.85 * r["pacinian_m"][k] / deform_max),
+                    edgecolor="k",
+                    linewidth=0.5,
+                )
+            )
+            ax.add_patch(
+                Circle(
+                    (j + 0.5, i + 0.5),
+                    0.33,
+                    facecolor=grey(r["meissner_n"][k] / force_max),
+                    edgecolor="k",
+                    linewidth=0.8,
+                )
+            )
     ax.set_xlim(0, cols)
     ax.set_ylim(0, rows)
     ax.set_aspect("equal")
     ax.set_xticks([])
     ax.set_yticks([])
-    ax.set_title(f"{name} touch ({result['backend']}): {r['force_n']:.3f} N,\n"
-                 f"mean deformation {r['mean_pacinian_m'] * 1e3:.2f} mm", fontsize=9)
+    ax.set_title(
+        f"{name} touch ({result['backend']}): {r['force_n']:.3f} N,\n"
+        f"mean deformation {r['mean_pacinian_m'] * 1e3:.2f} mm",
+        fontsize=9,
+    )
     ax.set_xlabel("across the finger", fontsize=8)
     ax.set_ylabel("along the finger (tip up)", fontsize=8)
     fig.tight_layout()
@@ -85,15 +109,26 @@ def _cmd(args: argparse.Namespace) -> int:
     backend = args.backend if args.backend is not None else g.default_backend()
     r = run(backend, args.out)
     for name, p in r["presses"].items():
-        print(f"{name} press on {backend}: {p['force_n']:.4f} N, mean Meissner {p['mean_meissner_n']:.4f} N, "
-              f"mean Pacinian {p['mean_pacinian_m'] * 1e3:.3f} mm, {p['links_in_contact']} links in contact "
-              f"-> {r['figures'][name]}")
+        print(
+            f"{name} press on {backend}: {p['force_n']:.4f} N, mean Meissner {p['mean_meissner_n']:.4f} N, "
+            f"mean Pacinian {p['mean_pacinian_m'] * 1e3:.3f} mm, {p['links_in_contact']} links in contact "
+            f"-> {r['figures'][name]}"
+        )
     print(f"numbers: {Path(args.out) / 'touch_demo.json'}")
     return 0 if all(p["ok"] for p in r["presses"].values()) else 1
 
 
 def add_parser(sub) -> None:
-    p = sub.add_parser("touch-demo", help="press one pad lightly and firmly; PNGs + JSON (paper Fig. 2)")
-    p.add_argument("--backend", type=nonempty("a backend"), default=None, help="physics backend (default: %s)" % g.default_backend())
-    p.add_argument("--out", type=nonempty("a folder"), default="touch-demo", help="output directory")
+    p = sub.add_parser(
+        "touch-demo", help="press one pad lightly and firmly; PNGs + JSON (paper Fig. 2)"
+    )
+    p.add_argument(
+        "--backend",
+        type=nonempty("a backend"),
+        default=None,
+        help="physics backend (default: %s)" % g.default_backend(),
+    )
+    p.add_argument(
+        "--out", type=nonempty("a folder"), default="touch-demo", help="output directory"
+    )
     p.set_defaults(func=_cmd)

@@ -10,14 +10,14 @@ from . import _graspling as g
 from ._util import atomic_write, nonempty
 
 
-def gains_to_dict(config: "g.ArmControllerConfig") -> dict:
+def gains_to_dict(config: g.ArmControllerConfig) -> dict:
     return {
         name: {"kp": p.kp, "ki": p.ki, "kd": p.kd, "integral_limit": p.integral_limit}
         for name, p in zip(g.DOF_NAMES, config.gains)
     }
 
 
-def measure_to_dict(m: "g.ReachMeasure") -> dict:
+def measure_to_dict(m: g.ReachMeasure) -> dict:
     return {
         "value_s": m.value,
         "mean_settle_time_s": m.mean_settle_time,
@@ -35,7 +35,9 @@ def run(args: argparse.Namespace) -> int:
     if args.goals < 1:
         raise g.ConfigError(f"--goals: must be >= 1, got {args.goals}")
     if args.evaluations < 12:
-        raise g.ConfigError(f"--evaluations: must be >= 12 (the simplex needs 11), got {args.evaluations}")
+        raise g.ConfigError(
+            f"--evaluations: must be >= 12 (the simplex needs 11), got {args.evaluations}"
+        )
     cfg.goals = args.goals
     cfg.seed = args.seed
     search = cfg.search
@@ -65,11 +67,17 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(out, indent=2))
         return 0
     b, a = r.measure_before, r.measure_after
-    print(f"tune-pid on {backend}: {r.evaluations} evaluations of {cfg.goals} reaches, {wall:.1f} s")
-    print(f"  measure before: {b.value:.4f} s (settle {b.mean_settle_time:.3f} s, error {b.mean_max_joint_error:.5f} rad, "
-          f"settled {b.settled}/{b.goals})")
-    print(f"  measure after:  {a.value:.4f} s (settle {a.mean_settle_time:.3f} s, error {a.mean_max_joint_error:.5f} rad, "
-          f"settled {a.settled}/{a.goals})")
+    print(
+        f"tune-pid on {backend}: {r.evaluations} evaluations of {cfg.goals} reaches, {wall:.1f} s"
+    )
+    print(
+        f"  measure before: {b.value:.4f} s (settle {b.mean_settle_time:.3f} s, error {b.mean_max_joint_error:.5f} rad, "
+        f"settled {b.settled}/{b.goals})"
+    )
+    print(
+        f"  measure after:  {a.value:.4f} s (settle {a.mean_settle_time:.3f} s, error {a.mean_max_joint_error:.5f} rad, "
+        f"settled {a.settled}/{a.goals})"
+    )
     for name, p in zip(g.DOF_NAMES, r.after.gains):
         print(f"  {name:15s} kp {p.kp:10.5g}  ki {p.ki:10.5g}  kd {p.kd:10.5g}")
     if args.out:
@@ -78,12 +86,28 @@ def run(args: argparse.Namespace) -> int:
 
 
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser("tune-pid", help="optimise the PID gains for reach speed and accuracy")
-    p.add_argument("--backend", type=nonempty("a backend"), default=None, help="physics backend (default: the default backend)")
+    p = subparsers.add_parser(
+        "tune-pid", help="optimise the PID gains for reach speed and accuracy"
+    )
+    p.add_argument(
+        "--backend",
+        type=nonempty("a backend"),
+        default=None,
+        help="physics backend (default: the default backend)",
+    )
     p.add_argument("--evaluations", type=int, default=120, help="budget of the Nelder-Mead search")
     p.add_argument("--goals", type=int, default=10, help="random goal motor states per evaluation")
     p.add_argument("--seed", type=int, default=4, help="seed of the goal stream")
-    p.add_argument("--from-tuned", action="store_true", help="start from the backend's tuned gains, not the defaults")
-    p.add_argument("--out", type=nonempty("a file"), default=None, help="write the result and the gains as JSON to this file")
+    p.add_argument(
+        "--from-tuned",
+        action="store_true",
+        help="start from the backend's tuned gains, not the defaults",
+    )
+    p.add_argument(
+        "--out",
+        type=nonempty("a file"),
+        default=None,
+        help="write the result and the gains as JSON to this file",
+    )
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.set_defaults(func=run)
