@@ -39,8 +39,7 @@ if(GRASPLING_SANITIZE OR GRASPLING_SANITIZE_THREAD)
   set(GRASPLING_BUILD_EXTRAS_DEFAULT OFF)
 endif()
 
-option(GRASPLING_WITH_BULLET "Build the Bullet backend (double precision)" ON)
-option(GRASPLING_WITH_ODE "Build the ODE backend" ON)
+# Each backend folder declares its own GRASPLING_WITH_<NAME> option (backends/CMakeLists.txt).
 option(GRASPLING_BUILD_PYTHON "Build the Python extension module" OFF)
 option(GRASPLING_BUILD_TESTS "Build the tests" ${GRASPLING_TOP_LEVEL})
 option(GRASPLING_BUILD_BENCHMARKS "Build the benchmarks" ${GRASPLING_BUILD_EXTRAS_DEFAULT})
@@ -108,6 +107,16 @@ if(GRASPLING_SANITIZE_THREAD)
 endif()
 
 add_subdirectory(core)
+if(GRASPLING_BUILD_TESTS)
+  # The tests' own backend folders (tests/backend_folders/<name>/, built as plugins only): a
+  # backend added as one folder, which the contract suite then runs on.
+  file(GLOB test_backend_lists CONFIGURE_DEPENDS
+       ${CMAKE_CURRENT_SOURCE_DIR}/tests/backend_folders/*/CMakeLists.txt)
+  foreach(list_file ${test_backend_lists})
+    get_filename_component(folder ${list_file} DIRECTORY)
+    list(APPEND GRASPLING_EXTRA_BACKEND_DIRS ${folder})
+  endforeach()
+endif()
 add_subdirectory(backends)
 
 if(GRASPLING_BUILD_PYTHON)
@@ -133,6 +142,16 @@ if(NOT SKBUILD)
   install(DIRECTORY backends/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(EXPORT grasplingTargets NAMESPACE graspling::
           DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspling)
+  get_property(GRASPLING_BACKENDS GLOBAL PROPERTY GRASPLING_BACKENDS)
+  get_property(engines GLOBAL PROPERTY GRASPLING_BACKEND_PKG_CONFIG)
+  set(GRASPLING_BACKEND_FIND_ENGINES "")
+  foreach(e ${engines})
+    string(REPLACE "|" ";" e "${e}")
+    list(GET e 0 upper)
+    list(GET e 1 module)
+    string(APPEND GRASPLING_BACKEND_FIND_ENGINES
+           "pkg_check_modules(GRASPLING_${upper} REQUIRED IMPORTED_TARGET ${module})\n")
+  endforeach()
   configure_package_config_file(cmake/grasplingConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/grasplingConfig.cmake
     INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspling)

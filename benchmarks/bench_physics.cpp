@@ -207,7 +207,7 @@ const char* name(PadWorkload w) {
 /// iterations (experiment::default_solver_iterations: Bullet 30, ODE 20).
 physics::WorldConfig experiment_world(const std::string& backend) {
   physics::WorldConfig w = experiment::TrialConfig::default_world();
-  w.solver_iterations = experiment::default_solver_iterations(backend);
+  w.solver_iterations = experiment::default_solver_iterations(default_registry(), backend);
   return w;
 }
 
@@ -266,7 +266,8 @@ struct GrasplingPads {
   GrasplingPads(const std::string& backend, PadWorkload w)
       : world(default_registry().create(backend, experiment_world(backend))),
         hand(*world, w),
-        controller(hand.arm, control::ArmControllerConfig::for_backend(backend)) {
+        controller(hand.arm,
+                   control::ArmControllerConfig::for_backend(default_registry().info(backend))) {
     controller.set_goal(pad_goal(w));
     torques.assign(world->joint_slot_count(), 0.0);
     world->read_joint_states(js);
@@ -294,7 +295,8 @@ struct RawPads {
     desc = rec.scene();
     dt = cfg.time_step;
     const body::ArmModel& model = hand.arm.model();
-    const control::ArmControllerConfig pid = control::ArmControllerConfig::for_backend(backend);
+    const control::ArmControllerConfig pid =
+        control::ArmControllerConfig::for_backend(default_registry().info(backend));
     for (std::size_t j = 0; j < model.jointed_links().size(); ++j) {
       if (hand.arm.joints()[j].index != j) throw std::logic_error("arm joints not in slot order");
       const body::Link& l = model.links()[model.jointed_links()[j]];

@@ -29,7 +29,7 @@ struct Stages {
          }});
     // As run_experiment does: the backend's solver iterations where the config leaves them 0.
     config.stage1.trial.world.solver_iterations =
-        graspling::experiment::default_solver_iterations("ode");
+        graspling::experiment::default_solver_iterations(registry, "ode");
     stage1.emplace(
         graspling::experiment::Stage1::create(config.resolved_stage1(), registry, "ode"));
     stage2.emplace(graspling::experiment::Stage2::create(config.resolved_stage2(), *stage1));

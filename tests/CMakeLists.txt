@@ -6,13 +6,10 @@ find_package(Catch2 2 REQUIRED)
 add_library(graspling_test_main OBJECT support/catch_main.cpp)
 target_link_libraries(graspling_test_main PUBLIC Catch2::Catch2)
 
-set(GRASPLING_TEST_BACKEND_NAMES "")
-if(GRASPLING_WITH_BULLET_FOUND OR TARGET graspling_bullet)
-  list(APPEND GRASPLING_TEST_BACKEND_NAMES bullet)
-endif()
-if(TARGET graspling_ode)
-  list(APPEND GRASPLING_TEST_BACKEND_NAMES ode)
-endif()
+# Every backend the build found (backends/CMakeLists.txt), the plugin-only ones too (loaded
+# from the plugin folder for their tests).
+get_property(GRASPLING_TEST_BACKEND_NAMES GLOBAL PROPERTY GRASPLING_BACKENDS)
+get_property(GRASPLING_TEST_PLUGIN_BACKENDS GLOBAL PROPERTY GRASPLING_PLUGIN_BACKENDS)
 
 function(graspling_add_test_folder name dir per_backend)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*.cpp)
@@ -33,9 +30,14 @@ function(graspling_add_test_folder name dir per_backend)
   if(NOT per_backend)
     return()
   endif()
-  foreach(b ${GRASPLING_TEST_BACKEND_NAMES})
-    add_test(NAME ${name}.${b} COMMAND tests_${name} "[backend]")
-    set_tests_properties(${name}.${b} PROPERTIES ENVIRONMENT "GRASPLING_TEST_BACKENDS=${b}")
+  foreach(b ${GRASPLING_TEST_BACKEND_NAMES} ${GRASPLING_TEST_PLUGIN_BACKENDS})
+    get_property(tags GLOBAL PROPERTY GRASPLING_BACKEND_TESTS_${b})
+    add_test(NAME ${name}.${b} COMMAND tests_${name} "${tags}")
+    set(env "GRASPLING_TEST_BACKENDS=${b}")
+    if(b IN_LIST GRASPLING_TEST_PLUGIN_BACKENDS)
+      list(APPEND env "GRASPLING_PLUGIN_PATH=${CMAKE_BINARY_DIR}/plugins")
+    endif()
+    set_tests_properties(${name}.${b} PROPERTIES ENVIRONMENT "${env}")
   endforeach()
 endfunction()
 
@@ -50,7 +52,7 @@ graspling_add_test_folder(backends ${CMAKE_CURRENT_SOURCE_DIR}/backends ON)
 
 # A lint of the Bullet backend's sources: no default-constructed Bullet math value, which is
 # uninitialised (tests/lint/bullet_default_constructed.cmake says why).
-if(GRASPLING_WITH_BULLET_FOUND OR TARGET graspling_bullet)
+if(TARGET graspling_bullet)
   add_test(NAME lint.bullet_default_constructed
     COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_SOURCE_DIR}/backends/bullet
             -P ${CMAKE_CURRENT_SOURCE_DIR}/lint/bullet_default_constructed.cmake)

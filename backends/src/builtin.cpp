@@ -3,23 +3,15 @@
 #include <cstdlib>
 #include <mutex>
 
+// register_each_builtin(): one registration per backend folder this build found
+// (backends/CMakeLists.txt writes it).
+#include "builtin_backends.inc"
 #include "graspling/common/errors.hpp"
-#ifdef GRASPLING_HAVE_BULLET
-#include "graspling/bullet/register.hpp"
-#endif
-#ifdef GRASPLING_HAVE_ODE
-#include "graspling/ode/register.hpp"
-#endif
 
 namespace graspling {
 
 void register_builtin_backends(physics::BackendRegistry& registry) {
-#ifdef GRASPLING_HAVE_BULLET
-  if (!registry.has("bullet")) bullet::register_bullet_backend(registry);
-#endif
-#ifdef GRASPLING_HAVE_ODE
-  if (!registry.has("ode")) ode::register_ode_backend(registry);
-#endif
+  detail::register_each_builtin(registry);
 }
 
 physics::BackendRegistry& default_registry() {

@@ -19,10 +19,9 @@ set_target_properties(_graspling PROPERTIES INSTALL_RPATH "$ORIGIN")
 if(SKBUILD)
   # The wheel carries the module and graspling's shared libraries side by side.
   set(libs graspling_core graspling_all)
-  foreach(b bullet ode)
-    if(TARGET graspling_${b})
-      list(APPEND libs graspling_${b})
-    endif()
+  get_property(backends GLOBAL PROPERTY GRASPLING_BACKENDS)  # backends/CMakeLists.txt
+  foreach(b ${backends})
+    list(APPEND libs graspling_${b})
   endforeach()
   install(TARGETS _graspling ${libs} LIBRARY DESTINATION graspling)
   foreach(l ${libs})

@@ -261,11 +261,7 @@ TEST_CASE("bullet: angular springs have the period of their stiffness", "[bullet
   cfg.gravity = Vec3::Zero();
   auto w = world_on("bullet", cfg);
   if (!w) return;
-  BodyDesc anchor;
-  anchor.shape = Sphere{0.01};
-  anchor.motion = MotionType::fixed;
-  anchor.collision_mask = 0;
-  BodyId a = w->add_body(anchor);
+  BodyId a = add_anchor(*w, 0.01);
   BodyDesc d;
   d.shape = Box{{0.02, 0.02, 0.02}};
   d.mass = 0.2;

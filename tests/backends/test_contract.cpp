@@ -162,18 +162,10 @@ TEST_CASE("a mass on a spring oscillates with period 2 pi sqrt(m/k)", "[backend]
   WorldConfig cfg;
   cfg.gravity = Vec3::Zero();
   auto w = default_registry().create(backend, cfg);
-  BodyDesc anchor;
-  anchor.shape = Sphere{0.005};
-  anchor.motion = MotionType::fixed;
-  anchor.collision_mask = 0;
-  BodyId a = w->add_body(anchor);
+  BodyId a = add_anchor(*w);
   const double m = 0.1;
-  BodyDesc mass;
-  mass.shape = Box{{0.01, 0.01, 0.01}};
-  mass.mass = m;
-  mass.collision_mask = 0;
-  mass.pose.position = {0.01, -0.005, 0};  // displaced 1 cm along x and -5 mm along y
-  BodyId b = w->add_body(mass);
+  // displaced 1 cm along x and -5 mm along y
+  BodyId b = add_free_box(*w, {0.01, 0.01, 0.01}, m, {0.01, -0.005, 0});
   SpringDesc s;
   s.a = a;
   s.b = b;
@@ -207,17 +199,8 @@ TEST_CASE("spring damping acts per axis", "[backend][contract]") {
   WorldConfig cfg;
   cfg.gravity = Vec3::Zero();
   auto w = default_registry().create(backend, cfg);
-  BodyDesc anchor;
-  anchor.shape = Sphere{0.005};
-  anchor.motion = MotionType::fixed;
-  anchor.collision_mask = 0;
-  BodyId a = w->add_body(anchor);
-  BodyDesc mass;
-  mass.shape = Box{{0.01, 0.01, 0.01}};
-  mass.mass = 0.1;
-  mass.collision_mask = 0;
-  mass.pose.position = {0.01, 0.01, 0};
-  BodyId b = w->add_body(mass);
+  BodyId a = add_anchor(*w);
+  BodyId b = add_free_box(*w, {0.01, 0.01, 0.01}, 0.1, {0.01, 0.01, 0});
   SpringDesc s;
   s.a = a;
   s.b = b;

@@ -69,7 +69,8 @@ TEST_CASE("the PID drives the arm from rest to 20 random goals", "[backend][arm]
   const bool tuned = GENERATE(false, true);
   INFO("backend " << backend << (tuned ? ", tuned gains" : ", default gains"));
   const ArmControllerConfig gains =
-      tuned ? ArmControllerConfig::for_backend(backend) : ArmControllerConfig{};
+      tuned ? ArmControllerConfig::for_backend(default_registry().info(backend))
+            : ArmControllerConfig{};
   std::mt19937_64 rng(20261213);
   double worst = 0, settle_sum = 0, settle_max = 0;
   std::array<double, kDofs> overshoot_max{};
@@ -140,8 +141,9 @@ TEST_CASE("a reach held at a joint's stop keeps the hand on the forward kinemati
   for (const auto& q : goals) {
     auto world = default_registry().create(backend, {});
     HandArm arm = HandArm::build(*world);
-    ArmController ctl(arm,
-                      tuned ? ArmControllerConfig::for_backend(backend) : ArmControllerConfig{});
+    ArmController ctl(arm, tuned
+                               ? ArmControllerConfig::for_backend(default_registry().info(backend))
+                               : ArmControllerConfig{});
     ReachOptions opt;
     opt.timeout = 4.0;
     const ReachResult r = run_reach(*world, arm, ctl, q, opt);

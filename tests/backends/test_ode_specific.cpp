@@ -65,17 +65,9 @@ TEST_CASE("ode: contract numbers (resting normal force, spring periods)", "[ode]
   WorldConfig cfg;
   cfg.gravity = Vec3::Zero();
   auto ws = world_on("ode", cfg);
-  BodyDesc anchor;
-  anchor.shape = Sphere{0.005};
-  anchor.motion = MotionType::fixed;
-  anchor.collision_mask = 0;
-  BodyId a = ws->add_body(anchor);
-  BodyDesc m;
-  m.shape = Box{{0.01, 0.01, 0.01}};
-  m.mass = 0.1;
-  m.collision_mask = 0;
-  m.pose.position = {0.01, -0.005, 0.002};
-  BodyId b = ws->add_body(m);
+  BodyId a = add_anchor(*ws);
+  const Vec3 start(0.01, -0.005, 0.002);
+  BodyId b = add_free_box(*ws, {0.01, 0.01, 0.01}, 0.1, start);
   SpringDesc s;
   s.a = a;
   s.b = b;
@@ -94,7 +86,7 @@ TEST_CASE("ode: contract numbers (resting normal force, spring periods)", "[ode]
     const double got = period_of(xs[k], 0.001);
     double amp = 0;
     for (int i = 3600; i < 4000; ++i) amp = std::max(amp, std::abs(xs[k][std::size_t(i)]));
-    const double amp0 = std::abs(m.pose.position[k]);
+    const double amp0 = std::abs(start[k]);
     std::printf(
         "[ode] spring axis %d: period %.5f s vs %.5f s (error %+.3f%%), amplitude after 4 s "
         "%.2f%% of initial\n",
@@ -279,17 +271,8 @@ TEST_CASE("ode: a hinge on a static child keeps the contract's signs and limits"
   if (!w) return;
   // The movable bar is the parent, the static base the child (the reverse of the contract
   // test): the angle is the child (base) frame's rotation relative to the bar's.
-  BodyDesc base;
-  base.shape = Sphere{0.01};
-  base.motion = MotionType::fixed;
-  base.collision_mask = 0;
-  BodyId b0 = w->add_body(base);
-  BodyDesc bar;
-  bar.shape = Box{{0.1, 0.01, 0.01}};
-  bar.mass = 0.5;
-  bar.collision_mask = 0;
-  bar.pose.position = {0.1, 0, 0};
-  BodyId b1 = w->add_body(bar);
+  BodyId b0 = add_anchor(*w, 0.01);
+  BodyId b1 = add_free_box(*w, {0.1, 0.01, 0.01}, 0.5, {0.1, 0, 0});
   HingeDesc h;
   h.parent = b1;
   h.child = b0;
@@ -321,17 +304,8 @@ TEST_CASE("ode: teleporting a static body carries its joints along", "[ode]") {
   cfg.gravity = Vec3::Zero();
   auto w = world_on("ode", cfg);
   if (!w) return;
-  BodyDesc base;
-  base.shape = Sphere{0.01};
-  base.motion = MotionType::fixed;
-  base.collision_mask = 0;
-  BodyId b0 = w->add_body(base);
-  BodyDesc bar;
-  bar.shape = Box{{0.1, 0.01, 0.01}};
-  bar.mass = 0.5;
-  bar.collision_mask = 0;
-  bar.pose.position = {0.1, 0, 0};
-  BodyId b1 = w->add_body(bar);
+  BodyId b0 = add_anchor(*w, 0.01);
+  BodyId b1 = add_free_box(*w, {0.1, 0.01, 0.01}, 0.5, {0.1, 0, 0});
   FixedJointDesc f;
   f.parent = b0;
   f.child = b1;
@@ -353,11 +327,7 @@ TEST_CASE("ode: angular springs oscillate with period 2 pi sqrt(I/k)", "[ode]") 
   cfg.gravity = Vec3::Zero();
   auto w = world_on("ode", cfg);
   if (!w) return;
-  BodyDesc anchor;
-  anchor.shape = Sphere{0.005};
-  anchor.motion = MotionType::fixed;
-  anchor.collision_mask = 0;
-  BodyId a = w->add_body(anchor);
+  BodyId a = add_anchor(*w);
   BodyDesc d;
   d.shape = Box{{0.05, 0.02, 0.01}};
   d.mass = 0.2;
@@ -393,17 +363,8 @@ TEST_CASE("ode: stiff springs stay stable far beyond the explicit bound", "[ode]
   cfg.time_step = 1.0 / 240;
   auto w = world_on("ode", cfg);
   if (!w) return;
-  BodyDesc anchor;
-  anchor.shape = Sphere{0.005};
-  anchor.motion = MotionType::fixed;
-  anchor.collision_mask = 0;
-  BodyId a = w->add_body(anchor);
-  BodyDesc cube;
-  cube.shape = Box{{0.003, 0.003, 0.003}};
-  cube.mass = 5e-4;
-  cube.collision_mask = 0;
-  cube.pose.position = {0.002, 0.001, -0.001};
-  BodyId b = w->add_body(cube);
+  BodyId a = add_anchor(*w);
+  BodyId b = add_free_box(*w, {0.003, 0.003, 0.003}, 5e-4, {0.002, 0.001, -0.001});
   SpringDesc s;
   s.a = a;
   s.b = b;

@@ -212,8 +212,9 @@ TEST_CASE("a trial's world gets the backend's solver iterations unless the confi
   auto arm = default_arm();
   CHECK(TrialConfig{}.world.solver_iterations == 0);  // left to the backend
   const auto setup = TrialSetup::create(default_registry(), backend, arm);
-  CHECK(setup.config.world.solver_iterations == default_solver_iterations(backend));
-  CHECK(default_solver_iterations(backend) == (backend == "bullet" ? 30 : 20));
+  CHECK(setup.config.world.solver_iterations ==
+        default_solver_iterations(default_registry(), backend));
+  CHECK(default_solver_iterations(default_registry(), backend) == (backend == "bullet" ? 30 : 20));
   TrialConfig tc;
   tc.world.solver_iterations = 7;
   const auto seven =

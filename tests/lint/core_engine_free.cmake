@@ -1,28 +1,24 @@
-# Fails if a source or header of the core (core/) includes a physics engine's header. The core
-# is engine-neutral: it talks to an engine only through physics::World's do_* hooks, which the
-# backends (backends/<name>/) implement. Debian installs Bullet's and ODE's headers under
+# Fails if a source or header of the core (core/) includes a physics engine's header, or names
+# a backend in its code (a string literal "bullet" or "ode" outside comments). The core is
+# engine-neutral: it talks to an engine only through physics::World's do_* hooks, which the
+# backends (backends/<name>/) implement, and what a backend runs best with is declared by the
+# backend (physics::BackendDefaults). Debian installs Bullet's and ODE's headers under
 # /usr/include, where any file could find them, so the build alone cannot catch this.
 # Invoked by ctest (lint.core_engine_free) with -DDIR=<core>.
 file(GLOB_RECURSE sources ${DIR}/*.cpp ${DIR}/*.hpp ${DIR}/*.h ${DIR}/*.in)
-set(engine_header
-    "#[ \t]*include[ \t]*[<\"](bullet/|Bullet[A-Za-z]*/|LinearMath/|btBulletDynamicsCommon|btBulletCollisionCommon|ode/)")
-set(found "")
-foreach(f ${sources})
-  file(STRINGS ${f} lines)
-  set(n 0)
-  foreach(line IN LISTS lines)
-    math(EXPR n "${n} + 1")
-    if(line MATCHES "${engine_header}")
-      string(APPEND found "\n  ${f}:${n}: ${line}")
-    endif()
-  endforeach()
-endforeach()
+# An engine's header (an #include is never after a line comment), or a backend's name as a
+# string literal in code.
+include(${CMAKE_CURRENT_LIST_DIR}/scan.cmake)
+lint_scan(found
+  "#[ \t]*include[ \t]*[<\"](bullet/|Bullet[A-Za-z]*/|LinearMath/|btBullet[A-Za-z]*Common|ode/)|\"(bullet|ode)\""
+  ${sources})
 list(LENGTH sources count)
 if(count EQUAL 0)
   message(FATAL_ERROR "no sources under ${DIR}")
 endif()
 if(found)
-  message(FATAL_ERROR "the core includes an engine header (it may only reach an engine "
-                      "through physics::World's hooks, in backends/):${found}")
+  message(FATAL_ERROR "the core includes an engine header or names a backend (it may only "
+                      "reach an engine through physics::World's hooks and a backend's declared "
+                      "defaults, in backends/):${found}")
 endif()
-message(STATUS "${count} files of ${DIR}: no engine header included")
+message(STATUS "${count} files of ${DIR}: no engine header included, no backend named")

@@ -47,6 +47,27 @@ inline BodyId add_box(World& w, const Vec3& half, double mass, const Pose& pose,
   return w.add_body(d);
 }
 
+/// A static sphere of `radius` (m) at the origin that collides with nothing: what a spring or
+/// a joint hangs from.
+inline BodyId add_anchor(World& w, double radius = 0.005) {
+  BodyDesc d;
+  d.shape = Sphere{radius};
+  d.motion = MotionType::fixed;
+  d.collision_mask = 0;
+  return w.add_body(d);
+}
+
+/// A dynamic box of half extents `half` (m) and `mass` (kg) at `position` that collides with
+/// nothing: a mass on a spring, a hinged bar.
+inline BodyId add_free_box(World& w, const Vec3& half, double mass, const Vec3& position) {
+  BodyDesc d;
+  d.shape = Box{half};
+  d.mass = mass;
+  d.collision_mask = 0;
+  d.pose.position = position;
+  return w.add_body(d);
+}
+
 inline BodyStates states(const World& w) {
   BodyStates s;
   w.read_body_states(s);

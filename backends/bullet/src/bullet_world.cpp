@@ -20,7 +20,8 @@ double bullet_damping(double rate) {
 
 }  // namespace
 
-BulletWorld::BulletWorld(const physics::WorldConfig& cfg) : World(cfg) {
+BulletWorld::BulletWorld(const physics::WorldConfig& cfg, std::string_view name)
+    : World(cfg), name_(name) {
   collision_config_ = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_config_.get());
   // Box-box pairs through the general convex algorithm (polyhedral clipping, the boxes carry

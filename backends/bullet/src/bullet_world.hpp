@@ -18,10 +18,12 @@ namespace graspling::bullet {
 /// once per step() by exactly config().time_step.
 class BulletWorld final : public physics::World {
  public:
-  explicit BulletWorld(const physics::WorldConfig& config);
+  /// `name` is the registry name it reports (backend_name): "bullet", or another name when
+  /// the engine is registered a second time with other defaults.
+  explicit BulletWorld(const physics::WorldConfig& config, std::string_view name = "bullet");
   ~BulletWorld() override;
 
-  std::string_view backend_name() const override { return "bullet"; }
+  std::string_view backend_name() const override { return name_; }
   physics::Capabilities capabilities() const override;
 
  protected:
@@ -98,6 +100,7 @@ class BulletWorld final : public physics::World {
   std::vector<Spring> springs_;
   std::vector<double> torques_;           ///< N m per joint slot, held until changed
   std::vector<std::uint32_t> kinematic_;  ///< live kinematic body slots
+  std::string_view name_;                 // a string literal or the registration's static name
 };
 
 }  // namespace graspling::bullet

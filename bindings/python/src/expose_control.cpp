@@ -142,8 +142,14 @@ void expose_control(py::module_& m) {
       py::arg("start") = ArmControllerConfig{}, py::arg("config") = PidTuningConfig{},
       py::call_guard<py::gil_scoped_release>(),
       "Nelder-Mead search of the PID gains for reach speed and accuracy (paper 4.4).");
-  m.def("tuned_gains", &ArmControllerConfig::for_backend, py::arg("backend"),
-        "The gains tuned for a backend (the defaults when none were tuned).");
+  m.def(
+      "tuned_gains",
+      [](const std::string& backend) {
+        return ArmControllerConfig::for_backend(default_registry().info(backend));
+      },
+      py::arg("backend"),
+      "The gains a backend declares as tuned for it (BackendDefaults.tuned \"pid.<dof>\"); the "
+      "defaults for each DOF it leaves out.");
 }
 
 }  // namespace graspling::python

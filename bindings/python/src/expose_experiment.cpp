@@ -94,9 +94,15 @@ void expose_experiment(py::module_& m) {
       .def_readonly("build_time", &TrialResult::build_time)
       .def_readonly("cost", &TrialResult::cost);
 
-  m.def("default_solver_iterations", &default_solver_iterations, py::arg("backend"),
-        "The solver iterations a trial's world gets on `backend` when the config leaves them "
-        "to it (TrialConfig.world.solver_iterations 0): Bullet 30, ODE 20.");
+  m.def(
+      "default_solver_iterations",
+      [](const std::string& backend) {
+        return default_solver_iterations(default_registry(), backend);
+      },
+      py::arg("backend"),
+      "The solver iterations a trial's world gets on `backend` when the config leaves them "
+      "to it (TrialConfig.world.solver_iterations 0), as the backend declares them: Bullet 30, "
+      "ODE 20.");
 
   py::enum_<NoiseClock>(m, "NoiseClock")
       .value("trials", NoiseClock::trials)

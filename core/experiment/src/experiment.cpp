@@ -295,7 +295,7 @@ std::string run_experiment(const ExperimentConfig& config_given,
   // iterations where the config leaves them to the backend (0).
   ExperimentConfig config = config_given;
   if (config.stage1.trial.world.solver_iterations == 0)
-    config.stage1.trial.world.solver_iterations = default_solver_iterations(backend);
+    config.stage1.trial.world.solver_iterations = default_solver_iterations(registry, backend);
   const fs::path dir = options.out_dir;
   const std::string config_json = to_json(config);
   std::optional<FolderLock> lock;

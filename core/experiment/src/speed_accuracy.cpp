@@ -193,7 +193,7 @@ SimTrace reach_trace(const BackendRegistry& registry, const std::string& backend
   World& w = *world;
   const body::HandArm arm = body::HandArm::build(w, cfg.arm);
   control::ArmController controller(
-      arm, pid ? *pid : control::ArmControllerConfig::for_backend(backend));
+      arm, pid ? *pid : control::ArmControllerConfig::for_backend(registry.info(backend)));
   controller.set_goal(cfg.goal);
   SimTrace t;
   const double dt = w.config().time_step;

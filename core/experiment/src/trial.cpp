@@ -41,10 +41,10 @@ const char* to_string(TrialEnd end) {
   return "?";
 }
 
-int default_solver_iterations(const std::string& backend) {
-  if (backend == "bullet") return 30;
-  if (backend == "ode") return 20;
-  return physics::WorldConfig{}.solver_iterations;
+int default_solver_iterations(const physics::BackendRegistry& registry,
+                              const std::string& backend) {
+  const int n = registry.info(backend).defaults.solver_iterations;
+  return n > 0 ? n : physics::WorldConfig{}.solver_iterations;
 }
 
 physics::WorldConfig TrialConfig::default_world() {
@@ -105,7 +105,8 @@ TrialSetup TrialSetup::create(const BackendRegistry& registry, const std::string
                               const scene::TargetSpec& target, const vision::RetinaSpec& retina,
                               const TrialConfig& config) {
   return create(registry, backend, std::move(arm),
-                control::ArmControllerConfig::for_backend(backend), target, retina, config);
+                control::ArmControllerConfig::for_backend(registry.info(backend)), target, retina,
+                config);
 }
 
 TrialSetup TrialSetup::create(const BackendRegistry& registry, const std::string& backend,
@@ -125,7 +126,7 @@ TrialSetup TrialSetup::create(const BackendRegistry& registry, const std::string
                pid,
                config};
   if (s.config.world.solver_iterations == 0)
-    s.config.world.solver_iterations = default_solver_iterations(backend);
+    s.config.world.solver_iterations = default_solver_iterations(registry, backend);
   return s;
 }
 

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "graspling/common/errors.hpp"
@@ -22,6 +23,15 @@ void BackendRegistry::add(BackendInfo info) {
   if (info.name.empty()) throw BackendError("a backend needs a name");
   if (!info.create) throw BackendError("backend '" + info.name + "' has no factory");
   if (has(info.name)) throw BackendError("backend '" + info.name + "' is already registered");
+  if (info.defaults.solver_iterations < 0)
+    throw BackendError("backend '" + info.name +
+                       "': defaults.solver_iterations must be >= 0, got " +
+                       std::to_string(info.defaults.solver_iterations));
+  for (const auto& [key, values] : info.defaults.tuned)
+    for (double v : values)
+      if (!std::isfinite(v))
+        throw BackendError("backend '" + info.name + "': defaults.tuned[\"" + key +
+                           "\"] holds a non-finite number");
   backends_.push_back(std::move(info));
 }
 

@@ -79,7 +79,7 @@ TEST_CASE("resuming at the grasp ceiling from evaluations without their points i
   config.stage2.ceiling = true;
   // What run_experiment writes into the checkpoint: the backend's solver iterations.
   ExperimentConfig ran = config;
-  ran.stage1.trial.world.solver_iterations = default_solver_iterations("stub");
+  ran.stage1.trial.world.solver_iterations = default_solver_iterations(registry, "stub");
   Stage1 s1 = Stage1::create(ran.resolved_stage1(), registry, "stub");
   Stage2 s2 = Stage2::create(ran.resolved_stage2(), s1);
   detail::Checkpoint c;

@@ -161,3 +161,27 @@ TEST_CASE("the experiment's target is the 4 cm x 20 cm cylinder the hand can wra
   CHECK(thumbs == 1);
   CHECK_NOTHROW(validate(c));
 }
+
+TEST_CASE("a trial's solver iterations are the backend's declared ones unless the config sets them",
+          "[experiment][backend_defaults]") {
+  physics::BackendRegistry r;
+  auto add = [&r](const std::string& name, int iterations) {
+    physics::BackendInfo b;
+    b.name = name;
+    b.create = [](const physics::WorldConfig&) -> std::unique_ptr<physics::World> {
+      return nullptr;
+    };
+    b.defaults.solver_iterations = iterations;
+    r.add(std::move(b));
+  };
+  add("declares", 37);
+  add("silent", 0);
+  CHECK(default_solver_iterations(r, "declares") == 37);
+  CHECK(default_solver_iterations(r, "silent") == physics::WorldConfig{}.solver_iterations);
+  CHECK_THROWS_AS(default_solver_iterations(r, "absent"), BackendError);
+  const auto arm = std::make_shared<const body::ArmModel>(body::ArmModel::create({}));
+  TrialConfig c;  // solver_iterations 0: the backend's
+  CHECK(TrialSetup::create(r, "declares", arm, {}, {}, c).config.world.solver_iterations == 37);
+  c.world.solver_iterations = 12;  // set: kept
+  CHECK(TrialSetup::create(r, "declares", arm, {}, {}, c).config.world.solver_iterations == 12);
+}

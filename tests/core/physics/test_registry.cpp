@@ -72,3 +72,33 @@ TEST_CASE("plugins that do not exist or are not plugins are refused clearly") {
                     Catch::Contains("does not load"));
   CHECK(r.load_plugins("/nonexistent:/also/not").empty());
 }
+
+TEST_CASE("a backend's declared defaults are checked when it registers") {
+  auto info = [](int iterations, double tuned) {
+    BackendInfo b;
+    b.name = "declares";
+    b.create = [](const WorldConfig&) -> std::unique_ptr<World> { return nullptr; };
+    b.defaults.solver_iterations = iterations;
+    b.defaults.tuned["pid.elbow"] = {1, 2, 3, tuned};
+    return b;
+  };
+  BackendRegistry r;
+  CHECK_THROWS_WITH(r.add(info(-1, 0.1)),
+                    Catch::Contains("defaults.solver_iterations must be >= 0, got -1"));
+  CHECK_THROWS_WITH(r.add(info(30, std::nan(""))),
+                    Catch::Contains("defaults.tuned[\"pid.elbow\"] holds a non-finite number"));
+  CHECK(r.names().empty());  // nothing half-registered
+  r.add(info(30, 0.1));
+  CHECK(r.info("declares").defaults.solver_iterations == 30);
+  CHECK(r.info("declares").defaults.tuned.at("pid.elbow") == std::vector<double>{1, 2, 3, 0.1});
+}
+
+TEST_CASE("every built-in backend declares its solver iterations and a full set of gains") {
+  for (const std::string& name : default_registry().names()) {
+    INFO("backend " << name);
+    const BackendDefaults& d = default_registry().info(name).defaults;
+    CHECK(d.solver_iterations > 0);
+    for (const char* dof : {"shoulder_yaw", "shoulder_pitch", "elbow", "forearm_twist", "closure"})
+      CHECK(d.tuned.count(std::string("pid.") + dof) == 1);
+  }
+}

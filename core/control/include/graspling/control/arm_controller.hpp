@@ -10,6 +10,7 @@
 
 #include "graspling/body/hand_arm.hpp"
 #include "graspling/control/pid.hpp"
+#include "graspling/physics/registry.hpp"
 
 namespace graspling::control {
 
@@ -17,9 +18,10 @@ namespace graspling::control {
 struct ArmControllerConfig {
   std::array<PidGains, body::kDofs> gains = default_gains();
   static std::array<PidGains, body::kDofs> default_gains();
-  /// The gains `graspling tune-pid` found for a backend (config/pid/<backend>.json, also
-  /// compiled in); the defaults for a backend that has none.
-  static ArmControllerConfig for_backend(const std::string& backend);
+  /// The gains `graspling tune-pid` found for a backend, as the backend declares them
+  /// (BackendDefaults::tuned, "pid.<dof>"); default_gains() for each DOF it leaves out.
+  /// ConfigError naming the key when one does not hold 4 numbers or holds a bad gain.
+  static ArmControllerConfig for_backend(const physics::BackendInfo& backend);
 };
 
 /// Validates every gain; ConfigError names e.g. "ArmControllerConfig.gains[elbow].kp".

@@ -31,11 +31,10 @@
 namespace graspling::experiment {
 
 /// The constraint-solver iterations a trial's world gets on `backend` when
-/// TrialConfig::world.solver_iterations is 0: Bullet 30, ODE 20, any other backend
-/// WorldConfig's default (20). Bullet's sequential-impulse solver needs more of them than
-/// ODE's QuickStep for the pads' springs and contacts to converge as far (docs/engine_notes.md #2;
-/// measured in docs/experiment.md: Stage 2's stable grasps).
-int default_solver_iterations(const std::string& backend);
+/// TrialConfig::world.solver_iterations is 0: what the backend declares
+/// (BackendDefaults::solver_iterations: Bullet 30, ODE 20), or WorldConfig's default (20) for a
+/// backend that declares none. BackendError for a name `registry` does not have.
+int default_solver_iterations(const physics::BackendRegistry& registry, const std::string& backend);
 
 /// The check of a trial's final state, after its last step (TrialRig): a state that fails it
 /// is a blow-up the step checks missed, and the trial ends failed (never learnt from) with
@@ -54,7 +53,8 @@ struct StateCheckConfig {
 /// How one trial runs. Units: s, rad, rad/s. docs/experiment.md gives the reasons.
 struct TrialConfig {
   /// The engine's step (1 ms: the pads' stable step, 3x margin); its solver_iterations 0 (the
-  /// default here) means default_solver_iterations(backend), set when the TrialSetup is made.
+  /// default here) means default_solver_iterations(registry, backend), set when the TrialSetup is
+  /// made.
   physics::WorldConfig world = default_world();
   /// s of simulated time before the reach is given up: the tuned PID settles a reach in
   /// 2.2 s on average (docs/control.md), so 3 s lets nearly every reach finish.
@@ -123,8 +123,8 @@ struct TrialSetup {
   control::ArmControllerConfig pid;                    ///< PID gains (tuned for the backend)
   TrialConfig config;
 
-  /// Validates everything; `pid` defaults to ArmControllerConfig::for_backend(backend), and a
-  /// config's solver_iterations of 0 becomes default_solver_iterations(backend).
+  /// Validates everything; `pid` defaults to ArmControllerConfig::for_backend(the backend's
+  /// info), and a config's solver_iterations of 0 becomes default_solver_iterations.
   /// BackendError for an unknown backend, ConfigError for a bad field.
   static TrialSetup create(const physics::BackendRegistry& registry, const std::string& backend,
                            std::shared_ptr<const body::ArmModel> arm,

@@ -5,7 +5,7 @@
 #include "graspling/physics/registry.hpp"
 
 namespace graspling::physics {
-inline constexpr int kPluginAbiVersion = 1;
+inline constexpr int kPluginAbiVersion = 2;  // 2: BackendInfo::defaults
 }
 
 /// Name of the symbol the registry looks up in a plugin.

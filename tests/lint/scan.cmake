@@ -1,0 +1,17 @@
+# lint_scan(<out> <regex> <files>...): every line of <files> whose code (a line comment
+# stripped) matches <regex>, as "\n  file:line: text" entries in <out>. Shared by the lints.
+function(lint_scan out regex)
+  set(found "")
+  foreach(f ${ARGN})
+    file(STRINGS ${f} lines)
+    set(n 0)
+    foreach(line IN LISTS lines)
+      math(EXPR n "${n} + 1")
+      string(REGEX REPLACE "//.*$" "" code "${line}")
+      if(code MATCHES "${regex}")
+        string(APPEND found "\n  ${f}:${n}: ${line}")
+      endif()
+    endforeach()
+  endforeach()
+  set(${out} "${found}" PARENT_SCOPE)
+endfunction()
