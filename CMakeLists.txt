@@ -2,28 +2,33 @@ cmake_minimum_required(VERSION 3.22)
 project(graspling VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Infant-like reach-to-grasp learning from touch, on swappable physics engines")
 
+set(GRASPLING_TOP_LEVEL OFF)
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(GRASPLING_TOP_LEVEL ON)
+endif()
+
+# Everything below is set for graspling's own directories only (plain variables, and cache
+# entries under GRASPLING_ names): a project that adds graspling with add_subdirectory or
+# FetchContent keeps its own standard, build type, library kind and flags, and an installed
+# graspling passes on only its targets' usage requirements (C++20, Eigen, the include dirs).
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # Shared by default: a backend plugin loaded at run time must see the same graspling_core
 # as the program that loads it (one World vtable, one registry).
-option(BUILD_SHARED_LIBS "Build graspling's libraries as shared libraries" ON)
+option(GRASPLING_SHARED_LIBS "Build graspling's libraries as shared libraries" ON)
+set(BUILD_SHARED_LIBS ${GRASPLING_SHARED_LIBS})
 set(CMAKE_CXX_VISIBILITY_PRESET default)
 if(NOT CMAKE_INSTALL_RPATH)
   set(CMAKE_INSTALL_RPATH "$ORIGIN:$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 endif()
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(GRASPLING_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   # Asserts stay on in RelWithDebInfo: they check programmer errors, which a user build must
   # still catch (user and config errors are exceptions instead).
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
-
-set(GRASPLING_TOP_LEVEL OFF)
-if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
-  set(GRASPLING_TOP_LEVEL ON)
-endif()
 
 # The C++ library, both backends and the test suites under AddressSanitizer (with
 # LeakSanitizer) and UndefinedBehaviorSanitizer (scripts/sanitize.sh builds build/asan with it
@@ -53,6 +58,7 @@ include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+# Warnings for graspling's own sources (this directory and below; not passed on to users).
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(GRASPLING_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -46,7 +46,7 @@ if [ "$build" = 1 ]; then
   t0=$(date +%s)
   # Only the core library and the fuzzers: no backend, test, example or benchmark is needed.
   cmake -S . -B "$B" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-    -DGRASPLING_FUZZ=ON -DBUILD_SHARED_LIBS=OFF -DGRASPLING_WITH_BULLET=OFF \
+    -DGRASPLING_FUZZ=ON -DGRASPLING_SHARED_LIBS=OFF -DGRASPLING_WITH_BULLET=OFF \
     -DGRASPLING_WITH_ODE=OFF -DGRASPLING_BUILD_TESTS=OFF -DGRASPLING_BUILD_BENCHMARKS=OFF \
     -DGRASPLING_BUILD_EXAMPLES=OFF >"$B.configure.log" 2>&1 \
     || { cat "$B.configure.log" >&2; exit 2; }

@@ -105,6 +105,13 @@ foreach(probe ${GRASPLING_LAYER_PROBES})
   set_tests_properties(layers.${kind}.${layer}.${name} PROPERTIES RUN_SERIAL TRUE LABELS layers)
 endforeach()
 
+# graspling added to another project as a subdirectory leaves that project's settings alone
+# (a configure only, in a few seconds).
+set(subproject_dir ${CMAKE_CURRENT_BINARY_DIR}/subproject_consumer)
+add_test(NAME subproject_consumer
+  COMMAND sh -c "rm -rf '${subproject_dir}' && '${CMAKE_COMMAND}' -S '${CMAKE_CURRENT_SOURCE_DIR}/consumer/subproject' -B '${subproject_dir}' -G '${CMAKE_GENERATOR}' -DGRASPLING_SOURCE_DIR='${CMAKE_SOURCE_DIR}'")
+set_tests_properties(subproject_consumer PROPERTIES PASS_REGULAR_EXPRESSION "parent's settings are untouched")
+
 # The consumer test: a tiny outside project finds the installed package with find_package.
 add_test(NAME install_consumer
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}
