@@ -23,10 +23,12 @@ struct Stages {
 
   Stages() {
     registry.add(
-        {"ode", "stub for the fuzzers: restores states, makes no world",
+        {"ode",
+         "stub for the fuzzers: restores states, makes no world",
          [](const graspling::physics::WorldConfig&) -> std::unique_ptr<graspling::physics::World> {
            throw graspling::Error("the fuzzers' stub backend makes no worlds");
-         }});
+         },
+         {}});
     // As run_experiment does: the backend's solver iterations where the config leaves them 0.
     config.stage1.trial.world.solver_iterations =
         graspling::experiment::default_solver_iterations(registry, "ode");

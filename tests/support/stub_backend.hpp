@@ -11,10 +11,12 @@ namespace graspling::test {
 
 inline physics::BackendRegistry stub_registry() {
   physics::BackendRegistry r;
-  r.add({"stub", "makes no worlds",
+  r.add({"stub",
+         "makes no worlds",
          [](const physics::WorldConfig&) -> std::unique_ptr<physics::World> {
            throw Error("the stub backend makes no worlds");
-         }});
+         },
+         {}});
   return r;
 }
 

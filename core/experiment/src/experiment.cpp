@@ -444,29 +444,25 @@ std::string run_experiment(const ExperimentConfig& config_given,
     const auto t1 = std::chrono::steady_clock::now();
     const double before = rec.stage1_wall;
     if (c1.curve_interval > 0 && s1.trials_done() == 0 && rec.curve.empty()) curve_point();
-    while (s1.trials_done() < c1.trials) {
-      if (interrupted()) {
-        rec.stage1_wall = before + seconds_since(t1);
-        return stop();
-      }
-      // Up to the next multiple of kTrialsPerBatch trials per call, never past a curve point.
-      const int first = s1.trials_done();
-      long n = std::min(detail::kTrialsPerBatch - first % detail::kTrialsPerBatch,
-                        s1.trials_to_curve_point());
-      if (options.stop_after >= 0) n = std::clamp(options.stop_after - trials_done(), 1L, n);
-      const std::vector<TrialResult> batch = s1.run_batch(int(n));
+    // Until the last trial, or until --stop-after's count of trials.
+    const int until = options.stop_after >= 0
+                          ? int(std::min<long>(c1.trials, std::max(0L, options.stop_after)))
+                          : c1.trials;
+    s1.train(until, [&](int first, const std::vector<TrialResult>& batch, bool point) {
       for (std::size_t k = 0; k < batch.size(); ++k) {
         const TrialResult& r = batch[k];
         const int i = first + int(k);
         add_row(rec, 1, "train", i, s1.training_target(i), r, Eigen::Vector3d::Zero(),
                 to_string(r.end), false, false);
       }
-      if (c1.curve_interval > 0 &&
-          (s1.trials_done() % c1.curve_interval == 0 || s1.trials_done() == c1.trials))
-        curve_point();
+      if (point) curve_point();
       rec.stage1_wall = before + seconds_since(t1);
       save();
       notify("stage1", s1.trials_done(), c1.trials);
+    });
+    if (s1.trials_done() < c1.trials) {
+      rec.stage1_wall = before + seconds_since(t1);
+      return stop();
     }
     rec.phase = stage1_eval;
   }

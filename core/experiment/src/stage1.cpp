@@ -430,34 +430,45 @@ Evaluation Stage1::evaluate(const std::vector<scene::TargetSample>& targets, int
   return e;
 }
 
+int Stage1::train(int until, const BatchDone& done) {
+  until = std::min(until, config_.trials);
+  const int start = trials_done_;
+  while (trials_done_ < until) {
+    const int first = trials_done_;
+    const int n = std::min({detail::kTrialsPerBatch - first % detail::kTrialsPerBatch,
+                            trials_to_curve_point(), until - first});
+    const std::vector<TrialResult> batch = run_batch(n);
+    const bool curve_point =
+        config_.curve_interval > 0 &&
+        (trials_done_ % config_.curve_interval == 0 || trials_done_ == config_.trials);
+    if (done) done(first, batch, curve_point);
+  }
+  return trials_done_ - start;
+}
+
 Stage1Report Stage1::run(const std::function<void(int, const TrialResult&)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   Stage1Report rep;
   rep.backend = setup_->backend;
   const auto curve_set = held_out_targets(config_.curve_targets);
+  double evaluating = 0;  // s in the curve's evaluations
   auto curve_point = [&] {
+    const auto t1 = std::chrono::steady_clock::now();
     const Evaluation e = evaluate(curve_set, config_.threads);
     rep.curve.push_back({trials_done_, e.rmse_cm, e.success_rate});
+    evaluating += seconds_since(t1);
   };
-  double training = 0;
   if (config_.curve_interval > 0) curve_point();
-  while (trials_done_ < config_.trials) {
-    const auto t1 = std::chrono::steady_clock::now();
-    const int first = trials_done_;
-    const std::vector<TrialResult> batch =
-        run_batch(std::min(detail::kTrialsPerBatch, trials_to_curve_point()));
-    training += seconds_since(t1);
+  train(config_.trials, [&](int first, const std::vector<TrialResult>& batch, bool point) {
     if (progress)
       for (std::size_t k = 0; k < batch.size(); ++k) progress(first + int(k), batch[k]);
-    if (config_.curve_interval > 0 &&
-        (trials_done_ % config_.curve_interval == 0 || trials_done_ == config_.trials))
-      curve_point();
-  }
+    if (point) curve_point();
+  });
+  rep.training_wall_time = seconds_since(t0) - evaluating;
   rep.final_evaluation = evaluate(held_out_targets(config_.eval_targets), config_.threads);
   rep.trials = trials_done_;
   rep.rewarded_trials = rewarded_;
   rep.failed_trials = failed_;
-  rep.training_wall_time = training;
   rep.wall_time = seconds_since(t0);
   return rep;
 }

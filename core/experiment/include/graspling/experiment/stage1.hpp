@@ -236,9 +236,20 @@ class Stage1 {
   /// Noise-free reaches to `targets` with the current network, each trial independent, on
   /// `threads` threads (1 = in the caller's thread). Changes nothing.
   Evaluation evaluate(const std::vector<scene::TargetSample>& targets, int threads) const;
-  /// Runs the remaining training trials with the learning curve, then the final
-  /// evaluation; the trials run in run_batch calls of up to 25, never past a curve point, and
-  /// `progress` (may be empty) is called for each trial in order after its call.
+  /// After each run_batch call of train(): the first trial's index, the batch's results in
+  /// trial order, and whether trials_done() is now at a learning-curve point (a multiple of
+  /// curve_interval, or the last trial, with the curve on).
+  using BatchDone =
+      std::function<void(int first, const std::vector<TrialResult>& batch, bool curve_point)>;
+  /// The training loop, the one run() and the experiment driver share: runs training trials
+  /// until trials_done() reaches `until` (at most config().trials), in run_batch calls of up
+  /// to 25 trials that end at multiples of 25 (so a run resumed from a checkpoint batches as
+  /// an uninterrupted one) and never step over a curve point; `done` (may be empty) is called
+  /// after each call. Returns the trials run.
+  int train(int until, const BatchDone& done = {});
+  /// Runs the remaining training trials with the learning curve (a point before the first
+  /// trial too), then the final evaluation, through train(); `progress` (may be empty) is
+  /// called for each trial in order after its batch.
   Stage1Report run(const std::function<void(int trial, const TrialResult&)>& progress = {});
 
   /// The learning state (network, buffer, training-order stream, counters) as checksummed
