@@ -285,10 +285,314 @@ Json paper_numbers() {
 
 }  // namespace
 
+namespace {
+
+// FNV-1a of a network's checkpoint bytes, so a report shows that learning changed it.
+std::string fingerprint(const std::string& bytes) {
+  char b[17];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(io::fnv1a64(bytes)));
+  return std::string(b);
+}
+
+// One run of the experiment in its folder, one method per phase (docs/experiment.md): Stage 1's
+// training with its learning curve, its held-out evaluation, Stage 2's training, the grid with
+// and without the perturbation, the grasp ceiling, and the report. run() takes the phases in
+// order from wherever the checkpoint left off; each phase ends with a checkpoint, and a phase
+// that --stop-after interrupts returns false (the run then writes a partial report).
+class ExperimentRun {
+ public:
+  ExperimentRun(const ExperimentConfig& config, const physics::BackendRegistry& registry,
+                const std::string& backend, const RunOptions& options)
+      : t0_(std::chrono::steady_clock::now()),
+        config_(config),
+        backend_(backend),
+        options_(options),
+        dir_(options.out_dir),
+        config_json_(to_json(config_)),
+        c1_(config_.resolved_stage1()),
+        c2_(config_.resolved_stage2()),
+        s1_(Stage1::create(c1_, registry, backend)),
+        reach_initial_(fingerprint(s1_.network().to_bytes())) {}
+
+  // The folder: fresh (config.json written) or resumed from its checkpoint.
+  void open();
+
+  std::string run() {
+    if (!train_stage1()) return stop();
+    evaluate_stage1();
+    if (!s2_) make_stage2();
+    if (!train_stage2()) return stop();
+    evaluate_grid(true);
+    evaluate_grid(false);
+    find_ceiling();
+    const std::string text = report(true);
+    write_text(dir_ / "report.json", text);
+    save();  // the final wall time
+    return text;
+  }
+
+ private:
+  bool train_stage1();
+  void evaluate_stage1();
+  bool train_stage2();
+  void evaluate_grid(bool perturbed);
+  void find_ceiling();
+
+  void make_stage2() {
+    s2_.emplace(Stage2::create(c2_, s1_));
+    perturbation_initial_ = fingerprint(s2_->perturbation_network().to_bytes());
+  }
+  double elapsed() const { return wall_before_ + seconds_since(t0_); }
+  void notify(const char* phase, int done, int total) const {
+    if (options_.progress) options_.progress(Progress{phase, done, total});
+  }
+  long trials_done() const { return long(s1_.trials_done()) + (s2_ ? s2_->trials_done() : 0); }
+  bool interrupted() const {
+    return options_.stop_after >= 0 && trials_done() >= options_.stop_after;
+  }
+  // trials.csv and checkpoint.bin as they stand.
+  void save() {
+    const detail::AddSeconds timed(io_seconds_);
+    rec_.total_wall = elapsed();
+    Checkpoint c{config_json_, backend_, rec_, s1_.state_bytes(), s2_ ? s2_->state_bytes() : ""};
+    write_text(dir_ / "trials.csv", std::string(kCsvHeader) + rec_.csv);
+    write_text(dir_ / "checkpoint.bin", to_bytes(c));
+  }
+  // Interrupted (--stop-after): saved, with a partial report.
+  std::string stop() {
+    save();
+    const std::string text = report(false);
+    write_text(dir_ / "report.json", text);
+    return text;
+  }
+  std::string report(bool complete) const;
+
+  const std::chrono::steady_clock::time_point t0_;
+  const ExperimentConfig config_;
+  const std::string backend_;
+  const RunOptions& options_;
+  const fs::path dir_;
+  const std::string config_json_;
+  const Stage1Config c1_;
+  const Stage2Config c2_;
+  Stage1 s1_;
+  std::optional<Stage2> s2_;
+  const std::string reach_initial_;
+  std::string perturbation_initial_;
+  Record rec_;
+  double wall_before_ = 0;  // s of wall time before this invocation (a resumed run's)
+  double io_seconds_ = 0;   // s writing trials.csv and checkpoint.bin, this process
+};
+
+void ExperimentRun::open() {
+  if (!options_.resume) {
+    write_text(dir_ / "config.json", config_json_);
+    return;
+  }
+  const fs::path cp = dir_ / "checkpoint.bin";
+  std::error_code ec;
+  if (!fs::exists(cp, ec))
+    throw OutputError("nothing to resume in " + dir_.string() + ": no checkpoint.bin");
+  Checkpoint c;
+  try {
+    c = detail::checkpoint_from_bytes(io::read_whole_file(cp), cp.string());
+  } catch (const Error& e) {
+    throw OutputError(std::string("cannot resume: ") + e.what());
+  }
+  if (c.backend != backend_)
+    throw OutputError("cannot resume " + dir_.string() + ": its run is on backend '" + c.backend +
+                      "', not '" + backend_ + "'");
+  if (c.config_json != config_json_)
+    throw OutputError("cannot resume " + dir_.string() +
+                      ": its run has another config (see its config.json); resume with that "
+                      "config, or start afresh with --force");
+  try {
+    const auto& g = c2_.grid;
+    detail::check_record(c.record, std::size_t(g[0]) * std::size_t(g[1]) * std::size_t(g[2]),
+                         cp.string());
+    s1_.restore(c.stage1_state, cp.string());
+    if (!c.stage2_state.empty()) {
+      make_stage2();
+      s2_->restore(c.stage2_state, cp.string());
+    }
+  } catch (const Error& e) {
+    throw OutputError(std::string("cannot resume: ") + e.what());
+  }
+  rec_ = std::move(c.record);
+  wall_before_ = rec_.total_wall;
+}
+
+bool ExperimentRun::train_stage1() {
+  if (rec_.phase != stage1_training) return true;
+  const auto curve_set = s1_.held_out_targets(c1_.curve_targets);
+  auto curve_point = [&] {
+    const Evaluation e = s1_.evaluate(curve_set, c1_.threads);
+    add_stage1_rows(rec_, "curve", curve_set, e);
+    rec_.curve.push_back(
+        {{"trial", s1_.trials_done()}, {"rmse_cm", e.rmse_cm}, {"success_rate", e.success_rate}});
+  };
+  const auto t1 = std::chrono::steady_clock::now();
+  const double before = rec_.stage1_wall;
+  if (c1_.curve_interval > 0 && s1_.trials_done() == 0 && rec_.curve.empty()) curve_point();
+  // Until the last trial, or until --stop-after's count of trials.
+  const int until = options_.stop_after >= 0
+                        ? int(std::min<long>(c1_.trials, std::max(0L, options_.stop_after)))
+                        : c1_.trials;
+  s1_.train(until, [&](int first, const std::vector<TrialResult>& batch, bool point) {
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+      const TrialResult& r = batch[k];
+      const int i = first + int(k);
+      add_row(rec_, 1, "train", i, s1_.training_target(i), r, Eigen::Vector3d::Zero(),
+              to_string(r.end), false, false);
+    }
+    if (point) curve_point();
+    rec_.stage1_wall = before + seconds_since(t1);
+    save();
+    notify("stage1", s1_.trials_done(), c1_.trials);
+  });
+  if (s1_.trials_done() < c1_.trials) {
+    rec_.stage1_wall = before + seconds_since(t1);
+    return false;
+  }
+  rec_.phase = stage1_eval;
+  return true;
+}
+
+void ExperimentRun::evaluate_stage1() {
+  if (rec_.phase != stage1_eval) return;
+  const auto t1 = std::chrono::steady_clock::now();
+  const auto targets = s1_.held_out_targets(c1_.eval_targets);
+  notify("stage1-eval", 0, int(targets.size()));
+  const Evaluation e = s1_.evaluate(targets, c1_.threads);
+  add_stage1_rows(rec_, "eval", targets, e);
+  rec_.stage1_eval = stage1_eval_json(targets, e);
+  rec_.stage1_wall += seconds_since(t1);
+  rec_.phase = stage2_training;
+  make_stage2();
+  save();
+  notify("stage1-eval", int(targets.size()), int(targets.size()));
+}
+
+bool ExperimentRun::train_stage2() {
+  if (rec_.phase != stage2_training) return true;
+  const auto t1 = std::chrono::steady_clock::now();
+  const double before = rec_.stage2_wall;
+  while (s2_->trials_done() < c2_.trials) {
+    if (interrupted()) {
+      rec_.stage2_wall = before + seconds_since(t1);
+      return false;
+    }
+    const int first = s2_->trials_done();
+    // Up to the next multiple of kTrialsPerBatch trials per call; a checkpoint follows.
+    long n = detail::kTrialsPerBatch - first % detail::kTrialsPerBatch;
+    if (options_.stop_after >= 0) n = std::clamp(options_.stop_after - trials_done(), 1L, n);
+    const std::vector<GraspTrialResult> batch = s2_->run_batch(int(n));
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+      const GraspTrialResult& r = batch[k];
+      const int i = first + int(k);
+      add_row(rec_, 2, "train", i, s2_->training_target(i), r.reach, r.perturbation, outcome(r),
+              r.opposition, r.grasped);
+      rec_.stage2_outcomes += r.grasped ? 'G' : r.opposition ? 'o' : '.';
+    }
+    rec_.stage2_wall = before + seconds_since(t1);
+    save();
+    notify("stage2", s2_->trials_done(), c2_.trials);
+  }
+  rec_.phase = stage2_eval;
+  return true;
+}
+
+// The grid, with the learnt perturbation or without it; each is a phase of its own.
+void ExperimentRun::evaluate_grid(bool perturbed) {
+  if (rec_.phase != (perturbed ? stage2_eval : stage2_eval_unperturbed)) return;
+  const auto points = s2_->grid();
+  const char* phase = perturbed ? "stage2-eval" : "stage2-eval-unperturbed";
+  const auto t1 = std::chrono::steady_clock::now();
+  notify(phase, 0, int(points.size()));
+  const GraspEvaluation e = s2_->evaluate(points, perturbed, c2_.threads);
+  add_stage2_rows(rec_, perturbed ? "eval" : "eval_noperturb", e);
+  (perturbed ? rec_.stage2_eval : rec_.stage2_eval_u) = stage2_eval_json(e);
+  rec_.stage2_wall += seconds_since(t1);
+  rec_.phase = perturbed ? stage2_eval_unperturbed : stage2_ceiling;
+  save();
+  notify(phase, int(points.size()), int(points.size()));
+}
+
+void ExperimentRun::find_ceiling() {
+  if (rec_.phase != stage2_ceiling) return;
+  if (c2_.ceiling) {
+    const auto points = s2_->grid();
+    const auto t1 = std::chrono::steady_clock::now();
+    notify("stage2-ceiling", 0, int(points.size()));
+    rec_.stage2_ceiling =
+        stage2_ceiling_json(*s2_, points, rec_.stage2_eval, rec_.stage2_eval_u, rec_.sim_steps);
+    rec_.stage2_wall += seconds_since(t1);
+    notify("stage2-ceiling", int(points.size()), int(points.size()));
+  }
+  rec_.phase = done;
+  save();
+}
+
+std::string ExperimentRun::report(bool complete) const {
+  Json j;
+  j["format"] = "graspling-experiment-report";
+  j["format_version"] = 1;
+  j["graspling_version"] = version();
+  j["backend"] = backend_;
+  j["seed"] = config_.seed;
+  j["status"] = complete ? "complete" : "partial";
+  j["config"] = Json::parse(config_json_);
+  Json st1;
+  st1["trials"] = s1_.trials_done();
+  st1["rewarded_trials"] = s1_.rewarded_trials();
+  st1["failed_trials"] = s1_.failed_trials();
+  st1["learning_curve"] = rec_.curve;
+  if (!rec_.stage1_eval.is_null()) st1["eval"] = rec_.stage1_eval;
+  st1["wall_s"] = rec_.stage1_wall;
+  j["stage1"] = st1;
+  if (s2_) {
+    Json st2;
+    st2["trials"] = s2_->trials_done();
+    st2["rewarded_trials"] = s2_->rewarded_trials();
+    st2["opposition_trials"] = s2_->opposition_trials();
+    st2["stable_trials"] = s2_->stable_trials();
+    st2["failed_trials"] = s2_->failed_trials();
+    st2["learning_curve"] = stage2_curve(rec_.stage2_outcomes, c2_.curve_interval);
+    if (!rec_.stage2_eval.is_null()) {
+      Json e = rec_.stage2_eval;
+      if (!rec_.stage2_eval_u.is_null()) e["without_perturbation"] = rec_.stage2_eval_u;
+      st2["eval"] = e;
+    }
+    if (!rec_.stage2_ceiling.is_null()) st2["ceiling"] = rec_.stage2_ceiling;
+    st2["wall_s"] = rec_.stage2_wall;
+    j["stage2"] = st2;
+  }
+  Json nets;
+  nets["reach_initial"] = reach_initial_;
+  nets["reach_after_stage1"] = fingerprint(s1_.network().to_bytes());
+  if (s2_) {
+    nets["reach_final"] = fingerprint(s2_->reach_network().to_bytes());
+    nets["perturbation_initial"] = perturbation_initial_;
+    nets["perturbation_final"] = fingerprint(s2_->perturbation_network().to_bytes());
+  }
+  j["networks"] = nets;
+  j["paper"] = paper_numbers();
+  j["timing"] = {{"wall_s", elapsed()},
+                 {"sim_steps", rec_.sim_steps},
+                 {"stage1_wall_s", rec_.stage1_wall},
+                 {"stage2_wall_s", rec_.stage2_wall},
+                 {"threads", config_.threads},
+                 {"stage1_learning_s", s1_.learning_time()},
+                 {"stage2_learning_s", s2_ ? s2_->learning_time() : 0.0},
+                 {"io_s", io_seconds_}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace
+
 std::string run_experiment(const ExperimentConfig& config_given,
                            const physics::BackendRegistry& registry, const std::string& backend,
                            const RunOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
   validate(config_given);
   (void)registry.info(backend);  // BackendError naming the backends there are
   // The report and the checkpoint carry the numbers that ran: the backend's solver
@@ -296,247 +600,12 @@ std::string run_experiment(const ExperimentConfig& config_given,
   ExperimentConfig config = config_given;
   if (config.stage1.trial.world.solver_iterations == 0)
     config.stage1.trial.world.solver_iterations = default_solver_iterations(registry, backend);
-  const fs::path dir = options.out_dir;
-  const std::string config_json = to_json(config);
   std::optional<FolderLock> lock;
-  if (!options.folder_locked) lock.emplace(dir);
-  prepare_folder(dir, options);
-
-  const Stage1Config c1 = config.resolved_stage1();
-  const Stage2Config c2 = config.resolved_stage2();
-  Stage1 s1 = Stage1::create(c1, registry, backend);
-  double io_seconds = 0;  // s writing trials.csv and checkpoint.bin, this process
-  std::optional<Stage2> s2;
-  // Fingerprints of the networks (FNV-1a of their checkpoint bytes), so a report shows that
-  // learning changed them: initial, after Stage 1, at the end.
-  auto fingerprint = [](const std::string& bytes) {
-    char b[17];
-    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(io::fnv1a64(bytes)));
-    return std::string(b);
-  };
-  const std::string reach_initial = fingerprint(s1.network().to_bytes());
-  std::string perturbation_initial;
-  auto make_stage2 = [&] {
-    s2.emplace(Stage2::create(c2, s1));
-    perturbation_initial = fingerprint(s2->perturbation_network().to_bytes());
-  };
-  Record rec;
-
-  if (options.resume) {
-    const fs::path cp = dir / "checkpoint.bin";
-    std::error_code ec;
-    if (!fs::exists(cp, ec))
-      throw OutputError("nothing to resume in " + dir.string() + ": no checkpoint.bin");
-    Checkpoint c;
-    try {
-      c = detail::checkpoint_from_bytes(io::read_whole_file(cp), cp.string());
-    } catch (const Error& e) {
-      throw OutputError(std::string("cannot resume: ") + e.what());
-    }
-    if (c.backend != backend)
-      throw OutputError("cannot resume " + dir.string() + ": its run is on backend '" + c.backend +
-                        "', not '" + backend + "'");
-    if (c.config_json != config_json)
-      throw OutputError("cannot resume " + dir.string() +
-                        ": its run has another config (see its config.json); resume with that "
-                        "config, or start afresh with --force");
-    try {
-      const auto& g = c2.grid;
-      detail::check_record(c.record, std::size_t(g[0]) * std::size_t(g[1]) * std::size_t(g[2]),
-                           cp.string());
-      s1.restore(c.stage1_state, cp.string());
-      if (!c.stage2_state.empty()) {
-        make_stage2();
-        s2->restore(c.stage2_state, cp.string());
-      }
-    } catch (const Error& e) {
-      throw OutputError(std::string("cannot resume: ") + e.what());
-    }
-    rec = std::move(c.record);
-  } else {
-    write_text(dir / "config.json", config_json);
-  }
-
-  const double wall_before = rec.total_wall;
-  auto elapsed = [&] { return wall_before + seconds_since(t0); };
-  auto notify = [&](const char* phase, int d, int total) {
-    if (options.progress) options.progress(Progress{phase, d, total});
-  };
-  auto report = [&](bool complete) {
-    Json j;
-    j["format"] = "graspling-experiment-report";
-    j["format_version"] = 1;
-    j["graspling_version"] = version();
-    j["backend"] = backend;
-    j["seed"] = config.seed;
-    j["status"] = complete ? "complete" : "partial";
-    j["config"] = Json::parse(config_json);
-    Json st1;
-    st1["trials"] = s1.trials_done();
-    st1["rewarded_trials"] = s1.rewarded_trials();
-    st1["failed_trials"] = s1.failed_trials();
-    st1["learning_curve"] = rec.curve;
-    if (!rec.stage1_eval.is_null()) st1["eval"] = rec.stage1_eval;
-    st1["wall_s"] = rec.stage1_wall;
-    j["stage1"] = st1;
-    if (s2) {
-      Json st2;
-      st2["trials"] = s2->trials_done();
-      st2["rewarded_trials"] = s2->rewarded_trials();
-      st2["opposition_trials"] = s2->opposition_trials();
-      st2["stable_trials"] = s2->stable_trials();
-      st2["failed_trials"] = s2->failed_trials();
-      st2["learning_curve"] = stage2_curve(rec.stage2_outcomes, c2.curve_interval);
-      if (!rec.stage2_eval.is_null()) {
-        Json e = rec.stage2_eval;
-        if (!rec.stage2_eval_u.is_null()) e["without_perturbation"] = rec.stage2_eval_u;
-        st2["eval"] = e;
-      }
-      if (!rec.stage2_ceiling.is_null()) st2["ceiling"] = rec.stage2_ceiling;
-      st2["wall_s"] = rec.stage2_wall;
-      j["stage2"] = st2;
-    }
-    Json nets;
-    nets["reach_initial"] = reach_initial;
-    nets["reach_after_stage1"] = fingerprint(s1.network().to_bytes());
-    if (s2) {
-      nets["reach_final"] = fingerprint(s2->reach_network().to_bytes());
-      nets["perturbation_initial"] = perturbation_initial;
-      nets["perturbation_final"] = fingerprint(s2->perturbation_network().to_bytes());
-    }
-    j["networks"] = nets;
-    j["paper"] = paper_numbers();
-    j["timing"] = {{"wall_s", elapsed()},
-                   {"sim_steps", rec.sim_steps},
-                   {"stage1_wall_s", rec.stage1_wall},
-                   {"stage2_wall_s", rec.stage2_wall},
-                   {"threads", config.threads},
-                   {"stage1_learning_s", s1.learning_time()},
-                   {"stage2_learning_s", s2 ? s2->learning_time() : 0.0},
-                   {"io_s", io_seconds}};
-    return j.dump(2) + "\n";
-  };
-  auto save = [&] {
-    const detail::AddSeconds timed(io_seconds);
-    rec.total_wall = elapsed();
-    Checkpoint c{config_json, backend, rec, s1.state_bytes(), s2 ? s2->state_bytes() : ""};
-    write_text(dir / "trials.csv", std::string(kCsvHeader) + rec.csv);
-    write_text(dir / "checkpoint.bin", to_bytes(c));
-  };
-  auto trials_done = [&] { return long(s1.trials_done()) + (s2 ? s2->trials_done() : 0); };
-  auto interrupted = [&] { return options.stop_after >= 0 && trials_done() >= options.stop_after; };
-  auto stop = [&] {
-    save();
-    const std::string text = report(false);
-    write_text(dir / "report.json", text);
-    return text;
-  };
-
-  // Stage 1: training with its learning curve.
-  const auto curve_set = s1.held_out_targets(c1.curve_targets);
-  auto curve_point = [&] {
-    const Evaluation e = s1.evaluate(curve_set, c1.threads);
-    add_stage1_rows(rec, "curve", curve_set, e);
-    rec.curve.push_back(
-        {{"trial", s1.trials_done()}, {"rmse_cm", e.rmse_cm}, {"success_rate", e.success_rate}});
-  };
-  if (rec.phase == stage1_training) {
-    const auto t1 = std::chrono::steady_clock::now();
-    const double before = rec.stage1_wall;
-    if (c1.curve_interval > 0 && s1.trials_done() == 0 && rec.curve.empty()) curve_point();
-    // Until the last trial, or until --stop-after's count of trials.
-    const int until = options.stop_after >= 0
-                          ? int(std::min<long>(c1.trials, std::max(0L, options.stop_after)))
-                          : c1.trials;
-    s1.train(until, [&](int first, const std::vector<TrialResult>& batch, bool point) {
-      for (std::size_t k = 0; k < batch.size(); ++k) {
-        const TrialResult& r = batch[k];
-        const int i = first + int(k);
-        add_row(rec, 1, "train", i, s1.training_target(i), r, Eigen::Vector3d::Zero(),
-                to_string(r.end), false, false);
-      }
-      if (point) curve_point();
-      rec.stage1_wall = before + seconds_since(t1);
-      save();
-      notify("stage1", s1.trials_done(), c1.trials);
-    });
-    if (s1.trials_done() < c1.trials) {
-      rec.stage1_wall = before + seconds_since(t1);
-      return stop();
-    }
-    rec.phase = stage1_eval;
-  }
-  if (rec.phase == stage1_eval) {
-    const auto t1 = std::chrono::steady_clock::now();
-    const auto targets = s1.held_out_targets(c1.eval_targets);
-    notify("stage1-eval", 0, int(targets.size()));
-    const Evaluation e = s1.evaluate(targets, c1.threads);
-    add_stage1_rows(rec, "eval", targets, e);
-    rec.stage1_eval = stage1_eval_json(targets, e);
-    rec.stage1_wall += seconds_since(t1);
-    rec.phase = stage2_training;
-    make_stage2();
-    save();
-    notify("stage1-eval", int(targets.size()), int(targets.size()));
-  }
-  if (!s2) make_stage2();
-  if (rec.phase == stage2_training) {
-    const auto t1 = std::chrono::steady_clock::now();
-    const double before = rec.stage2_wall;
-    while (s2->trials_done() < c2.trials) {
-      if (interrupted()) {
-        rec.stage2_wall = before + seconds_since(t1);
-        return stop();
-      }
-      const int first = s2->trials_done();
-      // Up to the next multiple of kTrialsPerBatch trials per call; a checkpoint follows.
-      long n = detail::kTrialsPerBatch - first % detail::kTrialsPerBatch;
-      if (options.stop_after >= 0) n = std::clamp(options.stop_after - trials_done(), 1L, n);
-      const std::vector<GraspTrialResult> batch = s2->run_batch(int(n));
-      for (std::size_t k = 0; k < batch.size(); ++k) {
-        const GraspTrialResult& r = batch[k];
-        const int i = first + int(k);
-        add_row(rec, 2, "train", i, s2->training_target(i), r.reach, r.perturbation, outcome(r),
-                r.opposition, r.grasped);
-        rec.stage2_outcomes += r.grasped ? 'G' : r.opposition ? 'o' : '.';
-      }
-      rec.stage2_wall = before + seconds_since(t1);
-      save();
-      notify("stage2", s2->trials_done(), c2.trials);
-    }
-    rec.phase = stage2_eval;
-  }
-  const auto grid = s2->grid();
-  // The grid, with the learnt perturbation and then without: each phase is checkpointed.
-  for (const bool perturbed : {true, false}) {
-    if (rec.phase != (perturbed ? stage2_eval : stage2_eval_unperturbed)) continue;
-    const char* phase = perturbed ? "stage2-eval" : "stage2-eval-unperturbed";
-    const auto t1 = std::chrono::steady_clock::now();
-    notify(phase, 0, int(grid.size()));
-    const GraspEvaluation e = s2->evaluate(grid, perturbed, c2.threads);
-    add_stage2_rows(rec, perturbed ? "eval" : "eval_noperturb", e);
-    (perturbed ? rec.stage2_eval : rec.stage2_eval_u) = stage2_eval_json(e);
-    rec.stage2_wall += seconds_since(t1);
-    rec.phase = perturbed ? stage2_eval_unperturbed : stage2_ceiling;
-    save();
-    notify(phase, int(grid.size()), int(grid.size()));
-  }
-  if (rec.phase == stage2_ceiling) {
-    if (c2.ceiling) {
-      const auto t1 = std::chrono::steady_clock::now();
-      notify("stage2-ceiling", 0, int(grid.size()));
-      rec.stage2_ceiling =
-          stage2_ceiling_json(*s2, grid, rec.stage2_eval, rec.stage2_eval_u, rec.sim_steps);
-      rec.stage2_wall += seconds_since(t1);
-      notify("stage2-ceiling", int(grid.size()), int(grid.size()));
-    }
-    rec.phase = done;
-    save();
-  }
-  const std::string text = report(true);
-  write_text(dir / "report.json", text);
-  save();  // the final wall time
-  return text;
+  if (!options.folder_locked) lock.emplace(options.out_dir);
+  prepare_folder(options.out_dir, options);
+  ExperimentRun run(config, registry, backend, options);
+  run.open();
+  return run.run();
 }
 
 }  // namespace graspling::experiment
