@@ -449,22 +449,12 @@ TEST_CASE("a short Stage 1 learns from touches and is bit-for-bit reproducible",
   REQUIRE(ra.rewarded_trials > 0);           // the seed's early, noisy reaches touch now and then
   CHECK(a.buffer().size() == std::size_t(ra.rewarded_trials));
   CHECK(a.network().to_bytes() != before);  // learning changed the network
-  {  // Items pair the presented location (the default) or where the target was in the best frame.
-    Stage1Config moved = c;
-    moved.item_location = ItemLocation::best_frame;
-    auto first_touch = [&](const Stage1Config& cfg) {
-      Stage1 st = Stage1::create(cfg, default_registry(), backend);
-      TrialResult t;
-      for (int i = 0; i < cfg.trials && !t.touched; ++i) t = st.run_trial();
-      REQUIRE(st.buffer().size() == 1);
-      return std::make_pair(t, Eigen::Vector3d(st.buffer()[0].input.head<3>()));
-    };
-    const auto [tp, item_p] = first_touch(c);
-    const auto [tm, item_m] = first_touch(moved);
-    CHECK(tm.best_retina_location == tp.best_retina_location);  // the same trials until then
-    CHECK(item_p == tp.retina_location);
-    CHECK(item_m == tm.best_retina_location);
-    CHECK(item_m != item_p);  // the touching hand had moved the target
+  {  // Items pair the presented location with the best frame's joints.
+    Stage1 st = Stage1::create(c, default_registry(), backend);
+    TrialResult t;
+    for (int i = 0; i < c.trials && !t.touched; ++i) t = st.run_trial();
+    REQUIRE(st.buffer().size() == 1);
+    CHECK(Eigen::Vector3d(st.buffer()[0].input.head<3>()) == t.retina_location);
   }
   // Twice from the same (config, backend, seed): the same numbers to the last bit.
   CHECK(a.network().to_bytes() == b.network().to_bytes());
@@ -481,20 +471,6 @@ TEST_CASE("a short Stage 1 learns from touches and is bit-for-bit reproducible",
     CHECK(ea.results[i].closest_distance == eb.results[i].closest_distance);
     CHECK(ea.results[i].goal == eb.results[i].goal);
   }
-  // Novelty noise: the same learning state under a config with novelty on explores at the
-  // novelty noise far from every logged touch and at the schedule's noise on one.
-  Stage1Config cn = c;
-  cn.novelty_noise = 2.0;
-  Stage1 n = Stage1::create(cn, default_registry(), backend);
-  CHECK(n.noise_for(Eigen::Vector3d(0, 0, 1)) == 2.0);  // nothing logged yet: all is novel
-  n.restore(a.state_bytes(), "test");
-  CHECK(n.next_noise() == a.next_noise());
-  const Eigen::Vector3d seen = a.buffer()[0].input.head<3>();
-  CHECK(n.noise_for(seen) == a.next_noise());
-  CHECK(a.noise_for(seen) == a.next_noise());                      // off: the schedule everywhere
-  const Eigen::Vector3d far = seen + Eigen::Vector3d(10, 10, 10);  // retina units
-  CHECK(n.noise_for(far) == 2.0);
-  CHECK(a.noise_for(far) == a.next_noise());
   // Evaluation on one thread gives what two threads gave.
   const Evaluation one = a.evaluate(a.held_out_targets(4), 1);
   for (std::size_t i = 0; i < ea.results.size(); ++i)

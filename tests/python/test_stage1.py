@@ -41,7 +41,7 @@ def test_solver_iterations_are_the_backends_unless_set():
     assert g.default_solver_iterations("ode") == 20
     c = g.Stage1Config()
     c.trial.world.solver_iterations = -1
-    with pytest.raises(g.ConfigError, match="TrialConfig.world.solver_iterations"):
+    with pytest.raises(g.ConfigError, match="Stage1Config.trial.world.solver_iterations"):
         g.Stage1(c, g.default_backend())
 
 
@@ -52,7 +52,7 @@ def test_goal_extension_carries_the_pid_goal_on_from_rest():
     step = np.asarray(r.reach_goal) - np.asarray(r.goal)
     assert 0.0 < np.linalg.norm(step) <= 0.2 + 1e-9  # clamped to the joint ranges at most
     c.trial.goal_extension = 1.5
-    with pytest.raises(g.ConfigError, match="TrialConfig.goal_extension"):
+    with pytest.raises(g.ConfigError, match="Stage1Config.trial.goal_extension"):
         g.Stage1(c, g.default_backend())
 
 
@@ -73,13 +73,6 @@ def test_a_curriculum_presents_near_targets_first():
         g.Stage1(c, g.default_backend())
 
 
-def test_items_pair_the_presented_location_unless_asked_otherwise():
-    c = g.Stage1Config()
-    assert c.item_location == g.ItemLocation.presented
-    c.item_location = g.ItemLocation.best_frame
-    c.validate()
-
-
 def test_stage1_config_errors_name_the_field():
     c = g.Stage1Config()
     c.eval_targets = 0
@@ -87,7 +80,7 @@ def test_stage1_config_errors_name_the_field():
         c.validate()
     c = g.Stage1Config()
     c.trial.timeout = -1
-    with pytest.raises(g.ConfigError, match="TrialConfig.timeout"):
+    with pytest.raises(g.ConfigError, match="Stage1Config.trial.timeout"):
         g.Stage1(c, g.default_backend())
 
 

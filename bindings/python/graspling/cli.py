@@ -10,6 +10,7 @@ from . import _graspling as g
 from . import (
     bench,
     cluster,
+    config_cmd,
     experiment_cmd,
     retina_cmd,
     stage1_cmd,
@@ -88,6 +89,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--json", action="store_true", help="print the result as JSON")
     r.set_defaults(func=_cmd_reach)
 
+    config_cmd.add_parser(sub)
     tune_pid_cmd.add_parser(sub)
     touch_demo.add_parser(sub)
     retina_cmd.add_parser(sub)

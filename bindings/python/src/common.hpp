@@ -10,14 +10,72 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <string>
 #include <unordered_map>
 #include <vector>
 
+#include "graspling/common/schema.hpp"
 #include "graspling/physics/math.hpp"
 
 namespace py = pybind11;
 
 namespace graspling::python {
+
+/// A config field's Python doc string from its schema entry: "(s, > 0) longest a reach ...".
+inline std::string field_doc(const schema::Meta& meta, const char* section_unit) {
+  const char* unit = meta.unit ? meta.unit : section_unit;
+  std::string head = unit && *unit ? std::string(unit) : std::string();
+  if (meta.range.bounded_below() || meta.range.bounded_above())
+    head += (head.empty() ? "" : ", ") + meta.range.text();
+  return (head.empty() ? "" : "(" + head + ") ") + meta.doc;
+}
+
+/// Binds a config struct's schema fields (common/schema.hpp) as read-write attributes whose
+/// doc strings give unit, range and meaning; nested structs are bound as their own classes.
+template <class Cls>
+class SchemaFields {
+ public:
+  explicit SchemaFields(Cls& cls) : cls_(cls) {}
+  template <class S, class M>
+  void field(const char* key, M S::*member, const schema::Meta& meta) {
+    cls_.def_readwrite(key, member, field_doc(meta, "the schedule's unit").c_str());
+  }
+  template <class S, class M>
+  void list(const char* key, M S::*member, const schema::Meta& meta, std::size_t min_size,
+            std::size_t max_size) {
+    const std::string doc = field_doc(meta, "") + " (" + std::to_string(min_size) + " to " +
+                            std::to_string(max_size) + " values)";
+    cls_.def_readwrite(key, member, doc.c_str());
+  }
+  template <class S, class E, class C>
+  void choice(const char* key, E S::*member, const C& choices, const char* doc) {
+    std::string names;
+    for (const auto& c : choices) names += (names.empty() ? "" : ", ") + std::string(c.name);
+    cls_.def_readwrite(key, member, (std::string(doc) + " (" + names + ")").c_str());
+  }
+  template <class S, class M>
+  void section(const char* key, M S::*member, const char* doc, const char* = nullptr) {
+    cls_.def_readwrite(key, member, doc);
+  }
+  template <class S, class M>
+  void flatten(const char*, M S::*) {}  // the nested struct is bound under its own name
+  template <class S, class D>
+  void named_sections(const char* key, std::vector<D> S::*member, std::string D::*,
+                      const char* doc) {
+    cls_.def_readwrite(key, member, doc);
+  }
+
+ private:
+  Cls& cls_;
+};
+
+/// `with_fields(py::class_<S>(m, "S", doc)).def(...)`: the class with its schema fields bound.
+template <class S, class... Options>
+py::class_<S, Options...> with_fields(py::class_<S, Options...> cls) {
+  SchemaFields<py::class_<S, Options...>> v(cls);
+  fields(v, schema::Tag<S>{});
+  return cls;
+}
 
 /// A quaternion as a NumPy array (w, x, y, z).
 inline Eigen::Vector4d quat_to_array(const physics::Quat& q) {

@@ -23,7 +23,7 @@ void expose_body(py::module_& m) {
       .def_readwrite("radius", &SegmentSpec::radius)
       .def_readwrite("mass", &SegmentSpec::mass);
 
-  py::class_<DigitSpec>(m, "DigitSpec", "A finger or the thumb (m, kg, rad).")
+  with_fields(py::class_<DigitSpec>(m, "DigitSpec", "A finger or the thumb (m, kg, rad)."))
       .def(py::init<>())
       .def_readwrite("name", &DigitSpec::name)
       .def_readwrite("mount_position", &DigitSpec::mount_position)
@@ -34,10 +34,10 @@ void expose_body(py::module_& m) {
       .def_readwrite("phalanx_width", &DigitSpec::phalanx_width)
       .def_readwrite("phalanx_thickness", &DigitSpec::phalanx_thickness)
       .def_readwrite("phalanx_mass", &DigitSpec::phalanx_mass)
-      .def_readwrite("max_flexion", &DigitSpec::max_flexion)
       .def_readwrite("is_thumb", &DigitSpec::is_thumb);
 
-  py::class_<ArmSpec>(m, "ArmSpec", "The 5-DOF hand/arm description; ArmSpec() is the default arm.")
+  with_fields(py::class_<ArmSpec>(m, "ArmSpec",
+                                  "The 5-DOF hand/arm description; ArmSpec() is the default arm."))
       .def(py::init<>())
       .def_readwrite("shoulder_position", &ArmSpec::shoulder_position)
       .def_readwrite("shoulder_link_radius", &ArmSpec::shoulder_link_radius)
@@ -46,11 +46,7 @@ void expose_body(py::module_& m) {
       .def_readwrite("forearm", &ArmSpec::forearm)
       .def_readwrite("palm_half_extents", &ArmSpec::palm_half_extents)
       .def_readwrite("palm_mass", &ArmSpec::palm_mass)
-      .def_readwrite("digits", &ArmSpec::digits)
       .def_readwrite("ranges", &ArmSpec::ranges)
-      .def_readwrite("rest", &ArmSpec::rest)
-      .def_readwrite("max_torque", &ArmSpec::max_torque)
-      .def_readwrite("friction", &ArmSpec::friction)
       .def("validate", [](const ArmSpec& s) { validate(s); });
 
   m.attr("DOF_NAMES") =

@@ -16,31 +16,13 @@ namespace graspling::python {
 using namespace experiment;
 
 void expose_experiment(py::module_& m) {
-  py::class_<StateCheckConfig>(m, "StateCheckConfig",
-                               "The check of a trial's final state (m, m, rad): a state that "
-                               "fails it ends the trial failed.")
-      .def(py::init<>())
-      .def_readwrite("max_chain_gap", &StateCheckConfig::max_chain_gap)
-      .def_readwrite("max_depth", &StateCheckConfig::max_depth)
-      .def_readwrite("joint_slack", &StateCheckConfig::joint_slack);
-  py::class_<TrialConfig>(m, "TrialConfig", "How one trial runs (s, rad, rad/s).")
-      .def(py::init<>())
-      .def_readwrite("world", &TrialConfig::world)
-      .def_readwrite("timeout", &TrialConfig::timeout)
-      .def_readwrite("settle_tolerance", &TrialConfig::settle_tolerance)
-      .def_readwrite("settle_velocity", &TrialConfig::settle_velocity)
-      .def_readwrite("settle_hold", &TrialConfig::settle_hold)
-      .def_readwrite("touch_window", &TrialConfig::touch_window)
-      .def_readwrite("reward_time_constant", &TrialConfig::reward_time_constant)
-      .def_readwrite("goal_extension", &TrialConfig::goal_extension)
-      .def_readwrite("state_check", &TrialConfig::state_check)
-      .def_readwrite("reach_time", &TrialConfig::reach_time)
-      .def_readwrite("hand_point", &TrialConfig::hand_point)
-      .def_readwrite("presenter", &TrialConfig::presenter)
-      .def_readwrite("pads", &TrialConfig::pads)
-      .def_readwrite("pad_sleep", &TrialConfig::pad_sleep)
-      .def_readwrite("touch", &TrialConfig::touch)
-      .def_readwrite("reward", &TrialConfig::reward);
+  with_fields(
+      py::class_<StateCheckConfig>(m, "StateCheckConfig",
+                                   "The check of a trial's final state (m, m, rad): a state that "
+                                   "fails it ends the trial failed."))
+      .def(py::init<>());
+  with_fields(py::class_<TrialConfig>(m, "TrialConfig", "How one trial runs (s, rad, rad/s)."))
+      .def(py::init<>());
 
   py::enum_<TrialEnd>(m, "TrialEnd")
       .value("settled", TrialEnd::settled)
@@ -107,38 +89,12 @@ void expose_experiment(py::module_& m) {
   py::enum_<NoiseClock>(m, "NoiseClock")
       .value("trials", NoiseClock::trials)
       .value("touches", NoiseClock::touches);
-  py::enum_<ItemLocation>(m, "ItemLocation")
-      .value("presented", ItemLocation::presented)
-      .value("best_frame", ItemLocation::best_frame);
 
-  py::class_<Stage1Config>(m, "Stage1Config", "Every number of Stage 1 (docs/experiment.md).")
+  with_fields(
+      py::class_<Stage1Config>(m, "Stage1Config", "Every number of Stage 1 (docs/experiment.md)."))
       .def(py::init<>())
-      .def_readwrite("trials", &Stage1Config::trials)
       .def_readwrite("seed", &Stage1Config::seed)
-      .def_readwrite("trial", &Stage1Config::trial)
-      .def_readwrite("arm", &Stage1Config::arm)
-      .def_readwrite("sampler", &Stage1Config::sampler)
-      .def_readwrite("target", &Stage1Config::target)
       .def_readwrite("retina", &Stage1Config::retina)
-      .def_readwrite("network", &Stage1Config::network)
-      .def_readwrite("goal_widening", &Stage1Config::goal_widening)
-      .def_readwrite("goal_margin", &Stage1Config::goal_margin)
-      .def_readwrite("noise", &Stage1Config::noise)
-      .def_readwrite("noise_clock", &Stage1Config::noise_clock)
-      .def_readwrite("noise_bound", &Stage1Config::noise_bound)
-      .def_readwrite("item_location", &Stage1Config::item_location)
-      .def_readwrite("noise_competence_radius", &Stage1Config::noise_competence_radius)
-      .def_readwrite("noise_near", &Stage1Config::noise_near)
-      .def_readwrite("novelty_noise", &Stage1Config::novelty_noise)
-      .def_readwrite("novelty_from", &Stage1Config::novelty_from)
-      .def_readwrite("novelty_to", &Stage1Config::novelty_to)
-      .def_readwrite("curriculum_trials", &Stage1Config::curriculum_trials)
-      .def_readwrite("curriculum_start", &Stage1Config::curriculum_start)
-      .def_readwrite("buffer", &Stage1Config::buffer)
-      .def_readwrite("train", &Stage1Config::train)
-      .def_readwrite("curve_interval", &Stage1Config::curve_interval)
-      .def_readwrite("curve_targets", &Stage1Config::curve_targets)
-      .def_readwrite("eval_targets", &Stage1Config::eval_targets)
       .def_readwrite("threads", &Stage1Config::threads)
       .def("validate", [](const Stage1Config& c) { validate(c); });
 
@@ -218,16 +174,10 @@ void expose_experiment(py::module_& m) {
       .value("reach_on", ArmAtReflex::reach_on)
       .value("stop", ArmAtReflex::stop)
       .value("until_palm", ArmAtReflex::until_palm);
-  py::class_<GraspTrialConfig>(m, "GraspTrialConfig",
-                               "What a Stage 2 trial adds: perturbation removal, reflex, test.")
-      .def(py::init<>())
-      .def_readwrite("removal_distance", &GraspTrialConfig::removal_distance)
-      .def_readwrite("removal_timeout", &GraspTrialConfig::removal_timeout)
-      .def_readwrite("close_time", &GraspTrialConfig::close_time)
-      .def_readwrite("arm_at_reflex", &GraspTrialConfig::arm_at_reflex)
-      .def_readwrite("presenter", &GraspTrialConfig::presenter)
-      .def_readwrite("reflex", &GraspTrialConfig::reflex)
-      .def_readwrite("test", &GraspTrialConfig::test);
+  with_fields(
+      py::class_<GraspTrialConfig>(
+          m, "GraspTrialConfig", "What a Stage 2 trial adds: perturbation removal, reflex, test."))
+      .def(py::init<>());
 
   py::class_<GraspTrialResult>(m, "GraspTrialResult",
                                "How a Stage 2 trial went (rad, s, N, m); `reach` holds the "
@@ -285,42 +235,16 @@ void expose_experiment(py::module_& m) {
       .value("network", GoalSource::network)
       .value("own", GoalSource::own);
 
-  py::class_<Stage2Config>(m, "Stage2Config", "Every number of Stage 2 (docs/experiment.md).")
+  with_fields(
+      py::class_<Stage2Config>(m, "Stage2Config", "Every number of Stage 2 (docs/experiment.md)."))
       .def(py::init<>())
-      .def_readwrite("trials", &Stage2Config::trials)
-      .def_readwrite("trial", &Stage2Config::trial)
-      .def_readwrite("network", &Stage2Config::network)
-      .def_readwrite("perturbation_noise", &Stage2Config::perturbation_noise)
-      .def_readwrite("learning_rate_factor", &Stage2Config::learning_rate_factor)
-      .def_readwrite("reach_noise", &Stage2Config::reach_noise)
-      .def_readwrite("min_reward", &Stage2Config::min_reward)
-      .def_readwrite("reach_min_reward", &Stage2Config::reach_min_reward)
-      .def_readwrite("perturbation_rule", &Stage2Config::perturbation_rule)
-      .def_readwrite("outcome_spread", &Stage2Config::outcome_spread)
-      .def_readwrite("exploration_width", &Stage2Config::exploration_width)
-      .def_readwrite("batch", &Stage2Config::batch)
-      .def_readwrite("reach_target", &Stage2Config::reach_target)
-      .def_readwrite("reach_frame", &Stage2Config::reach_frame)
-      .def_readwrite("reach_location", &Stage2Config::reach_location)
-      .def_readwrite("goal_source", &Stage2Config::goal_source)
-      .def_readwrite("reach_phase", &Stage2Config::reach_phase)
-      .def_readwrite("reach_stage1_items", &Stage2Config::reach_stage1_items)
-      .def_readwrite("reach_stage1_weight", &Stage2Config::reach_stage1_weight)
-      .def_readwrite("perturbation_input", &Stage2Config::perturbation_input)
-      .def_readwrite("curve_interval", &Stage2Config::curve_interval)
-      .def_readwrite("buffer", &Stage2Config::buffer)
-      .def_readwrite("train", &Stage2Config::train)
-      .def_readwrite("grid", &Stage2Config::grid)
       .def_readwrite("threads", &Stage2Config::threads)
       .def("validate", [](const Stage2Config& c) { validate(c); });
 
-  py::class_<ExperimentConfig>(m, "ExperimentConfig",
-                               "The whole experiment's config; its JSON form is the config file.")
+  with_fields(py::class_<ExperimentConfig>(
+                  m, "ExperimentConfig",
+                  "The whole experiment's config; its JSON form is the config file."))
       .def(py::init<>())
-      .def_readwrite("seed", &ExperimentConfig::seed)
-      .def_readwrite("threads", &ExperimentConfig::threads)
-      .def_readwrite("stage1", &ExperimentConfig::stage1)
-      .def_readwrite("stage2", &ExperimentConfig::stage2)
       .def_static("from_json", &config_from_json, py::arg("text"),
                   py::arg("source") = std::string("<string>"),
                   "Parses a config file's text; ConfigError naming the key for an unknown key, "
@@ -336,6 +260,9 @@ void expose_experiment(py::module_& m) {
           "validate", [](const ExperimentConfig& c) { validate(c); },
           "Checks every key, and every check the stages' components make when built.");
   m.attr("MAX_CONFIG_BYTES") = kMaxConfigBytes;
+  m.def("config_reference", &config_reference,
+        "Every key of a config file with its default, unit, range and meaning, as Markdown "
+        "(from the config schema; docs/config-reference.md is this text).");
 
   py::class_<Progress>(m, "Progress", "One progress event of run_experiment.")
       .def_readonly("phase", &Progress::phase)

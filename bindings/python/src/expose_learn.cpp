@@ -21,12 +21,9 @@ void expose_learn(py::module_& m) {
       .value("in_order", BatchOrder::InOrder)
       .value("shuffled", BatchOrder::Shuffled);
 
-  py::class_<TrainConfig>(m, "TrainConfig",
-                          "Epochs, learning rate and item order of one training pass.")
+  with_fields(py::class_<TrainConfig>(m, "TrainConfig",
+                                      "Epochs, learning rate and item order of one training pass."))
       .def(py::init<>())
-      .def_readwrite("epochs", &TrainConfig::epochs)
-      .def_readwrite("learning_rate", &TrainConfig::learning_rate)
-      .def_readwrite("order", &TrainConfig::order)
       .def_readwrite("max_reward", &TrainConfig::max_reward);
 
   py::class_<TrainReport>(m, "TrainReport")
@@ -34,9 +31,8 @@ void expose_learn(py::module_& m) {
       .def_readonly("mean_loss_first", &TrainReport::mean_loss_first)
       .def_readonly("mean_loss_last", &TrainReport::mean_loss_last);
 
-  py::class_<TrainingBufferConfig>(m, "TrainingBufferConfig")
+  with_fields(py::class_<TrainingBufferConfig>(m, "TrainingBufferConfig"))
       .def(py::init<>())
-      .def_readwrite("capacity", &TrainingBufferConfig::capacity)
       .def_readwrite("input_size", &TrainingBufferConfig::input_size)
       .def_readwrite("target_size", &TrainingBufferConfig::target_size);
 
@@ -64,13 +60,7 @@ void expose_learn(py::module_& m) {
       .value("linear", AnnealingShape::Linear)
       .value("constant", AnnealingShape::Constant);
 
-  py::class_<AnnealingConfig>(m, "AnnealingConfig")
-      .def(py::init<>())
-      .def_readwrite("shape", &AnnealingConfig::shape)
-      .def_readwrite("initial", &AnnealingConfig::initial)
-      .def_readwrite("final_value", &AnnealingConfig::final_value)
-      .def_readwrite("time_constant", &AnnealingConfig::time_constant)
-      .def_readwrite("end_trial", &AnnealingConfig::end_trial);
+  with_fields(py::class_<AnnealingConfig>(m, "AnnealingConfig")).def(py::init<>());
   m.def("stage1_reach_noise", &stage1_reach_noise,
         "The default Stage 1 goal-noise schedule (rad).");
   m.def("stage2_perturbation_noise", &stage2_perturbation_noise,
@@ -108,13 +98,10 @@ void expose_learn(py::module_& m) {
       .def("winner", &PopulationCode::winner, py::arg("activity"))
       .def("decode", &PopulationCode::decode, py::arg("activity"));
 
-  py::class_<ReachNetworkConfig>(m, "ReachNetworkConfig")
+  with_fields(py::class_<ReachNetworkConfig>(m, "ReachNetworkConfig"))
       .def(py::init<>())
-      .def_readwrite("input_min", &ReachNetworkConfig::input_min)
-      .def_readwrite("input_max", &ReachNetworkConfig::input_max)
       .def_readwrite("output_min", &ReachNetworkConfig::output_min)
       .def_readwrite("output_max", &ReachNetworkConfig::output_max)
-      .def_readwrite("hidden_layers", &ReachNetworkConfig::hidden_layers)
       .def_readwrite("clamp_goal", &ReachNetworkConfig::clamp_goal);
 
   py::enum_<NoiseBound>(m, "NoiseBound",
@@ -134,17 +121,10 @@ void expose_learn(py::module_& m) {
       .def("save", &ReachNetwork::save, py::arg("path"))
       .def("load", &ReachNetwork::load, py::arg("path"));
 
-  py::class_<PerturbationNetworkConfig>(m, "PerturbationNetworkConfig")
+  with_fields(py::class_<PerturbationNetworkConfig>(m, "PerturbationNetworkConfig"))
       .def(py::init<>())
       .def_readwrite("goal_min", &PerturbationNetworkConfig::goal_min)
-      .def_readwrite("goal_max", &PerturbationNetworkConfig::goal_max)
-      .def_readwrite("perturbation_min", &PerturbationNetworkConfig::perturbation_min)
-      .def_readwrite("perturbation_max", &PerturbationNetworkConfig::perturbation_max)
-      .def_readwrite("bank_size", &PerturbationNetworkConfig::bank_size)
-      .def_readwrite("tuning_width", &PerturbationNetworkConfig::tuning_width)
-      .def_readwrite("goal_code_size", &PerturbationNetworkConfig::goal_code_size)
-      .def_readwrite("goal_code_width", &PerturbationNetworkConfig::goal_code_width)
-      .def_readwrite("hidden_layers", &PerturbationNetworkConfig::hidden_layers);
+      .def_readwrite("goal_max", &PerturbationNetworkConfig::goal_max);
 
   py::class_<PerturbationSample>(m, "PerturbationSample")
       .def_readonly("perturbation", &PerturbationSample::perturbation)

@@ -116,11 +116,9 @@ void expose_physics(py::module_& m) {
       .def_readwrite("angular_damping", &SpringDesc::angular_damping)
       .def_readwrite("lock_rotation", &SpringDesc::lock_rotation);
 
-  py::class_<WorldConfig>(m, "WorldConfig", "Engine-independent settings of a world.")
+  with_fields(py::class_<WorldConfig>(m, "WorldConfig", "Engine-independent settings of a world."))
       .def(py::init<>())
       .def_readwrite("gravity", &WorldConfig::gravity)
-      .def_readwrite("time_step", &WorldConfig::time_step)
-      .def_readwrite("solver_iterations", &WorldConfig::solver_iterations)
       .def_readwrite("max_contacts_per_pair", &WorldConfig::max_contacts_per_pair)
       .def_readwrite("max_linear_speed", &WorldConfig::max_linear_speed)
       .def_readwrite("max_angular_speed", &WorldConfig::max_angular_speed);

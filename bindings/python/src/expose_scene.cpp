@@ -42,12 +42,10 @@ void expose_scene(py::module_& m) {
       .value("cylinder", TargetKind::cylinder)
       .value("mesh", TargetKind::mesh);
 
-  py::class_<CylinderTargetSpec>(m, "CylinderTargetSpec",
-                                 "The default target: a cylinder along the body's x (m, kg).")
-      .def(py::init<>())
-      .def_readwrite("radius", &CylinderTargetSpec::radius)
-      .def_readwrite("length", &CylinderTargetSpec::length)
-      .def_readwrite("mass", &CylinderTargetSpec::mass);
+  with_fields(
+      py::class_<CylinderTargetSpec>(m, "CylinderTargetSpec",
+                                     "The default target: a cylinder along the body's x (m, kg)."))
+      .def(py::init<>());
 
   py::class_<MeshTargetSpec>(m, "MeshTargetSpec",
                              "A target from a mesh file: scale (m per unit), density (kg/m^3).")
@@ -56,12 +54,11 @@ void expose_scene(py::module_& m) {
       .def_readwrite("scale", &MeshTargetSpec::scale)
       .def_readwrite("density", &MeshTargetSpec::density);
 
-  py::class_<TargetSpec>(m, "TargetSpec", "A target's description; TargetSpec() is the cylinder.")
+  with_fields(py::class_<TargetSpec>(m, "TargetSpec",
+                                     "A target's description; TargetSpec() is the cylinder."))
       .def(py::init<>())
       .def_readwrite("kind", &TargetSpec::kind)
-      .def_readwrite("cylinder", &TargetSpec::cylinder)
       .def_readwrite("mesh", &TargetSpec::mesh)
-      .def_readwrite("friction", &TargetSpec::friction)
       .def_readwrite("restitution", &TargetSpec::restitution)
       .def_readwrite("cylinder_segments", &TargetSpec::cylinder_segments)
       .def_readwrite("name", &TargetSpec::name);
@@ -93,13 +90,9 @@ void expose_scene(py::module_& m) {
       py::arg("path"), py::arg("scale") = 1.0,
       "A closed mesh file as (vertices n x 3 in m, triangles k x 3); raises MeshError.");
 
-  py::class_<PresenterConfig>(m, "PresenterConfig",
-                              "How firmly the presenter holds: Hz, ratio, N, N m.")
+  with_fields(py::class_<PresenterConfig>(m, "PresenterConfig",
+                                          "How firmly the presenter holds: Hz, ratio, N, N m."))
       .def(py::init<>())
-      .def_readwrite("frequency", &PresenterConfig::frequency)
-      .def_readwrite("damping_ratio", &PresenterConfig::damping_ratio)
-      .def_readwrite("max_force", &PresenterConfig::max_force)
-      .def_readwrite("max_torque", &PresenterConfig::max_torque)
       .def_readwrite("compensate_gravity", &PresenterConfig::compensate_gravity);
 
   py::class_<Presenter>(m, "Presenter",
@@ -123,16 +116,9 @@ void expose_scene(py::module_& m) {
       .value("training", TargetSet::training)
       .value("test", TargetSet::test);
 
-  py::class_<TargetSamplerConfig>(m, "TargetSamplerConfig",
-                                  "The target sampler's description (m, rad).")
+  with_fields(py::class_<TargetSamplerConfig>(m, "TargetSamplerConfig",
+                                              "The target sampler's description (m, rad)."))
       .def(py::init<>())
-      .def_readwrite("motor_ranges", &TargetSamplerConfig::motor_ranges)
-      .def_readwrite("touch_point", &TargetSamplerConfig::touch_point)
-      .def_readwrite("mean_distance", &TargetSamplerConfig::mean_distance)
-      .def_readwrite("min_distance", &TargetSamplerConfig::min_distance)
-      .def_readwrite("arm_clearance", &TargetSamplerConfig::arm_clearance)
-      .def_readwrite("split_cell", &TargetSamplerConfig::split_cell)
-      .def_readwrite("split_margin", &TargetSamplerConfig::split_margin)
       .def_readwrite("calibration_samples", &TargetSamplerConfig::calibration_samples);
 
   py::class_<TargetSample>(m, "TargetSample")

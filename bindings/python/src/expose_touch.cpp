@@ -44,24 +44,20 @@ py::dict press_result(const PressResult& r) {
 }  // namespace
 
 void expose_touch(py::module_& m) {
-  py::class_<PadSpringSpec>(m, "PadSpringSpec",
-                            "Stiffness (N/m) and damping (N s/m) per axis of the phalanx frame.")
-      .def(py::init<>())
-      .def_readwrite("stiffness", &PadSpringSpec::stiffness)
-      .def_readwrite("damping", &PadSpringSpec::damping);
+  with_fields(
+      py::class_<PadSpringSpec>(
+          m, "PadSpringSpec", "Stiffness (N/m) and damping (N s/m) per axis of the phalanx frame."))
+      .def(py::init<>());
 
-  py::class_<PadSpec>(m, "PadSpec", "One soft finger pad: a lattice of cubes on springs (m, kg).")
+  with_fields(py::class_<PadSpec>(m, "PadSpec",
+                                  "One soft finger pad: a lattice of cubes on springs (m, kg)."))
       .def(py::init<>())
       .def_readwrite("rows", &PadSpec::rows)
       .def_readwrite("columns", &PadSpec::columns)
       .def_readwrite("layers", &PadSpec::layers)
       .def_readwrite("cube_size", &PadSpec::cube_size)
       .def_readwrite("pitch", &PadSpec::pitch)
-      .def_readwrite("cube_mass", &PadSpec::cube_mass)
-      .def_readwrite("anchor", &PadSpec::anchor)
-      .def_readwrite("neighbour", &PadSpec::neighbour)
       .def_readwrite("offset_along", &PadSpec::offset_along)
-      .def_readwrite("friction", &PadSpec::friction)
       .def_property_readonly("surface_links", &PadSpec::surface_links)
       .def_property_readonly("cubes", &PadSpec::cubes)
       .def("validate", [](const PadSpec& s) { body::validate(s); })
@@ -70,12 +66,9 @@ void expose_touch(py::module_& m) {
           [](const PadSpec& s) { return body::max_explicit_time_step(s); },
           "Largest stable time step (s) for explicit springs (Bullet).");
 
-  py::class_<PadSleepConfig>(m, "PadSleepConfig",
-                             "When a pad sleeps (kinematic on its phalanx), m.")
+  with_fields(py::class_<PadSleepConfig>(m, "PadSleepConfig",
+                                         "When a pad sleeps (kinematic on its phalanx), m."))
       .def(py::init<>())
-      .def_readwrite("enabled", &PadSleepConfig::enabled)
-      .def_readwrite("wake_distance", &PadSleepConfig::wake_distance)
-      .def_readwrite("sleep_distance", &PadSleepConfig::sleep_distance)
       .def_readwrite("sleep_deviation", &PadSleepConfig::sleep_deviation);
 
   py::class_<FingerPads>(m, "FingerPads", "The soft pads of a hand, built into a world.")
@@ -124,12 +117,9 @@ void expose_touch(py::module_& m) {
            py::arg("enabled"))
       .def("wake_all", &FingerPads::wake_all, py::arg("world"));
 
-  py::class_<TouchConfig>(m, "TouchConfig", "Touch thresholds: contact (N), slip (m/s).")
-      .def(py::init<>())
-      .def_readwrite("contact_threshold", &TouchConfig::contact_threshold)
-      .def_readwrite("slip_threshold", &TouchConfig::slip_threshold)
-      .def_readwrite("tear_deviation", &TouchConfig::tear_deviation)
-      .def_readwrite("sense_self_contact", &TouchConfig::sense_self_contact);
+  with_fields(
+      py::class_<TouchConfig>(m, "TouchConfig", "Touch thresholds: contact (N), slip (m/s)."))
+      .def(py::init<>());
 
   py::class_<TouchSystem>(m, "TouchSystem",
                           "Meissner (N), Pacinian (m), slip (m/s) per pad link, and touch per hand "
@@ -175,14 +165,9 @@ void expose_touch(py::module_& m) {
       .def("pad_touch", &TouchSystem::pad_touch, py::arg("pad"))
       .def("is_thumb_pad", &TouchSystem::is_thumb_pad, py::arg("pad"));
 
-  py::class_<GraspReflexConfig>(m, "GraspReflexConfig", "Trigger (N), closing rate (closure/s).")
-      .def(py::init<>())
-      .def_readwrite("threshold", &GraspReflexConfig::threshold)
-      .def_readwrite("closing_rate", &GraspReflexConfig::closing_rate)
-      .def_readwrite("closed", &GraspReflexConfig::closed)
-      .def_readwrite("pads_trigger", &GraspReflexConfig::pads_trigger)
-      .def_readwrite("thumb_triggers", &GraspReflexConfig::thumb_triggers)
-      .def_readwrite("palm_triggers", &GraspReflexConfig::palm_triggers);
+  with_fields(py::class_<GraspReflexConfig>(m, "GraspReflexConfig",
+                                            "Trigger (N), closing rate (closure/s)."))
+      .def(py::init<>());
 
   py::class_<GraspReflex>(m, "GraspReflex", "Closes the fingers when the pads feel contact.")
       .def(py::init<const GraspReflexConfig&>(), py::arg("config") = GraspReflexConfig{})
@@ -196,14 +181,9 @@ void expose_touch(py::module_& m) {
       .value("opposition", TouchGrade::opposition)
       .value("stable", TouchGrade::stable);
 
-  py::class_<TactileRewardConfig>(m, "TactileRewardConfig",
-                                  "Reward scales (N) and the stable reward.")
-      .def(py::init<>())
-      .def_readwrite("touch_scale", &TactileRewardConfig::touch_scale)
-      .def_readwrite("opposition_threshold", &TactileRewardConfig::opposition_threshold)
-      .def_readwrite("opposition_scale", &TactileRewardConfig::opposition_scale)
-      .def_readwrite("back_weight", &TactileRewardConfig::back_weight)
-      .def_readwrite("stable_reward", &TactileRewardConfig::stable_reward);
+  with_fields(py::class_<TactileRewardConfig>(m, "TactileRewardConfig",
+                                              "Reward scales (N) and the stable reward."))
+      .def(py::init<>());
 
   py::class_<TactileReward>(m, "TactileReward")
       .def_readonly("grade", &TactileReward::grade)
@@ -219,16 +199,8 @@ void expose_touch(py::module_& m) {
         py::arg("stable_grasp") = false,
         "The graded reward of the current touch readings: touch < opposition < stable.");
 
-  py::class_<GraspTestConfig>(m, "GraspTestConfig", "The lift test: s, rad, m.")
-      .def(py::init<>())
-      .def_readwrite("settle_time", &GraspTestConfig::settle_time)
-      .def_readwrite("lift_angle", &GraspTestConfig::lift_angle)
-      .def_readwrite("lift_time", &GraspTestConfig::lift_time)
-      .def_readwrite("hold_time", &GraspTestConfig::hold_time)
-      .def_readwrite("max_drift", &GraspTestConfig::max_drift)
-      .def_readwrite("grace_time", &GraspTestConfig::grace_time)
-      .def_readwrite("slip_time_constant", &GraspTestConfig::slip_time_constant)
-      .def_readwrite("stop_when_decided", &GraspTestConfig::stop_when_decided);
+  with_fields(py::class_<GraspTestConfig>(m, "GraspTestConfig", "The lift test: s, rad, m."))
+      .def(py::init<>());
 
   py::class_<GraspTestResult>(m, "GraspTestResult")
       .def_readonly("stable", &GraspTestResult::stable)

@@ -66,8 +66,6 @@ void validate(const ArmSpec& s) {
     positive(d.phalanx_width, f + ".phalanx_width", "m");
     positive(d.phalanx_thickness, f + ".phalanx_thickness", "m");
     positive(d.phalanx_mass, f + ".phalanx_mass", "kg");
-    if (!(d.max_flexion > 0 && d.max_flexion <= M_PI * 0.75))
-      throw ConfigError(f + ".max_flexion", "must be in (0, 3pi/4] rad");
     (d.is_thumb ? thumbs : fingers)++;
   }
   if (thumbs != 1) throw ConfigError("ArmSpec.digits", "needs exactly one thumb (is_thumb)");
@@ -84,10 +82,8 @@ void validate(const ArmSpec& s) {
     if (!r.contains(s.rest[k]))
       throw ConfigError(std::string("ArmSpec.rest[") + dof_name(k) + "]",
                         "must lie within its range");
-    positive(s.max_torque[k], std::string("ArmSpec.max_torque[") + dof_name(k) + "]", "N m");
   }
-  if (!(s.friction >= 0 && std::isfinite(s.friction)))
-    throw ConfigError("ArmSpec.friction", "must be >= 0");
+  schema::check(s, "ArmSpec");  // rest, max_torque, friction, each digit's max_flexion
 }
 
 }  // namespace graspling::body

@@ -25,9 +25,7 @@ Pose pose_of(const BodyStates& s, BodyId id) {
 }  // namespace
 
 void validate(const PadSleepConfig& c) {
-  if (!(c.wake_distance >= 0 && std::isfinite(c.wake_distance)))
-    throw ConfigError("PadSleepConfig.wake_distance",
-                      "must be >= 0 m, got " + num(c.wake_distance));
+  schema::check(c, "PadSleepConfig");
   if (!(c.sleep_distance >= c.wake_distance && std::isfinite(c.sleep_distance)))
     throw ConfigError(
         "PadSleepConfig.sleep_distance",

@@ -19,12 +19,6 @@ void positive(double v, const std::string& field, const char* unit) {
   if (!(v > 0 && std::isfinite(v)))
     throw ConfigError(field, std::string("must be > 0 ") + unit + ", got " + num(v));
 }
-void non_negative(const Vec3& v, const std::string& field, const char* unit) {
-  for (int i = 0; i < 3; ++i)
-    if (!(v[i] >= 0 && std::isfinite(v[i])))
-      throw ConfigError(field, std::string("must be >= 0 ") + unit + " on every axis, got " +
-                                   num(v[i]) + " on axis " + "xyz"[i]);
-}
 }  // namespace
 
 void validate(const PadSpec& s) {
@@ -40,11 +34,7 @@ void validate(const PadSpec& s) {
   if (s.pitch < s.cube_size)
     throw ConfigError("PadSpec.pitch", "must be >= cube_size (" + num(s.cube_size) +
                                            " m) so cubes do not overlap, got " + num(s.pitch));
-  positive(s.cube_mass, "PadSpec.cube_mass", "kg");
-  non_negative(s.anchor.stiffness, "PadSpec.anchor.stiffness", "N/m");
-  non_negative(s.anchor.damping, "PadSpec.anchor.damping", "N s/m");
-  non_negative(s.neighbour.stiffness, "PadSpec.neighbour.stiffness", "N/m");
-  non_negative(s.neighbour.damping, "PadSpec.neighbour.damping", "N s/m");
+  schema::check(s, "PadSpec");
   for (int i = 0; i < 3; ++i)
     if (!(s.anchor.stiffness[i] > 0))
       throw ConfigError("PadSpec.anchor.stiffness",
@@ -52,8 +42,6 @@ void validate(const PadSpec& s) {
                                     "position), got 0 on axis ") +
                             "xyz"[i]);
   if (!std::isfinite(s.offset_along)) throw ConfigError("PadSpec.offset_along", "must be finite");
-  if (!(s.friction >= 0 && std::isfinite(s.friction)))
-    throw ConfigError("PadSpec.friction", "must be >= 0, got " + num(s.friction));
 }
 
 double max_explicit_time_step(const PadSpec& s) {

@@ -14,19 +14,7 @@ using namespace physics;
 using detail::seconds_since;
 
 void validate(const GraspTrialConfig& c) {
-  auto positive = [](double v, const char* field, const char* unit) {
-    if (!(v > 0) || !std::isfinite(v))
-      throw ConfigError(field, std::string("must be > 0 ") + unit + ", got " + std::to_string(v));
-  };
-  positive(c.removal_distance, "GraspTrialConfig.removal_distance", "m");
-  positive(c.removal_timeout, "GraspTrialConfig.removal_timeout", "s");
-  positive(c.close_time, "GraspTrialConfig.close_time", "s");
-  if (c.arm_at_reflex != ArmAtReflex::reach_on && c.arm_at_reflex != ArmAtReflex::stop &&
-      c.arm_at_reflex != ArmAtReflex::until_palm)
-    throw ConfigError("GraspTrialConfig.arm_at_reflex", "must be reach_on, stop or until_palm");
-  scene::validate(c.presenter);
-  touch::validate(c.reflex);
-  touch::validate(c.test);
+  schema::check(c, "GraspTrialConfig");  // its presenter, reflex and test too
 }
 
 const char* to_string(ArmAtReflex mode) {

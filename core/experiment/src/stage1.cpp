@@ -20,21 +20,10 @@ using detail::seconds_since;
 using detail::Stream;
 using detail::stream_seed;
 
-namespace {
-
-void require_count(int v, int min, const char* field) {
-  if (v < min)
-    throw ConfigError(field, "must be >= " + std::to_string(min) + ", got " + std::to_string(v));
-}
-
-}  // namespace
+namespace {}  // namespace
 
 const char* to_string(NoiseClock clock) {
   return clock == NoiseClock::touches ? "touches" : "trials";
-}
-
-const char* to_string(ItemLocation where) {
-  return where == ItemLocation::best_frame ? "best_frame" : "presented";
 }
 
 learn::ReachNetworkConfig Stage1Config::default_network() {
@@ -122,49 +111,15 @@ scene::TargetSpec Stage1Config::default_target() {
 }
 
 void validate(const Stage1Config& c) {
-  require_count(c.trials, 0, "Stage1Config.trials");
-  require_count(c.curve_interval, 0, "Stage1Config.curve_interval");
-  require_count(c.curve_targets, 1, "Stage1Config.curve_targets");
-  require_count(c.eval_targets, 1, "Stage1Config.eval_targets");
-  require_count(c.threads, 1, "Stage1Config.threads");
-  if (!(c.goal_widening > 0) || !std::isfinite(c.goal_widening))
-    throw ConfigError("Stage1Config.goal_widening",
-                      "must be > 0 rad, got " + std::to_string(c.goal_widening));
+  schema::check(c, "Stage1Config");  // every field's range, its sections' too
+  if (c.threads < 1 || c.threads > 64)
+    throw ConfigError("Stage1Config.threads",
+                      "must be in [1, 64], got " + std::to_string(c.threads));
   for (int k = 0; k < 3; ++k)
-    if (!(c.goal_margin >= 0) ||
-        !(2 * c.goal_margin < c.arm.ranges[k].upper - c.arm.ranges[k].lower))
-      throw ConfigError("Stage1Config.goal_margin",
-                        "must be >= 0 rad and leave each arm joint's range non-empty, got " +
-                            std::to_string(c.goal_margin));
-  if (c.noise_clock != NoiseClock::trials && c.noise_clock != NoiseClock::touches)
-    throw ConfigError("Stage1Config.noise_clock", "must be trials or touches");
-  if (c.noise_bound != learn::NoiseBound::clamp && c.noise_bound != learn::NoiseBound::reflect)
-    throw ConfigError("Stage1Config.noise_bound", "must be clamp or reflect");
-  if (c.item_location != ItemLocation::presented && c.item_location != ItemLocation::best_frame)
-    throw ConfigError("Stage1Config.item_location", "must be presented or best_frame");
-  if (!(c.noise_competence_radius >= 0) || !std::isfinite(c.noise_competence_radius))
-    throw ConfigError(
-        "Stage1Config.noise_competence_radius",
-        "must be >= 0 (normalised input units), got " + std::to_string(c.noise_competence_radius));
-  if (!(c.noise_near >= 0) || !std::isfinite(c.noise_near))
-    throw ConfigError("Stage1Config.noise_near",
-                      "must be >= 0 rad, got " + std::to_string(c.noise_near));
-  if (!(c.novelty_noise >= 0) || !std::isfinite(c.novelty_noise))
-    throw ConfigError("Stage1Config.novelty_noise",
-                      "must be >= 0 rad (0: off), got " + std::to_string(c.novelty_noise));
-  if (!(c.novelty_from >= 0) || !std::isfinite(c.novelty_from))
-    throw ConfigError("Stage1Config.novelty_from", "must be >= 0 (normalised input units), got " +
-                                                       std::to_string(c.novelty_from));
-  if (!(c.novelty_to > c.novelty_from) || !std::isfinite(c.novelty_to))
-    throw ConfigError("Stage1Config.novelty_to",
-                      "must be finite and > novelty_from (normalised input units), got " +
-                          std::to_string(c.novelty_to));
-  require_count(c.curriculum_trials, 0, "Stage1Config.curriculum_trials");
-  if (!(c.curriculum_start > 0) || !std::isfinite(c.curriculum_start))
-    throw ConfigError("Stage1Config.curriculum_start",
-                      "must be > 0 rad, got " + std::to_string(c.curriculum_start));
-  if (c.threads > 64)
-    throw ConfigError("Stage1Config.threads", "must be <= 64, got " + std::to_string(c.threads));
+    if (!(2 * c.goal_margin < c.arm.ranges[k].upper - c.arm.ranges[k].lower))
+      throw ConfigError(
+          "Stage1Config.goal_margin",
+          "must leave each arm joint's range non-empty, got " + std::to_string(c.goal_margin));
   if (c.buffer.input_size != 3 || c.buffer.target_size != 3)
     throw ConfigError("Stage1Config.buffer", "items must be 3 -> 3 (retina location -> joints)");
   validate(c.trial);
@@ -286,13 +241,10 @@ TrialResult Stage1::attempt(int i, const scene::TargetSample& where, const Learn
   Rng noise_rng(stream_seed(config_.seed, Stream::noise, std::uint64_t(i)));
   const double schedule =
       noise_.value(config_.noise_clock == NoiseClock::touches ? state.rewarded : i);
-  double sd = 0;
+  const double sd = schedule;
   TrialResult r = experiment::run_trial(
       *setup_, where,
-      [&](const Eigen::Vector3d& loc) {
-        sd = noise_near(loc, schedule, state.network, state.buffer);
-        return state.network.noisy_goal(loc, sd, noise_rng, config_.noise_bound);
-      },
+      [&](const Eigen::Vector3d& loc) { return state.network.noisy_goal(loc, sd, noise_rng); },
       cancel);
   r.exploration_noise = sd;
   return r;
@@ -305,9 +257,7 @@ bool Stage1::learn_from(const TrialResult& r) {
   if (!(r.touched && r.best_reward > 0)) return false;
   // Paper §5: the best frame pairs the seen location with the joint angles of that frame,
   // tagged with its reward; the network trains on the whole buffer after the trial.
-  buffer_.log(config_.item_location == ItemLocation::best_frame ? r.best_retina_location
-                                                                : r.retina_location,
-              r.best_joints, r.best_reward);
+  buffer_.log(r.retina_location, r.best_joints, r.best_reward);
   network_.train(buffer_, config_.train, train_rng_);
   ++rewarded_;
   return true;
@@ -350,37 +300,6 @@ int Stage1::trials_to_curve_point() const {
   if (config_.curve_interval > 0)
     n = std::min(n, config_.curve_interval - trials_done_ % config_.curve_interval);
   return std::max(0, n);
-}
-
-double Stage1::noise_for(const Eigen::Vector3d& loc) const {
-  return noise_near(loc, next_noise(), network_, buffer_);
-}
-
-double Stage1::noise_near(const Eigen::Vector3d& loc, double schedule,
-                          const learn::ReachNetwork& network,
-                          const learn::TrainingBuffer& buffer) const {
-  const double radius = config_.noise_competence_radius;
-  const bool novelty = config_.novelty_noise > 0;
-  if (!(radius > 0) && !novelty) return schedule;
-  double d = std::numeric_limits<double>::infinity();  // to the nearest logged touch
-  if (!buffer.empty()) {
-    const Eigen::VectorXd x = network.normalise_input(loc);
-    double d2 = d;
-    for (std::size_t i = 0; i < buffer.size(); ++i)
-      d2 = std::min(d2, (network.normalise_input(buffer[i].input.head<3>()) - x).squaredNorm());
-    d = std::sqrt(d2);
-  }
-  double sd = schedule;
-  if (radius > 0 && !buffer.empty()) {
-    const double near = std::min(config_.noise_near, schedule);
-    sd = near + (schedule - near) * (1 - std::exp(-d * d / (2 * radius * radius)));
-  }
-  if (novelty && config_.novelty_noise > sd) {
-    const double ramp = std::clamp(
-        (d - config_.novelty_from) / (config_.novelty_to - config_.novelty_from), 0.0, 1.0);
-    sd += (config_.novelty_noise - sd) * ramp;
-  }
-  return sd;
 }
 
 Evaluation summarise(std::vector<TrialResult> results) {

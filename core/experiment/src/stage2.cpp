@@ -103,31 +103,10 @@ const char* to_string(GoalSource source) {
 }
 
 void validate(const Stage2Config& c) {
-  if (c.trials < 0)
-    throw ConfigError("Stage2Config.trials", "must be >= 0, got " + std::to_string(c.trials));
+  schema::check(c, "Stage2Config");  // every field's range, its sections' too
   if (c.threads < 1 || c.threads > 64)
     throw ConfigError("Stage2Config.threads",
                       "must be in [1, 64], got " + std::to_string(c.threads));
-  if (!(c.reach_noise >= 0) || !std::isfinite(c.reach_noise))
-    throw ConfigError("Stage2Config.reach_noise",
-                      "must be >= 0 rad, got " + std::to_string(c.reach_noise));
-  if (c.batch < 1 || c.batch > 64)
-    throw ConfigError("Stage2Config.batch",
-                      "must be in [1, 64] trials, got " + std::to_string(c.batch));
-  if (c.curve_interval < 0)
-    throw ConfigError("Stage2Config.curve_interval",
-                      "must be >= 0 trials, got " + std::to_string(c.curve_interval));
-  if (!(c.reach_min_reward >= 0) || !std::isfinite(c.reach_min_reward))
-    throw ConfigError("Stage2Config.reach_min_reward",
-                      "must be >= 0, got " + std::to_string(c.reach_min_reward));
-  for (int k = 0; k < 3; ++k)
-    if (!(c.exploration_width[k] >= 0 && std::isfinite(c.exploration_width[k])))
-      throw ConfigError(
-          "Stage2Config.exploration_width",
-          "must be >= 0 rad in each DOF, got " + std::to_string(c.exploration_width[k]));
-  if (!(c.outcome_spread >= 0 && c.outcome_spread <= 1))
-    throw ConfigError("Stage2Config.outcome_spread",
-                      "must be in [0, 1], got " + std::to_string(c.outcome_spread));
   if (c.reach_phase < 0 || c.reach_phase > c.trials)
     throw ConfigError("Stage2Config.reach_phase",
                       "must be in [0, trials = " + std::to_string(c.trials) + "], got " +
@@ -140,43 +119,10 @@ void validate(const Stage2Config& c) {
                       "never learns, so it has no phase of its own (set reach_phase 0 with it; "
                       "the default is " +
                           std::to_string(Stage2Config{}.reach_phase) + ")");
-  if (!(c.reach_stage1_weight >= 0 && c.reach_stage1_weight <= 1))
-    throw ConfigError("Stage2Config.reach_stage1_weight",
-                      "must be in [0, 1], got " + std::to_string(c.reach_stage1_weight));
-  if (c.reach_stage1_items < 0)
-    throw ConfigError("Stage2Config.reach_stage1_items",
-                      "must be >= 0 items, got " + std::to_string(c.reach_stage1_items));
-  if (!(c.min_reward > 0) || !std::isfinite(c.min_reward))
-    throw ConfigError("Stage2Config.min_reward",
-                      "must be > 0, got " + std::to_string(c.min_reward));
-  for (int k = 0; k < 3; ++k)
-    if (c.grid[k] < 1 || c.grid[k] > 100)
-      throw ConfigError("Stage2Config.grid",
-                        "each count must be in [1, 100], got " + std::to_string(c.grid[k]));
   if (c.buffer.input_size != 3 || c.buffer.target_size != 3)
     throw ConfigError("Stage2Config.buffer", "items must be 3 -> 3 (goal -> perturbation)");
-  for (int k = 0; k < 3; ++k) {
-    if (c.ceiling_points[k] < 1 || c.ceiling_points[k] > 41)
-      throw ConfigError("Stage2Config.ceiling_points", "each count must be in [1, 41], got " +
-                                                           std::to_string(c.ceiling_points[k]));
-    if (!(c.ceiling_span[k] >= 0 && c.ceiling_span[k] <= 2))
-      throw ConfigError("Stage2Config.ceiling_span",
-                        "each must be in [0, 2] rad, got " + std::to_string(c.ceiling_span[k]));
-  }
   validate(c.trial);
-  (void)learn::AnnealingSchedule::create(c.perturbation_noise);
-  // The factor's own errors, named as its fields (not as perturbation_noise's).
   const learn::AnnealingConfig& f = c.learning_rate_factor;
-  try {
-    (void)learn::AnnealingSchedule::create(f);
-  } catch (const ConfigError& e) {
-    const std::string prefix = "AnnealingConfig.";
-    const std::string field =
-        e.field().rfind(prefix, 0) == 0 ? e.field().substr(prefix.size()) : e.field();
-    const std::string what = e.what();  // "<field>: <message>"
-    throw ConfigError("Stage2Config.learning_rate_factor." + field,
-                      what.substr(std::min(what.size(), e.field().size() + 2)));
-  }
   if (!(f.initial > 0))
     throw ConfigError(
         "Stage2Config.learning_rate_factor.initial",

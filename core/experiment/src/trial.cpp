@@ -16,14 +16,7 @@ namespace graspling::experiment {
 using namespace physics;
 using detail::seconds_since;
 
-namespace {
-
-void require_positive(double v, const char* field, const char* unit) {
-  if (!(v > 0) || !std::isfinite(v))
-    throw ConfigError(field, std::string("must be > 0 ") + unit + ", got " + std::to_string(v));
-}
-
-}  // namespace
+namespace {}  // namespace
 
 const char* to_string(TrialEnd end) {
   switch (end) {
@@ -60,44 +53,18 @@ scene::PresenterConfig TrialConfig::default_presenter() {
 }
 
 void validate(const TrialConfig& c) {
-  require_positive(c.world.time_step, "TrialConfig.world.time_step", "s");
-  if (c.world.solver_iterations < 0 || c.world.solver_iterations > 1000)
-    throw ConfigError("TrialConfig.world.solver_iterations",
-                      "must be in [0, 1000] (0: the backend's default), got " +
-                          std::to_string(c.world.solver_iterations));
-  require_positive(c.timeout, "TrialConfig.timeout", "s");
-  require_positive(c.settle_tolerance, "TrialConfig.settle_tolerance", "rad");
-  require_positive(c.settle_velocity, "TrialConfig.settle_velocity", "rad/s");
-  if (!(c.settle_hold >= 0) || !std::isfinite(c.settle_hold))
-    throw ConfigError("TrialConfig.settle_hold",
-                      "must be >= 0 s, got " + std::to_string(c.settle_hold));
-  if (!(c.reach_time >= 0) || !std::isfinite(c.reach_time))
-    throw ConfigError("TrialConfig.reach_time",
-                      "must be >= 0 s, got " + std::to_string(c.reach_time));
-  if (!(c.touch_window >= 0) || !std::isfinite(c.touch_window))
-    throw ConfigError("TrialConfig.touch_window",
-                      "must be >= 0 s, got " + std::to_string(c.touch_window));
-  if (!c.hand_point.allFinite())
-    throw ConfigError("TrialConfig.hand_point", "must be finite (m, palm frame)");
+  schema::check(c, "TrialConfig");  // every field's range, its sections' too
+  // A trial's step is shorter than a world's may be: the pads' springs are stable at 1 ms
+  // with a 3x margin, and a step under 10 us makes a trial of hundreds of thousands of steps.
+  if (!(c.world.time_step >= 1e-5 && c.world.time_step <= 0.01))
+    throw ConfigError(
+        "TrialConfig.world.time_step",
+        "must be in [1e-05, 0.01] s for a trial, got " + std::to_string(c.world.time_step));
   require_steps(c.timeout, c.world.time_step, "TrialConfig.timeout");
   require_steps(c.settle_hold, c.world.time_step, "TrialConfig.settle_hold");
   require_steps(c.touch_window, c.world.time_step, "TrialConfig.touch_window");
-  scene::validate(c.presenter);
-  body::validate(c.pads);
-  body::validate(c.pad_sleep);
-  touch::validate(c.touch);
-  touch::validate(c.reward);
-  require_positive(c.state_check.max_chain_gap, "TrialConfig.state_check.max_chain_gap", "m");
-  require_positive(c.state_check.max_depth, "TrialConfig.state_check.max_depth", "m");
-  if (!(c.state_check.joint_slack >= 0) || !std::isfinite(c.state_check.joint_slack))
-    throw ConfigError("TrialConfig.state_check.joint_slack",
-                      "must be >= 0 rad, got " + std::to_string(c.state_check.joint_slack));
-  if (!(c.goal_extension >= 0 && c.goal_extension <= 1))
-    throw ConfigError("TrialConfig.goal_extension",
-                      "must be in [0, 1] rad, got " + std::to_string(c.goal_extension));
-  if (!(c.reward_time_constant >= 0) || !std::isfinite(c.reward_time_constant))
-    throw ConfigError("TrialConfig.reward_time_constant",
-                      "must be >= 0 s, got " + std::to_string(c.reward_time_constant));
+  body::validate(c.pads);       // the lattice's shape
+  body::validate(c.pad_sleep);  // its distances' order
 }
 
 TrialSetup TrialSetup::create(const BackendRegistry& registry, const std::string& backend,

@@ -28,21 +28,7 @@ AnnealingConfig stage2_perturbation_noise() {
 }
 
 AnnealingSchedule AnnealingSchedule::create(const AnnealingConfig& config) {
-  if (config.shape != AnnealingShape::Exponential && config.shape != AnnealingShape::Linear &&
-      config.shape != AnnealingShape::Constant)
-    throw ConfigError("AnnealingConfig.shape", "unknown annealing shape");
-  if (!std::isfinite(config.initial))
-    throw ConfigError("AnnealingConfig.initial", "must be finite");
-  if (!std::isfinite(config.final_value))
-    throw ConfigError("AnnealingConfig.final_value", "must be finite");
-  if (config.shape == AnnealingShape::Exponential &&
-      (!std::isfinite(config.time_constant) || config.time_constant <= 0.0))
-    throw ConfigError("AnnealingConfig.time_constant",
-                      "must be finite and > 0 trials, got " + std::to_string(config.time_constant));
-  if (config.shape == AnnealingShape::Linear &&
-      (!std::isfinite(config.end_trial) || config.end_trial <= 0.0))
-    throw ConfigError("AnnealingConfig.end_trial",
-                      "must be finite and > 0 trials, got " + std::to_string(config.end_trial));
+  schema::check(config, "AnnealingConfig");
   AnnealingSchedule s;
   s.config_ = config;
   return s;

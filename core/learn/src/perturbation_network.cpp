@@ -53,14 +53,10 @@ PopulationCode make_bank(const PerturbationNetworkConfig& c, int i) {
 std::vector<PopulationCode> make_goal_codes(const PerturbationNetworkConfig& c) {
   std::vector<PopulationCode> codes;
   if (c.goal_code_size == 0) return codes;
-  if (c.goal_code_size < 3 || c.goal_code_size > 1000)
+  if (c.goal_code_size < 3)  // its range is the schema's
     throw ConfigError("PerturbationNetworkConfig.goal_code_size",
                       "must be 0 (a linear goal input) or 3..1000 units per dimension, got " +
                           std::to_string(c.goal_code_size));
-  if (!(c.goal_code_width > 0.0) || !std::isfinite(c.goal_code_width))
-    throw ConfigError(
-        "PerturbationNetworkConfig.goal_code_width",
-        "must be finite and > 0 unit spacings, got " + std::to_string(c.goal_code_width));
   for (int k = 0; k < 3; ++k) {
     PopulationCodeConfig b;
     b.size = c.goal_code_size;
@@ -85,15 +81,12 @@ PerturbationNetwork::PerturbationNetwork(PerturbationNetworkConfig config, Scali
       nets_(std::move(nets)) {}
 
 PerturbationNetwork PerturbationNetwork::create(const PerturbationNetworkConfig& config, Rng& rng) {
+  schema::check(config, "PerturbationNetworkConfig");
   Scaling goal =
       Scaling::create(config.goal_min, config.goal_max, "PerturbationNetworkConfig.goal_max");
   std::array<PopulationCode, 3> banks{make_bank(config, 0), make_bank(config, 1),
                                       make_bank(config, 2)};
   std::vector<PopulationCode> goal_codes = make_goal_codes(config);
-  for (int h : config.hidden_layers)
-    if (h < 1)
-      throw ConfigError("PerturbationNetworkConfig.hidden_layers",
-                        "every hidden layer needs at least 1 unit, got " + std::to_string(h));
   for (int i = 0; i < 3; ++i) {
     try {
       validate(subnetwork_config(config, i));

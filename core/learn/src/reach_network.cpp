@@ -33,13 +33,10 @@ ReachNetwork::ReachNetwork(ReachNetworkConfig config, Scaling in, Scaling out, M
       net_(std::move(net)) {}
 
 ReachNetwork ReachNetwork::create(const ReachNetworkConfig& config, Rng& rng) {
+  schema::check(config, "ReachNetworkConfig");
   Scaling in = Scaling::create(config.input_min, config.input_max, "ReachNetworkConfig.input_max");
   Scaling out =
       Scaling::create(config.output_min, config.output_max, "ReachNetworkConfig.output_max");
-  for (int h : config.hidden_layers)
-    if (h < 1)
-      throw ConfigError("ReachNetworkConfig.hidden_layers",
-                        "every hidden layer needs at least 1 unit, got " + std::to_string(h));
   MlpConfig m = mlp_config(config);
   try {
     validate(m);

@@ -10,17 +10,10 @@
 namespace graspling::learn {
 
 void validate(const TrainConfig& config) {
-  if (config.epochs < 1)
-    throw ConfigError("TrainConfig.epochs",
-                      "must be at least 1, got " + std::to_string(config.epochs));
-  if (!std::isfinite(config.learning_rate) || config.learning_rate <= 0.0)
-    throw ConfigError("TrainConfig.learning_rate",
-                      "must be finite and > 0, got " + std::to_string(config.learning_rate));
+  schema::check(config, "TrainConfig");
   if (std::isnan(config.max_reward) || config.max_reward <= 0.0)
     throw ConfigError("TrainConfig.max_reward", "must be > 0 (infinity for no clip), got " +
                                                     std::to_string(config.max_reward));
-  if (config.order != BatchOrder::InOrder && config.order != BatchOrder::Shuffled)
-    throw ConfigError("TrainConfig.order", "unknown batch order");
 }
 
 TrainReport train_items(Mlp& net, const std::vector<ScaledItem>& items, const TrainConfig& config,

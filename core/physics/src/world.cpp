@@ -71,12 +71,11 @@ void validate(const WorldConfig& c) {
   if (!c.gravity.allFinite() || !(c.gravity.norm() <= kMaxGravity))
     throw ConfigError("WorldConfig.gravity",
                       "must be finite with |g| <= " + std::to_string(int(kMaxGravity)) + " m/s^2");
-  if (!(c.time_step > 0 && c.time_step <= 0.05))
-    throw ConfigError("WorldConfig.time_step",
-                      "must be in (0, 0.05] s, got " + std::to_string(c.time_step));
-  if (c.solver_iterations < 1 || c.solver_iterations > 1000)
+  schema::check(c, "WorldConfig");
+  if (c.solver_iterations < 1)
     throw ConfigError("WorldConfig.solver_iterations",
-                      "must be in [1, 1000], got " + std::to_string(c.solver_iterations));
+                      "must be >= 1 in a world, got " + std::to_string(c.solver_iterations) +
+                          " (0, the backend's default, is resolved before the world is made)");
   if (c.max_contacts_per_pair < 1 || c.max_contacts_per_pair > 64)
     throw ConfigError("WorldConfig.max_contacts_per_pair",
                       "must be in [1, 64], got " + std::to_string(c.max_contacts_per_pair));

@@ -10,14 +10,7 @@ namespace graspling::scene {
 using physics::Vec3;
 
 void validate(const PresenterConfig& c) {
-  auto positive = [](double v, const char* field) {
-    if (!(v > 0) || !std::isfinite(v))
-      throw ConfigError(field, "must be > 0, got " + std::to_string(v));
-  };
-  positive(c.frequency, "PresenterConfig.frequency");
-  positive(c.damping_ratio, "PresenterConfig.damping_ratio");
-  positive(c.max_force, "PresenterConfig.max_force");
-  positive(c.max_torque, "PresenterConfig.max_torque");
+  schema::check(c, "PresenterConfig");
 }
 
 Presenter Presenter::create(const PresenterConfig& config) {

@@ -19,17 +19,12 @@ void positive(double v, const std::string& field, const char* unit) {
 }  // namespace
 
 void validate(const TargetSpec& s) {
-  if (s.kind == TargetKind::cylinder) {
-    positive(s.cylinder.radius, "TargetSpec.cylinder.radius", "m");
-    positive(s.cylinder.length, "TargetSpec.cylinder.length", "m");
-    positive(s.cylinder.mass, "TargetSpec.cylinder.mass", "kg");
-  } else {
+  schema::check(s, "TargetSpec");  // the cylinder's sizes and the friction
+  if (s.kind != TargetKind::cylinder) {
     if (s.mesh.path.empty()) throw ConfigError("TargetSpec.mesh.path", "must name a mesh file");
     positive(s.mesh.scale, "TargetSpec.mesh.scale", "m per unit");
     positive(s.mesh.density, "TargetSpec.mesh.density", "kg/m^3");
   }
-  if (!(s.friction >= 0) || !std::isfinite(s.friction))
-    throw ConfigError("TargetSpec.friction", "must be >= 0, got " + std::to_string(s.friction));
   if (!(s.restitution >= 0 && s.restitution <= 1))
     throw ConfigError("TargetSpec.restitution",
                       "must be in [0, 1], got " + std::to_string(s.restitution));

@@ -109,19 +109,10 @@ void validate(const TargetSamplerConfig& c, const body::ArmSpec& arm) {
     throw ConfigError("TargetSamplerConfig.motor_ranges",
                       "the shoulder yaw, shoulder pitch and elbow ranges are all single points: "
                       "every target would lie at one place");
-  if (!c.touch_point.allFinite())
-    throw ConfigError("TargetSamplerConfig.touch_point", "must be finite");
-  if (!(c.mean_distance > 0) || !std::isfinite(c.mean_distance))
-    throw ConfigError("TargetSamplerConfig.mean_distance",
-                      "must be > 0 m, got " + num(c.mean_distance));
+  schema::check(c, "TargetSamplerConfig");
   if (!(c.min_distance >= 0) || !(c.min_distance < c.mean_distance))
     throw ConfigError("TargetSamplerConfig.min_distance",
                       "must be in [0, mean_distance) m, got " + num(c.min_distance));
-  if (!(c.arm_clearance >= 0) || !std::isfinite(c.arm_clearance))
-    throw ConfigError("TargetSamplerConfig.arm_clearance",
-                      "must be >= 0 m, got " + num(c.arm_clearance));
-  if (!(c.split_cell > 0) || !std::isfinite(c.split_cell))
-    throw ConfigError("TargetSamplerConfig.split_cell", "must be > 0 m, got " + num(c.split_cell));
   if (!(c.split_margin >= 0) || !(c.split_margin < 0.25 * c.split_cell))
     throw ConfigError("TargetSamplerConfig.split_margin",
                       "must be in [0, split_cell / 4) m, got " + num(c.split_margin));

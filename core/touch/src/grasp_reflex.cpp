@@ -8,12 +8,7 @@
 namespace graspling::touch {
 
 void validate(const GraspReflexConfig& c) {
-  if (!(c.threshold >= 0 && std::isfinite(c.threshold)))
-    throw ConfigError("GraspReflexConfig.threshold", "must be >= 0 N");
-  if (!(c.closing_rate > 0 && std::isfinite(c.closing_rate)))
-    throw ConfigError("GraspReflexConfig.closing_rate", "must be > 0 closure/s");
-  if (!(c.closed >= 0 && c.closed <= 1))
-    throw ConfigError("GraspReflexConfig.closed", "must be in [0, 1]");
+  schema::check(c, "GraspReflexConfig");
 }
 
 GraspReflex::GraspReflex(const GraspReflexConfig& config) : config_(config) {

@@ -12,20 +12,7 @@ namespace graspling::touch {
 using namespace physics;
 
 void validate(const GraspTestConfig& c) {
-  auto non_negative = [](double v, const char* f) {
-    if (!(v >= 0 && std::isfinite(v))) throw ConfigError(f, "must be >= 0");
-  };
-  non_negative(c.settle_time, "GraspTestConfig.settle_time");
-  non_negative(c.lift_angle, "GraspTestConfig.lift_angle");
-  if (!(c.lift_time > 0 && std::isfinite(c.lift_time)))
-    throw ConfigError("GraspTestConfig.lift_time", "must be > 0 s");
-  non_negative(c.hold_time, "GraspTestConfig.hold_time");
-  if (!(c.max_drift > 0 && std::isfinite(c.max_drift)))
-    throw ConfigError("GraspTestConfig.max_drift", "must be > 0 m");
-  if (!(c.slip_time_constant >= 0 && std::isfinite(c.slip_time_constant)))
-    throw ConfigError("GraspTestConfig.slip_time_constant", "must be >= 0 s");
-  if (!(c.grace_time >= 0 && c.grace_time <= 1e3))
-    throw ConfigError("GraspTestConfig.grace_time", "must be in [0, 1000] s");
+  schema::check(c, "GraspTestConfig");
 }
 
 GraspTestResult run_grasp_test(World& world, const body::HandArm& arm,

@@ -8,18 +8,7 @@
 namespace graspling::touch {
 
 void validate(const TactileRewardConfig& c) {
-  auto positive = [](double v, const char* f, const char* unit) {
-    if (!(v > 0 && std::isfinite(v))) throw ConfigError(f, std::string("must be > 0 ") + unit);
-  };
-  positive(c.touch_scale, "TactileRewardConfig.touch_scale", "N");
-  if (!(c.opposition_threshold >= 0 && std::isfinite(c.opposition_threshold)))
-    throw ConfigError("TactileRewardConfig.opposition_threshold", "must be >= 0 N");
-  positive(c.opposition_scale, "TactileRewardConfig.opposition_scale", "N");
-  if (!(c.back_weight >= 0 && c.back_weight <= 1))
-    throw ConfigError("TactileRewardConfig.back_weight", "must be in [0, 1]");
-  if (!(c.stable_reward > 2 && std::isfinite(c.stable_reward)))
-    throw ConfigError("TactileRewardConfig.stable_reward",
-                      "must be > 2, above every opposition touch");
+  schema::check(c, "TactileRewardConfig");  // stable_reward > 2: above every opposition touch
 }
 
 const char* to_string(TouchGrade g) {

@@ -10,12 +10,7 @@ namespace graspling::touch {
 using namespace physics;
 
 void validate(const TouchConfig& c) {
-  if (!(c.contact_threshold >= 0 && std::isfinite(c.contact_threshold)))
-    throw ConfigError("TouchConfig.contact_threshold", "must be >= 0 N");
-  if (!(c.slip_threshold > 0 && std::isfinite(c.slip_threshold)))
-    throw ConfigError("TouchConfig.slip_threshold", "must be > 0 m/s");
-  if (!(c.tear_deviation > 0 && std::isfinite(c.tear_deviation)))
-    throw ConfigError("TouchConfig.tear_deviation", "must be > 0 m");
+  schema::check(c, "TouchConfig");
 }
 
 TouchSystem::TouchSystem(const body::HandArm* arm, const body::FingerPads& pads,

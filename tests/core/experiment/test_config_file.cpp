@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "graspling/common/errors.hpp"
@@ -41,7 +42,6 @@ TEST_CASE("a config file sets what it names and keeps the rest", "[experiment]")
       R"({"seed": 7, "stage1": {"trials": 12, "trial": {"timeout": 2.5, "reward_time_constant": 0.2,
           "world": {"solver_iterations": 40},
           "touch": {"sense_self_contact": true}}, "noise": {"shape": "linear"},
-          "noise_bound": "reflect", "item_location": "best_frame",
           "sampler": {"touch_point": [0.01, 0, -0.03]},
           "arm": {"digits": {"thumb": {"max_flexion": 0.6}}}},
           "stage2": {"grid": [3, 2, 4], "reach_min_reward": 0, "reach_frame": "seated",
@@ -62,8 +62,6 @@ TEST_CASE("a config file sets what it names and keeps the rest", "[experiment]")
   CHECK_FALSE(c.stage2.trial.reflex.pads_trigger);
   CHECK_FALSE(c.stage2.trial.test.stop_when_decided);
   CHECK(ExperimentConfig{}.stage2.trial.test.stop_when_decided);
-  CHECK(c.stage1.noise_bound == learn::NoiseBound::reflect);
-  CHECK(c.stage1.item_location == ItemLocation::best_frame);
   CHECK(c.stage1.trial.reward_time_constant == 0.2);
   CHECK(c.stage1.trial.world.solver_iterations == 40);
   CHECK(c.stage2.trial.arm_at_reflex == ArmAtReflex::stop);
@@ -101,6 +99,17 @@ TEST_CASE("a renamed key is refused naming the key that replaced it", "[experime
                        Catch::Contains("seconds"));
 }
 
+TEST_CASE("a removed option is refused saying it was removed", "[experiment]") {
+  for (const char* key : {"noise_bound", "item_location", "noise_competence_radius", "noise_near",
+                          "novelty_noise", "novelty_from", "novelty_to"}) {
+    auto [field, what] = refusal(std::string(R"({"stage1": {")") + key + R"(": 1}})");
+    CHECK(field == std::string("stage1.") + key);
+    CHECK_THAT(what, Catch::Contains("unknown key") && Catch::Contains("removed"));
+  }
+  // Only in Stage 1's section: elsewhere the same name is a plain unknown key.
+  CHECK_THAT(refusal(R"({"stage2": {"novelty_noise": 1}})").second, !Catch::Contains("removed"));
+}
+
 TEST_CASE("a wrong type is refused with its path", "[experiment]") {
   CHECK(refusal(R"({"stage1": {"trials": "300"}})").first == "stage1.trials");
   CHECK(refusal(R"({"stage1": {"trials": 30.5}})").first == "stage1.trials");
@@ -111,7 +120,7 @@ TEST_CASE("a wrong type is refused with its path", "[experiment]") {
   CHECK(refusal(R"({"stage1": {"trial": []}})").first == "stage1.trial");
   CHECK(refusal(R"({"stage2": {"grid": [7, 7]}})").first == "stage2.grid");
   CHECK(refusal(R"({"stage1": {"noise": {"shape": "cubic"}}})").first == "stage1.noise.shape");
-  CHECK(refusal(R"({"stage1": {"noise_bound": "wrap"}})").first == "stage1.noise_bound");
+  CHECK(refusal(R"({"stage1": {"noise_clock": "wrap"}})").first == "stage1.noise_clock");
   CHECK(refusal(R"({"stage2": {"trial": {"arm_at_reflex": true}}})").first ==
         "stage2.trial.arm_at_reflex");
   CHECK(refusal(R"({"stage2": {"reach_frame": "palm"}})").first == "stage2.reach_frame");
@@ -287,4 +296,32 @@ TEST_CASE("a seed anywhere from 0 to 2^64 - 1 reads back from the file it writes
   CHECK(refusal(R"({"stage2": {"reach_frame": "palm"}})").first == "stage2.reach_frame");
   CHECK(refusal(R"({"seed": -1})").first == "seed");
   CHECK(refusal(R"({"seed": 18446744073709551616})").first != "");
+}
+
+TEST_CASE("docs/config-reference.md is the config schema's reference, and every key has a doc",
+          "[experiment]") {
+  const std::string want = config_reference();
+  const auto path = std::filesystem::path(GRASPLING_TEST_DATA_DIR).parent_path().parent_path() /
+                    "docs" / "config-reference.md";
+  std::ifstream in(path, std::ios::binary);
+  REQUIRE(in);
+  const std::string got((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  INFO("regenerate it: graspling config --reference > docs/config-reference.md");
+  CHECK(got == want);
+  // Every key of the default file has a row, and every row says what its key does.
+  std::size_t rows = 0, start = 0;
+  while ((start = want.find("\n| `", start)) != std::string::npos) {
+    const std::size_t end = want.find('\n', start + 1);
+    const std::string row = want.substr(start + 1, end - start - 1);
+    INFO(row);
+    CHECK(row.size() > 4);
+    CHECK(row.substr(row.size() - 4) != "|  |");  // the meaning cell is not empty
+    ++rows;
+    start = end;
+  }
+  std::size_t values = 0;  // leaf keys of the default config file: one per line with a ':'
+  const std::string json = to_json(ExperimentConfig{});
+  for (std::size_t at = 0; (at = json.find("\": ", at)) != std::string::npos; ++at)
+    if (json[at + 3] != '{') ++values;
+  CHECK(rows == values);
 }

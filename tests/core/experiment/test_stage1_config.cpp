@@ -59,7 +59,7 @@ TEST_CASE("trial config errors name the field", "[experiment]") {
   CHECK(field_of([&] { validate(c); }) == "TrialConfig.goal_extension");
   c = {};
   c.reward.touch_scale = 0;
-  CHECK(field_of([&] { validate(c); }) == "TactileRewardConfig.touch_scale");
+  CHECK(field_of([&] { validate(c); }) == "TrialConfig.reward.touch_scale");
 }
 
 TEST_CASE("Stage 1 config errors name the field", "[experiment]") {
@@ -84,16 +84,7 @@ TEST_CASE("Stage 1 config errors name the field", "[experiment]") {
   CHECK(field_of([&] { validate(c); }) == "Stage1Config.buffer");
   c = {};
   c.trial.timeout = -2;
-  CHECK(field_of([&] { validate(c); }) == "TrialConfig.timeout");
-  c = {};
-  c.novelty_noise = -0.5;
-  CHECK(field_of([&] { validate(c); }) == "Stage1Config.novelty_noise");
-  c = {};
-  c.novelty_to = c.novelty_from;  // an empty ramp
-  CHECK(field_of([&] { validate(c); }) == "Stage1Config.novelty_to");
-  c = {};
-  c.novelty_from = -0.1;
-  CHECK(field_of([&] { validate(c); }) == "Stage1Config.novelty_from");
+  CHECK(field_of([&] { validate(c); }) == "Stage1Config.trial.timeout");
   c = {};
   c.curriculum_trials = -1;
   CHECK(field_of([&] { validate(c); }) == "Stage1Config.curriculum_trials");

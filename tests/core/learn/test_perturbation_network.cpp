@@ -318,7 +318,7 @@ TEST_CASE("bad perturbation network configs are refused naming the field",
   CHECK(field_of(c) == "PerturbationNetworkConfig.goal_max");
   c = {};
   c.hidden_layers = {0};
-  CHECK(field_of(c) == "PerturbationNetworkConfig.hidden_layers");
+  CHECK(field_of(c) == "PerturbationNetworkConfig.hidden_layers[0]");
 
   Rng rng(1);
   const PerturbationNetwork net = PerturbationNetwork::create({}, rng);

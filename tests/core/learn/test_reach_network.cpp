@@ -230,10 +230,10 @@ TEST_CASE("bad reach network configs are refused naming the field", "[learn][rea
   CHECK(field_of(c) == "ReachNetworkConfig.output_max");
   c = ik_config();
   c.hidden_layers = {16, 0};
-  CHECK(field_of(c) == "ReachNetworkConfig.hidden_layers");
+  CHECK(field_of(c) == "ReachNetworkConfig.hidden_layers[1]");
   c = ik_config();
   c.input_max[2] = NAN;
-  CHECK(field_of(c) == "ReachNetworkConfig.input_max");
+  CHECK(field_of(c) == "ReachNetworkConfig.input_max[2]");
 
   Rng rng(1);
   ReachNetwork net = ReachNetwork::create(ik_config(), rng);

@@ -53,7 +53,7 @@ TEST_CASE("a PadSpec that cannot form a lattice is refused, naming the field", "
   CHECK_THAT(error_of(s), Catch::StartsWith("PadSpec.cube_mass"));
   s = {};
   s.anchor.stiffness.y() = -50;
-  CHECK_THAT(error_of(s), Catch::Contains("PadSpec.anchor.stiffness") && Catch::Contains("axis y"));
+  CHECK_THAT(error_of(s), Catch::StartsWith("PadSpec.anchor.stiffness[1]"));  // axis y
   s = {};
   s.neighbour.damping.z() = -0.1;
   CHECK_THAT(error_of(s), Catch::StartsWith("PadSpec.neighbour.damping"));

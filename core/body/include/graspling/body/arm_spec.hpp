@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "graspling/common/schema.hpp"
 #include "graspling/physics/math.hpp"
 
 namespace graspling::body {
@@ -69,6 +70,15 @@ struct DigitSpec {
   bool is_thumb = false;
 };
 
+/// DigitSpec's config-file fields (its shape is ArmSpec's check's).
+template <class V>
+void fields(V& v, schema::Tag<DigitSpec>) {
+  v.field("max_flexion", &DigitSpec::max_flexion,
+          {"rad",
+           {0, 0.75 * 3.14159265358979323846, true, false},
+           "every joint's flexion at closure 1 (at most 3 pi / 4)"});
+}
+
 /// Collision groups of the hand/arm: its parts never collide with each other (self-collision
 /// is not modelled), only with the world's other bodies.
 inline constexpr std::uint32_t kArmCollisionGroup = 1u << 1;
@@ -95,6 +105,19 @@ struct ArmSpec {
   /// A thumb and two fingers of two phalanges each (docs/body.md).
   static std::vector<DigitSpec> default_digits();
 };
+
+/// ArmSpec's config-file fields (its segments and joint ranges are its check's).
+template <class V>
+void fields(V& v, schema::Tag<ArmSpec>) {
+  v.field("rest", &ArmSpec::rest,
+          {"rad", schema::between(-3.2, 3.2),
+           "the start pose: shoulder yaw, pitch, elbow, forearm twist, closure (0-1)"});
+  v.field("max_torque", &ArmSpec::max_torque,
+          {"N m", schema::above(0), "largest torque of each actuator, in the same order"});
+  v.field("friction", &ArmSpec::friction,
+          {"", schema::at_least(0), "Coulomb friction coefficient of the hand/arm surfaces"});
+  v.named_sections("digits", &ArmSpec::digits, &DigitSpec::name, "each digit, by name");
+}
 
 /// Checks every field; throws graspling::ConfigError naming the first bad one
 /// (e.g. "ArmSpec.upper_arm.length").

@@ -12,6 +12,7 @@
 
 #include "graspling/body/hand_arm.hpp"
 #include "graspling/body/pad_spec.hpp"
+#include "graspling/common/schema.hpp"
 #include "graspling/physics/world.hpp"
 
 namespace graspling::body {
@@ -32,6 +33,17 @@ struct PadSleepConfig {
   /// the lattice settled: its own gravity sag is about 0.07 mm).
   double sleep_deviation = 0.0003;
 };
+
+template <class V>
+void fields(V& v, schema::Tag<PadSleepConfig>) {
+  v.field("enabled", &PadSleepConfig::enabled,
+          {"", {}, "pads far from every watched body sleep (carried rigidly, unsimulated)"});
+  v.field(
+      "wake_distance", &PadSleepConfig::wake_distance,
+      {"m", schema::at_least(0), "a pad wakes when a watched body's bounding sphere is this near"});
+  v.field("sleep_distance", &PadSleepConfig::sleep_distance,
+          {"m", schema::at_least(0), "an awake pad may sleep only beyond this gap (hysteresis)"});
+}
 
 /// Checks the fields; ConfigError naming e.g. "PadSleepConfig.wake_distance".
 void validate(const PadSleepConfig& config);

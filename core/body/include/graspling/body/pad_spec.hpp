@@ -4,6 +4,7 @@
 /// phalanx and to its lattice neighbours by 6-DOF springs. Units: metres, kilograms,
 /// newtons per metre, newton-seconds per metre, seconds. docs/touch.md gives every reason.
 
+#include "graspling/common/schema.hpp"
 #include "graspling/physics/math.hpp"
 
 namespace graspling::body {
@@ -16,6 +17,14 @@ struct PadSpringSpec {
   Vec3 stiffness = Vec3::Constant(50.0);  ///< N/m per axis
   Vec3 damping = Vec3::Constant(0.05);    ///< N s/m per axis
 };
+
+template <class V>
+void fields(V& v, schema::Tag<PadSpringSpec>) {
+  v.field("stiffness", &PadSpringSpec::stiffness,
+          {"N/m", schema::at_least(0), "spring stiffness along x, y, z (the anchor's > 0)"});
+  v.field("damping", &PadSpringSpec::damping,
+          {"N s/m", schema::at_least(0), "spring damping along x, y, z"});
+}
 
 /// One pad. The lattice has `rows` links along the phalanx, `columns` across it and `layers`
 /// deep; layer 0 is the skin surface (the links that touch), the last layer lies on the
@@ -39,6 +48,16 @@ struct PadSpec {
   int surface_links() const { return rows * columns; }
   int cubes() const { return rows * columns * layers; }
 };
+
+/// PadSpec's config-file fields (the lattice's shape is PadSpec's own check's).
+template <class V>
+void fields(V& v, schema::Tag<PadSpec>) {
+  v.field("cube_mass", &PadSpec::cube_mass, {"kg", schema::above(0), "mass of each cube"});
+  v.field("friction", &PadSpec::friction,
+          {"", schema::at_least(0), "Coulomb friction coefficient of the pad surface"});
+  v.section("anchor", &PadSpec::anchor, "the springs from every cube to its phalanx");
+  v.section("neighbour", &PadSpec::neighbour, "the springs between lattice neighbours");
+}
 
 /// Checks every field; throws graspling::ConfigError naming the first bad one
 /// (e.g. "PadSpec.cube_size: must be > 0 m, got 0").

@@ -5,7 +5,8 @@
 /// is optional; a missing key keeps its default). Reading is strict: an unknown key, a value
 /// of the wrong type or out of its range is refused with a ConfigError naming the key's full
 /// path ("stage1.trial.timeout: must be > 0 s, got -1"), before anything runs.
-/// docs/experiment.md lists every key with its unit and default.
+/// docs/config-reference.md lists every key with its unit, range and default: it is
+/// config_reference(), generated from the fields() declarations (common/schema.hpp).
 
 #include <cstddef>
 #include <cstdint>
@@ -13,6 +14,7 @@
 #include <string>
 #include <string_view>
 
+#include "graspling/common/schema.hpp"
 #include "graspling/experiment/stage1.hpp"
 #include "graspling/experiment/stage2.hpp"
 
@@ -31,6 +33,16 @@ struct ExperimentConfig {
   Stage2Config resolved_stage2() const;
 };
 
+template <class V>
+void fields(V& v, schema::Tag<ExperimentConfig>) {
+  v.field("seed", &ExperimentConfig::seed,
+          {"", schema::at_least(0), "the run's seed: both stages' random streams derive from it"});
+  v.field("threads", &ExperimentConfig::threads,
+          {"threads", schema::between(1, 64), "for training batches and the evaluations"});
+  v.section("stage1", &ExperimentConfig::stage1, "Stage 1: learning to reach");
+  v.section("stage2", &ExperimentConfig::stage2, "Stage 2: learning to grasp");
+}
+
 /// Checks every field, and every check the stages and their components make when built
 /// (Stage1::check, Stage2::check): ConfigError naming the config key ("stage1.sampler.
 /// min_distance"), so a run refuses a config before it writes anything.
@@ -48,5 +60,9 @@ ExperimentConfig config_from_json(std::string_view text, const std::string& sour
 ExperimentConfig load_config(const std::filesystem::path& path);
 /// Every key with its value, as an indented JSON object: a complete config file.
 std::string to_json(const ExperimentConfig& config);
+
+/// The config reference as Markdown: every key of a config file with its default, unit, range
+/// and meaning, from the schema (docs/config-reference.md is this text).
+std::string config_reference();
 
 }  // namespace graspling::experiment

@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include "graspling/common/schema.hpp"
 #include "graspling/experiment/trial.hpp"
 #include "graspling/touch/grasp_reflex.hpp"
 #include "graspling/touch/grasp_test.hpp"
@@ -56,6 +57,26 @@ struct GraspTrialConfig {
   touch::GraspReflexConfig reflex;  ///< the hard-wired closing (paper §6)
   touch::GraspTestConfig test;      ///< release, lift, hold: stable when nothing slips
 };
+
+inline constexpr schema::Choice<ArmAtReflex> kArmAtReflexNames[] = {
+    {"reach_on", ArmAtReflex::reach_on},
+    {"stop", ArmAtReflex::stop},
+    {"until_palm", ArmAtReflex::until_palm}};
+
+template <class V>
+void fields(V& v, schema::Tag<GraspTrialConfig>) {
+  v.field("removal_distance", &GraspTrialConfig::removal_distance,
+          {"m", schema::above(0), "the target counts as removed this far from its start"});
+  v.field("removal_timeout", &GraspTrialConfig::removal_timeout,
+          {"s", schema::above(0), "the reach after the first touch is given up after this"});
+  v.field("close_time", &GraspTrialConfig::close_time,
+          {"s", schema::above(0), "the trial ends this long after the reflex triggers"});
+  v.choice("arm_at_reflex", &GraspTrialConfig::arm_at_reflex, kArmAtReflexNames,
+           "what the arm does once the reflex triggers");
+  v.section("presenter", &GraspTrialConfig::presenter, "the caregiver's hold of the target");
+  v.section("reflex", &GraspTrialConfig::reflex, "the hard-wired grasp reflex");
+  v.section("test", &GraspTrialConfig::test, "the stable-grasp test");
+}
 
 /// ConfigError naming e.g. "GraspTrialConfig.removal_distance".
 void validate(const GraspTrialConfig& config);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "graspling/common/random.hpp"
+#include "graspling/common/schema.hpp"
 #include "graspling/experiment/trial.hpp"
 #include "graspling/learn/annealing.hpp"
 #include "graspling/learn/reach_network.hpp"
@@ -29,13 +30,6 @@ enum class NoiseClock {
   touches,  ///< rewarded training trials so far: the noise falls as competence grows
 };
 const char* to_string(NoiseClock clock);
-
-/// Which location a logged training item pairs with the best frame's joint angles.
-enum class ItemLocation {
-  presented,   ///< where the target was presented: what the retina saw before the reach
-  best_frame,  ///< where the retina sees the target in the best frame (pushed by the hand)
-};
-const char* to_string(ItemLocation where);
 
 /// Every number of Stage 1. docs/experiment.md gives each default's reason.
 struct Stage1Config {
@@ -77,29 +71,6 @@ struct Stage1Config {
   /// What the noise schedule's time counts (its time_constant and end_trial are in these
   /// units): trials done, or touches (rewarded trials) so far.
   NoiseClock noise_clock = NoiseClock::touches;
-  /// What happens to a noisy goal beyond the network's output range: clamped onto its end, or
-  /// reflected back in (wide noise then spreads evenly over where targets can be).
-  learn::NoiseBound noise_bound = learn::NoiseBound::clamp;
-  /// The location a logged item pairs with the best frame's joints (paper §5: "pairing the
-  /// visually-derived location of the target with the current motor state"): as presented
-  /// (the default), or where the hand had pushed the softly held target by that frame.
-  ItemLocation item_location = ItemLocation::presented;
-  /// Local competence (0 turns it off): the noise of a trial falls from the schedule's value
-  /// towards `noise_near` as the seen location nears a location where a touch was logged,
-  /// sd = near + (schedule - near) (1 - exp(-d^2 / (2 radius^2))), d the distance in the
-  /// network's normalised input units ([-1, 1] per input) to the nearest buffer item. The
-  /// network is trusted where it has touched, and explores where it has not.
-  double noise_competence_radius = 0.0;
-  double noise_near = 0.1;  ///< rad sd next to a logged touch (with noise_competence_radius)
-  /// Novelty (0 turns it off): a trial whose seen location lies far from every logged touch
-  /// explores as widely as `novelty_noise` (rad sd), however many touches were logged
-  /// elsewhere: sd = base + (novelty_noise - base) clamp((d - novelty_from) / (novelty_to -
-  /// novelty_from), 0, 1), never below base (the schedule with the competence term), d as
-  /// above. A region the early, wide babbling missed stays unexplored once the schedule has
-  /// narrowed, since the network's extrapolated goals there are far off.
-  double novelty_noise = 0.0;
-  double novelty_from = 0.2;  ///< normalised input units: novelty starts beyond this
-  double novelty_to = 0.4;    ///< normalised input units: full novelty noise beyond this
   /// A curriculum of target locations (0 trials turns it off; on for the first 200 of the 300
   /// trials from 0.6 rad, docs/experiment.md "A curriculum of target locations": the
   /// babbling touches sooner near the rest pose, and the map grows outwards from there into
@@ -133,6 +104,41 @@ struct Stage1Config {
   /// centre line, derived from them (a config that changes the target sets it too).
   static physics::Vec3 default_touch_point();
 };
+
+inline constexpr schema::Choice<NoiseClock> kNoiseClocks[] = {{"trials", NoiseClock::trials},
+                                                              {"touches", NoiseClock::touches}};
+
+/// Stage1Config's config-file fields; `seed` and `threads` are the run's (ExperimentConfig).
+template <class V>
+void fields(V& v, schema::Tag<Stage1Config>) {
+  v.field("trials", &Stage1Config::trials, {"trials", schema::between(0, 1e6), "training trials"});
+  v.field(
+      "goal_widening", &Stage1Config::goal_widening,
+      {"rad", schema::above(0), "the network's goals span the sampler's ranges widened by this"});
+  v.field("goal_margin", &Stage1Config::goal_margin,
+          {"rad", schema::at_least(0), "goals stay this far inside each joint's range"});
+  v.section("noise", &Stage1Config::noise, "the exploration noise's sd per joint, annealed", "rad");
+  v.choice("noise_clock", &Stage1Config::noise_clock, kNoiseClocks,
+           "what the noise schedule counts: training trials, or rewarded ones");
+  v.field(
+      "curriculum_trials", &Stage1Config::curriculum_trials,
+      {"trials", schema::between(0, 1e6), "trials over which targets grow out from rest (0: off)"});
+  v.field("curriculum_start", &Stage1Config::curriculum_start,
+          {"rad", schema::above(0), "the curriculum's radius round the rest pose at trial 0"});
+  v.section("train", &Stage1Config::train, "the reach network's training after each touch");
+  v.section("buffer", &Stage1Config::buffer, "the training buffer");
+  v.section("network", &Stage1Config::network, "the reach network");
+  v.field("curve_interval", &Stage1Config::curve_interval,
+          {"trials", schema::between(0, 1e6), "trials between learning-curve points (0: none)"});
+  v.field("curve_targets", &Stage1Config::curve_targets,
+          {"targets", schema::between(1, 1e5), "held-out targets per curve point"});
+  v.field("eval_targets", &Stage1Config::eval_targets,
+          {"targets", schema::between(1, 1e5), "held-out targets of the final evaluation"});
+  v.section("trial", &Stage1Config::trial, "how each trial runs");
+  v.section("sampler", &Stage1Config::sampler, "where targets are presented");
+  v.section("arm", &Stage1Config::arm, "the hand/arm");
+  v.section("target", &Stage1Config::target, "the target");
+}
 
 /// Checks every field; throws ConfigError naming it ("Stage1Config.trials", ...).
 void validate(const Stage1Config& config);
@@ -197,15 +203,10 @@ class Stage1 {
   int failed_trials() const { return failed_; }
   /// The noise schedule (rad sd) at clock value `t` (trials or touches: noise_clock).
   double noise_at(int t) const { return noise_.value(t); }
-  /// The schedule's exploration noise (rad sd) for the next training trial, before the local
-  /// competence term.
+  /// The exploration noise (rad sd) of the next training trial: the schedule's.
   double next_noise() const {
     return noise_.value(config_.noise_clock == NoiseClock::touches ? rewarded_ : trials_done_);
   }
-  /// The exploration noise (rad sd) of the next training trial for a seen location (retina
-  /// units): next_noise() lowered near logged touches (noise_competence_radius) and widened
-  /// far from every one (novelty_noise).
-  double noise_for(const Eigen::Vector3d& retina_location) const;
 
   /// rad: how far from the rest pose (yaw, pitch, elbow) training trial `i`'s target may lie
   /// under the curriculum (infinity when it is off or over).
@@ -276,9 +277,6 @@ class Stage1 {
                       const std::atomic<bool>* cancel = nullptr) const;
   // Counts the next trial's result and learns from it; whether it taught the network.
   bool learn_from(const TrialResult& r);
-  // noise_for() with the schedule's value and the network and buffer given.
-  double noise_near(const Eigen::Vector3d& retina_location, double schedule,
-                    const learn::ReachNetwork& network, const learn::TrainingBuffer& buffer) const;
   // Everything after the trial setup; `setup` may be null for check().
   static Stage1 assemble(Stage1Config config, std::shared_ptr<const body::ArmModel> arm,
                          std::shared_ptr<const TrialSetup> setup);

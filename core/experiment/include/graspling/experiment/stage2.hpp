@@ -18,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "graspling/common/schema.hpp"
 #include "graspling/experiment/grasp_trial.hpp"
 #include "graspling/experiment/stage1.hpp"
 #include "graspling/learn/perturbation_network.hpp"
@@ -226,6 +227,77 @@ struct Stage2Config {
   static learn::TrainConfig default_train();
   static learn::AnnealingConfig default_learning_rate_factor();
 };
+
+inline constexpr schema::Choice<ReachTarget> kReachTargets[] = {
+    {"held", ReachTarget::held}, {"unextended", ReachTarget::unextended}};
+inline constexpr schema::Choice<ReachFrame> kReachFrames[] = {
+    {"held", ReachFrame::held}, {"seated", ReachFrame::seated}, {"reflex", ReachFrame::reflex}};
+inline constexpr schema::Choice<ReachLocation> kReachLocations[] = {
+    {"presented", ReachLocation::presented}, {"at_frame", ReachLocation::at_frame}};
+inline constexpr schema::Choice<GoalSource> kGoalSources[] = {{"network", GoalSource::network},
+                                                              {"own", GoalSource::own}};
+inline constexpr schema::Choice<PerturbationRule> kPerturbationRules[] = {
+    {"rewarded_choices", PerturbationRule::rewarded_choices},
+    {"outcomes", PerturbationRule::outcomes}};
+inline constexpr schema::Choice<PerturbationInput> kPerturbationInputs[] = {
+    {"logged_goal", PerturbationInput::logged_goal},
+    {"current_goal", PerturbationInput::current_goal}};
+
+/// Stage2Config's config-file fields; `threads` is the run's (ExperimentConfig).
+template <class V>
+void fields(V& v, schema::Tag<Stage2Config>) {
+  using S = Stage2Config;
+  v.field("trials", &S::trials, {"trials", schema::between(0, 1e6), "training trials"});
+  v.field("batch", &S::batch,
+          {"trials", schema::between(1, 64), "trials run at once from one learning state"});
+  v.field("reach_noise", &S::reach_noise,
+          {"rad", schema::at_least(0), "sd of the reach's goal noise per joint"});
+  v.field("min_reward", &S::min_reward,
+          {"", schema::above(0), "least reward of a trial the perturbation network learns"});
+  v.field("reach_min_reward", &S::reach_min_reward,
+          {"", schema::at_least(0), "least reward of a trial the reach network learns"});
+  v.choice("reach_target", &S::reach_target, kReachTargets,
+           "the arm state the reach network learns from a grasp");
+  v.choice("reach_frame", &S::reach_frame, kReachFrames, "the frame whose arm state it learns");
+  v.choice("reach_location", &S::reach_location, kReachLocations,
+           "the retina location it pairs with that state");
+  v.field("reach_phase", &S::reach_phase,
+          {"trials", schema::between(0, 1e6), "first trials that train the reach network only"});
+  v.field("reach_stage1_items", &S::reach_stage1_items,
+          {"items", schema::between(0, 1e6), "Stage 1 items kept in the reach buffer"});
+  v.field("reach_stage1_weight", &S::reach_stage1_weight,
+          {"reward factor", schema::between(0, 1), "the kept Stage 1 items' reward factor"});
+  v.choice("goal_source", &S::goal_source, kGoalSources,
+           "the goal the perturbation bends: the reach network's, or the target's own");
+  v.choice("perturbation_rule", &S::perturbation_rule, kPerturbationRules,
+           "what the perturbation network learns from");
+  v.choice("perturbation_input", &S::perturbation_input, kPerturbationInputs,
+           "the goal it is trained on: as logged, or as the reach network gives it now");
+  v.field("outcome_spread", &S::outcome_spread,
+          {"loss weight", schema::between(0, 1), "outcomes rule: weight of the spread term"});
+  v.field("curve_interval", &S::curve_interval,
+          {"trials", schema::between(0, 1e6), "trials between learning-curve points (0: none)"});
+  v.field("grid", &S::grid,
+          {"points", schema::between(1, 100), "the evaluation grid's points along x, y, z"});
+  v.field("ceiling", &S::ceiling,
+          {"", {}, "also search each grid point's best fixed perturbation"});
+  v.field(
+      "ceiling_points", &S::ceiling_points,
+      {"points", schema::between(1, 41), "the ceiling's candidates per DOF (yaw, pitch, elbow)"});
+  v.field("ceiling_span", &S::ceiling_span,
+          {"rad", schema::between(0, 2), "the largest perturbation the ceiling tries per DOF"});
+  v.section("perturbation_noise", &S::perturbation_noise,
+            "the perturbation's exploration noise, annealed", "activity");
+  v.section("learning_rate_factor", &S::learning_rate_factor,
+            "the perturbation network's learning-rate factor, annealed", "factor");
+  v.field(
+      "exploration_width", &S::exploration_width,
+      {"rad", schema::between(0, 3.2), "sd of the perturbation's direct exploration per joint"});
+  v.section("train", &S::train, "the perturbation network's training");
+  v.section("buffer", &S::buffer, "the perturbation items' buffer");
+  v.section("network", &S::network, "the perturbation network");
+  v.section("trial", &S::trial, "what a grasp trial adds to Stage 1's trial");
+}
 
 /// Checks every field; throws ConfigError naming it ("Stage2Config.trials", ...).
 void validate(const Stage2Config& config);

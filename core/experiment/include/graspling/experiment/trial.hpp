@@ -18,6 +18,7 @@
 #include "graspling/body/arm_model.hpp"
 #include "graspling/body/finger_pads.hpp"
 #include "graspling/body/pad_spec.hpp"
+#include "graspling/common/schema.hpp"
 #include "graspling/control/arm_controller.hpp"
 #include "graspling/physics/registry.hpp"
 #include "graspling/physics/world.hpp"
@@ -49,6 +50,16 @@ struct StateCheckConfig {
   /// rad: how far past its range a joint may be (the engines' soft stops give a little).
   double joint_slack = 0.2;
 };
+
+template <class V>
+void fields(V& v, schema::Tag<StateCheckConfig>) {
+  v.field("max_chain_gap", &StateCheckConfig::max_chain_gap,
+          {"m", schema::above(0), "largest gap of an arm link from its forward kinematics"});
+  v.field("max_depth", &StateCheckConfig::max_depth,
+          {"m", schema::above(0), "deepest contact allowed"});
+  v.field("joint_slack", &StateCheckConfig::joint_slack,
+          {"rad", schema::at_least(0), "how far past its range a joint may be"});
+}
 
 /// How one trial runs. Units: s, rad, rad/s. docs/experiment.md gives the reasons.
 struct TrialConfig {
@@ -103,6 +114,36 @@ struct TrialConfig {
   static scene::PresenterConfig default_presenter();
   static physics::WorldConfig default_world();  ///< WorldConfig{} with solver_iterations 0
 };
+
+template <class V>
+void fields(V& v, schema::Tag<TrialConfig>) {
+  v.section("world", &TrialConfig::world, "the physics world (time step at most 0.01 s)");
+  v.field("timeout", &TrialConfig::timeout,
+          {"s", schema::above(0), "simulated time before the reach is given up"});
+  v.field("settle_tolerance", &TrialConfig::settle_tolerance,
+          {"rad", schema::above(0), "the reach has settled when the arm joints are this close..."});
+  v.field("settle_velocity", &TrialConfig::settle_velocity,
+          {"rad/s", schema::above(0), "...and this slow..."});
+  v.field("settle_hold", &TrialConfig::settle_hold, {"s", schema::at_least(0), "...for this long"});
+  v.field(
+      "reach_time", &TrialConfig::reach_time,
+      {"s", schema::at_least(0), "the goal's minimum-jerk ramp from the start pose (0: a jump)"});
+  v.field("touch_window", &TrialConfig::touch_window,
+          {"s", schema::at_least(0), "frames still read after the first touch"});
+  v.field("hand_point", &TrialConfig::hand_point,
+          {"m", schema::between(-0.5, 0.5), "the closest-approach point, in the palm frame"});
+  v.field("reward_time_constant", &TrialConfig::reward_time_constant,
+          {"s", schema::at_least(0), "the best frame's reward is low-passed with this (0: raw)"});
+  v.field("goal_extension", &TrialConfig::goal_extension,
+          {"rad", schema::between(0, 1),
+           "the PID's goal lies this far past the provider's, along the line from rest"});
+  v.section("state_check", &TrialConfig::state_check, "the final-state check");
+  v.section("presenter", &TrialConfig::presenter, "the caregiver's hold of the target");
+  v.section("pads", &TrialConfig::pads, "the finger pads");
+  v.section("pad_sleep", &TrialConfig::pad_sleep, "pads sleep while the target is far");
+  v.section("touch", &TrialConfig::touch, "the touch sensors' thresholds");
+  v.section("reward", &TrialConfig::reward, "the touch reward");
+}
 
 /// Checks every field; throws ConfigError naming it ("TrialConfig.timeout", ...). A duration
 /// a trial counts in steps (timeout, settle_hold, touch_window) must be at most

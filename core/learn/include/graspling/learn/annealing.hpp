@@ -3,6 +3,8 @@
 /// "the noise term is initialised to a high value, and gradually annealed over trials"; §6: the
 /// perturbation network's outputs are "annealed with noise over the course of Stage 2").
 
+#include "graspling/common/schema.hpp"
+
 namespace graspling::learn {
 
 /// The shape of a schedule.
@@ -25,6 +27,25 @@ struct AnnealingConfig {
   double time_constant = 60.0;  ///< Exponential only: trials for the excess to fall by 1/e (> 0).
   double end_trial = 300.0;     ///< Linear only: trial at which final_value is reached (> 0).
 };
+
+inline constexpr schema::Choice<AnnealingShape> kAnnealingShapes[] = {
+    {"exponential", AnnealingShape::Exponential},
+    {"linear", AnnealingShape::Linear},
+    {"constant", AnnealingShape::Constant}};
+
+/// A schedule's unit is its section's (noise in rad, a factor).
+template <class V>
+void fields(V& v, schema::Tag<AnnealingConfig>) {
+  v.choice("shape", &AnnealingConfig::shape, kAnnealingShapes, "the curve");
+  v.field("initial", &AnnealingConfig::initial, {nullptr, schema::at_least(0), "value at trial 0"});
+  v.field("final_value", &AnnealingConfig::final_value,
+          {nullptr, schema::at_least(0),
+           "asymptote (exponential) or value from end_trial on (linear)"});
+  v.field("time_constant", &AnnealingConfig::time_constant,
+          {"trials", schema::above(0), "exponential: trials for the excess to fall by 1/e"});
+  v.field("end_trial", &AnnealingConfig::end_trial,
+          {"trials", schema::above(0), "linear: the trial at which final_value is reached"});
+}
 
 /// The paper's Stage 1 reach noise: sd of Gaussian noise added to each goal joint angle, in rad.
 /// Exponential from 0.6 rad to 0.01 rad with a 60-trial time constant, so it is at 0.23 rad after

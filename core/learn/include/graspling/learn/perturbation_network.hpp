@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "graspling/common/random.hpp"
+#include "graspling/common/schema.hpp"
 #include "graspling/learn/mlp.hpp"
 #include "graspling/learn/population_code.hpp"
 #include "graspling/learn/scaling.hpp"
@@ -53,6 +54,25 @@ struct PerturbationNetworkConfig {
   /// Initial weight distribution.
   WeightInit init = WeightInit::GlorotUniform;
 };
+
+/// PerturbationNetworkConfig's config-file fields (its goal range is set by Stage 2).
+template <class V>
+void fields(V& v, schema::Tag<PerturbationNetworkConfig>) {
+  v.field("bank_size", &PerturbationNetworkConfig::bank_size,
+          {"units", schema::between(3, 1000), "units per population-coded output bank"});
+  v.field("tuning_width", &PerturbationNetworkConfig::tuning_width,
+          {"unit spacings", schema::above(0), "sd of each unit's tuning curve"});
+  v.field("perturbation_min", &PerturbationNetworkConfig::perturbation_min,
+          {"rad", schema::between(-3.2, 3.2), "lowest perturbation per arm joint"});
+  v.field("perturbation_max", &PerturbationNetworkConfig::perturbation_max,
+          {"rad", schema::between(-3.2, 3.2), "highest perturbation per arm joint"});
+  v.list("hidden_layers", &PerturbationNetworkConfig::hidden_layers,
+         {"units", schema::between(1, 4096), "the hidden layers' sizes"}, 1, 8);
+  v.field("goal_code_size", &PerturbationNetworkConfig::goal_code_size,
+          {"units", schema::between(0, 1000), "population code of the goal input (0: plain)"});
+  v.field("goal_code_width", &PerturbationNetworkConfig::goal_code_width,
+          {"unit spacings", schema::above(0), "sd of the goal code's tuning curves"});
+}
 
 /// One sampled perturbation, with the banks it came from (for inspection and plots).
 struct PerturbationSample {

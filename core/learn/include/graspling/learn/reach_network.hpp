@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "graspling/common/random.hpp"
+#include "graspling/common/schema.hpp"
 #include "graspling/learn/mlp.hpp"
 #include "graspling/learn/scaling.hpp"
 #include "graspling/learn/trainer.hpp"
@@ -43,6 +44,17 @@ struct ReachNetworkConfig {
   /// Clamp goal() to [output_min, output_max], so a goal never lies beyond a joint limit.
   bool clamp_goal = true;
 };
+
+/// ReachNetworkConfig's config-file fields (its output range is set by Stage 1).
+template <class V>
+void fields(V& v, schema::Tag<ReachNetworkConfig>) {
+  v.list("hidden_layers", &ReachNetworkConfig::hidden_layers,
+         {"units", schema::between(1, 4096), "the hidden layers' sizes"}, 1, 8);
+  v.field("input_min", &ReachNetworkConfig::input_min,
+          {"", schema::any(), "retina location (x, y, depth) mapped to -1"});
+  v.field("input_max", &ReachNetworkConfig::input_max,
+          {"", schema::any(), "retina location (x, y, depth) mapped to +1"});
+}
 
 /// What noisy_goal does with a noisy goal that falls outside the network's output range.
 enum class NoiseBound : unsigned char {

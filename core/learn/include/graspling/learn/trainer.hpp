@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "graspling/common/random.hpp"
+#include "graspling/common/schema.hpp"
 #include "graspling/learn/mlp.hpp"
 
 namespace graspling::learn {
@@ -35,6 +36,17 @@ struct TrainConfig {
   /// cannot make a step that diverges; infinity (the default) applies no clip. Reward units.
   double max_reward = std::numeric_limits<double>::infinity();
 };
+
+inline constexpr schema::Choice<BatchOrder> kBatchOrders[] = {{"shuffled", BatchOrder::Shuffled},
+                                                              {"in_order", BatchOrder::InOrder}};
+
+template <class V>
+void fields(V& v, schema::Tag<TrainConfig>) {
+  v.field("epochs", &TrainConfig::epochs,
+          {"passes", schema::between(1, 1000), "passes over the buffer per training"});
+  v.field("learning_rate", &TrainConfig::learning_rate, {"", schema::above(0), "SGD step size"});
+  v.choice("order", &TrainConfig::order, kBatchOrders, "the order items are trained in");
+}
 
 /// Throws ConfigError naming the field ("TrainConfig.epochs", "TrainConfig.learning_rate",
 /// "TrainConfig.max_reward", "TrainConfig.order") when `config` is invalid.

@@ -11,6 +11,8 @@
 
 #include <Eigen/Core>
 
+#include "graspling/common/schema.hpp"
+
 namespace graspling::learn {
 
 /// One logged training item. Inputs and targets are raw (unnormalised: retina coordinates, joint
@@ -30,6 +32,12 @@ struct TrainingBufferConfig {
   /// Length of every item's target (3 for both of the paper's networks).
   int target_size = 3;
 };
+
+template <class V>
+void fields(V& v, schema::Tag<TrainingBufferConfig>) {
+  v.field("capacity", &TrainingBufferConfig::capacity,
+          {"items", schema::between(1, 1e6), "most items kept (the lowest-reward is replaced)"});
+}
 
 /// A ring buffer of the most recent TrainingItems, oldest first. Its content is state; its
 /// config is fixed at creation.

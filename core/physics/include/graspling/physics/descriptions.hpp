@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "graspling/common/schema.hpp"
 #include "graspling/physics/ids.hpp"
 #include "graspling/physics/math.hpp"
 #include "graspling/physics/shapes.hpp"
@@ -98,6 +99,17 @@ struct WorldConfig {
   double max_linear_speed = 50.0;     ///< m/s
   double max_angular_speed = 2000.0;  ///< rad/s
 };
+
+/// WorldConfig's schema (common/schema.hpp). solver_iterations 0 is allowed here and means
+/// "the backend's default": whoever makes the world resolves it first (a World refuses 0).
+template <class V>
+void fields(V& v, schema::Tag<WorldConfig>) {
+  v.field("time_step", &WorldConfig::time_step,
+          {"s", {0, 0.05, true, false}, "the engine's step: simulated time per step()"});
+  v.field("solver_iterations", &WorldConfig::solver_iterations,
+          {"iterations", schema::between(0, 1000),
+           "of the engine's iterative constraint solver per step (0: the backend's default)"});
+}
 
 /// Validates a world config; throws ConfigError naming the field.
 void validate(const WorldConfig& config);

@@ -6,6 +6,7 @@
 /// gives way) and the presenter brings it back when the push stops; a push below the cap
 /// moves it by push / stiffness. Released, the target is an ordinary free body.
 
+#include "graspling/common/schema.hpp"
 #include "graspling/physics/state.hpp"
 #include "graspling/physics/world.hpp"
 #include "graspling/scene/target.hpp"
@@ -22,6 +23,18 @@ struct PresenterConfig {
   double max_torque = 0.2;         ///< N m, largest corrective torque
   bool compensate_gravity = true;  ///< carry the target's weight m g exactly
 };
+
+template <class V>
+void fields(V& v, schema::Tag<PresenterConfig>) {
+  v.field("frequency", &PresenterConfig::frequency,
+          {"Hz", schema::above(0), "natural frequency of the caregiver's hold"});
+  v.field("damping_ratio", &PresenterConfig::damping_ratio,
+          {"", schema::above(0), "of the hold (1: critically damped)"});
+  v.field("max_force", &PresenterConfig::max_force,
+          {"N", schema::above(0), "largest corrective force beyond gravity compensation"});
+  v.field("max_torque", &PresenterConfig::max_torque,
+          {"N m", schema::above(0), "largest corrective torque"});
+}
 
 /// Checks every field; throws ConfigError naming it ("PresenterConfig.frequency", ...).
 void validate(const PresenterConfig& config);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "graspling/common/schema.hpp"
 #include "graspling/physics/convex_hull.hpp"
 #include "graspling/physics/descriptions.hpp"
 
@@ -17,6 +18,15 @@ struct CylinderTargetSpec {
   double length = 0.12;  ///< m, end to end
   double mass = 0.1;     ///< kg
 };
+
+template <class V>
+void fields(V& v, schema::Tag<CylinderTargetSpec>) {
+  v.field("radius", &CylinderTargetSpec::radius,
+          {"m", schema::between(0.005, 0.2), "of the cylinder"});
+  v.field("length", &CylinderTargetSpec::length,
+          {"m", schema::between(0.01, 1.0), "of the cylinder, end to end"});
+  v.field("mass", &CylinderTargetSpec::mass, {"kg", schema::above(0), "of the target"});
+}
 
 /// A target read from a mesh file; it collides as the convex hull of its vertices.
 struct MeshTargetSpec {
@@ -37,6 +47,14 @@ struct TargetSpec {
   int cylinder_segments = 48;  ///< facets around the cylinder in the surface the retina sees
   std::string name = "target";
 };
+
+/// TargetSpec's config-file fields: the cylinder's, and the surface's friction.
+template <class V>
+void fields(V& v, schema::Tag<TargetSpec>) {
+  v.flatten("cylinder", &TargetSpec::cylinder);
+  v.field("friction", &TargetSpec::friction,
+          {"", schema::at_least(0), "Coulomb friction coefficient of the target's surface"});
+}
 
 /// Checks every field; throws ConfigError naming it (e.g. "TargetSpec.cylinder.radius").
 void validate(const TargetSpec& spec);

@@ -11,6 +11,7 @@
 
 #include "graspling/body/arm_model.hpp"
 #include "graspling/common/random.hpp"
+#include "graspling/common/schema.hpp"
 
 namespace graspling::scene {
 
@@ -40,6 +41,25 @@ struct TargetSamplerConfig {
   /// Motor states drawn once at creation to tune the distance distribution.
   int calibration_samples = 20000;
 };
+
+template <class V>
+void fields(V& v, schema::Tag<TargetSamplerConfig>) {
+  v.field("motor_ranges", &TargetSamplerConfig::motor_ranges,
+          {"rad", schema::between(-3.2, 3.2),
+           "[lower, upper] sampled for shoulder yaw, pitch, elbow, forearm twist"});
+  v.field("mean_distance", &TargetSamplerConfig::mean_distance,
+          {"m", schema::above(0), "mean distance of a target from the hand's start"});
+  v.field("min_distance", &TargetSamplerConfig::min_distance,
+          {"m", schema::at_least(0), "no target closer than this to the hand's start"});
+  v.field("arm_clearance", &TargetSamplerConfig::arm_clearance,
+          {"m", schema::at_least(0), "no target closer than this to the resting arm's axis"});
+  v.field("split_cell", &TargetSamplerConfig::split_cell,
+          {"m", schema::above(0), "training and test locations lie in alternate cells this big"});
+  v.field("split_margin", &TargetSamplerConfig::split_margin,
+          {"m", schema::at_least(0), "no location within this of a cell face"});
+  v.field("touch_point", &TargetSamplerConfig::touch_point,
+          {"m", schema::between(-0.5, 0.5), "the point the hand touches, in the palm frame"});
+}
 
 /// Checks every field against the arm; throws ConfigError naming it.
 void validate(const TargetSamplerConfig& config, const body::ArmSpec& arm);

@@ -4,6 +4,7 @@
 /// of the arm controller rises at a fixed rate to its closed value. It lives in touch/
 /// because it is driven by touch; control/ stays unaware of sensors.
 
+#include "graspling/common/schema.hpp"
 #include "graspling/control/arm_controller.hpp"
 #include "graspling/touch/touch_system.hpp"
 
@@ -30,6 +31,22 @@ struct GraspReflexConfig {
   /// hand touches the palm before any fingertip pad.
   bool palm_triggers = true;
 };
+
+template <class V>
+void fields(V& v, schema::Tag<GraspReflexConfig>) {
+  v.field("threshold", &GraspReflexConfig::threshold,
+          {"N", schema::at_least(0), "touch force that triggers the closing"});
+  v.field("closing_rate", &GraspReflexConfig::closing_rate,
+          {"1/s", schema::above(0), "closure per second once triggered"});
+  v.field("closed", &GraspReflexConfig::closed,
+          {"", schema::between(0, 1), "the closure the reflex closes to"});
+  v.field("pads_trigger", &GraspReflexConfig::pads_trigger,
+          {"", {}, "a finger pad's touch triggers"});
+  v.field("thumb_triggers", &GraspReflexConfig::thumb_triggers,
+          {"", {}, "the thumb pad's touch triggers"});
+  v.field("palm_triggers", &GraspReflexConfig::palm_triggers,
+          {"", {}, "the palm's touch triggers"});
+}
 
 /// ConfigError naming e.g. "GraspReflexConfig.closing_rate".
 void validate(const GraspReflexConfig& config);

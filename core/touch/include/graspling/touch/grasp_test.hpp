@@ -12,6 +12,7 @@
 #include <functional>
 #include <string>
 
+#include "graspling/common/schema.hpp"
 #include "graspling/control/arm_controller.hpp"
 #include "graspling/touch/grasp_reflex.hpp"
 #include "graspling/touch/touch_system.hpp"
@@ -51,6 +52,25 @@ struct GraspTestConfig {
   /// test to its end (for the drift and the failure cause at the end of the hold).
   bool stop_when_decided = true;
 };
+
+template <class V>
+void fields(V& v, schema::Tag<GraspTestConfig>) {
+  v.field("settle_time", &GraspTestConfig::settle_time,
+          {"s", schema::at_least(0), "held still after the caregiver lets go"});
+  v.field("lift_angle", &GraspTestConfig::lift_angle,
+          {"rad", schema::at_least(0), "the shoulder's lift during the test (0: held still)"});
+  v.field("lift_time", &GraspTestConfig::lift_time, {"s", schema::above(0), "the lift's duration"});
+  v.field("hold_time", &GraspTestConfig::hold_time,
+          {"s", schema::at_least(0), "held still after the lift"});
+  v.field("max_drift", &GraspTestConfig::max_drift,
+          {"m", schema::above(0), "most the target may move in the hand"});
+  v.field("grace_time", &GraspTestConfig::grace_time,
+          {"s", schema::between(0, 1e3), "slip ignored this long after each phase starts"});
+  v.field("slip_time_constant", &GraspTestConfig::slip_time_constant,
+          {"s", schema::at_least(0), "slip is low-passed with this time constant (0: raw)"});
+  v.field("stop_when_decided", &GraspTestConfig::stop_when_decided,
+          {"", {}, "the test ends as soon as its outcome is known"});
+}
 
 /// ConfigError naming e.g. "GraspTestConfig.lift_time".
 void validate(const GraspTestConfig& config);

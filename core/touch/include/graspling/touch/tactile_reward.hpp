@@ -7,6 +7,7 @@
 /// Opposition: the thumb pad and at least one finger pad each above opposition_threshold at
 /// the same time (Tfinger = the strongest finger pad).
 
+#include "graspling/common/schema.hpp"
 #include "graspling/touch/touch_system.hpp"
 
 namespace graspling::touch {
@@ -28,6 +29,21 @@ struct TactileRewardConfig {
   /// with far fewer mechanoreceptors than the glabrous palm and pads, counts for less.
   double back_weight = 1.0;
 };
+
+template <class V>
+void fields(V& v, schema::Tag<TactileRewardConfig>) {
+  v.field("touch_scale", &TactileRewardConfig::touch_scale,
+          {"N", schema::above(0), "whole-hand touch at which the touch reward is 0.5"});
+  v.field("opposition_threshold", &TactileRewardConfig::opposition_threshold,
+          {"N", schema::at_least(0),
+           "force on the thumb pad and a finger pad for an opposition touch"});
+  v.field("opposition_scale", &TactileRewardConfig::opposition_scale,
+          {"N", schema::above(0), "force of the weaker side at which the opposition bonus is 0.5"});
+  v.field("back_weight", &TactileRewardConfig::back_weight,
+          {"weight", schema::between(0, 1), "weight of the digits' backs and sides in the touch"});
+  v.field("stable_reward", &TactileRewardConfig::stable_reward,
+          {"", schema::above(2), "the reward of a stable grasp (above the best touch, 2)"});
+}
 
 /// The whole-hand touch T (N): every hand part's touch, the digits' backs weighted by
 /// back_weight.

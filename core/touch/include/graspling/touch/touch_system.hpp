@@ -11,6 +11,7 @@
 
 #include "graspling/body/finger_pads.hpp"
 #include "graspling/body/hand_arm.hpp"
+#include "graspling/common/schema.hpp"
 #include "graspling/physics/world.hpp"
 
 namespace graspling::touch {
@@ -32,6 +33,18 @@ struct TouchConfig {
   /// holds; closing an empty hand then earns nothing.
   bool sense_self_contact = false;
 };
+
+template <class V>
+void fields(V& v, schema::Tag<TouchConfig>) {
+  v.field("contact_threshold", &TouchConfig::contact_threshold,
+          {"N", schema::at_least(0), "a link or hand part touches when its force exceeds this"});
+  v.field("slip_threshold", &TouchConfig::slip_threshold,
+          {"m/s", schema::above(0), "slip above this at a contacting link counts as slipping"});
+  v.field("tear_deviation", &TouchConfig::tear_deviation,
+          {"m", schema::above(0), "a cube this far from its rest position means a torn lattice"});
+  v.field("sense_self_contact", &TouchConfig::sense_self_contact,
+          {"", {}, "whether the hand's contacts with itself are sensed"});
+}
 
 /// ConfigError naming e.g. "TouchConfig.slip_threshold".
 void validate(const TouchConfig& config);
