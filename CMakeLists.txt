@@ -29,6 +29,10 @@ if(GRASPLING_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPE
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+if(GRASPLING_TOP_LEVEL)
+  # compile_commands.json for clang-tidy (scripts/clang-tidy.sh) and editors.
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+endif()
 
 # The C++ library, both backends and the test suites under AddressSanitizer (with
 # LeakSanitizer) and UndefinedBehaviorSanitizer (scripts/sanitize.sh builds build/asan with it
@@ -58,8 +62,12 @@ include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-# Warnings for graspling's own sources (this directory and below; not passed on to users).
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Compile and link options for graspling's own targets, set on each target (PRIVATE) once all
+# are defined (graspling_apply_build_options, at the end of this file): never on a directory,
+# so nothing reaches a project that adds graspling, and never passed on to users.
+set(GRASPLING_COMPILE_OPTIONS -Wall -Wextra -Wno-unused-parameter)
+set(GRASPLING_LINK_OPTIONS "")
+set(GRASPLING_COMPILE_DEFINITIONS "")
 if(GRASPLING_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "GRASPLING_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
@@ -70,10 +78,10 @@ if(GRASPLING_FUZZ)
   # sanitizers' reports still name file and line (-O0 builds a third faster, but the
   # config fuzzer's sampler calibrations are then too slow for a short run). Asserts stay on
   # (see above): they are findings too.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -O1 -gline-tables-only)
-  add_link_options(-fsanitize=address,undefined)
-  add_compile_definitions(GRASPLING_FUZZ_BUILD=1)
+  list(APPEND GRASPLING_COMPILE_OPTIONS -fsanitize=fuzzer-no-link,address,undefined
+       -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -gline-tables-only)
+  list(APPEND GRASPLING_LINK_OPTIONS -fsanitize=address,undefined)
+  list(APPEND GRASPLING_COMPILE_DEFINITIONS GRASPLING_FUZZ_BUILD=1)
 endif()
 if(GRASPLING_SANITIZE)
   if(GRASPLING_FUZZ)
@@ -93,9 +101,8 @@ if(GRASPLING_SANITIZE)
   # sanitizers' *_OPTIONS decide what halts: scripts/sanitize.sh makes every report fatal).
   # Asserts stay on in RelWithDebInfo (see above). The engines' own libraries (Debian's
   # libbullet, libode) are not instrumented: ASan sees their heap but not their accesses.
-  string(STRIP "${CMAKE_CXX_FLAGS} -fsanitize=address,undefined -fno-omit-frame-pointer"
-         CMAKE_CXX_FLAGS)
-  add_link_options(-fsanitize=address,undefined)
+  list(APPEND GRASPLING_COMPILE_OPTIONS -fsanitize=address,undefined -fno-omit-frame-pointer)
+  list(APPEND GRASPLING_LINK_OPTIONS -fsanitize=address,undefined)
 endif()
 
 if(GRASPLING_SANITIZE_THREAD)
@@ -108,8 +115,8 @@ if(GRASPLING_SANITIZE_THREAD)
   endif()
   # The engines' own libraries are not instrumented: TSan sees the threads' synchronisation
   # (pthread, the standard library's atomics and locks) and graspling's own accesses.
-  string(STRIP "${CMAKE_CXX_FLAGS} -fsanitize=thread -fno-omit-frame-pointer" CMAKE_CXX_FLAGS)
-  add_link_options(-fsanitize=thread)
+  list(APPEND GRASPLING_COMPILE_OPTIONS -fsanitize=thread -fno-omit-frame-pointer)
+  list(APPEND GRASPLING_LINK_OPTIONS -fsanitize=thread)
 endif()
 
 add_subdirectory(core)
@@ -142,6 +149,32 @@ endif()
 if(GRASPLING_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
+
+# The options above on every target built here: libraries, plugins, the Python module, tests,
+# benchmarks, fuzzers, examples; not on a target whose GRASPLING_NO_BUILD_OPTIONS is true (the
+# fuzz build's uninstrumented mesh reader).
+function(graspling_apply_build_options dir)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(t ${targets})
+    get_target_property(type ${t} TYPE)
+    get_target_property(skip ${t} GRASPLING_NO_BUILD_OPTIONS)
+    if(skip)
+      continue()
+    endif()
+    if(type MATCHES "^(STATIC_LIBRARY|SHARED_LIBRARY|MODULE_LIBRARY|OBJECT_LIBRARY|EXECUTABLE)$")
+      target_compile_options(${t} PRIVATE ${GRASPLING_COMPILE_OPTIONS})
+      target_compile_definitions(${t} PRIVATE ${GRASPLING_COMPILE_DEFINITIONS})
+      if(NOT type STREQUAL "OBJECT_LIBRARY")
+        target_link_options(${t} PRIVATE ${GRASPLING_LINK_OPTIONS})
+      endif()
+    endif()
+  endforeach()
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  foreach(d ${subdirs})
+    graspling_apply_build_options(${d})
+  endforeach()
+endfunction()
+graspling_apply_build_options(${CMAKE_CURRENT_SOURCE_DIR})
 
 # --- install and package config ------------------------------------------------------------
 if(NOT SKBUILD)

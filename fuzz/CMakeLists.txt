@@ -15,8 +15,8 @@ endforeach()
 # (scene/mesh.cpp runs it in the process it forks): it is crash-isolated, so instrumenting it
 # finds nothing, and under AddressSanitizer it was the mesh fuzzer's cost.
 add_executable(fuzz_mesh_reader mesh_reader.cpp ${PROJECT_SOURCE_DIR}/core/scene/src/mesh.cpp)
-set_property(TARGET fuzz_mesh_reader PROPERTY COMPILE_OPTIONS "")
-set_property(TARGET fuzz_mesh_reader PROPERTY LINK_OPTIONS "")
+# Left out of the build's own options (graspling_apply_build_options, CMakeLists.txt).
+set_property(TARGET fuzz_mesh_reader PROPERTY GRASPLING_NO_BUILD_OPTIONS TRUE)
 target_include_directories(fuzz_mesh_reader PRIVATE ${PROJECT_SOURCE_DIR}/core/scene/include
                                                     ${PROJECT_SOURCE_DIR}/core/scene/src
                                                     ${PROJECT_SOURCE_DIR}/core/physics/include

@@ -18,7 +18,17 @@ cmake --build build/cmake -j "$jobs"
 ctest --test-dir build/cmake --output-on-failure -j "$jobs"
 
 bash scripts/install-python.sh
+# clang-tidy's checks (.clang-tidy) on one core while the Python tests run on the other: most
+# of them use one.
+bash scripts/clang-tidy.sh --jobs 1 build/cmake > build/cmake/clang-tidy.out 2>&1 &
+tidy=$!
+trap 'kill $tidy 2> /dev/null || true' EXIT
 "$PY" -m pytest -q tests/python
+tidy_status=0
+wait $tidy || tidy_status=$?
+trap - EXIT
+cat build/cmake/clang-tidy.out
+[ "$tidy_status" -eq 0 ]
 
 # Each fuzzer for 15 s on its seed corpus, under ASan and UBSan (a clang build of the core in
 # build/fuzz); scripts/fuzz.sh --seconds S or --runs N for longer runs.

@@ -29,9 +29,10 @@ std::vector<std::string> available_backends() {
 }
 
 std::string default_backend() {
-  auto names = available_backends();
+  const auto names = available_backends();
+  const std::string preferred = detail::kDefaultBackend;  // the build's (backends/CMakeLists.txt)
   for (const auto& n : names)
-    if (n == "bullet") return n;
+    if (n == preferred) return n;
   if (names.empty()) throw BackendError("this build of graspling has no physics backend");
   return names.front();
 }

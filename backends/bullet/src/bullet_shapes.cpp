@@ -150,7 +150,7 @@ BodyShape make_body_shape(const physics::Shape& shape, const Mat3& inertia) {
     Eigen::SelfAdjointEigenSolver<Mat3> es(inertia);
     V = es.eigenvectors();
     if (V.determinant() < 0) V.col(2) = -V.col(2);
-    const Vec3 d = es.eigenvalues();
+    const Vec3& d = es.eigenvalues();
     out.principal_inertia = btVector3(d.x(), d.y(), d.z());
     out.principal = to_bt(physics::Quat(V).normalized());
     out.rotated = true;

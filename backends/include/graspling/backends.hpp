@@ -18,7 +18,8 @@ physics::BackendRegistry& default_registry();
 /// Names of the backends in the default registry.
 std::vector<std::string> available_backends();
 
-/// The backend used when none is named: "bullet" when built, else the first available.
+/// The backend used when none is named: the build's GRASPLING_DEFAULT_BACKEND ("bullet"
+/// unless configured otherwise) when built in, else the first available.
 std::string default_backend();
 
 }  // namespace graspling

@@ -90,6 +90,8 @@ std::vector<Result> run_speculatively(
         const int j = open_trial();
         auto f = std::make_shared<Flight>();
         flights[j] = f;
+        // A snapshot, taken under the lock: `state` is replaced once the lock is released.
+        // NOLINTNEXTLINE(performance-unnecessary-copy-initialization)
         const std::shared_ptr<const State> from = state;
         ++counted.started;
         lock.unlock();

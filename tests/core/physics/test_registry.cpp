@@ -37,21 +37,25 @@ TEST_CASE("available_backends lists what this build has") {
 TEST_CASE("registration is explicit and a name can be taken once") {
   BackendRegistry r;
   CHECK(r.names().empty());
-  CHECK_THROWS_AS(r.add({"x", "desc", nullptr}), BackendError);
-  r.add({"x", "desc", [](const WorldConfig&) -> std::unique_ptr<World> { return nullptr; }});
+  CHECK_THROWS_AS(r.add({"x", "desc", nullptr, {}}), BackendError);
+  r.add({"x", "desc", [](const WorldConfig&) -> std::unique_ptr<World> { return nullptr; }, {}});
   CHECK(r.has("x"));
   CHECK_THROWS_AS(
-      r.add({"x", "again", [](const WorldConfig&) -> std::unique_ptr<World> { return nullptr; }}),
+      r.add(
+          {"x", "again", [](const WorldConfig&) -> std::unique_ptr<World> { return nullptr; }, {}}),
       BackendError);
 }
 
 TEST_CASE("a bad world config is refused before any backend runs") {
   BackendRegistry r;
   bool called = false;
-  r.add({"x", "desc", [&](const WorldConfig&) -> std::unique_ptr<World> {
+  r.add({"x",
+         "desc",
+         [&](const WorldConfig&) -> std::unique_ptr<World> {
            called = true;
            return nullptr;
-         }});
+         },
+         {}});
   WorldConfig c;
   c.time_step = -1;
   CHECK_THROWS_WITH(r.create("x", c), Catch::Contains("WorldConfig.time_step"));
