@@ -20,7 +20,6 @@ from __future__ import annotations
 import argparse
 import collections
 import re
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -80,32 +79,16 @@ def profile(bench: Path, backend: str, variant: str, frequency: int, keep: Path 
     out_dir.mkdir(parents=True, exist_ok=True)
     data = out_dir / f"{backend}-{variant}.perf.data"
     bench_filter = f"Grasp/{backend}/{VARIANTS[variant]}/"
-    run = subprocess.run(
-        [
-            "perf",
-            "record",
-            "-q",
-            "-F",
-            str(frequency),
-            "--call-graph",
-            "dwarf,16384",
-            "-o",
-            str(data),
-            str(bench),
-            f"--benchmark_filter={bench_filter}",
-        ],
-        capture_output=True,
-        text=True,
-    )
-    if run.returncode != 0:
-        raise SystemExit(f"step_profile: perf record on {bench} failed:\n{run.stderr}")
-    bench_line = next((line for line in run.stdout.splitlines() if line.startswith("Grasp/")), "")
-    script = subprocess.run(["perf", "script", "-i", str(data)], capture_output=True, text=True)
-    if script.returncode != 0:
-        raise SystemExit(f"step_profile: perf script failed:\n{script.stderr}")
+    try:
+        script, printed = perf_split.record(
+            [str(bench), f"--benchmark_filter={bench_filter}"], data, frequency
+        )
+    except RuntimeError as e:
+        raise SystemExit(f"step_profile: {e}") from None
+    bench_line = next((line for line in printed.splitlines() if line.startswith("Grasp/")), "")
     counts: collections.Counter[str] = collections.Counter()
     total = in_step = 0
-    for names in samples(script.stdout):
+    for names in samples(script):
         total += 1
         if not any("World::step" in n for n in names):
             continue

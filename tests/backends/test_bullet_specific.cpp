@@ -112,17 +112,8 @@ TEST_CASE("bullet: kinematic bodies move by their velocity and switch motion", "
   auto w = world_on("bullet");
   if (!w) return;
   add_ground(*w);
-  BodyDesc k;
-  k.shape = Box{{0.05, 0.05, 0.05}};
-  k.motion = MotionType::kinematic;
-  k.pose.position = {-0.2, 0, 0.05};
-  k.linear_velocity = {0.5, 0, 0};
-  BodyId pusher = w->add_body(k);
-  BodyDesc d;
-  d.shape = Box{{0.05, 0.05, 0.05}};
-  d.mass = 0.5;
-  d.pose.position = {0.0, 0, 0.05};
-  BodyId box = w->add_body(d);
+  BodyId pusher = add_kinematic_box(*w, {0.05, 0.05, 0.05}, {-0.2, 0, 0.05}, {0.5, 0, 0});
+  BodyId box = add_plain_box(*w, {0.05, 0.05, 0.05}, 0.5, {0.0, 0, 0.05});
   step_n(*w, 1000);
   BodyStates s = states(*w);
   // 1 s at 0.5 m/s, unaffected by the box it pushes; the velocity reads back exactly.

@@ -227,17 +227,8 @@ TEST_CASE("ode: kinematic bodies move by their velocity and push dynamic ones", 
   auto w = world_on("ode");
   if (!w) return;
   add_ground(*w);
-  BodyDesc k;
-  k.shape = Box{{0.05, 0.2, 0.05}};
-  k.motion = MotionType::kinematic;
-  k.pose.position = {-0.2, 0, 0.051};
-  k.linear_velocity = {0.5, 0, 0};
-  BodyId pusher = w->add_body(k);
-  BodyDesc d;
-  d.shape = Box{{0.05, 0.05, 0.05}};
-  d.mass = 1.0;
-  d.pose.position = {0.0, 0, 0.05};
-  BodyId box = w->add_body(d);
+  BodyId pusher = add_kinematic_box(*w, {0.05, 0.2, 0.05}, {-0.2, 0, 0.051}, {0.5, 0, 0});
+  BodyId box = add_plain_box(*w, {0.05, 0.05, 0.05}, 1.0, {0.0, 0, 0.05});
   step_n(*w, 1000);
   BodyStates s = states(*w);
   CHECK(s.position_of(pusher.index).x() == Approx(0.3).margin(1e-9));  // unaffected, exact
@@ -251,10 +242,7 @@ TEST_CASE("ode: kinematic bodies move by their velocity and push dynamic ones", 
   w->set_body_motion(pusher, MotionType::kinematic);  // no-op
   w->step();
   CHECK(states(*w).position_of(pusher.index).z() == Approx(0.5));
-  BodyDesc dyn = d;
-  dyn.pose.position = {1.0, 0.5, 0.5};
-  dyn.motion = MotionType::dynamic;
-  BodyId later = w->add_body(dyn);
+  BodyId later = add_plain_box(*w, {0.05, 0.05, 0.05}, 1.0, {1.0, 0.5, 0.5});
   w->set_body_motion(later, MotionType::kinematic);
   step_n(*w, 200);
   CHECK(states(*w).position_of(later.index).z() == Approx(0.5));

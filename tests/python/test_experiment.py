@@ -240,6 +240,49 @@ def test_batched_stage2_gives_the_same_run_on_any_threads_and_when_resumed(backe
     assert trials_rows(parts) == trials_rows(whole)
 
 
+def test_phases_one_at_a_time_give_the_whole_run(backend, tmp_path):
+    cfg = g.ExperimentConfig.from_json(json.dumps(tiny_config()))
+    whole, parts = tmp_path / "whole", tmp_path / "parts"
+    g.run_experiment(cfg, backend, _options(whole))
+    run = g.Experiment(cfg, backend, _options(parts))
+    assert run.phase == g.RunPhase.stage1_training
+    with pytest.raises(g.PhaseError, match="train_stage2: the run stands at stage1_training"):
+        run.train_stage2()
+    assert run.train_stage1()
+    assert run.phase == g.RunPhase.stage1_eval and run.stage1.trials_done == STAGE1["trials"]
+    assert run.train_stage1()  # a phase already run: nothing
+    assert run.stage1.trials_done == STAGE1["trials"]
+    partial = json.loads(run.write_report())  # the run as it stands, and on with it
+    assert partial["status"] == "partial"
+    run.evaluate_stage1()
+    with pytest.raises(g.PhaseError, match="evaluate_grid"):
+        run.evaluate_grid(True)
+    assert run.train_stage2()
+    run.evaluate_grid(True)
+    with pytest.raises(g.PhaseError, match=r"find_ceiling: .* evaluate_grid\(unperturbed\) first"):
+        run.find_ceiling()
+    run.evaluate_grid(False)
+    run.find_ceiling()
+    assert run.phase == g.RunPhase.done
+    b = json.loads(run.write_report())
+    del run  # releases the folder's lock
+    a = json.loads((whole / "report.json").read_text())
+    assert b["status"] == "complete" and json.loads((parts / "report.json").read_text()) == b
+    assert without_timing(b) == without_timing(a)
+    assert trials_rows(parts) == trials_rows(whole)
+    # A finished folder, resumed: every phase is done, so run() only writes the report again.
+    again = g.Experiment(cfg, backend, _options(parts, resume=True))
+    assert again.phase == g.RunPhase.done
+    assert without_timing(json.loads(again.run())) == without_timing(a)
+
+
+def _options(folder: Path, resume: bool = False):
+    o = g.RunOptions()
+    o.out_dir = str(folder)
+    o.resume = resume
+    return o
+
+
 def test_rerun_into_the_same_folder_refuses_and_leaves_it_untouched(
     backend, tiny, tmp_path, capsys
 ):

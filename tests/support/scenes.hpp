@@ -47,6 +47,27 @@ inline BodyId add_box(World& w, const Vec3& half, double mass, const Pose& pose,
   return w.add_body(d);
 }
 
+/// A kinematic box of half extents `half` (m) at `position`, moving at `velocity` (m/s).
+inline BodyId add_kinematic_box(World& w, const Vec3& half, const Vec3& position,
+                                const Vec3& velocity) {
+  BodyDesc d;
+  d.shape = Box{half};
+  d.motion = MotionType::kinematic;
+  d.pose.position = position;
+  d.linear_velocity = velocity;
+  return w.add_body(d);
+}
+
+/// A dynamic box of half extents `half` (m) and `mass` (kg) at `position`, the body
+/// description's other defaults (friction 0.8).
+inline BodyId add_plain_box(World& w, const Vec3& half, double mass, const Vec3& position) {
+  BodyDesc d;
+  d.shape = Box{half};
+  d.mass = mass;
+  d.pose.position = position;
+  return w.add_body(d);
+}
+
 /// A static sphere of `radius` (m) at the origin that collides with nothing: what a spring or
 /// a joint hangs from.
 inline BodyId add_anchor(World& w, double radius = 0.005) {

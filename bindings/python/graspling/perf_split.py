@@ -102,9 +102,10 @@ def have_perf() -> bool:
     return shutil.which("perf") is not None
 
 
-def profile_command(cmd: list[str], data: Path, frequency: int = 250) -> str:
-    """Runs ``cmd`` under ``perf record --call-graph dwarf`` and returns ``perf script``'s text.
-    RuntimeError naming the problem when perf is missing or fails."""
+def record(cmd: list[str], data: Path, frequency: int = 250) -> tuple[str, str]:
+    """Runs ``cmd`` under ``perf record --call-graph dwarf``; returns ``perf script``'s text
+    (its samples, for ``samples``) and what ``cmd`` printed. RuntimeError naming the problem
+    when perf is missing or fails."""
     if not have_perf():
         raise RuntimeError(NO_PERF)
     rec = subprocess.run(
@@ -121,8 +122,7 @@ def profile_command(cmd: list[str], data: Path, frequency: int = 250) -> str:
             "--",
             *cmd,
         ],
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.PIPE,
+        capture_output=True,
         text=True,
     )
     if rec.returncode != 0:
@@ -136,4 +136,9 @@ def profile_command(cmd: list[str], data: Path, frequency: int = 250) -> str:
         raise RuntimeError(
             f"perf script exited {script.returncode}: {script.stderr.strip()[-2000:]}"
         )
-    return script.stdout
+    return script.stdout, rec.stdout
+
+
+def profile_command(cmd: list[str], data: Path, frequency: int = 250) -> str:
+    """``record``'s samples alone: ``perf script``'s text for ``cmd``."""
+    return record(cmd, data, frequency)[0]

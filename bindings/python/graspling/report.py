@@ -536,6 +536,22 @@ def goal_error_section(s2: dict, s1: dict | None = None) -> list[str]:
     return L
 
 
+def target_text(report: dict) -> str:
+    """The target that ran, from the report's config: "cylinder 4 cm across, 20 cm long,
+    0.1 kg" or "mesh hex_prism.stl (scale 1.0, 500.0 kg/m^3)"."""
+    t = ((report.get("config") or {}).get("stage1") or {}).get("target") or {}
+    if t.get("kind") == "mesh":
+        m = t.get("mesh") or {}
+        name = Path(str(m.get("path", "?"))).name
+        return f"mesh {name} (scale {m.get('scale', '?')}, {m.get('density', '?')} kg/m^3)"
+    if "radius" not in t:
+        return "?"
+    return (
+        f"cylinder {100 * 2 * t['radius']:g} cm across, {100 * t.get('length', 0):g} cm long, "
+        f"{t.get('mass', '?')} kg"
+    )
+
+
 def write_markdown(report: dict, out_dir: str | Path, figures: Iterable[str | Path]) -> Path:
     """Write ``out_dir/report.md``: the run, our numbers beside the paper's, the learning
     curves, timing, the figures (relative links) and how to rerun. Returns its path."""
@@ -552,6 +568,7 @@ def write_markdown(report: dict, out_dir: str | Path, figures: Iterable[str | Pa
             ("seed", seed),
             ("graspling version", report.get("graspling_version", "?")),
             ("status", report.get("status", "?")),
+            ("target", target_text(report)),
             ("report format", f"{report.get('format', '?')} v{report.get('format_version', '?')}"),
         ],
     )

@@ -247,8 +247,10 @@ void expose_experiment(py::module_& m) {
       .def(py::init<>())
       .def_static("from_json", &config_from_json, py::arg("text"),
                   py::arg("source") = std::string("<string>"),
+                  py::arg("base_dir") = std::filesystem::path(),
                   "Parses a config file's text; ConfigError naming the key for an unknown key, "
-                  "a wrong type or a value out of range.")
+                  "a wrong type or a value out of range. A relative mesh path is taken from "
+                  "base_dir when given, else from the working folder.")
       .def_static(
           "load", [](const std::filesystem::path& p) { return load_config(p); }, py::arg("path"))
       .def("resolved_stage1", &ExperimentConfig::resolved_stage1,
@@ -298,6 +300,60 @@ void expose_experiment(py::module_& m) {
       },
       py::arg("config"), py::arg("backend"), py::arg("options"), py::arg("progress") = py::none(),
       "Runs (or resumes) both stages into options.out_dir; returns report.json's text.");
+  py::enum_<RunPhase>(m, "RunPhase", "A run's phases, in order; `done` once all have run.")
+      .value("stage1_training", RunPhase::stage1_training)
+      .value("stage1_eval", RunPhase::stage1_eval)
+      .value("stage2_training", RunPhase::stage2_training)
+      .value("stage2_eval", RunPhase::stage2_eval)
+      .value("stage2_eval_unperturbed", RunPhase::stage2_eval_unperturbed)
+      .value("stage2_ceiling", RunPhase::stage2_ceiling)
+      .value("done", RunPhase::done);
+  // The phase methods release the GIL; progress takes it back for each call (and lets
+  // Ctrl-C interrupt between trials, the last finished trial's checkpoint kept).
+  auto with_progress = [](RunOptions o, py::object progress) {
+    o.progress = [progress](const Progress& p) {
+      py::gil_scoped_acquire gil;
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+      if (!progress.is_none()) progress(p);
+    };
+    return o;
+  };
+  py::class_<Experiment>(
+      m, "Experiment",
+      "The experiment driver phase by phase (run_experiment is Experiment(...).run()). Making "
+      "one validates the config, locks and opens the folder (fresh, or resumed from its "
+      "checkpoint); each phase method runs its phase when the run stands at it, checkpoints, "
+      "and moves on; a phase already run is a no-op, one not reached a PhaseError.")
+      .def(py::init([with_progress](const ExperimentConfig& c, const std::string& backend,
+                                    RunOptions o, py::object progress) {
+             RunOptions opts = with_progress(std::move(o), std::move(progress));
+             py::gil_scoped_release release;
+             return Experiment(c, default_registry(), backend, std::move(opts));
+           }),
+           py::arg("config"), py::arg("backend"), py::arg("options"),
+           py::arg("progress") = py::none())
+      .def_property_readonly("phase", &Experiment::phase)
+      .def("train_stage1", &Experiment::train_stage1, py::call_guard<py::gil_scoped_release>(),
+           "Stage 1's trials and learning curve; False when stopped by options.stop_after.")
+      .def("evaluate_stage1", &Experiment::evaluate_stage1,
+           py::call_guard<py::gil_scoped_release>(), "Stage 1's held-out evaluation.")
+      .def("train_stage2", &Experiment::train_stage2, py::call_guard<py::gil_scoped_release>(),
+           "Stage 2's trials; False when stopped by options.stop_after.")
+      .def("evaluate_grid", &Experiment::evaluate_grid, py::arg("perturbed"),
+           py::call_guard<py::gil_scoped_release>(),
+           "The grid with the learnt perturbation (perturbed=True, first) or without it.")
+      .def("find_ceiling", &Experiment::find_ceiling, py::call_guard<py::gil_scoped_release>(),
+           "The grasp ceiling per grid point, when stage2.ceiling is on.")
+      .def("write_report", &Experiment::write_report, py::call_guard<py::gil_scoped_release>(),
+           "Writes report.json as the run stands (partial before done); returns its text.")
+      .def("run", &Experiment::run, py::call_guard<py::gil_scoped_release>(),
+           "Every phase not yet run, in order, then the report.")
+      .def_property_readonly("config", &Experiment::config,
+                             py::return_value_policy::reference_internal)
+      .def_property_readonly("stage1", &Experiment::stage1,
+                             py::return_value_policy::reference_internal,
+                             "Stage 1's state (its network, buffer, counters) as the run stands.");
+
   // ---- the grasp ceiling (grasp_ceiling.hpp) ----
   py::class_<GraspCeilingConfig>(
       m, "GraspCeilingConfig",

@@ -47,18 +47,14 @@ void expose_scene(py::module_& m) {
                                      "The default target: a cylinder along the body's x (m, kg)."))
       .def(py::init<>());
 
-  py::class_<MeshTargetSpec>(m, "MeshTargetSpec",
-                             "A target from a mesh file: scale (m per unit), density (kg/m^3).")
-      .def(py::init<>())
-      .def_readwrite("path", &MeshTargetSpec::path)
-      .def_readwrite("scale", &MeshTargetSpec::scale)
-      .def_readwrite("density", &MeshTargetSpec::density);
+  with_fields(
+      py::class_<MeshTargetSpec>(
+          m, "MeshTargetSpec", "A target from a mesh file: scale (m per unit), density (kg/m^3)."))
+      .def(py::init<>());
 
   with_fields(py::class_<TargetSpec>(m, "TargetSpec",
                                      "A target's description; TargetSpec() is the cylinder."))
       .def(py::init<>())
-      .def_readwrite("kind", &TargetSpec::kind)
-      .def_readwrite("mesh", &TargetSpec::mesh)
       .def_readwrite("restitution", &TargetSpec::restitution)
       .def_readwrite("cylinder_segments", &TargetSpec::cylinder_segments)
       .def_readwrite("name", &TargetSpec::name);

@@ -16,6 +16,7 @@ PYBIND11_MODULE(_graspling, m) {
   py::register_exception<graspling::ConcurrentUseError>(m, "ConcurrentUseError", base.ptr());
   py::register_exception<graspling::FormatError>(m, "FormatError", PyExc_ValueError);
   py::register_exception<graspling::experiment::OutputError>(m, "OutputError", base.ptr());
+  py::register_exception<graspling::experiment::PhaseError>(m, "PhaseError", base.ptr());
 
   graspling::python::expose_physics(m);
   graspling::python::expose_body(m);
@@ -30,7 +31,8 @@ PYBIND11_MODULE(_graspling, m) {
         "Names of the physics backends this build has (built in, or plugins on "
         "GRASPLING_PLUGIN_PATH).");
   m.def("default_backend", &graspling::default_backend,
-        "The backend used when none is named ('bullet' when built).");
+        "The backend used when none is named: the build's GRASPLING_DEFAULT_BACKEND ('bullet') "
+        "when built in, else the first.");
   m.def(
       "backend_description",
       [](const std::string& name) { return graspling::default_registry().info(name).description; },

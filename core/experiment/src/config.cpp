@@ -82,6 +82,12 @@ class Binder : public schema::Walker<Binder> {
     } else if constexpr (std::is_arithmetic_v<T>) {
       if (mode_ == Mode::write) return put(at, v);
       if (const Json* j = find(at)) v = number<T>(at, *j, meta);
+    } else if constexpr (std::is_same_v<T, std::filesystem::path>) {
+      if (mode_ == Mode::write) return put(at, v.string());
+      if (const Json* j = find(at)) {
+        if (!j->is_string()) fail(at, "must be a file path (a string), got " + kind(*j));
+        v = j->get<std::string>();
+      }
     } else if constexpr (FixedSize<T>::value) {
       using E = typename FixedSize<T>::value_type;
       constexpr std::size_t n = FixedSize<T>::size;
@@ -337,6 +343,8 @@ class Reference : public schema::Walker<Reference> {
     Json j;
     if constexpr (std::is_same_v<T, bool> || std::is_arithmetic_v<T>) {
       j = v;
+    } else if constexpr (std::is_same_v<T, std::filesystem::path>) {
+      j = v.string();
     } else {
       j = Json::array();
       for (std::size_t k = 0; k < std::size_t(v.size()); ++k) {
@@ -349,6 +357,8 @@ class Reference : public schema::Walker<Reference> {
     std::string range;
     if constexpr (std::is_same_v<T, bool>)
       range = "true, false";
+    else if constexpr (std::is_same_v<T, std::filesystem::path>)
+      range = "a file";
     else
       range = meta.range.text();
     row(at, j.dump(), meta.unit, range, meta.doc);
@@ -449,6 +459,7 @@ std::string config_key(const std::string& field, int stage) {
       {"TargetSamplerConfig.", "stage1.sampler."},
       {"TargetSpec.cylinder.", "stage1.target."},
       {"TargetSpec.", "stage1.target."},
+      {"MeshSpec.", "stage1.target.mesh."},  // the mesh file's loading
       {"ArmSpec.", "stage1.arm."},
       {"TrainingBufferConfig.", "stage1.buffer."},
       {"AnnealingConfig.", "stage1.noise."},
@@ -568,7 +579,8 @@ void validate(const ExperimentConfig& c) {
   check_all(c, "");
 }
 
-ExperimentConfig config_from_json(std::string_view text, const std::string& source_given) {
+ExperimentConfig config_from_json(std::string_view text, const std::string& source_given,
+                                  const std::filesystem::path& base_dir) {
   const std::string source = printable(source_given);
   if (text.size() > kMaxConfigBytes)
     throw ConfigError("config", "is larger than " + std::to_string(kMaxConfigBytes) +
@@ -586,6 +598,9 @@ ExperimentConfig config_from_json(std::string_view text, const std::string& sour
   Binder b(Binder::Mode::read, &root, source);
   b.walk(c);
   b.finish();
+  std::filesystem::path& mesh = c.stage1.target.mesh.path;
+  if (!base_dir.empty() && !mesh.empty() && mesh.is_relative())
+    mesh = (base_dir / mesh).lexically_normal();
   check_all(c, " (in " + source + ")");
   return c;
 }
@@ -602,7 +617,7 @@ ExperimentConfig load_config(const std::filesystem::path& path) {
   in.read(text.data(), std::streamsize(text.size()));
   if (in.bad()) throw ConfigError("config", "reading the file " + name + " failed");
   text.resize(std::size_t(in.gcount()));
-  return config_from_json(text, path.string());
+  return config_from_json(text, path.string(), std::filesystem::absolute(path).parent_path());
 }
 
 std::string to_json(const ExperimentConfig& config) {

@@ -320,24 +320,35 @@ class ExperimentRun {
   std::string run() {
     if (!train_stage1()) return stop();
     evaluate_stage1();
-    if (!s2_) make_stage2();
     if (!train_stage2()) return stop();
     evaluate_grid(true);
     evaluate_grid(false);
     find_ceiling();
+    return write_report();
+  }
+
+  // The phases: each runs when the run stands at it and does nothing otherwise.
+  bool train_stage1();
+  void evaluate_stage1();
+  bool train_stage2();
+  void evaluate_grid(bool perturbed);
+  void find_ceiling();
+  // report.json as the run stands: complete once done (then the final wall time saved),
+  // else partial (saved first).
+  std::string write_report() {
+    if (rec_.phase != done) return stop();
     const std::string text = report(true);
     write_text(dir_ / "report.json", text);
     save();  // the final wall time
     return text;
   }
 
- private:
-  bool train_stage1();
-  void evaluate_stage1();
-  bool train_stage2();
-  void evaluate_grid(bool perturbed);
-  void find_ceiling();
+  std::uint32_t phase() const { return rec_.phase; }
+  const ExperimentConfig& config() const { return config_; }
+  const Stage1& stage1() const { return s1_; }
+  const Stage2* stage2() const { return s2_ ? &*s2_ : nullptr; }
 
+ private:
   void make_stage2() {
     s2_.emplace(Stage2::create(c2_, s1_));
     perturbation_initial_ = fingerprint(s2_->perturbation_network().to_bytes());
@@ -475,6 +486,7 @@ void ExperimentRun::evaluate_stage1() {
 
 bool ExperimentRun::train_stage2() {
   if (rec_.phase != stage2_training) return true;
+  if (!s2_) make_stage2();  // resumed from a checkpoint written before Stage 2 began
   const auto t1 = std::chrono::steady_clock::now();
   const double before = rec_.stage2_wall;
   while (s2_->trials_done() < c2_.trials) {
@@ -588,24 +600,124 @@ std::string ExperimentRun::report(bool complete) const {
   return j.dump(2) + "\n";
 }
 
-}  // namespace
-
-std::string run_experiment(const ExperimentConfig& config_given,
-                           const physics::BackendRegistry& registry, const std::string& backend,
-                           const RunOptions& options) {
-  validate(config_given);
+// The config as it runs: the report and the checkpoint carry the numbers that ran, so the
+// backend's solver iterations where the config leaves them to the backend (0).
+ExperimentConfig as_run(const ExperimentConfig& given, const physics::BackendRegistry& registry,
+                        const std::string& backend) {
+  validate(given);
   (void)registry.info(backend);  // BackendError naming the backends there are
-  // The report and the checkpoint carry the numbers that ran: the backend's solver
-  // iterations where the config leaves them to the backend (0).
-  ExperimentConfig config = config_given;
+  ExperimentConfig config = given;
   if (config.stage1.trial.world.solver_iterations == 0)
     config.stage1.trial.world.solver_iterations = default_solver_iterations(registry, backend);
+  return config;
+}
+
+}  // namespace
+
+const char* to_string(RunPhase phase) {
+  switch (phase) {
+    case RunPhase::stage1_training:
+      return "stage1_training";
+    case RunPhase::stage1_eval:
+      return "stage1_eval";
+    case RunPhase::stage2_training:
+      return "stage2_training";
+    case RunPhase::stage2_eval:
+      return "stage2_eval";
+    case RunPhase::stage2_eval_unperturbed:
+      return "stage2_eval_unperturbed";
+    case RunPhase::stage2_ceiling:
+      return "stage2_ceiling";
+    case RunPhase::done:
+      return "done";
+  }
+  return "?";
+}
+
+static_assert(int(RunPhase::stage1_training) == int(stage1_training) &&
+                  int(RunPhase::stage1_eval) == int(stage1_eval) &&
+                  int(RunPhase::stage2_training) == int(stage2_training) &&
+                  int(RunPhase::stage2_eval) == int(stage2_eval) &&
+                  int(RunPhase::stage2_eval_unperturbed) == int(stage2_eval_unperturbed) &&
+                  int(RunPhase::stage2_ceiling) == int(stage2_ceiling) &&
+                  int(RunPhase::done) == int(done),
+              "RunPhase mirrors the checkpoint's phase numbers");
+
+struct Experiment::Impl {
+  // In this order: the options outlive the run that keeps a reference to them, and the lock
+  // is taken before the folder is touched and released after the run's last write.
+  RunOptions options;
   std::optional<FolderLock> lock;
-  if (!options.folder_locked) lock.emplace(options.out_dir);
-  prepare_folder(options.out_dir, options);
-  ExperimentRun run(config, registry, backend, options);
-  run.open();
-  return run.run();
+  std::optional<ExperimentRun> run;
+
+  // PhaseError unless the run has reached `phase` (the phase method `what` runs).
+  void require(detail::Phase phase, const char* what, const char* first) const {
+    if (run->phase() < std::uint32_t(phase))
+      throw PhaseError(std::string(what) + ": the run stands at " +
+                       to_string(RunPhase(run->phase())) + "; " + first + " first");
+  }
+};
+
+Experiment::Experiment(const ExperimentConfig& config, const physics::BackendRegistry& registry,
+                       const std::string& backend, RunOptions options)
+    : impl_(std::make_unique<Impl>()) {
+  const ExperimentConfig c = as_run(config, registry, backend);
+  impl_->options = std::move(options);
+  if (!impl_->options.folder_locked) impl_->lock.emplace(impl_->options.out_dir);
+  prepare_folder(impl_->options.out_dir, impl_->options);
+  impl_->run.emplace(c, registry, backend, impl_->options);
+  impl_->run->open();
+}
+
+Experiment::~Experiment() = default;
+Experiment::Experiment(Experiment&&) noexcept = default;
+Experiment& Experiment::operator=(Experiment&&) noexcept = default;
+
+RunPhase Experiment::phase() const {
+  return RunPhase(impl_->run->phase());
+}
+bool Experiment::train_stage1() {
+  return impl_->run->train_stage1();
+}
+void Experiment::evaluate_stage1() {
+  impl_->require(stage1_eval, "evaluate_stage1", "train_stage1");
+  impl_->run->evaluate_stage1();
+}
+bool Experiment::train_stage2() {
+  impl_->require(stage2_training, "train_stage2", "evaluate_stage1");
+  return impl_->run->train_stage2();
+}
+void Experiment::evaluate_grid(bool perturbed) {
+  if (perturbed)
+    impl_->require(stage2_eval, "evaluate_grid(perturbed)", "train_stage2");
+  else
+    impl_->require(stage2_eval_unperturbed, "evaluate_grid(unperturbed)",
+                   "evaluate_grid(perturbed)");
+  impl_->run->evaluate_grid(perturbed);
+}
+void Experiment::find_ceiling() {
+  impl_->require(stage2_ceiling, "find_ceiling", "evaluate_grid(unperturbed)");
+  impl_->run->find_ceiling();
+}
+std::string Experiment::write_report() {
+  return impl_->run->write_report();
+}
+std::string Experiment::run() {
+  return impl_->run->run();
+}
+const ExperimentConfig& Experiment::config() const {
+  return impl_->run->config();
+}
+const Stage1& Experiment::stage1() const {
+  return impl_->run->stage1();
+}
+const Stage2* Experiment::stage2() const {
+  return impl_->run->stage2();
+}
+
+std::string run_experiment(const ExperimentConfig& config, const physics::BackendRegistry& registry,
+                           const std::string& backend, const RunOptions& options) {
+  return Experiment(config, registry, backend, options).run();
 }
 
 }  // namespace graspling::experiment

@@ -102,3 +102,29 @@ TEST_CASE("resuming at the grasp ceiling from evaluations without their points i
                     Catch::Contains("cannot resume") && Catch::Contains("grid points"));
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("a phase asked for before the run reaches it is refused naming both", "[experiment]") {
+  const physics::BackendRegistry registry = stub_registry();
+  const auto dir = std::filesystem::temp_directory_path() / "graspling_test_phase_order";
+  std::filesystem::remove_all(dir);
+  RunOptions options;
+  options.out_dir = dir;
+  {
+    Experiment run(ExperimentConfig{}, registry, "stub", options);
+    CHECK(run.phase() == RunPhase::stage1_training);
+    CHECK(run.stage2() == nullptr);
+    CHECK(run.config().stage1.trial.world.solver_iterations ==
+          default_solver_iterations(registry, "stub"));  // as it runs
+    CHECK_THROWS_AS(run.evaluate_stage1(), PhaseError);
+    CHECK_THROWS_WITH(run.train_stage2(),
+                      Catch::Contains("train_stage2: the run stands at stage1_training") &&
+                          Catch::Contains("evaluate_stage1 first"));
+    CHECK_THROWS_AS(run.evaluate_grid(true), PhaseError);
+    CHECK_THROWS_AS(run.evaluate_grid(false), PhaseError);
+    CHECK_THROWS_AS(run.find_ceiling(), PhaseError);
+    CHECK(run.phase() == RunPhase::stage1_training);  // nothing ran
+    CHECK(std::filesystem::exists(dir / "config.json"));
+  }
+  CHECK(std::string(to_string(RunPhase::stage2_eval_unperturbed)) == "stage2_eval_unperturbed");
+  std::filesystem::remove_all(dir);
+}

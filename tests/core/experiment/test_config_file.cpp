@@ -325,3 +325,46 @@ TEST_CASE("docs/config-reference.md is the config schema's reference, and every 
     if (json[at + 3] != '{') ++values;
   CHECK(rows == values);
 }
+
+TEST_CASE("a mesh target is named by its file, relative to the config file", "[experiment]") {
+  const auto repo = std::filesystem::path(GRASPLING_TEST_DATA_DIR).parent_path().parent_path();
+  const auto dir = std::filesystem::temp_directory_path() / "graspling_test_mesh_config";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "meshes");
+  std::filesystem::copy_file(repo / "data" / "meshes" / "hex_prism.stl",
+                             dir / "meshes" / "prism.stl");
+  auto write = [&](const std::string& text) {
+    std::ofstream(dir / "c.json") << text;
+    return dir / "c.json";
+  };
+  const ExperimentConfig c = load_config(
+      write(R"({"stage1": {"target": {"kind": "mesh", "mesh": {"path": "meshes/prism.stl"}}}})"));
+  CHECK(c.stage1.target.kind == scene::TargetKind::mesh);
+  CHECK(c.stage1.target.mesh.path == (dir / "meshes" / "prism.stl").lexically_normal());
+  CHECK(c.stage1.target.mesh.density == scene::MeshTargetSpec{}.density);
+  // The run folder's config.json names the file absolutely: it reads back from anywhere.
+  CHECK(config_from_json(to_json(c)).stage1.target.mesh.path == c.stage1.target.mesh.path);
+
+  auto refused = [&](const std::string& text) -> std::pair<std::string, std::string> {
+    try {
+      load_config(write(text));
+    } catch (const ConfigError& e) {
+      return {e.field(), e.what()};
+    }
+    return {"", ""};
+  };
+  auto [field, what] =
+      refused(R"({"stage1": {"target": {"kind": "mesh", "mesh": {"path": "meshes/nope.stl"}}}})");
+  CHECK(field == "stage1.target.mesh.path");
+  CHECK_THAT(what, Catch::Contains("nope.stl") && Catch::Contains("c.json"));
+  CHECK(refused(R"({"stage1": {"target": {"kind": "mesh"}}})").first == "stage1.target.mesh.path");
+  CHECK(refused(R"({"stage1": {"target": {"kind": "sphere"}}})").first == "stage1.target.kind");
+  CHECK(refused(R"({"stage1": {"target": {"mesh": {"path": 3}}}})").first ==
+        "stage1.target.mesh.path");
+  CHECK(refused(R"({"stage1": {"target": {"mesh": {"scale": 0}}}})").first ==
+        "stage1.target.mesh.scale");
+  // A cylinder config with a mesh section keeps the cylinder: the mesh is not loaded.
+  CHECK(load_config(write(R"({"stage1": {"target": {"mesh": {"path": "nope.stl"}}}})"))
+            .stage1.target.kind == scene::TargetKind::cylinder);
+  std::filesystem::remove_all(dir);
+}

@@ -17,8 +17,9 @@
 /// declarations (docs/architecture.md, "The config schema").
 ///
 /// A visitor `V` has these member templates (S the struct, M the member's type):
-///   field(key, M S::*, Meta)                      one value: a number, a flag, a fixed-size
-///                                                 list of numbers or of [lower, upper] pairs
+///   field(key, M S::*, Meta)                      one value: a number, a flag, a file path, a
+///                                                 fixed-size list of numbers or of [lower,
+///                                                 upper] pairs
 ///   list(key, M S::*, Meta, min_size, max_size)   a list of whole numbers of varying length
 ///   choice(key, E S::*, choices, doc)             an enum, spelled by the names in `choices`
 ///   section(key, M S::*, doc[, unit])             a nested struct with its own fields(); its
@@ -32,6 +33,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -230,7 +232,8 @@ class Checker : public Walker<Checker> {
 
   template <class T>
   void value(const std::string& at, const T& v, const Meta& meta) {
-    if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string>) {
+    if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string> ||
+                  std::is_same_v<T, std::filesystem::path>) {
       return;
     } else if constexpr (std::is_arithmetic_v<T>) {
       if (!meta.range.contains(double(v)))

@@ -53,10 +53,14 @@ inline constexpr std::size_t kMaxConfigBytes = std::size_t(1) << 20;
 
 /// Parses a config file's text and validates it; `source` names it in errors. Keys absent
 /// keep the defaults. Text over kMaxConfigBytes, or nesting lists and objects more than 64
-/// deep, is refused before parsing.
-ExperimentConfig config_from_json(std::string_view text, const std::string& source = "<string>");
+/// deep, is refused before parsing. A relative mesh path (stage1.target.mesh.path) is taken
+/// relative to `base_dir` when one is given (load_config: the file's folder), else to the
+/// working folder; validating loads the mesh, so a missing or unusable one is refused here.
+ExperimentConfig config_from_json(std::string_view text, const std::string& source = "<string>",
+                                  const std::filesystem::path& base_dir = {});
 /// Reads and parses a config file (ConfigError naming the file when it cannot be read, is a
-/// folder, or holds more than kMaxConfigBytes: at most that many bytes are read).
+/// folder, or holds more than kMaxConfigBytes: at most that many bytes are read). A relative
+/// mesh path in it becomes an absolute one, resolved from the file's folder.
 ExperimentConfig load_config(const std::filesystem::path& path);
 /// Every key with its value, as an indented JSON object: a complete config file.
 std::string to_json(const ExperimentConfig& config);

@@ -14,10 +14,13 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "graspling/common/errors.hpp"
 #include "graspling/experiment/config.hpp"
+#include "graspling/experiment/stage1.hpp"
+#include "graspling/experiment/stage2.hpp"
 #include "graspling/physics/registry.hpp"
 
 namespace graspling::experiment {
@@ -62,6 +65,73 @@ struct RunOptions {
 /// backend before writing anything, OutputError for an unusable folder.
 std::string run_experiment(const ExperimentConfig& config, const physics::BackendRegistry& registry,
                            const std::string& backend, const RunOptions& options);
+
+/// A run's phases, in order; a run stands at the one under way (`done` once all have run).
+enum class RunPhase {
+  stage1_training,          ///< Stage 1's trials, with its learning curve
+  stage1_eval,              ///< Stage 1's held-out evaluation
+  stage2_training,          ///< Stage 2's trials
+  stage2_eval,              ///< the grid, with the learnt perturbation
+  stage2_eval_unperturbed,  ///< the grid, without it
+  stage2_ceiling,           ///< the grasp ceiling per grid point (Stage2Config::ceiling)
+  done,
+};
+const char* to_string(RunPhase phase);
+
+/// A phase asked for before the run has reached it (Stage 2's training before Stage 1's
+/// evaluation, say); the message names both.
+class PhaseError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// The experiment driver, phase by phase: run_experiment() is `Experiment(...).run()`.
+///
+/// Making one validates the config, takes the folder's lock (unless options.folder_locked),
+/// and opens the folder: fresh (config.json written) or resumed from its checkpoint.bin,
+/// which sets the phase. Each phase method runs its phase when the run stands at it, ends
+/// with a checkpoint, and moves the run on; it does nothing for a phase already run, and
+/// throws PhaseError for one not reached yet. So a study can train Stage 1 alone and stop,
+/// resume a folder and redo only the report, or train Stage 2 from a finished Stage 1 with
+/// its own progress handling in between. The folder's lock is held until the object goes.
+class Experiment {
+ public:
+  Experiment(const ExperimentConfig& config, const physics::BackendRegistry& registry,
+             const std::string& backend, RunOptions options);
+  ~Experiment();
+  Experiment(Experiment&&) noexcept;
+  Experiment& operator=(Experiment&&) noexcept;
+
+  RunPhase phase() const;
+  /// Stage 1's training trials and learning curve. False when stopped by
+  /// options.stop_after before the last trial (the checkpoint holds what ran).
+  bool train_stage1();
+  /// Stage 1's held-out evaluation; then Stage 2 is made from the trained Stage 1.
+  void evaluate_stage1();
+  /// Stage 2's training trials; false when stopped by options.stop_after.
+  bool train_stage2();
+  /// The grid evaluation with the learnt perturbation (`perturbed`), or without it; the
+  /// perturbed grid comes first.
+  void evaluate_grid(bool perturbed);
+  /// The grasp ceiling at each grid point, when Stage2Config::ceiling is on (else nothing).
+  void find_ceiling();
+  /// Writes report.json for the run as it stands (status "partial" before `done`) and
+  /// returns its text.
+  std::string write_report();
+  /// Every phase the run has not done, in order, then the report; stopped by
+  /// options.stop_after, a partial report.
+  std::string run();
+
+  /// The run's config as it runs: the backend's solver iterations filled in.
+  const ExperimentConfig& config() const;
+  const Stage1& stage1() const;
+  /// Null until Stage 1's evaluation has made it.
+  const Stage2* stage2() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// The version string written into every report ("0.1.0").
 const char* version();

@@ -35,7 +35,19 @@ struct MeshTargetSpec {
   double density = 500.0;      ///< kg/m^3; mass = density x the mesh's enclosed volume
 };
 
+template <class V>
+void fields(V& v, schema::Tag<MeshTargetSpec>) {
+  v.field("path", &MeshTargetSpec::path,
+          {"", {}, "the mesh file, any format assimp reads; in a config file, relative to it"});
+  v.field("scale", &MeshTargetSpec::scale,
+          {"m per file unit", schema::above(0), "0.001 for a file in millimetres"});
+  v.field("density", &MeshTargetSpec::density,
+          {"kg/m^3", schema::above(0), "the mass is this times the mesh's enclosed volume"});
+}
+
 enum class TargetKind { cylinder, mesh };
+inline constexpr schema::Choice<TargetKind> kTargetKinds[] = {{"cylinder", TargetKind::cylinder},
+                                                              {"mesh", TargetKind::mesh}};
 
 /// The immutable description of a target. `TargetSpec{}` is the paper's cylinder.
 struct TargetSpec {
@@ -48,12 +60,16 @@ struct TargetSpec {
   std::string name = "target";
 };
 
-/// TargetSpec's config-file fields: the cylinder's, and the surface's friction.
+/// TargetSpec's config-file fields: its kind, the cylinder's sizes, the surface's friction,
+/// and the mesh (used when kind is mesh).
 template <class V>
 void fields(V& v, schema::Tag<TargetSpec>) {
+  v.choice("kind", &TargetSpec::kind, kTargetKinds,
+           "the target: the cylinder below, or the mesh file of `mesh`");
   v.flatten("cylinder", &TargetSpec::cylinder);
   v.field("friction", &TargetSpec::friction,
           {"", schema::at_least(0), "Coulomb friction coefficient of the target's surface"});
+  v.section("mesh", &TargetSpec::mesh, "the mesh target, when kind is \"mesh\"");
 }
 
 /// Checks every field; throws ConfigError naming it (e.g. "TargetSpec.cylinder.radius").
