@@ -16,11 +16,13 @@ bash scripts/check-style.sh
 cmake -S . -B build/cmake -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
 # clang-tidy's checks (.clang-tidy) at the lowest priority, beside the build and the tests
 # below: it takes the cores when they leave them idle (linking, single-threaded tests), so it
-# adds little to the whole; its result is read at the end. Its own process group, so that
-# an earlier failure stops it too.
-setsid nice -n 19 bash scripts/clang-tidy.sh --jobs "$jobs" build/cmake \
-  > build/cmake/clang-tidy.out 2>&1 &
+# adds little to the whole; its result is read at the end. Its own process group (job
+# control, not setsid: a new session is a new scheduler autogroup, which nice does not reach),
+# so that an earlier failure stops it too.
+set -m
+nice -n 19 bash scripts/clang-tidy.sh --jobs "$jobs" build/cmake > build/cmake/clang-tidy.out 2>&1 &
 tidy=$!
+set +m
 trap 'kill -- -$tidy 2> /dev/null || true' EXIT
 cmake --build build/cmake -j "$jobs"
 ctest --test-dir build/cmake --output-on-failure -j "$jobs"
