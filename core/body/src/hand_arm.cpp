@@ -104,6 +104,15 @@ void HandArm::joint_angles(const JointStates& js, std::vector<double>& out) cons
 
 MotorState HandArm::motor_state(const JointStates& js) const {
   check_readout(js, "HandArm.motor_state");
+  return to_motor(js.angle);
+}
+
+MotorState HandArm::motor_rate(const JointStates& js) const {
+  check_readout(js, "HandArm.motor_rate");
+  return to_motor(js.velocity);
+}
+
+MotorState HandArm::to_motor(const std::vector<double>& per_slot) const {
   MotorState q = MotorState::Zero();
   double closure = 0;
   int digit_joints = 0;
@@ -111,7 +120,7 @@ MotorState HandArm::motor_state(const JointStates& js) const {
   const auto& jl = model_->jointed_links();
   for (std::size_t j = 0; j < jl.size(); ++j) {
     const Link& l = links[jl[j]];
-    const double a = js.angle[joints_[j].index];
+    const double a = per_slot[joints_[j].index];
     if (l.dof == int(Dof::closure)) {
       closure += a / l.coupling;
       ++digit_joints;

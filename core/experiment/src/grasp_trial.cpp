@@ -7,6 +7,7 @@
 
 #include "graspling/common/errors.hpp"
 #include "reach_loop.hpp"
+#include "trial_runs.hpp"
 
 namespace graspling::experiment {
 
@@ -43,9 +44,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
                                  const scene::TargetSample& where, const GoalProvider& goal_of,
                                  const PerturbationProvider& perturb_of,
                                  const std::atomic<bool>* cancel) {
-  const auto cancelled = [cancel] { return cancel && cancel->load(std::memory_order_relaxed); };
   const auto t0 = std::chrono::steady_clock::now();
-  const TrialConfig& cfg = setup.config;
   GraspTrialResult out;
   TrialResult& r = out.reach;
   r.target_position = where.position;
@@ -54,12 +53,25 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
   detail::TrialRig rig(setup, where, gc.presenter);
   r.build_time = seconds_since(t0);
   clock.charge(r.cost.build, rig.world());
-  PhaseCost* phase = &r.cost.reach;  // the phase under way
   if (!rig.begin(r)) {
-    clock.charge(*phase, rig.world());
+    clock.charge(r.cost.reach, rig.world());
     r.wall_time = seconds_since(t0);
     return out;
   }
+  detail::reach_to_grasp(rig, out, gc, goal_of, perturb_of, clock, t0, cancel);
+  return out;
+}
+
+namespace detail {
+
+void reach_to_grasp(TrialRig& rig, GraspTrialResult& out, const GraspTrialConfig& gc,
+                    const GoalProvider& goal_of, const PerturbationProvider& perturb_of,
+                    CostClock& clock, std::chrono::steady_clock::time_point t0,
+                    const std::atomic<bool>* cancel) {
+  const auto cancelled = [cancel] { return cancel && cancel->load(std::memory_order_relaxed); };
+  const TrialConfig& cfg = rig.config();
+  TrialResult& r = out.reach;
+  PhaseCost* phase = &r.cost.reach;  // the phase under way
   control::ArmController& controller = rig.controller();
   touch::TouchSystem& touch = rig.touch();
   detail::ReachLoop loop(rig, r);
@@ -92,7 +104,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
   bool arm_held = false;
   // The reach: until the reflex has closed the hand, or the arm settles / times out untouched.
   while (reflex.triggered() || !loop.out_of_time()) {
-    if (cancelled()) return out;
+    if (cancelled()) return;
     const bool ok = loop.step();
     const auto& rd = touch.readings();
     out.max_deviation = std::max(out.max_deviation, rd.max_deviation);
@@ -167,7 +179,7 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
     out.test = touch::run_grasp_test(
         rig.world(), rig.arm(), controller, rig.pads(), touch, rig.target(),
         [&] { rig.presenter().release(); }, gc.test, &reflex, cancel);
-    if (cancelled()) return out;
+    if (cancelled()) return;
     step += std::uint64_t(out.test.steps);
     if (!out.test.status.ok() || out.test.max_deviation > cfg.touch.tear_deviation) {
       r.end = TrialEnd::failed;
@@ -195,7 +207,8 @@ GraspTrialResult run_grasp_trial(const TrialSetup& setup, const GraspTrialConfig
   out.reward = r.best_reward;
   clock.charge(*phase, rig.world());
   rig.finish(r, step, t0);
-  return out;
 }
+
+}  // namespace detail
 
 }  // namespace graspling::experiment

@@ -10,6 +10,7 @@
 #include "graspling/common/errors.hpp"
 #include "graspling/experiment/hand_gap.hpp"
 #include "reach_loop.hpp"
+#include "trial_runs.hpp"
 
 namespace graspling::experiment {
 
@@ -100,13 +101,12 @@ TrialSetup TrialSetup::create(const BackendRegistry& registry, const std::string
 TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
                       const GoalProvider& goal_of, const std::atomic<bool>* cancel) {
   const auto t0 = std::chrono::steady_clock::now();
-  const TrialConfig& cfg = setup.config;
   TrialResult r;
   r.target_position = where.position;
 
   // A fresh world per trial: every trial starts from the same state, bit for bit.
   detail::CostClock clock(t0);
-  detail::TrialRig rig(setup, where, cfg.presenter);
+  detail::TrialRig rig(setup, where, setup.config.presenter);
   r.build_time = seconds_since(t0);
   clock.charge(r.cost.build, rig.world());
   if (!rig.begin(r)) {
@@ -114,12 +114,21 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
     r.wall_time = seconds_since(t0);
     return r;
   }
-  detail::ReachLoop loop(rig, r);
+  detail::reach_to_touch(rig, r, goal_of, clock, t0, cancel);
+  return r;
+}
+
+namespace detail {
+
+void reach_to_touch(TrialRig& rig, TrialResult& r, const GoalProvider& goal_of, CostClock& clock,
+                    std::chrono::steady_clock::time_point t0, const std::atomic<bool>* cancel) {
+  const TrialConfig& cfg = rig.config();
+  ReachLoop loop(rig, r);
   // Carried on past the goal along the line from rest through it (goal_extension); the PID's
   // goal moves there along a minimum-jerk ramp from rest over reach_time.
   loop.ramp_to(loop.aim(goal_of(r.retina_location)));
   while (!loop.out_of_time()) {
-    if (cancel && cancel->load(std::memory_order_relaxed)) return r;
+    if (cancel && cancel->load(std::memory_order_relaxed)) return;
     if (!loop.step()) break;
     // Stage 1's reward: the touch of the whole hand, every part summed (paper §5; the backs
     // weighted by TactileRewardConfig::back_weight), graded as a touch (no opposition bonus:
@@ -141,7 +150,8 @@ TrialResult run_trial(const TrialSetup& setup, const scene::TargetSample& where,
   loop.finish();
   clock.charge(r.cost.reach, rig.world());
   rig.finish(r, loop.steps(), t0);
-  return r;
 }
+
+}  // namespace detail
 
 }  // namespace graspling::experiment

@@ -68,6 +68,14 @@ Target Target::create(const TargetSpec& spec) {
     t.surface_ = tessellate_cylinder(c.radius, c.length, spec.cylinder_segments);
   } else {
     physics::TriangleMesh mesh = load_mesh(spec.mesh.path, spec.mesh.scale);
+    const Vec3& rpy = spec.mesh.orientation;
+    if (!rpy.isZero()) {
+      const Eigen::Matrix3d turn =
+          (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+           Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
+              .toRotationMatrix();
+      for (auto& v : mesh.vertices) v = turn * v;
+    }
     Vec3 offset = Vec3::Zero();
     std::vector<Vec3> hull = physics::centered_hull(mesh.vertices, &offset);
     t.shape_ = physics::ConvexHull{std::move(hull)};

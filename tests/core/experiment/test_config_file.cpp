@@ -11,6 +11,7 @@
 
 #include "graspling/common/errors.hpp"
 #include "graspling/experiment/config.hpp"
+#include "graspling/scene/target.hpp"
 
 using namespace graspling;
 using namespace graspling::experiment;
@@ -363,6 +364,34 @@ TEST_CASE("a mesh target is named by its file, relative to the config file", "[e
         "stage1.target.mesh.path");
   CHECK(refused(R"({"stage1": {"target": {"mesh": {"scale": 0}}}})").first ==
         "stage1.target.mesh.scale");
+  // A file that cannot be a target's body: refused naming the key and the file, and why.
+  std::filesystem::copy_file(repo / "data" / "meshes" / "open_box.obj", dir / "open.obj");
+  std::ofstream(dir / "garbage.stl") << "not a mesh at all\n";
+  // Closed (every edge shared by two faces) but flat: a tetrahedron of four coplanar points.
+  std::ofstream(dir / "flat.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+                                     "f 1 2 3\nf 1 4 2\nf 2 4 3\nf 3 4 1\n";
+  for (const char* file : {"open.obj", "garbage.stl", "flat.obj"}) {
+    auto [f, w] =
+        refused(std::string(R"({"stage1": {"target": {"kind": "mesh", "mesh": {"path": ")") + file +
+                R"("}}}})");
+    INFO(file << ": " << w);
+    CHECK(f == "stage1.target.mesh.path");
+    CHECK_THAT(w, Catch::Contains(file));
+  }
+  // Turned by `orientation` (roll, pitch, yaw): the prism's 5 cm length along body x, or,
+  // turned a quarter about z, across it.
+  const auto turned = [&](const std::string& rpy) {
+    return scene::Target::create(
+        load_config(write(R"({"stage1": {"target": {"kind": "mesh", "mesh": {"path": )"
+                          R"("meshes/prism.stl", "scale": 0.001, "orientation": )" +
+                          rpy + "}}}}"))
+            .stage1.target);
+  };
+  const scene::Target plain = turned("[0, 0, 0]"), across = turned("[0, 0, 1.5707963267948966]");
+  CHECK(plain.volume() == Approx(across.volume()));
+  CHECK(plain.capsule_half_length() != Approx(across.capsule_half_length()));
+  CHECK(refused(R"({"stage1": {"target": {"mesh": {"orientation": [0, 0, 7]}}}})").first ==
+        "stage1.target.mesh.orientation[2]");
   // A cylinder config with a mesh section keeps the cylinder: the mesh is not loaded.
   CHECK(load_config(write(R"({"stage1": {"target": {"mesh": {"path": "nope.stl"}}}})"))
             .stage1.target.kind == scene::TargetKind::cylinder);

@@ -46,6 +46,9 @@ class HandArm {
   /// The motor state: the four arm angles, and the closure as the mean over digit joints of
   /// angle / max_flexion.
   MotorState motor_state(const physics::JointStates& js) const;
+  /// The motor state's rate (rad/s; the closure's in 1/s), mapped from the joint velocities as
+  /// motor_state maps the angles.
+  MotorState motor_rate(const physics::JointStates& js) const;
   /// Palm centre (m, world) from a world readout.
   Vec3 hand_position(const physics::BodyStates& bs) const;
   /// Moves every link to the pose of motor state `q` at rest (zero velocity); for resets.
@@ -57,6 +60,8 @@ class HandArm {
   void check_readout(const physics::BodyStates& bs, const char* what) const;
 
  private:
+  // motor_state's mapping applied to one per-slot array of the readout (angle or velocity).
+  MotorState to_motor(const std::vector<double>& per_slot) const;
   std::shared_ptr<const ArmModel> model_;
   std::vector<physics::BodyId> bodies_;
   std::vector<physics::JointId> joints_;

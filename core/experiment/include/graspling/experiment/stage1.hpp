@@ -192,6 +192,8 @@ class Stage1 {
 
   const Stage1Config& config() const { return config_; }
   const TrialSetup& setup() const { return *setup_; }
+  /// The setup shared (an Episode keeps it alive).
+  std::shared_ptr<const TrialSetup> setup_ptr() const { return setup_; }
   const scene::TargetSampler& sampler() const { return *sampler_; }
   const learn::ReachNetwork& network() const { return network_; }
   const learn::TrainingBuffer& buffer() const { return buffer_; }

@@ -332,6 +332,8 @@ class Stage2 {
 
   const Stage2Config& config() const { return config_; }
   const TrialSetup& setup() const { return *setup_; }
+  /// The setup shared (an Episode keeps it alive).
+  std::shared_ptr<const TrialSetup> setup_ptr() const { return setup_; }
   const learn::ReachNetwork& reach_network() const { return reach_; }
   const learn::PerturbationNetwork& perturbation_network() const { return perturb_; }
   const learn::TrainingBuffer& reach_buffer() const { return reach_buffer_; }

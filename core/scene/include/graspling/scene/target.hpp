@@ -33,6 +33,11 @@ struct MeshTargetSpec {
   std::filesystem::path path;  ///< any format assimp reads (OBJ, STL, PLY, glTF, ...)
   double scale = 1.0;          ///< m per file unit (0.001 for a file in millimetres)
   double density = 500.0;      ///< kg/m^3; mass = density x the mesh's enclosed volume
+  /// rad: roll, pitch, yaw about the file's fixed x, y, z axes (in that order), turning the
+  /// mesh into the target's body frame. The sampler presents the body x axis across the open
+  /// hand, as it does the cylinder's axis: turn the mesh so that the length the hand should
+  /// wrap lies along x.
+  physics::Vec3 orientation = physics::Vec3::Zero();
 };
 
 template <class V>
@@ -43,6 +48,9 @@ void fields(V& v, schema::Tag<MeshTargetSpec>) {
           {"m per file unit", schema::above(0), "0.001 for a file in millimetres"});
   v.field("density", &MeshTargetSpec::density,
           {"kg/m^3", schema::above(0), "the mass is this times the mesh's enclosed volume"});
+  v.field("orientation", &MeshTargetSpec::orientation,
+          {"rad", schema::between(-6.3, 6.3),
+           "roll, pitch, yaw about the file's x, y, z: the body x axis lies across the hand"});
 }
 
 enum class TargetKind { cylinder, mesh };
