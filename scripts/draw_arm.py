@@ -10,7 +10,7 @@ import graspling as g  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
 out = sys.argv[1] if len(sys.argv) > 1 else "docs/images/arm.png"
-model = g.ArmModel()
+model = g.body.ArmModel()
 names = model.link_names
 parent = {"shoulder": "base", "upper_arm": "shoulder", "forearm": "upper_arm", "palm": "forearm"}
 for n in names:

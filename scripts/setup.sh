@@ -35,12 +35,17 @@ PY_PACKAGES=(
   "pybind11>=2.12" "scikit-build-core>=0.8" "numpy>=1.24" "matplotlib>=3.6"
   "pytest>=7" "tqdm>=4.60" "hypothesis>=6.0"
   "ray>=2.9"  # graspling[cluster]: studies on a Ray cluster (tests/python/test_cluster.py)
+  "gymnasium>=1.0"  # graspling.envs (a regular dependency of the package)
+  # The type stubs' generator and the type checker (tests/python/test_typing.py); pinned:
+  # their output changes between releases.
+  "pybind11-stubgen==3.0.0" "mypy==2.5.0"
   # The Python lint and format check (scripts/test.sh); pinned: formatting changes between
   # releases.
   "ruff==0.17.8"
 )
-if ! "$PY" -c 'import pybind11, scikit_build_core, numpy, matplotlib, pytest, tqdm, hypothesis, ray' \
-    2>/dev/null || [ "$("$PY" -m ruff --version 2>/dev/null)" != "ruff 0.17.8" ]; then
+if ! "$PY" -c 'import pybind11, scikit_build_core, numpy, matplotlib, pytest, tqdm, hypothesis, ray, gymnasium, pybind11_stubgen' \
+    2>/dev/null || [ "$("$PY" -m ruff --version 2>/dev/null)" != "ruff 0.17.8" ] \
+    || [ "$("$PY" -m mypy --version 2>/dev/null | cut -d' ' -f2)" != "2.5.0" ]; then
   echo "setup: installing Python packages"
   "$PY" -m pip install -q --disable-pip-version-check "${PY_PACKAGES[@]}"
 else

@@ -4,19 +4,19 @@ import pytest
 
 
 def test_forward_kinematics_of_the_straight_arm():
-    spec = g.ArmSpec()
-    m = g.ArmModel(spec)
+    spec = g.body.ArmSpec()
+    m = g.body.ArmModel(spec)
     reach = spec.upper_arm.length + spec.forearm.length + spec.palm_half_extents[0]
     np.testing.assert_allclose(m.hand_position([0, 0, 0, 0, 0]), [reach, 0, 0], atol=1e-12)
 
 
 def test_bad_arm_spec_names_the_field():
-    spec = g.ArmSpec()
+    spec = g.body.ArmSpec()
     seg = spec.upper_arm
     seg.length = -0.2
     spec.upper_arm = seg
     with pytest.raises(g.ConfigError, match="ArmSpec.upper_arm.length"):
-        g.ArmModel(spec)
+        g.body.ArmModel(spec)
 
 
 def test_reach_converges_and_matches_fk(backend):
@@ -32,11 +32,11 @@ def test_goal_out_of_range_is_refused(backend):
 
 
 def test_controller_and_step_loop_from_python(backend):
-    w = g.create_world(backend)
-    arm = g.HandArm.build(w)
-    ctl = g.ArmController(arm)
+    w = g.physics.create_world(backend)
+    arm = g.body.HandArm.build(w)
+    ctl = g.control.ArmController(arm)
     ctl.set_goal([0.2, 0.8, 1.4, 0.0, 0.2])
-    js = g.JointStates()
+    js = g.physics.JointStates()
     torques = np.zeros(w.joint_slot_count)
     for _ in range(2000):
         w.read_joint_states(js)

@@ -92,9 +92,9 @@ def test_bench_profile_without_perf_is_refused_before_running(tmp_path, capsys, 
 
 def test_the_timing_splits_are_in_report_json():
     # The keys the bench reads (docs/experiment_report.md), bound on the trial result too.
-    assert {"build", "reach", "close", "test"} <= set(dir(g.TrialCost))
-    assert {"wall", "engine", "steps"} <= set(dir(g.PhaseCost))
-    assert hasattr(g.World, "engine_time")
+    assert {"build", "reach", "close", "test"} <= set(dir(g.experiment.TrialCost))
+    assert {"wall", "engine", "steps"} <= set(dir(g.experiment.PhaseCost))
+    assert hasattr(g.physics.World, "engine_time")
 
 
 def test_the_pad_table_reads_bench_touch_json():

@@ -82,7 +82,7 @@ def test_a_failed_run_exits_1_naming_it(tmp_path, capsys, monkeypatch):
             "study",
             "experiment",
             "--backends",
-            g.available_backends()[0],
+            g.physics.available_backends()[0],
             "--out",
             str(tmp_path / "s"),
         ]
@@ -214,7 +214,7 @@ def _graspling(*args: str) -> subprocess.CompletedProcess:
 
 def test_a_tiny_study_on_two_ray_nodes_gives_the_local_results(two_nodes, tmp_path):
     config = write_config(tmp_path, tiny_config())
-    backends = ",".join(g.available_backends())
+    backends = ",".join(g.physics.available_backends())
     base = [
         "study",
         "experiment",

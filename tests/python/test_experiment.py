@@ -1,7 +1,4 @@
-"""End-to-end tests of ``graspling experiment`` and ``graspling compare`` on a tiny experiment.
-
-They need the C++ runner (``_graspling.run_experiment``) and skip until the bindings have it.
-"""
+"""End-to-end tests of ``graspling experiment`` and ``graspling compare`` on a tiny experiment."""
 
 import json
 import struct
@@ -10,10 +7,6 @@ from pathlib import Path
 import graspling._graspling as g
 import pytest
 from graspling.cli import main
-
-pytestmark = pytest.mark.skipif(
-    not hasattr(g, "run_experiment"), reason="the C++ experiment runner is not bound yet"
-)
 
 FIGURES = ("fig4a.png", "fig4b.png", "fig5a.png", "fig5b.png")
 RUNNER_FILES = ("report.json", "trials.csv", "config.json", "checkpoint.bin")
@@ -57,13 +50,13 @@ SMALL_REGION = {
 
 
 def tiny_config() -> dict:
-    cfg = json.loads(g.ExperimentConfig().to_json())
+    cfg = json.loads(g.experiment.ExperimentConfig().to_json())
     s1, s2 = cfg["stage1"], cfg["stage2"]
     s1.update(STAGE1)
     s1["trial"]["timeout"] = 1.5
     s1["noise"]["initial"] = 0.25
     s1["sampler"].update(SMALL_REGION)
-    s1["arm"]["rest"] = list(g.ArmSpec().rest)  # the region lies around this start's reaches
+    s1["arm"]["rest"] = list(g.body.ArmSpec().rest)  # the region lies around this start's reaches
     s2.update(STAGE2)
     s2["grid"] = GRID
     s2["reach_noise"] = 0.25
@@ -241,15 +234,18 @@ def test_batched_stage2_gives_the_same_run_on_any_threads_and_when_resumed(backe
 
 
 def test_phases_one_at_a_time_give_the_whole_run(backend, tmp_path):
-    cfg = g.ExperimentConfig.from_json(json.dumps(tiny_config()))
+    cfg = g.experiment.ExperimentConfig.from_json(json.dumps(tiny_config()))
     whole, parts = tmp_path / "whole", tmp_path / "parts"
-    g.run_experiment(cfg, backend, _options(whole))
-    run = g.Experiment(cfg, backend, _options(parts))
-    assert run.phase == g.RunPhase.stage1_training
+    g.experiment.run_experiment(cfg, backend, _options(whole))
+    run = g.experiment.Experiment(cfg, backend, _options(parts))
+    assert run.phase == g.experiment.RunPhase.stage1_training
     with pytest.raises(g.PhaseError, match="train_stage2: the run stands at stage1_training"):
         run.train_stage2()
     assert run.train_stage1()
-    assert run.phase == g.RunPhase.stage1_eval and run.stage1.trials_done == STAGE1["trials"]
+    assert (
+        run.phase == g.experiment.RunPhase.stage1_eval
+        and run.stage1.trials_done == STAGE1["trials"]
+    )
     assert run.train_stage1()  # a phase already run: nothing
     assert run.stage1.trials_done == STAGE1["trials"]
     partial = json.loads(run.write_report())  # the run as it stands, and on with it
@@ -263,7 +259,7 @@ def test_phases_one_at_a_time_give_the_whole_run(backend, tmp_path):
         run.find_ceiling()
     run.evaluate_grid(False)
     run.find_ceiling()
-    assert run.phase == g.RunPhase.done
+    assert run.phase == g.experiment.RunPhase.done
     b = json.loads(run.write_report())
     del run  # releases the folder's lock
     a = json.loads((whole / "report.json").read_text())
@@ -271,13 +267,13 @@ def test_phases_one_at_a_time_give_the_whole_run(backend, tmp_path):
     assert without_timing(b) == without_timing(a)
     assert trials_rows(parts) == trials_rows(whole)
     # A finished folder, resumed: every phase is done, so run() only writes the report again.
-    again = g.Experiment(cfg, backend, _options(parts, resume=True))
-    assert again.phase == g.RunPhase.done
+    again = g.experiment.Experiment(cfg, backend, _options(parts, resume=True))
+    assert again.phase == g.experiment.RunPhase.done
     assert without_timing(json.loads(again.run())) == without_timing(a)
 
 
 def _options(folder: Path, resume: bool = False):
-    o = g.RunOptions()
+    o = g.experiment.RunOptions()
     o.out_dir = str(folder)
     o.resume = resume
     return o
@@ -311,7 +307,7 @@ def _fnv1a64(data: bytes) -> int:
 
 def test_resume_from_an_older_checkpoint_format_is_refused_by_name(tiny, tmp_path, capsys):
     out = tmp_path / "run"
-    backend = g.default_backend()
+    backend = g.physics.default_backend()
     assert experiment(backend, tiny, out, "--stop-after", "1") == 0
     cp = out / "checkpoint.bin"
     body = bytearray(cp.read_bytes()[:-8])
@@ -342,7 +338,7 @@ def test_bad_config_exits_2_naming_the_key_and_writes_nothing(edit, key, tmp_pat
     cfg = tiny_config()
     edit(cfg)
     out = tmp_path / "run"
-    assert experiment(g.default_backend(), write_config(tmp_path, cfg), out) == 2
+    assert experiment(g.physics.default_backend(), write_config(tmp_path, cfg), out) == 2
     assert key in capsys.readouterr().err
     assert not out.exists()
 
@@ -394,7 +390,7 @@ def test_compare_refuses_a_folder_without_runs(tmp_path, capsys):
 def test_print_config_is_a_valid_config_file(tiny, tmp_path, capsys):
     assert main(["experiment", "--config", str(tiny), "--seed", "9", "--print-config"]) == 0
     text = capsys.readouterr().out
-    cfg = g.ExperimentConfig.from_json(text)
+    cfg = g.experiment.ExperimentConfig.from_json(text)
     assert cfg.seed == 9 and cfg.stage1.trials == STAGE1["trials"]
     assert cfg.to_json() == text
 
@@ -406,16 +402,16 @@ SHIPPED_CONFIGS = sorted((Path(__file__).parents[2] / "config" / "experiment").g
 def test_shipped_experiment_configs_load_and_change_what_they_name(path):
     # Every config file the repository ships reads strictly (no unknown key, every value in
     # range) and differs from the defaults: a measured alternative, not a copy.
-    config = g.ExperimentConfig.load(path)
+    config = g.experiment.ExperimentConfig.load(path)
     config.validate()
-    assert json.loads(config.to_json()) != json.loads(g.ExperimentConfig().to_json())
+    assert json.loads(config.to_json()) != json.loads(g.experiment.ExperimentConfig().to_json())
 
 
 def test_wide_target_config_restores_the_earlier_target_touch_point_and_thumb():
     # The defaults until the 4 cm x 20 cm target: a 6 cm x 12 cm cylinder, touched 4 cm
     # under the palm, the thumb flexing as far as ArmSpec's.
     path = Path(__file__).parents[2] / "config" / "experiment" / "wide-target.json"
-    s1 = json.loads(g.ExperimentConfig.load(path).to_json())["stage1"]
+    s1 = json.loads(g.experiment.ExperimentConfig.load(path).to_json())["stage1"]
     assert s1["target"]["radius"] == 0.03 and s1["target"]["length"] == 0.12
     assert s1["sampler"]["touch_point"][2] == s1["trial"]["hand_point"][2] == -0.04
     assert s1["arm"]["digits"]["thumb"]["max_flexion"] == 1.2
@@ -423,12 +419,34 @@ def test_wide_target_config_restores_the_earlier_target_touch_point_and_thumb():
 
 
 def test_default_target_is_thin_and_long_and_thin_target_config_only_shortens_it():
-    defaults = json.loads(g.ExperimentConfig().to_json())["stage1"]
+    defaults = json.loads(g.experiment.ExperimentConfig().to_json())["stage1"]
     assert defaults["target"]["radius"] == 0.02 and defaults["target"]["length"] == 0.2
     assert defaults["sampler"]["touch_point"][2] == defaults["trial"]["hand_point"][2] == -0.03
     assert defaults["arm"]["digits"]["thumb"]["max_flexion"] == 0.6
     path = Path(__file__).parents[2] / "config" / "experiment" / "thin-target.json"
-    s1 = json.loads(g.ExperimentConfig.load(path).to_json())["stage1"]
+    s1 = json.loads(g.experiment.ExperimentConfig.load(path).to_json())["stage1"]
     assert s1["target"]["length"] == 0.12
     s1["target"]["length"] = defaults["target"]["length"]
     assert s1 == defaults
+
+
+def test_a_mesh_target_runs_through_a_short_experiment(backend, tmp_path):
+    """config/experiment/hex-prism.json's mesh as the tiny experiment's target: both stages run
+    on it, the report names it, and its trials present it (the mass is the mesh's)."""
+    repo = Path(__file__).parents[2]
+    cfg = tiny_config()
+    cfg["stage1"]["target"]["kind"] = "mesh"
+    cfg["stage1"]["target"]["mesh"].update(
+        {"path": str(repo / "data" / "meshes" / "hex_prism.stl"), "scale": 0.001}
+    )
+    out = tmp_path / "run"
+    assert experiment(backend, write_config(tmp_path, cfg), out) == 0
+    report = json.loads((out / "report.json").read_text())
+    assert report["status"] == "complete"
+    target = report["config"]["stage1"]["target"]
+    assert target["kind"] == "mesh" and target["mesh"]["path"].endswith("hex_prism.stl")
+    assert "hex_prism.stl" in (out / "report.md").read_text()
+    assert get(report, "stage1.trials") == STAGE1["trials"]
+    assert get(report, "stage2.eval.n") == GRID[0] * GRID[1] * GRID[2]
+    rows = trials_rows(out)
+    assert len(rows) > 1 + STAGE1["trials"]

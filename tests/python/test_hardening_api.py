@@ -36,13 +36,13 @@ def expect(name, call):
     sys.exit(4)
 
 def short():
-    o = g.ReachOptions()
+    o = g.control.ReachOptions()
     o.timeout = 0.05
     return o
 
-w = g.create_world(BACKEND)
-arm = g.HandArm.build(w)
-ctl = g.ArmController(arm)
+w = g.physics.create_world(BACKEND)
+arm = g.body.HandArm.build(w)
+ctl = g.control.ArmController(arm)
 """
 
 
@@ -65,59 +65,59 @@ def run_isolated(code, backend):
 BAD_CALLS = {
     "reach_in_an_empty_world": (
         "StaleIdError",
-        "g.run_reach(g.create_world(BACKEND), arm, ctl, GOAL, short())",
+        "g.control.run_reach(g.physics.create_world(BACKEND), arm, ctl, GOAL, short())",
         "another world",
     ),
     "reach_in_a_world_with_its_own_arm": (
         "StaleIdError",
-        "wb = g.create_world(BACKEND); g.HandArm.build(wb); g.run_reach(wb, arm, ctl, GOAL, short())",
+        "wb = g.physics.create_world(BACKEND); g.body.HandArm.build(wb); g.control.run_reach(wb, arm, ctl, GOAL, short())",
         "another world",
     ),
     "controller_of_another_arm": (
         "ConfigError",
-        "g.run_reach(w, arm, g.ArmController(g.HandArm.build(g.create_world(BACKEND))), GOAL, short())",
+        "g.control.run_reach(w, arm, g.control.ArmController(g.body.HandArm.build(g.physics.create_world(BACKEND))), GOAL, short())",
         "another arm",
     ),
     "reach_after_bodies_removed": (
         "StaleIdError",
-        "[w.remove_body(b) for b in arm.bodies[1:]]; g.run_reach(w, arm, ctl, GOAL, short())",
+        "[w.remove_body(b) for b in arm.bodies[1:]]; g.control.run_reach(w, arm, ctl, GOAL, short())",
         "was removed",
     ),
     "reach_after_a_joint_removed": (
         "StaleIdError",
-        "w.remove_joint(arm.joints[1]); g.run_reach(w, arm, ctl, GOAL, short())",
+        "w.remove_joint(arm.joints[1]); g.control.run_reach(w, arm, ctl, GOAL, short())",
         "was removed",
     ),
     "teleport_in_another_world": (
         "StaleIdError",
-        "arm.teleport(g.create_world(BACKEND), GOAL)",
+        "arm.teleport(g.physics.create_world(BACKEND), GOAL)",
         "another world",
     ),
     "motor_state_of_an_empty_readout": (
         "ConfigError",
-        "arm.motor_state(g.JointStates())",
+        "arm.motor_state(g.physics.JointStates())",
         "joint readout",
     ),
     "hand_position_of_an_empty_readout": (
         "ConfigError",
-        "arm.hand_position(g.BodyStates())",
+        "arm.hand_position(g.physics.BodyStates())",
         "body readout",
     ),
     "build_with_4_start_values": (
         "ConfigError",
-        "g.HandArm.build(w, g.ArmSpec(), [0, 1, 1.6, 0])",
+        "g.body.HandArm.build(w, g.body.ArmSpec(), [0, 1, 1.6, 0])",
         "got 4",
     ),
     "build_with_6_start_values": (
         "ConfigError",
-        "g.HandArm.build(w, g.ArmSpec(), np.zeros(6))",
+        "g.body.HandArm.build(w, g.body.ArmSpec(), np.zeros(6))",
         "got 6",
     ),
-    "build_with_a_wrong_type": ("TypeError", "g.HandArm.build(w, 'x')", "incompatible"),
-    "pads_with_a_wrong_type": ("TypeError", "g.FingerPads.build(w, 'x')", "incompatible"),
+    "build_with_a_wrong_type": ("TypeError", "g.body.HandArm.build(w, 'x')", "incompatible"),
+    "pads_with_a_wrong_type": ("TypeError", "g.touch.FingerPads.build(w, 'x')", "incompatible"),
     "update_with_an_empty_readout": (
         "ConfigError",
-        "ctl.update(g.JointStates(), 0.001, np.zeros(w.joint_slot_count))",
+        "ctl.update(g.physics.JointStates(), 0.001, np.zeros(w.joint_slot_count))",
         "joint readout",
     ),
     "update_into_a_short_array": (
@@ -153,13 +153,17 @@ BAD_CALLS = {
     # Found by test_property_api.py: these read past the array (SIGSEGV).
     "winner_of_a_short_activity": (
         "ConfigError",
-        "g.PopulationCode().winner(np.zeros(3))",
+        "g.learn.PopulationCode().winner(np.zeros(3))",
         "the bank has 21 units",
     ),
-    "decode_of_an_empty_activity": ("ConfigError", "g.PopulationCode().decode([])", "has 0 values"),
+    "decode_of_an_empty_activity": (
+        "ConfigError",
+        "g.learn.PopulationCode().decode([])",
+        "has 0 values",
+    ),
     "preferred_unit_out_of_range": (
         "ConfigError",
-        "g.PopulationCode().preferred(21)",
+        "g.learn.PopulationCode().preferred(21)",
         "must be in [0, 21)",
     ),
 }
@@ -200,7 +204,7 @@ THREADED = {
     "two_reaches": """
         def job():
             for _ in range(2):
-                g.run_reach(w, arm, ctl, GOAL)
+                g.control.run_reach(w, arm, ctl, GOAL)
         jobs = [job, job]
     """,
     # Stepping while another thread adds and removes bodies.
@@ -209,7 +213,7 @@ THREADED = {
             for _ in range(2000):
                 w.step_n(2)
         def builder():
-            d = g.BodyDesc(); d.shape = g.Sphere(0.01); d.mass = 0.01; d.pose = g.Pose([1.0, 1.0, 1.0])
+            d = g.physics.BodyDesc(); d.shape = g.physics.Sphere(0.01); d.mass = 0.01; d.pose = g.physics.Pose([1.0, 1.0, 1.0])
             for _ in range(300):
                 try:
                     b = w.add_body(d)
@@ -261,16 +265,16 @@ def test_one_world_from_two_threads_refuses_instead_of_crashing(backend, case):
 
 
 def test_a_readout_view_is_never_left_on_freed_memory(backend):
-    w = g.create_world(backend)
-    d = g.BodyDesc()
-    d.shape = g.Sphere(0.05)
+    w = g.physics.create_world(backend)
+    d = g.physics.BodyDesc()
+    d.shape = g.physics.Sphere(0.05)
     d.mass = 1.0
     w.add_body(d)
-    states = g.BodyStates()
+    states = g.physics.BodyStates()
     w.read_body_states(states)
     pos = states.position
     for i in range(50):
-        d.pose = g.Pose([0.0, 0.0, 1.0 + i])
+        d.pose = g.physics.Pose([0.0, 0.0, 1.0 + i])
         w.add_body(d)
     # Refilling with more bodies reallocates: refused while the view lives (this read used to
     # succeed and leave `pos` on freed memory, reading 1e+214 where 0 was).
@@ -287,11 +291,11 @@ def test_a_readout_view_is_never_left_on_freed_memory(backend):
     w.read_body_states(states)
     assert vel[0, 2] < 0.0
     # The joint readout likewise.
-    arm = g.HandArm.build(w)
-    js = g.JointStates()
+    arm = g.body.HandArm.build(w)
+    js = g.physics.JointStates()
     w.read_joint_states(js)
     angle = js.angle
-    g.HandArm.build(w)  # a second arm: more joint slots
+    g.body.HandArm.build(w)  # a second arm: more joint slots
     with pytest.raises(BufferError):
         w.read_joint_states(js)
     del angle
@@ -300,8 +304,8 @@ def test_a_readout_view_is_never_left_on_freed_memory(backend):
 
 
 def test_a_view_keeps_its_readout_alive(backend):
-    w = g.create_world(backend)
-    g.HandArm.build(w)
+    w = g.physics.create_world(backend)
+    g.body.HandArm.build(w)
     js = w.read_joint_states()
     angle = js.angle
     expected = angle.copy()

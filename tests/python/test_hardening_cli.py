@@ -73,17 +73,17 @@ def test_a_config_nested_as_deep_as_the_limit_is_read_to_its_key(tmp_path, capsy
 def test_an_endless_config_file_is_refused_after_the_size_limit(tmp_path):
     r = cli("experiment", "--config", "/dev/zero", "--out", str(tmp_path / "run"))
     assert r.returncode == 2 and one_line_error(r.stderr)
-    assert "/dev/zero" in r.stderr and str(g.MAX_CONFIG_BYTES) in r.stderr
+    assert "/dev/zero" in r.stderr and str(g.experiment.MAX_CONFIG_BYTES) in r.stderr
     assert not (tmp_path / "run").exists()
 
 
 def test_a_config_over_the_size_limit_is_refused_and_one_under_it_is_read(tmp_path, capsys):
-    text = g.ExperimentConfig().to_json()
+    text = g.experiment.ExperimentConfig().to_json()
     big = tmp_path / "big.json"
-    big.write_text(text + " " * (g.MAX_CONFIG_BYTES - len(text) + 1))
+    big.write_text(text + " " * (g.experiment.MAX_CONFIG_BYTES - len(text) + 1))
     assert main(["experiment", "--config", str(big), "--print-config"]) == 2
     assert "larger than" in capsys.readouterr().err
-    big.write_text(text + " " * (g.MAX_CONFIG_BYTES - len(text)))
+    big.write_text(text + " " * (g.experiment.MAX_CONFIG_BYTES - len(text)))
     assert main(["experiment", "--config", str(big), "--print-config"]) == 0
 
 
@@ -113,30 +113,30 @@ def test_a_config_the_components_refuse_writes_nothing_and_names_key_and_file(
     edit(cfg)
     path = write_config(tmp_path, cfg)
     out = tmp_path / "run"
-    assert experiment(g.default_backend(), path, out) == 2
+    assert experiment(g.physics.default_backend(), path, out) == 2
     err = capsys.readouterr().err
     assert one_line_error(err) and err.startswith("graspling: error: " + key) and str(path) in err
     assert "Config." not in err  # no C++ struct's name
     assert not out.exists()
     # ... nor with --force over an earlier run: its files stay as they were.
     before = fake_run(out)
-    assert experiment(g.default_backend(), path, out, "--force") == 2
+    assert experiment(g.physics.default_backend(), path, out, "--force") == 2
     assert key in capsys.readouterr().err
     assert snapshot(out) == before
     # --print-config refuses it too, and so does loading it.
     assert main(["experiment", "--config", str(path), "--print-config"]) == 2
     with pytest.raises(g.ConfigError, match=key.replace(".", r"\.")):
-        g.ExperimentConfig.load(path)
+        g.experiment.ExperimentConfig.load(path)
 
 
 def test_the_runner_checks_the_components_before_the_out_dir(tmp_path):
     # The C++ runner's own check, for a config built in code (no file): the key, and no folder.
-    cfg = g.ExperimentConfig.from_json(json.dumps(tiny_config()))
+    cfg = g.experiment.ExperimentConfig.from_json(json.dumps(tiny_config()))
     cfg.stage1.sampler.min_distance = 100
-    opts = g.RunOptions()
+    opts = g.experiment.RunOptions()
     opts.out_dir = str(tmp_path / "run")
     with pytest.raises(g.ConfigError, match=r"stage1\.sampler\.min_distance"):
-        g.run_experiment(cfg, g.default_backend(), opts)
+        g.experiment.run_experiment(cfg, g.physics.default_backend(), opts)
     assert not (tmp_path / "run").exists()
 
 
@@ -147,27 +147,27 @@ def test_a_second_run_into_a_locked_folder_is_refused_and_loses_nothing(tiny, tm
     out = tmp_path / "run"
     before = fake_run(out)
     with folder_lock(out):  # as a run under way holds it
-        assert experiment(g.default_backend(), tiny, out, "--force") == 2
+        assert experiment(g.physics.default_backend(), tiny, out, "--force") == 2
         err = capsys.readouterr().err
         assert one_line_error(err) and "in use by another run" in err
-        assert experiment(g.default_backend(), tiny, out, "--resume") == 2
+        assert experiment(g.physics.default_backend(), tiny, out, "--resume") == 2
     after = snapshot(out)
     del after[LOCK_FILE]
     assert after == before
 
 
 def test_the_runner_itself_takes_the_lock(tmp_path):
-    # g.run_experiment (the C++ runner, no CLI around it) takes the folder's lock itself: a
+    # g.experiment.run_experiment (the C++ runner, no CLI around it) takes the folder's lock itself: a
     # folder another run holds is an OutputError, and its files stay as they were.
     out = tmp_path / "run"
     before = fake_run(out)
-    cfg = g.ExperimentConfig.from_json(json.dumps(tiny_config()))
-    opts = g.RunOptions()
+    cfg = g.experiment.ExperimentConfig.from_json(json.dumps(tiny_config()))
+    opts = g.experiment.RunOptions()
     opts.out_dir = str(out)
     opts.force = True
     with folder_lock(out):
         with pytest.raises(g.OutputError, match="in use by another run"):
-            g.run_experiment(cfg, g.default_backend(), opts)
+            g.experiment.run_experiment(cfg, g.physics.default_backend(), opts)
     after = snapshot(out)
     del after[LOCK_FILE]
     assert after == before
@@ -232,7 +232,7 @@ def test_a_duration_no_step_count_reaches_is_refused(edit, key, tmp_path, capsys
     cfg = tiny_config()
     edit(cfg)
     out = tmp_path / "run"
-    assert experiment(g.default_backend(), write_config(tmp_path, cfg), out) == 2
+    assert experiment(g.physics.default_backend(), write_config(tmp_path, cfg), out) == 2
     err = capsys.readouterr().err
     assert one_line_error(err) and key in err and "time steps" in err
     assert not out.exists()
@@ -241,7 +241,7 @@ def test_a_duration_no_step_count_reaches_is_refused(edit, key, tmp_path, capsys
 def test_a_long_but_reachable_timeout_is_accepted():
     cfg = tiny_config()
     cfg["stage1"]["trial"]["timeout"] = 1e5  # 1e8 steps
-    assert g.ExperimentConfig.from_json(json.dumps(cfg)).stage1.trial.timeout == 1e5
+    assert g.experiment.ExperimentConfig.from_json(json.dumps(cfg)).stage1.trial.timeout == 1e5
 
 
 # ---- 9: seeds, one-line errors, empty names, zoom, --force's figures ----
@@ -253,7 +253,7 @@ def test_a_seed_at_or_above_2_63_reads_back_from_its_own_config(seed, tmp_path, 
     text = capsys.readouterr().out
     own = tmp_path / "config.json"
     own.write_text(text)
-    assert g.ExperimentConfig.load(own).seed == seed
+    assert g.experiment.ExperimentConfig.load(own).seed == seed
     assert main(["experiment", "--config", str(own), "--print-config"]) == 0
     assert capsys.readouterr().out == text
 
@@ -261,7 +261,9 @@ def test_a_seed_at_or_above_2_63_reads_back_from_its_own_config(seed, tmp_path, 
 def test_a_run_with_a_seed_above_2_63_resumes(tiny, tmp_path, capsys):
     out = tmp_path / "run"
     seed = str(2**63 + 7)
-    assert experiment(g.default_backend(), tiny, out, "--seed", seed, "--stop-after", "1") == 0
+    assert (
+        experiment(g.physics.default_backend(), tiny, out, "--seed", seed, "--stop-after", "1") == 0
+    )
     assert json.loads((out / "config.json").read_text())["seed"] == int(seed)
     capsys.readouterr()
     assert (
@@ -269,7 +271,7 @@ def test_a_run_with_a_seed_above_2_63_resumes(tiny, tmp_path, capsys):
             [
                 "experiment",
                 "--backend",
-                g.default_backend(),
+                g.physics.default_backend(),
                 "--out",
                 str(out),
                 "--quiet",
@@ -333,10 +335,10 @@ def test_a_folder_where_the_checkpoint_should_be_is_one_line(tiny, tmp_path, cap
     out = tmp_path / "run"
     (out / "checkpoint.bin").mkdir(parents=True)
     (out / "checkpoint.bin" / "x").write_text("x")
-    assert experiment(g.default_backend(), tiny, out, "--resume") == 2
+    assert experiment(g.physics.default_backend(), tiny, out, "--resume") == 2
     err = capsys.readouterr().err
     assert one_line_error(err) and "checkpoint.bin" in err and "folder" in err
-    assert experiment(g.default_backend(), tiny, out, "--force") == 2
+    assert experiment(g.physics.default_backend(), tiny, out, "--force") == 2
     assert one_line_error(capsys.readouterr().err)
     assert (out / "checkpoint.bin" / "x").read_text() == "x"
 
@@ -373,14 +375,14 @@ def test_an_empty_name_or_a_senseless_zoom_is_refused_not_defaulted(
 def test_retina_zoom_1_writes_the_image_at_its_own_size(tmp_path, capsys):
     png = tmp_path / "r.png"
     assert main(["retina", "--png", str(png), "--zoom", "1"]) == 0
-    w, h = g.RetinaSpec().width, g.RetinaSpec().height
+    w, h = g.vision.RetinaSpec().width, g.vision.RetinaSpec().height
     assert png.read_bytes()[16:24] == w.to_bytes(4, "big") + h.to_bytes(4, "big")
 
 
 def test_force_removes_the_replaced_runs_figures(tiny, tmp_path, capsys):
     out = tmp_path / "run"
     fake_run(out)
-    assert experiment(g.default_backend(), tiny, out, "--force", "--stop-after", "1") == 0
+    assert experiment(g.physics.default_backend(), tiny, out, "--force", "--stop-after", "1") == 0
     # The partial run draws no Fig. 4a: the earlier run's is gone, not left beside it.
     assert not (out / "fig4a.png").exists()
     assert b"earlier" not in (out / "report.md").read_bytes()

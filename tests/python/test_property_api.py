@@ -114,11 +114,11 @@ FOREIGN = [
     object(),
     g,
     len,
-    g.JointStates(),
-    g.BodyStates(),
-    g.Pose(),
-    g.BodyId(),
-    g.ArmSpec(),
+    g.physics.JointStates(),
+    g.physics.BodyStates(),
+    g.physics.Pose(),
+    g.physics.BodyId(),
+    g.body.ArmSpec(),
 ]
 
 
@@ -159,7 +159,7 @@ def still_works(w):
     """The world steps (a StepStatus, whatever the state) and reads out after the calls."""
     print(f"{time.monotonic() - T0:8.3f} still works", flush=True)
     s = w.step()
-    assert isinstance(s, g.StepStatus)
+    assert isinstance(s, g.physics.StepStatus)
     bs = w.read_body_states()
     js = w.read_joint_states()
     assert bs.position.shape == (len(bs), 3) and js.angle.shape == (len(js),)
@@ -167,7 +167,7 @@ def still_works(w):
 
 
 def short():
-    o = g.ReachOptions()
+    o = g.control.ReachOptions()
     o.timeout = 0.02
     return o
 
@@ -180,10 +180,10 @@ def short():
 def prop_arrays_into_arm_and_world(data):
     """Arrays of every size, dtype and shape, and foreign objects, where the API takes a
     vector: torques, goals, motor states, start poses, velocities, forces, poses."""
-    w = g.create_world(BACKEND)
-    arm = g.HandArm.build(w)
-    ctl = g.ArmController(arm)
-    model = g.ArmModel(g.ArmSpec())
+    w = g.physics.create_world(BACKEND)
+    arm = g.body.HandArm.build(w)
+    ctl = g.control.ArmController(arm)
+    model = g.body.ArmModel(g.body.ArmSpec())
     slots = w.joint_slot_count
     ops = [
         ("set_joint_torques", lambda x: w.set_joint_torques(x)),
@@ -193,8 +193,8 @@ def prop_arrays_into_arm_and_world(data):
         ("set_goal_clamped", lambda x: ctl.set_goal_clamped(x)),
         ("update_torques", lambda x: ctl.update(w.read_joint_states(), 0.001, x)),
         ("update_readout", lambda x: ctl.update(x, 0.001, np.zeros(slots))),
-        ("build_start", lambda x: g.HandArm.build(w, g.ArmSpec(), x)),
-        ("run_reach_goal", lambda x: g.run_reach(w, arm, ctl, x, short())),
+        ("build_start", lambda x: g.body.HandArm.build(w, g.body.ArmSpec(), x)),
+        ("run_reach_goal", lambda x: g.control.run_reach(w, arm, ctl, x, short())),
         ("motor_state", lambda x: arm.motor_state(x)),
         ("hand_position", lambda x: arm.hand_position(x)),
         ("joint_angles", lambda x: model.joint_angles(x)),
@@ -202,8 +202,11 @@ def prop_arrays_into_arm_and_world(data):
         ("model_hand_position", lambda x: model.hand_position(x)),
         ("set_body_velocity", lambda x: w.set_body_velocity(arm.palm_body, x, x)),
         ("apply_force", lambda x: w.apply_force(arm.palm_body, x, [0.0, 0.0, 0.0])),
-        ("pose", lambda x: w.set_body_pose(arm.palm_body, g.Pose(x, [1.0, 0.0, 0.0, 0.0]))),
-        ("orientation", lambda x: w.set_body_pose(arm.bodies[2], g.Pose([0.0, 0.0, 1.0], x))),
+        ("pose", lambda x: w.set_body_pose(arm.palm_body, g.physics.Pose(x, [1.0, 0.0, 0.0, 0.0]))),
+        (
+            "orientation",
+            lambda x: w.set_body_pose(arm.bodies[2], g.physics.Pose([0.0, 0.0, 1.0], x)),
+        ),
     ]
     for _ in range(data.draw(st.integers(1, 6))):
         name, op = data.draw(st.sampled_from(ops))
@@ -224,22 +227,27 @@ def prop_arrays_into_arm_and_world(data):
 def prop_stale_ids_and_foreign_worlds(data):
     """An arm, its controller and its parts used with another world, after parts of it were
     removed, with null ids and with ids of another world."""
-    wa = g.create_world(BACKEND)
-    wb = g.create_world(BACKEND)
-    arm = g.HandArm.build(wa)
-    other = g.HandArm.build(wb) if data.draw(st.booleans()) else None
-    ctl = g.ArmController(arm)
+    wa = g.physics.create_world(BACKEND)
+    wb = g.physics.create_world(BACKEND)
+    arm = g.body.HandArm.build(wa)
+    other = g.body.HandArm.build(wb) if data.draw(st.booleans()) else None
+    ctl = g.control.ArmController(arm)
     goal = [0.2, 0.8, 1.4, 0.0, 0.2]
     for body in data.draw(st.lists(st.sampled_from(arm.bodies), max_size=3, unique=True)):
         call("remove_body", wa.remove_body, body)
     for joint in data.draw(st.lists(st.sampled_from(arm.joints), max_size=2, unique=True)):
         call("remove_joint", wa.remove_joint, joint)
-    bodies = list(arm.bodies) + [g.BodyId()] + (list(other.bodies[:3]) if other else [])
-    joints = list(arm.joints[:3]) + [g.JointId()] + (list(other.joints[:2]) if other else [])
+    bodies = list(arm.bodies) + [g.physics.BodyId()] + (list(other.bodies[:3]) if other else [])
+    joints = (
+        list(arm.joints[:3]) + [g.physics.JointId()] + (list(other.joints[:2]) if other else [])
+    )
     worlds = st.sampled_from([wa, wb])
     ops = [
-        ("run_reach", lambda w, b, j: g.run_reach(w, arm, ctl, goal, short())),
-        ("run_reach_other_ctl", lambda w, b, j: g.run_reach(w, other or arm, ctl, goal, short())),
+        ("run_reach", lambda w, b, j: g.control.run_reach(w, arm, ctl, goal, short())),
+        (
+            "run_reach_other_ctl",
+            lambda w, b, j: g.control.run_reach(w, other or arm, ctl, goal, short()),
+        ),
         ("teleport", lambda w, b, j: arm.teleport(w, goal)),
         ("check_world", lambda w, b, j: arm.check_world(w)),
         ("motor_state", lambda w, b, j: arm.motor_state(w.read_joint_states())),
@@ -248,20 +256,22 @@ def prop_stale_ids_and_foreign_worlds(data):
             "update",
             lambda w, b, j: ctl.update(w.read_joint_states(), 0.001, np.zeros(w.joint_slot_count)),
         ),
-        ("controller", lambda w, b, j: g.ArmController(arm)),
-        ("pads", lambda w, b, j: g.FingerPads.build(w, arm)),
+        ("controller", lambda w, b, j: g.control.ArmController(arm)),
+        ("pads", lambda w, b, j: g.touch.FingerPads.build(w, arm)),
         ("remove_body", lambda w, b, j: w.remove_body(b)),
         ("remove_joint", lambda w, b, j: w.remove_joint(j)),
         (
             "set_body_pose",
-            lambda w, b, j: w.set_body_pose(b, g.Pose([0.0, 0.0, 1.0], [1.0, 0.0, 0.0, 0.0])),
+            lambda w, b, j: w.set_body_pose(
+                b, g.physics.Pose([0.0, 0.0, 1.0], [1.0, 0.0, 0.0, 0.0])
+            ),
         ),
         (
             "set_body_velocity",
             lambda w, b, j: w.set_body_velocity(b, [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]),
         ),
         ("apply_force", lambda w, b, j: w.apply_force(b, [0.0, 0.0, 1.0], [0.0, 0.0, 0.0])),
-        ("set_body_motion", lambda w, b, j: w.set_body_motion(b, g.MotionType.kinematic)),
+        ("set_body_motion", lambda w, b, j: w.set_body_motion(b, g.physics.MotionType.kinematic)),
         ("set_pair_collision", lambda w, b, j: w.set_pair_collision(b, bodies[0], False)),
         ("is_valid", lambda w, b, j: (w.is_valid(b), w.is_valid(j))),
         ("body_name", lambda w, b, j: w.body_name(b)),
@@ -282,7 +292,7 @@ def prop_stale_ids_and_foreign_worlds(data):
 
 
 def hinge(parent, child):
-    d = g.HingeDesc()
+    d = g.physics.HingeDesc()
     d.parent = parent
     d.child = child
     return d
@@ -291,11 +301,13 @@ def hinge(parent, child):
 def shapes():
     vec3 = st.tuples(FLOATS, FLOATS, FLOATS)
     return st.one_of(
-        st.builds(lambda v: g.Box(list(v)), vec3),
-        st.builds(g.Sphere, FLOATS),
-        st.builds(g.Capsule, FLOATS, FLOATS),
-        st.builds(g.Cylinder, FLOATS, FLOATS),
-        st.builds(lambda pts: g.ConvexHull([list(p) for p in pts]), st.lists(vec3, max_size=8)),
+        st.builds(lambda v: g.physics.Box(list(v)), vec3),
+        st.builds(g.physics.Sphere, FLOATS),
+        st.builds(g.physics.Capsule, FLOATS, FLOATS),
+        st.builds(g.physics.Cylinder, FLOATS, FLOATS),
+        st.builds(
+            lambda pts: g.physics.ConvexHull([list(p) for p in pts]), st.lists(vec3, max_size=8)
+        ),
     )
 
 
@@ -310,17 +322,19 @@ def prop_descriptions(data):
     def put(obj, field, value):
         call("set " + field, setattr, obj, field, value)
 
-    cfg = g.WorldConfig()
+    cfg = g.physics.WorldConfig()
     if data.draw(st.booleans()):
         put(cfg, "time_step", data.draw(FLOATS))
         put(cfg, "solver_iterations", data.draw(st.integers(-5, 200)))
         put(cfg, "gravity", list(data.draw(vec3)))
         put(cfg, "max_contacts_per_pair", data.draw(st.integers(-2, 16)))
         put(cfg, "max_linear_speed", data.draw(FLOATS))
-    w = call("create_world", g.create_world, BACKEND, cfg) or g.create_world(BACKEND)
-    bodies = [g.BodyId()]
+    w = call("create_world", g.physics.create_world, BACKEND, cfg) or g.physics.create_world(
+        BACKEND
+    )
+    bodies = [g.physics.BodyId()]
     for _ in range(data.draw(st.integers(1, 5))):
-        d = g.BodyDesc()
+        d = g.physics.BodyDesc()
         shape = call("shape", lambda: data.draw(shapes()))
         if shape is not None:
             put(d, "shape", shape)
@@ -331,12 +345,18 @@ def prop_descriptions(data):
             d,
             "motion",
             data.draw(
-                st.sampled_from([g.MotionType.dynamic, g.MotionType.kinematic, g.MotionType.fixed])
+                st.sampled_from(
+                    [
+                        g.physics.MotionType.dynamic,
+                        g.physics.MotionType.kinematic,
+                        g.physics.MotionType.fixed,
+                    ]
+                )
             ),
         )
         pose = call(
             "pose",
-            lambda: g.Pose(
+            lambda: g.physics.Pose(
                 list(data.draw(vec3)), list(data.draw(st.tuples(FLOATS, FLOATS, FLOATS, FLOATS)))
             ),
         )
@@ -360,12 +380,12 @@ def prop_descriptions(data):
             put(h, "upper", data.draw(FLOATS))
             call("add_hinge", w.add_hinge, h)
         elif kind == "fixed":
-            f = g.FixedJointDesc()
+            f = g.physics.FixedJointDesc()
             put(f, "parent", a)
             put(f, "child", b)
             call("add_fixed_joint", w.add_fixed_joint, f)
         else:
-            s = g.SpringDesc()
+            s = g.physics.SpringDesc()
             put(s, "a", a)
             put(s, "b", b)
             for field in [
@@ -386,25 +406,25 @@ def prop_descriptions(data):
 def prop_readout_views(data):
     """NumPy views of readouts while the world grows and shrinks under them (a refill that
     would reallocate under a live view is a BufferError), each view read after every call."""
-    w = g.create_world(BACKEND)
-    bs, js = g.BodyStates(), g.JointStates()
+    w = g.physics.create_world(BACKEND)
+    bs, js = g.physics.BodyStates(), g.physics.JointStates()
     views = []
-    d = g.BodyDesc()
-    d.shape = g.Sphere(0.02)
+    d = g.physics.BodyDesc()
+    d.shape = g.physics.Sphere(0.02)
     d.mass = 0.1
     added = []
     ops = ["add", "remove", "arm", "read_bodies", "read_joints", "view", "drop", "step"]
     for _ in range(data.draw(st.integers(1, 12))):
         op = data.draw(st.sampled_from(ops))
         if op == "add":
-            d.pose = g.Pose([0.0, 0.0, 0.5 + 0.1 * len(added)])
+            d.pose = g.physics.Pose([0.0, 0.0, 0.5 + 0.1 * len(added)])
             b = call("add_body", w.add_body, d)
             if b is not None:
                 added.append(b)
         elif op == "remove" and added:
             call("remove_body", w.remove_body, added.pop(data.draw(st.integers(0, len(added) - 1))))
         elif op == "arm":
-            call("build", g.HandArm.build, w)
+            call("build", g.body.HandArm.build, w)
         elif op == "read_bodies":
             call("read_body_states", w.read_body_states, bs)
         elif op == "read_joints":
@@ -440,16 +460,16 @@ def prop_readout_views(data):
 def prop_learning_and_config(data):
     """Buffers, networks, population codes and schedules of any config, fed anything; network
     and buffer files and config text of random bytes."""
-    rng = g.Rng(data.draw(st.integers(0, 2**64 - 1)))
-    bc = g.TrainingBufferConfig()
+    rng = g.learn.Rng(data.draw(st.integers(0, 2**64 - 1)))
+    bc = g.learn.TrainingBufferConfig()
     if data.draw(st.booleans()):
         call("buffer_config", setattr, bc, "capacity", data.draw(st.integers(-3, 300)))
         call("buffer_config", setattr, bc, "input_size", data.draw(st.integers(-3, 8)))
-    buf = call("buffer", g.TrainingBuffer, bc) or g.TrainingBuffer()
+    buf = call("buffer", g.learn.TrainingBuffer, bc) or g.learn.TrainingBuffer()
     for _ in range(data.draw(st.integers(0, 4))):
         call("log", buf.log, data.draw(junk(6)), data.draw(junk(6)), data.draw(FLOATS))
     call("getitem", lambda: buf[data.draw(st.integers(-(2**63), 2**63 - 1))])
-    rc = g.ReachNetworkConfig()
+    rc = g.learn.ReachNetworkConfig()
     if data.draw(st.booleans()):
         call(
             "hidden",
@@ -459,31 +479,33 @@ def prop_learning_and_config(data):
             data.draw(st.lists(st.integers(-2, 32), max_size=3)),
         )
         call("input_min", setattr, rc, "input_min", data.draw(junk(4)))
-    reach = call("reach", g.ReachNetwork, rc, rng)
+    reach = call("reach", g.learn.ReachNetwork, rc, rng)
     if reach is not None:
         call("goal", reach.goal, data.draw(junk(4)))
         call("noisy_goal", reach.noisy_goal, data.draw(junk(4)), data.draw(FLOATS), rng)
-        call("train", reach.train, buf, g.TrainConfig(), rng)
-    pert = call("perturbation", g.PerturbationNetwork, g.PerturbationNetworkConfig(), rng)
+        call("train", reach.train, buf, g.learn.TrainConfig(), rng)
+    pert = call(
+        "perturbation", g.learn.PerturbationNetwork, g.learn.PerturbationNetworkConfig(), rng
+    )
     if pert is not None:
         call("sample", pert.sample, data.draw(junk(4)), data.draw(FLOATS), rng)
         call("best", pert.best, data.draw(junk(4)))
-    pc = g.PopulationCodeConfig()
+    pc = g.learn.PopulationCodeConfig()
     if data.draw(st.booleans()):
         call("size", setattr, pc, "size", data.draw(st.integers(-2, 40)))
         call("min", setattr, pc, "min", data.draw(FLOATS))
         call("max", setattr, pc, "max", data.draw(FLOATS))
         call("width", setattr, pc, "tuning_width", data.draw(FLOATS))
-    code = call("population_code", g.PopulationCode, pc)
+    code = call("population_code", g.learn.PopulationCode, pc)
     if code is not None:
         call("encode", code.encode, data.draw(junk()))
         call("winner", code.winner, data.draw(junk(40)))
         call("decode", code.decode, data.draw(junk(40)))
         call("preferred", code.preferred, data.draw(st.integers(-(2**31), 2**31)))
-    ac = g.AnnealingConfig()
+    ac = g.learn.AnnealingConfig()
     call("initial", setattr, ac, "initial", data.draw(FLOATS))
     call("time_constant", setattr, ac, "time_constant", data.draw(FLOATS))
-    sched = call("schedule", g.AnnealingSchedule, ac)
+    sched = call("schedule", g.learn.AnnealingSchedule, ac)
     if sched is not None:
         call("value", sched.value, data.draw(st.integers(-(2**31), 2**31 - 1)))
     raw = data.draw(st.binary(max_size=200))
@@ -505,7 +527,7 @@ def prop_learning_and_config(data):
             ),
         )
     )
-    call("from_json", g.ExperimentConfig.from_json, text)
+    call("from_json", g.experiment.ExperimentConfig.from_json, text)
 
 
 @SETTINGS
@@ -513,7 +535,9 @@ def prop_learning_and_config(data):
 def prop_scene_and_vision(data):
     """Targets of any size, mesh files of random bytes, the sampler and the retina fed
     anything."""
-    call("cylinder", g.Target.cylinder, data.draw(FLOATS), data.draw(FLOATS), data.draw(FLOATS))
+    call(
+        "cylinder", g.scene.Target.cylinder, data.draw(FLOATS), data.draw(FLOATS), data.draw(FLOATS)
+    )
     raw = data.draw(
         st.one_of(
             st.binary(max_size=300),
@@ -527,13 +551,13 @@ def prop_scene_and_vision(data):
         path = os.path.join(d, "mesh." + ext)
         with open(path, "wb") as f:
             f.write(raw)
-        t = call("from_mesh", g.Target.from_mesh, path, data.draw(FLOATS), data.draw(FLOATS))
+        t = call("from_mesh", g.scene.Target.from_mesh, path, data.draw(FLOATS), data.draw(FLOATS))
         if t is not None:
-            call("body_desc", t.body_desc, g.Pose())
-        call("from_mesh_folder", g.Target.from_mesh, d)
+            call("body_desc", t.body_desc, g.physics.Pose())
+        call("from_mesh_folder", g.scene.Target.from_mesh, d)
     sampler = SAMPLER
     call("touch_point", sampler.touch_point, data.draw(junk(6)))
-    call("in_set", sampler.in_set, data.draw(junk(4)), g.TargetSet.training)
+    call("in_set", sampler.in_set, data.draw(junk(4)), g.scene.TargetSet.training)
     call(
         "grid",
         sampler.grid,
@@ -542,7 +566,7 @@ def prop_scene_and_vision(data):
     call(
         "draw_many",
         sampler.draw_many,
-        g.TargetStream.training(data.draw(st.integers(0, 2**64 - 1))),
+        g.scene.TargetStream.training(data.draw(st.integers(0, 2**64 - 1))),
         data.draw(st.integers(-3, 5)),
     )
     retina = RETINA
@@ -570,8 +594,8 @@ def main(backend, name):
     global BACKEND, SAMPLER, RETINA
     BACKEND = backend
     warnings.simplefilter("ignore")  # NumPy's casts of NaN and overflows, the pads' warnings
-    SAMPLER = g.TargetSampler()
-    RETINA = g.Retina(g.RetinaSpec())
+    SAMPLER = g.scene.TargetSampler()
+    RETINA = g.vision.Retina(g.vision.RetinaSpec())
     PROPERTIES[name]()
     print("property held", flush=True)
 

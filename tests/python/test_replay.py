@@ -23,7 +23,7 @@ def fake_run(folder: Path, reach_phase: int = 2, n: int = 12, **stage2) -> Path:
     """A run folder with Stage 2 training rows (every third one grasped, one failed, one a
     touch only), a 2-point grid evaluation and a config."""
     folder.mkdir(parents=True)
-    cfg = json.loads(g.ExperimentConfig().to_json())
+    cfg = json.loads(g.experiment.ExperimentConfig().to_json())
     cfg["stage2"].update({"reach_phase": reach_phase, "trials": n, **stage2})
     (folder / "config.json").write_text(json.dumps(cfg))
     rows = []
@@ -138,7 +138,7 @@ def test_what_a_replay_cannot_use_is_refused_by_name(tmp_path, capsys):
         assert message in capsys.readouterr().err, args
     empty = tmp_path / "empty"
     empty.mkdir()
-    (empty / "config.json").write_text(g.ExperimentConfig().to_json())
+    (empty / "config.json").write_text(g.experiment.ExperimentConfig().to_json())
     (empty / "trials.csv").write_text(",".join(HEADER) + "\n")
     assert main(["study", "replay", "--run", str(empty), "--out", str(tmp_path / "out")]) == 2
     assert "no Stage 2 training trials" in capsys.readouterr().err
@@ -146,7 +146,7 @@ def test_what_a_replay_cannot_use_is_refused_by_name(tmp_path, capsys):
 
 
 def test_a_real_runs_files_replay(tmp_path):
-    backend = g.available_backends()[0]
+    backend = g.physics.available_backends()[0]
     config = write_config(tmp_path, tiny_config())
     assert experiment(backend, config, tmp_path / "run") == 0
     r = run_replay(tmp_path / "run", tmp_path / "replay", "--seeds", "1-2")

@@ -15,7 +15,7 @@ MESHES = pathlib.Path(__file__).resolve().parents[2] / "data" / "meshes"
 
 
 def test_default_target_is_the_cylinder():
-    t = g.Target()
+    t = g.scene.Target()
     assert t.mass == pytest.approx(0.1)
     assert t.volume == pytest.approx(math.pi * 0.03**2 * 0.12)
     v, tri = t.surface
@@ -31,28 +31,28 @@ def test_default_target_is_the_cylinder():
     [("box.obj", 1.0), ("hex_prism.stl", 0.001), ("icosphere.ply", 1.0), ("wedge.gltf", 1.0)],
 )
 def test_shipped_meshes_load(name, scale):
-    v, tri = g.load_mesh(str(MESHES / name), scale)
+    v, tri = g.scene.load_mesh(str(MESHES / name), scale)
     assert len(tri) >= 8 and np.abs(v).max() < 0.05  # metres
-    t = g.Target.from_mesh(str(MESHES / name), scale, 500.0)
+    t = g.scene.Target.from_mesh(str(MESHES / name), scale, 500.0)
     assert t.mass == pytest.approx(500.0 * t.volume)
 
 
 def test_broken_mesh_raises_mesh_error():
     with pytest.raises(g.MeshError, match=r"open_box\.obj.*not closed"):
-        g.Target.from_mesh(str(MESHES / "open_box.obj"))
+        g.scene.Target.from_mesh(str(MESHES / "open_box.obj"))
     with pytest.raises(g.ConfigError, match="no such file"):  # MeshError is a ConfigError
-        g.load_mesh(str(MESHES / "missing.obj"))
+        g.scene.load_mesh(str(MESHES / "missing.obj"))
     with pytest.raises(ValueError):
-        g.load_mesh(str(MESHES / "missing.obj"))
+        g.scene.load_mesh(str(MESHES / "missing.obj"))
 
 
 def test_presenter_holds_then_releases(backend):
-    w = g.create_world(backend)
-    t = g.Target()
-    p = g.Presenter()
+    w = g.physics.create_world(backend)
+    t = g.scene.Target()
+    p = g.scene.Presenter()
     hold = np.array([0.4, 0.0, -0.2])
-    body = p.present(w, t, g.Pose(hold, np.array([1.0, 0, 0, 0])))
-    s = g.BodyStates()
+    body = p.present(w, t, g.physics.Pose(hold, np.array([1.0, 0, 0, 0])))
+    s = g.physics.BodyStates()
     for _ in range(500):
         w.read_body_states(s)
         p.apply(w, s)
@@ -70,27 +70,27 @@ def test_presenter_holds_then_releases(backend):
 
 
 def test_sampler_streams_and_grid():
-    s = g.TargetSampler()
-    train = s.positions(g.TargetStream.training(3), 500)
-    test = s.positions(g.TargetStream.test(3), 500)
+    s = g.scene.TargetSampler()
+    train = s.positions(g.scene.TargetStream.training(3), 500)
+    test = s.positions(g.scene.TargetStream.test(3), 500)
     assert train.shape == (500, 3)
     d = np.linalg.norm(train - np.asarray(s.hand_start), axis=1)
     assert abs(d.mean() - 0.40) < 0.04
     gap = np.linalg.norm(train[:, None, :] - test[None, :, :], axis=2).min()
     assert gap >= 2 * s.config.split_margin
-    again = s.positions(g.TargetStream.training(3), 500)
+    again = s.positions(g.scene.TargetStream.training(3), 500)
     assert np.array_equal(train, again)
     grid = s.grid()
     assert len(grid) == 49
-    arm = g.ArmModel()
-    r = g.solve_touch_ik(arm, s.config.touch_point, grid[10].position)
+    arm = g.body.ArmModel()
+    r = g.scene.solve_touch_ik(arm, s.config.touch_point, grid[10].position)
     assert r.error < 0.01
 
 
 def test_retina_image_is_a_numpy_array_and_centroid_is_the_projection():
-    r = g.Retina()
-    t = g.Target()
-    f = r.look(t, g.Pose(np.array([0.25, 0.0, -0.05]), np.array([1.0, 0, 0, 0])))
+    r = g.vision.Retina()
+    t = g.scene.Target()
+    f = r.look(t, g.physics.Pose(np.array([0.25, 0.0, -0.05]), np.array([1.0, 0, 0, 0])))
     img = f.image
     assert isinstance(img, np.ndarray) and img.dtype == np.uint8
     assert img.shape == (r.spec.height, r.spec.width)
@@ -98,15 +98,17 @@ def test_retina_image_is_a_numpy_array_and_centroid_is_the_projection():
     assert f.seen and f.location is not None
     assert np.allclose(f.centroid_pixels, [r.spec.width / 2, r.spec.height / 2], atol=1e-9)
     assert f.location[2] == pytest.approx(0.80)
-    far = r.look(t, g.Pose(np.array([3.0, 0.0, -0.3]), np.array([1.0, 0, 0, 0])))
-    assert not far.seen and far.location is None and far.visibility == g.Visibility.outside_fov
+    far = r.look(t, g.physics.Pose(np.array([3.0, 0.0, -0.3]), np.array([1.0, 0, 0, 0])))
+    assert (
+        not far.seen and far.location is None and far.visibility == g.vision.Visibility.outside_fov
+    )
 
 
 def test_retina_spec_is_validated():
-    spec = g.RetinaSpec()
+    spec = g.vision.RetinaSpec()
     spec.horizontal_fov = -1.0
     with pytest.raises(g.ConfigError, match="RetinaSpec.horizontal_fov"):
-        g.Retina(spec)
+        g.vision.Retina(spec)
 
 
 def test_retina_command_writes_a_png(backend, tmp_path, capsys):

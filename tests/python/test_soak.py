@@ -60,7 +60,7 @@ def test_a_tiny_soak_counts_every_trial_and_writes_its_summary(tmp_path, capsys,
 
 
 def test_a_soak_trial_reruns_by_its_seed(capsys):
-    backend = g.available_backends()[0]
+    backend = g.physics.available_backends()[0]
     assert main(["study", "soak", "--backends", backend, "--rerun", "12345", "--stops", "1"]) == 0
     a = json.loads(capsys.readouterr().out)
     assert main(["study", "soak", "--backends", backend, "--rerun", "12345", "--stops", "1"]) == 0
@@ -90,10 +90,12 @@ def test_bad_soak_arguments_are_refused_before_anything_runs(tmp_path, capsys, a
 def test_the_state_check_is_a_config_key_and_a_python_field():
     import graspling
 
-    assert graspling.TrialConfig().state_check.max_chain_gap == pytest.approx(0.03)
-    cfg = g.ExperimentConfig.from_json(
+    assert graspling.experiment.TrialConfig().state_check.max_chain_gap == pytest.approx(0.03)
+    cfg = g.experiment.ExperimentConfig.from_json(
         '{"stage1": {"trial": {"state_check": {"max_depth": 0.01}}}}'
     )
     assert cfg.stage1.trial.state_check.max_depth == pytest.approx(0.01)
     with pytest.raises(g.ConfigError, match="stage1.trial.state_check.max_depth"):
-        g.ExperimentConfig.from_json('{"stage1": {"trial": {"state_check": {"max_depth": 0}}}}')
+        g.experiment.ExperimentConfig.from_json(
+            '{"stage1": {"trial": {"state_check": {"max_depth": 0}}}}'
+        )

@@ -10,40 +10,40 @@ from graspling.cli import main
 
 
 def world(dt, iterations=20):
-    w = g.WorldConfig()
+    w = g.physics.WorldConfig()
     w.time_step, w.solver_iterations = dt, iterations
     return w
 
 
 def test_the_scenes_run_from_python_and_a_saved_trace_compares_as_the_original():
-    backend = g.available_backends()[0]
-    c = g.ReachTraceConfig()
+    backend = g.physics.available_backends()[0]
+    c = g.experiment.ReachTraceConfig()
     c.duration = 0.2
-    fine = g.reach_trace(backend, world(0.0005), c)
-    coarse = g.reach_trace(backend, world(0.002), c)
+    fine = g.experiment.reach_trace(backend, world(0.0005), c)
+    coarse = g.experiment.reach_trace(backend, world(0.002), c)
     assert fine.status and coarse.status
     assert len(fine.states) == len(coarse.states) == 11
-    err = g.consistency_error(coarse, fine)
+    err = g.experiment.consistency_error(coarse, fine)
     assert err > 0
     # A trace rebuilt from its samples (as the study reloads its JSON) gives the same error.
-    copy = g.SimTrace()
+    copy = g.experiment.SimTrace()
     copy.times, copy.states = list(coarse.times), [list(s) for s in coarse.states]
-    assert g.consistency_error(copy, fine) == err
-    s = g.FreeSwingConfig()
+    assert g.experiment.consistency_error(copy, fine) == err
+    s = g.experiment.FreeSwingConfig()
     s.duration = 0.2
-    swing = g.free_swing(backend, world(0.001), s)
+    swing = g.experiment.free_swing(backend, world(0.001), s)
     assert len(swing.energy) == len(swing.kinetic) == 11
-    assert 0 <= g.energy_drift(swing) < 0.1
+    assert 0 <= g.experiment.energy_drift(swing) < 0.1
     with pytest.raises(g.ConfigError, match="FreeSwingConfig.duration"):
         s.duration = -1
-        g.free_swing(backend, world(0.001), s)
+        g.experiment.free_swing(backend, world(0.001), s)
 
 
 def test_a_tiny_study_tabulates_each_setting_against_the_reference_and_reruns_from_its_cache(
     tmp_path, capsys
 ):
     out = tmp_path / "sa"
-    backend = g.available_backends()[0]
+    backend = g.physics.available_backends()[0]
     args = [
         "study",
         "speed-accuracy",
@@ -100,7 +100,7 @@ def test_a_tiny_study_tabulates_each_setting_against_the_reference_and_reruns_fr
         == saved["grid"]["outcomes"].count("grasped")
         == saved["grid"]["grasps"]
     )
-    assert set(saved["grid"]["outcomes"]) <= set(g.GRASP_FAILURES)
+    assert set(saved["grid"]["outcomes"]) <= set(g.experiment.GRASP_FAILURES)
     # Rerun: nothing runs again, the same rows come back from the cache.
     assert main(args) == 0
     captured = capsys.readouterr()

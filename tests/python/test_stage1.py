@@ -8,7 +8,7 @@ from graspling.cli import main
 
 
 def _small_config():
-    c = g.Stage1Config()
+    c = g.experiment.Stage1Config()
     c.trials = 3
     c.eval_targets = 2
     c.curve_interval = 0
@@ -17,13 +17,18 @@ def _small_config():
 
 
 def test_stage1_runs_trials_and_evaluates(backend):
-    stage = g.Stage1(_small_config(), backend)
+    stage = g.experiment.Stage1(_small_config(), backend)
     assert stage.trials_done == 0
     r = stage.run_trial()
     assert stage.trials_done == 1
     assert r.seen and r.closest_point_distance > 0
     assert r.closest_distance >= 0 and (r.closest_distance == 0 or not r.touched)  # the gap
-    assert r.end in (g.TrialEnd.settled, g.TrialEnd.timeout, g.TrialEnd.touched, g.TrialEnd.failed)
+    assert r.end in (
+        g.experiment.TrialEnd.settled,
+        g.experiment.TrialEnd.timeout,
+        g.experiment.TrialEnd.touched,
+        g.experiment.TrialEnd.failed,
+    )
     assert len(stage.buffer) == (1 if r.touched else 0)
     assert len(r.final_joints) == 3 and len(r.best_target_position) == 3
     assert len(r.best_retina_location) == 3
@@ -36,30 +41,30 @@ def test_stage1_runs_trials_and_evaluates(backend):
 
 
 def test_solver_iterations_are_the_backends_unless_set():
-    assert g.TrialConfig().world.solver_iterations == 0  # left to the backend
-    assert g.default_solver_iterations("bullet") == 30
-    assert g.default_solver_iterations("ode") == 20
-    c = g.Stage1Config()
+    assert g.experiment.TrialConfig().world.solver_iterations == 0  # left to the backend
+    assert g.experiment.default_solver_iterations("bullet") == 30
+    assert g.experiment.default_solver_iterations("ode") == 20
+    c = g.experiment.Stage1Config()
     c.trial.world.solver_iterations = -1
     with pytest.raises(g.ConfigError, match="Stage1Config.trial.world.solver_iterations"):
-        g.Stage1(c, g.default_backend())
+        g.experiment.Stage1(c, g.physics.default_backend())
 
 
 def test_goal_extension_carries_the_pid_goal_on_from_rest():
     c = _small_config()
     c.trial.goal_extension = 0.2
-    r = g.Stage1(c, g.default_backend()).run_trial()
+    r = g.experiment.Stage1(c, g.physics.default_backend()).run_trial()
     step = np.asarray(r.reach_goal) - np.asarray(r.goal)
     assert 0.0 < np.linalg.norm(step) <= 0.2 + 1e-9  # clamped to the joint ranges at most
     c.trial.goal_extension = 1.5
     with pytest.raises(g.ConfigError, match="Stage1Config.trial.goal_extension"):
-        g.Stage1(c, g.default_backend())
+        g.experiment.Stage1(c, g.physics.default_backend())
 
 
 def test_a_curriculum_presents_near_targets_first():
-    c = g.Stage1Config()
+    c = g.experiment.Stage1Config()
     assert c.curriculum_trials > 0  # on by default
-    s = g.Stage1(c, g.default_backend())
+    s = g.experiment.Stage1(c, g.physics.default_backend())
     rest = np.asarray(c.arm.rest)[:3]
     radii = [s.curriculum_radius(i) for i in range(0, c.curriculum_trials, 10)]
     assert radii[0] == pytest.approx(c.curriculum_start)
@@ -70,18 +75,18 @@ def test_a_curriculum_presents_near_targets_first():
         assert np.linalg.norm(q - rest) <= s.curriculum_radius(i) + 1e-12
     c.curriculum_start = 0.0
     with pytest.raises(g.ConfigError, match="Stage1Config.curriculum_start"):
-        g.Stage1(c, g.default_backend())
+        g.experiment.Stage1(c, g.physics.default_backend())
 
 
 def test_stage1_config_errors_name_the_field():
-    c = g.Stage1Config()
+    c = g.experiment.Stage1Config()
     c.eval_targets = 0
     with pytest.raises(g.ConfigError, match="Stage1Config.eval_targets"):
         c.validate()
-    c = g.Stage1Config()
+    c = g.experiment.Stage1Config()
     c.trial.timeout = -1
     with pytest.raises(g.ConfigError, match="Stage1Config.trial.timeout"):
-        g.Stage1(c, g.default_backend())
+        g.experiment.Stage1(c, g.physics.default_backend())
 
 
 def test_stage1_command_prints_the_numbers(backend, capsys):

@@ -16,7 +16,7 @@ from graspling.cli import main
 
 def test_an_override_sets_the_key_its_path_names():
     cfg = study.apply_overrides(
-        g.ExperimentConfig().to_json(),
+        g.experiment.ExperimentConfig().to_json(),
         [
             "stage2.trials=900",
             "stage1.trial.world.solver_iterations=50",
@@ -26,13 +26,13 @@ def test_an_override_sets_the_key_its_path_names():
     )
     assert cfg.stage2.trials == 900
     assert cfg.stage1.trial.world.solver_iterations == 50
-    assert cfg.stage2.trial.arm_at_reflex == g.ArmAtReflex.stop
+    assert cfg.stage2.trial.arm_at_reflex == g.experiment.ArmAtReflex.stop
     assert list(cfg.stage2.grid) == [3, 1, 2]
     # A value that is not JSON is taken as a string: a choice's name needs no quotes.
     cfg = study.apply_overrides(
-        g.ExperimentConfig().to_json(), ["stage2.trial.arm_at_reflex=until_palm"]
+        g.experiment.ExperimentConfig().to_json(), ["stage2.trial.arm_at_reflex=until_palm"]
     )
-    assert cfg.stage2.trial.arm_at_reflex == g.ArmAtReflex.until_palm
+    assert cfg.stage2.trial.arm_at_reflex == g.experiment.ArmAtReflex.until_palm
 
 
 @pytest.mark.parametrize(
@@ -47,14 +47,14 @@ def test_an_override_sets_the_key_its_path_names():
 )
 def test_a_bad_override_is_refused_naming_its_path(item, words):
     with pytest.raises(g.ConfigError) as e:
-        study.apply_overrides(g.ExperimentConfig().to_json(), [item])
+        study.apply_overrides(g.experiment.ExperimentConfig().to_json(), [item])
     for w in words:
         assert w in str(e.value)
 
 
 def test_an_override_without_a_value_and_bad_seeds_are_refused():
     with pytest.raises(study.StudyError, match="PATH=VALUE"):
-        study.apply_overrides(g.ExperimentConfig().to_json(), ["stage2.trials"])
+        study.apply_overrides(g.experiment.ExperimentConfig().to_json(), ["stage2.trials"])
     assert study.parse_seeds("1-3,7") == [1, 2, 3, 7]
     for bad in ("5-1", "x", ""):
         with pytest.raises(study.StudyError):
@@ -79,7 +79,7 @@ def test_the_ceiling_study_searches_a_tiny_grid_and_reruns_from_its_cache(tmp_pa
         "study",
         "ceiling",
         "--backends",
-        g.available_backends()[0],
+        g.physics.available_backends()[0],
         "--set",
         "stage2.grid=[2,1,1]",
         "--points",
@@ -119,7 +119,7 @@ def test_a_full_ceiling_map_tabulates_each_perturbation_on_its_own(tmp_path, cap
         "study",
         "ceiling",
         "--backends",
-        g.available_backends()[0],
+        g.physics.available_backends()[0],
         "--set",
         "stage2.grid=[2,1,1]",
         "--points",
@@ -158,7 +158,7 @@ def test_a_full_ceiling_map_tabulates_each_perturbation_on_its_own(tmp_path, cap
 def _fake_run(folder, backend, goals, grasped):
     """A finished run's folder as the ceiling study reads it: config.json and the grid of report.json."""
     folder.mkdir()
-    cfg = json.loads(g.ExperimentConfig().to_json())
+    cfg = json.loads(g.experiment.ExperimentConfig().to_json())
     cfg["stage2"]["grid"] = [2, 1, 1]
     (folder / "config.json").write_text(json.dumps(cfg))
     points = [{"goal": goal, "grasped": False} for goal in goals]
@@ -176,7 +176,7 @@ def _fake_run(folder, backend, goals, grasped):
 
 
 def test_the_ceiling_from_a_run_searches_from_the_goals_its_report_gives(tmp_path, capsys):
-    backend = g.available_backends()[0]
+    backend = g.physics.available_backends()[0]
     grid = ["--points", "1,1,1", "--span", "0,0,0", "--threads", "1", "--json"]
     assert (
         main(
@@ -268,7 +268,7 @@ def test_the_ceiling_from_a_run_searches_from_the_goals_its_report_gives(tmp_pat
 def test_the_ceiling_from_a_run_refuses_what_does_not_fit_it(tmp_path, capsys, extra, message):
     run = _fake_run(
         tmp_path / "run",
-        g.available_backends()[0],
+        g.physics.available_backends()[0],
         [[0, 0.7, 1.0], [0.1, 0.7, 1.0]],
         [False, False],
     )

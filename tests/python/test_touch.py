@@ -7,25 +7,25 @@ from graspling.cli import main
 
 
 def test_pad_spec_validation():
-    s = g.PadSpec()
+    s = g.touch.PadSpec()
     assert (s.rows, s.columns, s.layers, s.surface_links, s.cubes) == (3, 3, 2, 9, 18)
     s.validate()
     s.cube_size = 0.0
     with pytest.raises(g.ConfigError, match="PadSpec.cube_size"):
         s.validate()
-    s = g.PadSpec()
+    s = g.touch.PadSpec()
     s.anchor.stiffness = np.array([50.0, -1.0, 50.0])
     with pytest.raises(g.ConfigError, match="PadSpec.anchor.stiffness"):
         s.validate()
-    assert g.PadSpec().max_explicit_time_step() == pytest.approx(2.0 / np.sqrt(450 / 0.0005))
+    assert g.touch.PadSpec().max_explicit_time_step() == pytest.approx(2.0 / np.sqrt(450 / 0.0005))
 
 
 def test_pads_on_the_hand_and_touch_arrays_are_views(backend):
-    world = g.create_world(backend)
-    arm = g.HandArm.build(world)
-    pads = g.FingerPads.build(world, arm)
+    world = g.physics.create_world(backend)
+    arm = g.body.HandArm.build(world)
+    pads = g.touch.FingerPads.build(world, arm)
     assert len(pads) == 3 and pads.names == ["index_pad", "middle_pad", "thumb_pad"]
-    touch = g.TouchSystem(arm, pads)
+    touch = g.touch.TouchSystem(arm, pads)
     m = touch.meissner
     assert m.shape == (3, 9) and touch.pacinian.shape == (3, 9) and touch.slip.shape == (3, 9)
     assert touch.part_names[-1] == "palm" and touch.part_touch.shape == (len(touch.part_names),)
@@ -40,10 +40,10 @@ def test_pads_on_the_hand_and_touch_arrays_are_views(backend):
 
 
 def test_watch_bounds_are_checked():
-    world = g.create_world(g.default_backend())
-    arm = g.HandArm.build(world)
-    pads = g.FingerPads.build(world, arm)
-    body = g.BodyId()
+    world = g.physics.create_world(g.physics.default_backend())
+    arm = g.body.HandArm.build(world)
+    pads = g.touch.FingerPads.build(world, arm)
+    body = g.physics.BodyId()
     pads.watch(body, 0.1, 0.1, 0.02)  # sphere and capsule
     pads.watch(body, 0.1)  # the sphere alone
     with pytest.raises(g.ConfigError, match="WatchBounds.capsule_half_length"):
@@ -53,7 +53,7 @@ def test_watch_bounds_are_checked():
 
 
 def test_press_light_then_firm(backend):
-    s = g.PressScenario(backend)
+    s = g.touch.PressScenario(backend)
     light = s.press(0.0003)
     firm = s.press(0.003)
     assert light["ok"] and firm["ok"]
@@ -62,24 +62,24 @@ def test_press_light_then_firm(backend):
 
 
 def test_bullet_warns_above_the_pad_time_step_bound():
-    if "bullet" not in g.available_backends():
+    if "bullet" not in g.physics.available_backends():
         pytest.skip("no bullet")
-    cfg = g.WorldConfig()
+    cfg = g.physics.WorldConfig()
     cfg.time_step = 0.003
-    world = g.create_world("bullet", cfg)
-    arm = g.HandArm.build(world)
+    world = g.physics.create_world("bullet", cfg)
+    arm = g.body.HandArm.build(world)
     with pytest.warns(RuntimeWarning, match="stable bound"):
-        g.FingerPads.build(world, arm)
+        g.touch.FingerPads.build(world, arm)
 
 
 def test_reward_grades(backend):
-    s = g.GraspScenario(backend)
+    s = g.touch.GraspScenario(backend)
     assert s.reach() and s.present()
-    assert g.tactile_reward(s.touch).grade == g.TouchGrade.none
+    assert g.touch.tactile_reward(s.touch).grade == g.touch.TouchGrade.none
     assert s.close()
-    r = g.tactile_reward(s.touch)
-    assert r.grade == g.TouchGrade.opposition and 1 < r.value < 2
-    assert g.tactile_reward(s.touch, stable_grasp=True).value == 3.0
+    r = g.touch.tactile_reward(s.touch)
+    assert r.grade == g.touch.TouchGrade.opposition and 1 < r.value < 2
+    assert g.touch.tactile_reward(s.touch, stable_grasp=True).value == 3.0
     t = s.test()
     assert t.stable, t.reason
 

@@ -14,7 +14,7 @@ from typing import Callable
 try:
     import fcntl
 except ImportError:  # not POSIX: runs are not locked there
-    fcntl = None
+    fcntl = None  # type: ignore[assignment]  # (mypy types the name as the module only)
 
 # The lock file a run or a study keeps in its folder (left there: removing it would let a
 # third run lock a new file while a second still holds the old one).
@@ -28,12 +28,12 @@ def atomic_write(path: Path | str, data: str | bytes) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
-        with os.fdopen(
-            fd,
-            "wb" if isinstance(data, bytes) else "w",
-            **({} if isinstance(data, bytes) else {"newline": ""}),
-        ) as f:
-            f.write(data)
+        if isinstance(data, bytes):
+            with os.fdopen(fd, "wb") as fb:
+                fb.write(data)
+        else:
+            with os.fdopen(fd, "w", newline="") as ft:
+                ft.write(data)
         os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(OSError):
@@ -41,11 +41,11 @@ def atomic_write(path: Path | str, data: str | bytes) -> None:
         raise
 
 
-def nonempty(what: str, kind: Callable = str) -> Callable[[str], object]:
+def nonempty(what: str, kind: Callable[[str], object] = str) -> Callable[[str], object]:
     """An argparse type: the text as ``kind`` unless it is empty (``--out ''`` names nothing;
     falling back to a default would write somewhere the user did not ask for)."""
 
-    def parse(text: str):
+    def parse(text: str) -> object:
         if not text.strip():
             raise argparse.ArgumentTypeError(f"must name {what}, got an empty string")
         return kind(text)
@@ -82,7 +82,7 @@ def folder_lock(folder: Path, what: str = "run") -> Iterator[None]:
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     if fcntl is None:
-        yield
+        yield  # type: ignore[unreachable]  # (reachable where there is no fcntl: mypy checks POSIX)
         return
     fd = os.open(folder / LOCK_FILE, os.O_RDWR | os.O_CREAT | getattr(os, "O_CLOEXEC", 0), 0o644)
     try:

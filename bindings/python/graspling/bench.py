@@ -24,6 +24,7 @@ import subprocess
 import sys
 import tempfile
 from pathlib import Path
+from typing import Any, Callable
 
 from . import _graspling as g
 from . import perf_split
@@ -79,7 +80,7 @@ def short_run_overrides(stage1_trials: int, stage2_trials: int, grid: str) -> li
     ]
 
 
-def trial_kinds(rows: list[dict], dt: float) -> list[dict]:
+def trial_kinds(rows: list[dict[str, str]], dt: float) -> list[dict[str, Any]]:
     """Per kind of trial, its count, mean wall time per trial by phase (ms), the engine's share
     of it, steps per trial, steps per wall second and the real-time factor."""
     out = []
@@ -91,7 +92,7 @@ def trial_kinds(rows: list[dict], dt: float) -> list[dict]:
         wall = sum(float(r["wall_s"]) for r in sel)
         engine = sum(float(r["engine_s"]) for r in sel)
         steps = sum(int(r["steps"]) for r in sel)
-        d = {"kind": kind, "trials": n, "wall_ms": 1e3 * wall / n}
+        d: dict[str, Any] = {"kind": kind, "trials": n, "wall_ms": 1e3 * wall / n}
         for p in PHASES:
             d[f"{p}_ms"] = 1e3 * sum(float(r[f"{p}_s"]) for r in sel) / n
         d["engine_pct"] = 100 * engine / wall if wall > 0 else 0.0
@@ -102,7 +103,7 @@ def trial_kinds(rows: list[dict], dt: float) -> list[dict]:
     return out
 
 
-def stage_split(rows: list[dict], timing: dict) -> list[dict]:
+def stage_split(rows: list[dict[str, str]], timing: dict[str, Any]) -> list[dict[str, Any]]:
     """Per stage: its wall time, its trials', its learning, and the rest (I/O is the run's)."""
     out = []
     for stage in ("1", "2"):
@@ -125,7 +126,7 @@ def stage_split(rows: list[dict], timing: dict) -> list[dict]:
 
 def run_short(
     backend: str, config_json: str, work: Path, profile: bool = False
-) -> tuple[list[dict], dict, dict | None]:
+) -> tuple[list[dict[str, str]], dict[str, Any], dict[str, Any] | None]:
     """Runs the short experiment in a child process; its trials.csv rows, report.json and, with
     ``profile``, perf_split.split_trials of a sampling profile of it."""
     cfg_path = work / f"{backend}-config.json"
@@ -161,7 +162,7 @@ def run_short(
     return rows, json.loads((out / "report.json").read_text()), split
 
 
-def with_profile(kinds: list[dict], split: dict | None) -> list[dict]:
+def with_profile(kinds: list[dict[str, Any]], split: dict[str, Any] | None) -> list[dict[str, Any]]:
     """trial_kinds rows with the profile's shares per kind (None where there is no profile)."""
     by_kind = {k["kind"]: k for k in (split or {}).get("kinds", [])}
     for k in kinds:
@@ -203,12 +204,12 @@ def paired_physics(build_dir: Path) -> str:
 PAD_VARIANTS = ("no_pads", "pads_live", "pads_sleeping")
 
 
-def pad_table(report: dict) -> list[dict]:
+def pad_table(report: dict[str, Any]) -> list[dict[str, Any]]:
     """From ``bench_touch --benchmark_format=json``: per backend and workload (the reach with
     nothing near the pads, the grasp closing on the cylinder), steps per second with no pads,
     live pads and sleeping pads; and one touch readout's time with the hand closed on the
     cylinder, alone and as a share of a live-pad grasp step."""
-    rows: dict[tuple, dict] = {}
+    rows: dict[tuple[str, str], dict[str, Any]] = {}
     readout: dict[str, float] = {}
     scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
     for b in report.get("benchmarks", []):
@@ -234,12 +235,12 @@ def pad_table(report: dict) -> list[dict]:
     return out
 
 
-def pad_steps(build_dir: Path) -> list[dict]:
+def pad_steps(build_dir: Path) -> list[dict[str, Any]]:
     """bench_touch of a CMake build tree, as pad_table rows."""
     return pad_table(json.loads(run_benchmark(build_dir, "bench_touch", "--benchmark_format=json")))
 
 
-def markdown(result: dict) -> str:
+def markdown(result: dict[str, Any]) -> str:
     lines = [
         f"# graspling bench, {result['date']}",
         "",
@@ -303,7 +304,7 @@ def markdown(result: dict) -> str:
             "readout % of a live-pad step |",
             "|---|---|---|---|---|---|---|",
         ]
-        fmt = lambda v, f: "—" if v is None else format(v, f)
+        fmt: Callable[[float | None, str], str] = lambda v, f: "—" if v is None else format(v, f)
         for r in result["pads"]:
             lines.append(
                 f"| {r['backend']} | {r['workload']} | {fmt(r.get('no_pads'), '.0f')} | "
@@ -323,7 +324,7 @@ def markdown(result: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_csv(result: dict, path: Path) -> None:
+def write_csv(result: dict[str, Any], path: Path) -> None:
     buf = io.StringIO()
     w = csv.DictWriter(buf, fieldnames=CSV_FIELDS, lineterminator="\n")
     w.writeheader()
@@ -338,7 +339,9 @@ def write_csv(result: dict, path: Path) -> None:
 def _cmd_bench(args: argparse.Namespace) -> int:
     if args.stage1_trials < 1 or args.stage2_trials < 2:
         raise StudyError("--stage1-trials must be >= 1 and --stage2-trials >= 2")
-    backends = parse_backends(args.backends) if args.backends else list(g.available_backends())
+    backends = (
+        parse_backends(args.backends) if args.backends else list(g.physics.available_backends())
+    )
     overrides = short_run_overrides(args.stage1_trials, args.stage2_trials, args.grid)
     cfg = load_study_config(args.config, overrides + list(args.set))  # refused before anything runs
     build_dir = Path(args.build_dir) if args.build_dir else None
@@ -349,7 +352,7 @@ def _cmd_bench(args: argparse.Namespace) -> int:
             benchmark_program(build_dir, name)  # names what is missing, before anything runs
     dt = cfg.stage1.trial.world.time_step
     now = datetime.datetime.now()
-    result = {
+    result: dict[str, Any] = {
         "date": now.strftime("%Y-%m-%d %H:%M"),
         "version": g.VERSION,
         "command": " ".join(["graspling", "bench", *getattr(args, "argv", [])[1:]]),
@@ -389,7 +392,7 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     return 0
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:
+def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p = sub.add_parser(
         "bench",
         help="where an experiment's time goes: per trial and phase, engine against "

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from typing import Callable
 
 from . import _graspling as g
 from . import (
@@ -25,12 +26,12 @@ DEFAULT_GOAL = [0.4, 0.6, 1.2, 0.3, 0.5]
 
 
 def _cmd_backends(args: argparse.Namespace) -> int:
-    names = g.available_backends()
+    names = g.physics.available_backends()
     if args.json:
-        print(json.dumps({n: g.backend_description(n) for n in names}, indent=2))
+        print(json.dumps({n: g.physics.backend_description(n) for n in names}, indent=2))
     else:
         for n in names:
-            print(f"{n:8s} {g.backend_description(n)}")
+            print(f"{n:8s} {g.physics.backend_description(n)}")
     return 0
 
 
@@ -39,7 +40,7 @@ def _cmd_reach(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(r, indent=2))
         return 0 if r["settled"] else 1
-    names = g.DOF_NAMES
+    names = g.body.DOF_NAMES
     print(
         f"reach on {r['backend']} to goal "
         + ", ".join(f"{n}={v:.3f}" for n, v in zip(names, r["goal"]))
@@ -75,7 +76,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--backend",
         type=nonempty("a backend"),
         default=None,
-        help="physics backend (default: %s)" % g.default_backend(),
+        help="physics backend (default: %s)" % g.physics.default_backend(),
     )
     r.add_argument(
         "--goal",
@@ -104,8 +105,9 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     args.argv = list(sys.argv[1:] if argv is None else argv)  # as typed, for reports
+    func: Callable[[argparse.Namespace], int] = args.func  # each command's set_defaults(func=)
     try:
-        return args.func(args)
+        return func(args)
     except (
         g.ConfigError,
         g.BackendError,

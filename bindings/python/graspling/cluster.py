@@ -38,7 +38,7 @@ import tempfile
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
+from typing import Any, Callable
 
 from ._util import atomic_write
 
@@ -117,12 +117,12 @@ def options(args: argparse.Namespace, processes: int) -> RayOptions | None:
 
 
 def execute(
-    jobs: list[dict],
-    fn: Callable[[dict], dict],
+    jobs: list[dict[str, Any]],
+    fn: Callable[[dict[str, Any]], dict[str, Any]],
     processes: int,
     out: Path,
     ray: RayOptions | None = None,
-) -> Iterator[tuple[int, dict | BaseException]]:
+) -> Iterator[tuple[int, dict[str, Any] | BaseException]]:
     """Runs every job and yields (its index in ``jobs``, its result or the exception that ended
     it), in the order they finish."""
     if not jobs:
@@ -133,7 +133,9 @@ def execute(
         yield from _ray(jobs, fn, out, ray)
 
 
-def _local(jobs, fn, processes):
+def _local(
+    jobs: list[dict[str, Any]], fn: Callable[[dict[str, Any]], dict[str, Any]], processes: int
+) -> Iterator[tuple[int, dict[str, Any] | BaseException]]:
     with cf.ProcessPoolExecutor(max_workers=max(1, min(processes, len(jobs)))) as pool:
         futures = {pool.submit(fn, job): i for i, job in enumerate(jobs)}
         for fut in cf.as_completed(futures):
@@ -146,7 +148,12 @@ def _local(jobs, fn, processes):
 # ---- Ray ----
 
 
-def _ray(jobs, fn, out: Path, opts: RayOptions):
+def _ray(
+    jobs: list[dict[str, Any]],
+    fn: Callable[[dict[str, Any]], dict[str, Any]],
+    out: Path,
+    opts: RayOptions,
+) -> Iterator[tuple[int, dict[str, Any] | BaseException]]:
     try:
         import ray
     except ImportError:
@@ -173,7 +180,7 @@ def _ray(jobs, fn, out: Path, opts: RayOptions):
         num_cpus=opts.cpus_per_task, max_retries=opts.retries, retry_exceptions=False
     )(run_task)
     refs = {}
-    pending: list = []
+    pending: list[ray.ObjectRef[dict[str, Any]]] = []
     try:
         for i, job in enumerate(jobs):
             absolute = absolute_folders(job)
@@ -221,14 +228,14 @@ def _short(e: BaseException) -> str:
     return text if len(text) <= 2000 else "..." + text[-2000:]
 
 
-def absolute_folders(job: dict) -> dict:
+def absolute_folders(job: dict[str, Any]) -> dict[str, Any]:
     """The job with its folders as absolute paths (a Ray worker's working folder is its own)."""
     return {k: (str(Path(v).resolve()) if k in FOLDER_KEYS and v else v) for k, v in job.items()}
 
 
-def pack_folders(job: dict) -> dict[str, dict[str, bytes]]:
+def pack_folders(job: dict[str, Any]) -> dict[str, dict[str, bytes]]:
     """Every file under each of the job's folders, by folder key and relative path."""
-    packed = {}
+    packed: dict[str, dict[str, bytes]] = {}
     for key in FOLDER_KEYS:
         if job.get(key):
             root = Path(job[key])
@@ -253,12 +260,12 @@ def _write_files(root: Path, files: dict[str, bytes]) -> None:
 
 
 def run_task(
-    fn: Callable[[dict], dict],
-    job: dict,
+    fn: Callable[[dict[str, Any]], dict[str, Any]],
+    job: dict[str, Any],
     token_path: str,
     token: str | None,
     packed: dict[str, dict[str, bytes]],
-) -> dict:
+) -> dict[str, Any]:
     """The body of one Ray task (a plain function, so it is tested without Ray): the job in
     place when this worker sees the study's folder, else (or when ``token`` is None) in a
     temporary copy of its folders, whose files go back with the result. The reply names the
@@ -287,7 +294,7 @@ def run_task(
         shutil.rmtree(work, ignore_errors=True)
 
 
-def unpack_reply(job: dict, reply: dict) -> dict:
+def unpack_reply(job: dict[str, Any], reply: dict[str, Any]) -> dict[str, Any]:
     """On the driver: writes a shipped task's files into the job's folders, and gives its
     result the folder paths the job named, not the ones the worker used (absolute in place,
     temporary when shipped)."""

@@ -9,23 +9,28 @@ three come from the one config schema the library reads and checks files with.
 
 from __future__ import annotations
 
+import argparse
 import sys
 
 from . import _graspling as g
 
 
-def _cmd_config(args) -> int:
+def _cmd_config(args: argparse.Namespace) -> int:
     if args.reference:
         if args.file:
-            raise g.ConfigError("config", "--reference takes no FILE")
-        sys.stdout.write(g.config_reference())
+            raise g.ConfigError("config: --reference takes no FILE")
+        sys.stdout.write(g.experiment.config_reference())
         return 0
-    config = g.ExperimentConfig.load(args.file) if args.file else g.ExperimentConfig()
+    config = (
+        g.experiment.ExperimentConfig.load(args.file)
+        if args.file
+        else g.experiment.ExperimentConfig()
+    )
     sys.stdout.write(config.to_json())
     return 0
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     """Registers ``graspling config`` on the CLI's subparsers."""
     c = subparsers.add_parser(
         "config",

@@ -21,6 +21,7 @@ import json
 import os
 import sys
 from pathlib import Path
+from typing import Any, Callable
 
 from . import _graspling as g
 from . import report as rep
@@ -44,19 +45,19 @@ def _error(message: str) -> int:
     return 2
 
 
-def load_config(args: argparse.Namespace, backend: str) -> g.ExperimentConfig:
+def load_config(args: argparse.Namespace, backend: str) -> g.experiment.ExperimentConfig:
     """The experiment config: ``--config`` (validated strictly), else with ``--resume`` the run's
     own ``config.json`` in ``--out``, else the defaults; then ``--seed``."""
     if args.config:
-        cfg = g.ExperimentConfig.load(str(args.config))
+        cfg = g.experiment.ExperimentConfig.load(str(args.config))
     else:
         seed = args.seed if args.seed is not None else 1
         out = Path(args.out) if args.out else Path("runs") / f"{backend}-seed{seed}"
         own = out / "config.json"
         cfg = (
-            g.ExperimentConfig.load(str(own))
+            g.experiment.ExperimentConfig.load(str(own))
             if args.resume and own.exists()
-            else g.ExperimentConfig()
+            else g.experiment.ExperimentConfig()
         )
     if args.seed is not None:
         if not 0 <= args.seed <= MAX_SEED:
@@ -73,9 +74,9 @@ class Progress:
 
     def __init__(self, quiet: bool):
         self.quiet = quiet
-        self.phase = None
-        self.bar = None
-        self.tqdm = None
+        self.phase: str | None = None
+        self.bar: Any = None  # a tqdm bar (tqdm has no types)
+        self.tqdm: Callable[..., Any] | None = None
         if not quiet and sys.stderr.isatty():
             try:
                 from tqdm import tqdm
@@ -84,7 +85,7 @@ class Progress:
             except ImportError:
                 pass
 
-    def __call__(self, event) -> None:
+    def __call__(self, event: g.experiment.Progress) -> None:
         if self.quiet:
             return
         if event.phase != self.phase:
@@ -112,20 +113,23 @@ class Progress:
             self.bar = None
 
 
-def write_outputs(report: dict, out_dir: Path) -> tuple[list[Path], Path]:
+def write_outputs(report: dict[str, Any], out_dir: Path) -> tuple[list[Path], Path]:
     """Figures (when matplotlib is there) and report.md for ``report`` into ``out_dir``."""
     try:
         figures = rep.write_figures(report, out_dir)
     except ImportError:
         print(
-            "graspling: matplotlib is not installed (pip install graspling[plots]); no figures",
+            "graspling: matplotlib does not import (a dependency of graspling: reinstall it); "
+            "no figures",
             file=sys.stderr,
         )
         figures = []
     return figures, rep.write_markdown(report, out_dir, figures)
 
 
-def print_summary(report: dict, out_dir: Path, figures: list[Path], markdown: Path) -> None:
+def print_summary(
+    report: dict[str, Any], out_dir: Path, figures: list[Path], markdown: Path
+) -> None:
     """The headline numbers beside the paper's, and where the files are."""
     print(f"experiment: {rep.identity(report)}")
     width = max((len(label) for label, _, _ in rep.headline(report)), default=0)
@@ -152,10 +156,10 @@ def _replaced_outputs(out_dir: Path) -> list[Path]:
 
 
 def run(args: argparse.Namespace) -> int:
-    backend = args.backend if args.backend is not None else g.default_backend()
-    if backend not in g.available_backends():
+    backend = args.backend if args.backend is not None else g.physics.default_backend()
+    if backend not in g.physics.available_backends():
         return _error(
-            f"unknown backend '{backend}' (this build has: {', '.join(g.available_backends())})"
+            f"unknown backend '{backend}' (this build has: {', '.join(g.physics.available_backends())})"
         )
     if args.resume and args.force:
         return _error(
@@ -182,7 +186,7 @@ def run(args: argparse.Namespace) -> int:
     if args.resume and not (out_dir / "checkpoint.bin").exists():
         return _error(f"nothing to resume in {out_dir}: no checkpoint.bin")
 
-    opts = g.RunOptions()
+    opts = g.experiment.RunOptions()
     opts.out_dir = out_text
     opts.resume = args.resume
     opts.force = args.force
@@ -195,7 +199,7 @@ def run(args: argparse.Namespace) -> int:
                 for p in _replaced_outputs(out_dir):
                     p.unlink(missing_ok=True)
             try:
-                text = g.run_experiment(cfg, backend, opts, progress)
+                text = g.experiment.run_experiment(cfg, backend, opts, progress)
             finally:
                 progress.close()
             report = json.loads(text)
@@ -225,7 +229,7 @@ def run_compare(args: argparse.Namespace) -> int:
     return 0
 
 
-def add_parser(sub) -> None:
+def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p = sub.add_parser(
         "experiment",
         help="the paper's experiment: Stage 1 and Stage 2, figures and report.md",
@@ -237,7 +241,7 @@ def add_parser(sub) -> None:
         "--backend",
         type=nonempty("a backend"),
         default=None,
-        help="physics backend (default: %s)" % g.default_backend(),
+        help="physics backend (default: %s)" % g.physics.default_backend(),
     )
     p.add_argument(
         "--config",
@@ -274,7 +278,7 @@ def add_parser(sub) -> None:
     p.set_defaults(func=run)
 
 
-def add_compare_parser(sub) -> None:
+def add_compare_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p = sub.add_parser(
         "compare", help="a markdown table of several runs' numbers, mean ± SD per backend"
     )

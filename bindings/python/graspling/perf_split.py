@@ -22,7 +22,9 @@ import collections
 import re
 import shutil
 import subprocess
+from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 # (kind, the frame that says a sample is in such a trial): the innermost match decides.
 KINDS = [
@@ -41,7 +43,7 @@ GRASPLING_DSO = re.compile(r"graspling|example_")
 FRAME = re.compile(r"\s*[0-9a-f]+ (.*?)(\+0x[0-9a-f]+)? \((.*)\)$")
 
 
-def samples(script_output: str):
+def samples(script_output: str) -> Iterator[list[tuple[str, str]]]:
     """Each sample of ``perf script`` text as its frames, leaf first: (function, library file)."""
     block: list[str] = []
     for line in [*script_output.splitlines(), ""]:
@@ -71,9 +73,9 @@ def part_of(frames: list[tuple[str, str]]) -> str:
     return "graspling"  # reached only through graspling's trial frames
 
 
-def split_trials(script_output: str) -> dict:
+def split_trials(script_output: str) -> dict[str, Any]:
     """Per trial kind, its samples and each part's share (%); and the samples outside trials."""
-    counts = {kind: collections.Counter() for kind, _ in KINDS}
+    counts: dict[str, collections.Counter[str]] = {kind: collections.Counter() for kind, _ in KINDS}
     total = outside = 0
     for frames in samples(script_output):
         total += 1
@@ -85,7 +87,7 @@ def split_trials(script_output: str) -> dict:
             outside += 1
             continue
         counts[kind][part_of(frames)] += 1
-    kinds = []
+    kinds: list[dict[str, Any]] = []
     for kind, _ in KINDS:
         n = sum(counts[kind].values())
         if n:

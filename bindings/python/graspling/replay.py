@@ -31,6 +31,7 @@ import itertools
 import json
 import sys
 from pathlib import Path
+from typing import Any, Callable
 
 from . import _graspling as g
 from . import study as st
@@ -39,7 +40,7 @@ from ._util import atomic_write, folder_lock, nonempty
 DOFS = ("yaw", "pitch", "elbow")
 
 
-def _rows(run: Path) -> list[dict]:
+def _rows(run: Path) -> list[dict[str, str]]:
     path = run / "trials.csv"
     try:
         with open(path, newline="") as f:
@@ -55,13 +56,14 @@ def _rows(run: Path) -> list[dict]:
     return rows
 
 
-def _grid(run: Path) -> list[dict]:
-    return st.run_report(run)["stage2"]["eval"]["points"]
+def _grid(run: Path) -> list[dict[str, Any]]:
+    points: list[dict[str, Any]] = st.run_report(run)["stage2"]["eval"]["points"]
+    return points
 
 
 def _items(
-    rows: list[dict], s2: g.Stage2Config, stable_reward: float
-) -> list[tuple[int, list, list, float]]:
+    rows: list[dict[str, str]], s2: g.experiment.Stage2Config, stable_reward: float
+) -> list[tuple[int, list[float], list[float], float]]:
     """(trial index, goal, perturbation, reward) of every row Stage 2 would have learnt from."""
     items = []
     for r in rows:
@@ -79,19 +81,24 @@ def _items(
     return items
 
 
-def replay(cfg: g.ExperimentConfig, items: list, grid_goals: list, seed: int) -> list[list[float]]:
+def replay(
+    cfg: g.experiment.ExperimentConfig,
+    items: list[tuple[int, list[float], list[float], float]],
+    grid_goals: list[list[float]],
+    seed: int,
+) -> list[list[float]]:
     """The grid's choices of a perturbation network whose weights start from ``seed``, after
     learning from ``items`` as Stage 2 does."""
     s1, s2 = cfg.resolved_stage1(), cfg.resolved_stage2()
     net_cfg = s2.network
     net_cfg.goal_min = [s1.arm.ranges[k].lower for k in range(3)]
     net_cfg.goal_max = [s1.arm.ranges[k].upper for k in range(3)]
-    net = g.PerturbationNetwork(net_cfg, g.Rng(seed))
-    buffer = g.TrainingBuffer(s2.buffer)
+    net = g.learn.PerturbationNetwork(net_cfg, g.learn.Rng(seed))
+    buffer = g.learn.TrainingBuffer(s2.buffer)
     train = s2.train
     base_rate = train.learning_rate
-    factor = g.AnnealingSchedule(s2.learning_rate_factor)
-    shuffle = g.Rng(seed ^ 0x5EED)
+    factor = g.learn.AnnealingSchedule(s2.learning_rate_factor)
+    shuffle = g.learn.Rng(seed ^ 0x5EED)
     for i, goal, pert, reward in items:
         buffer.log(goal, pert, reward)
         train.learning_rate = base_rate * factor.value(i - s2.reach_phase)
@@ -100,13 +107,16 @@ def replay(cfg: g.ExperimentConfig, items: list, grid_goals: list, seed: int) ->
 
 
 def compare(
-    choices: dict[int, list], own: list[list[float]], grasped: list[bool], apart: list[float]
-) -> dict:
+    choices: dict[int, list[list[float]]],
+    own: list[list[float]],
+    grasped: list[bool],
+    apart: list[float],
+) -> dict[str, Any]:
     """How far the replays' grid choices lie from each other and from the run's own."""
     seeds = sorted(choices)
     n = len(own)
 
-    def far(a, b):
+    def far(a: list[float], b: list[float]) -> bool:
         return any(abs(x - y) > t for x, y, t in zip(a, b, apart))
 
     pairs = list(itertools.combinations(seeds, 2))
@@ -124,7 +134,7 @@ def compare(
         sum(not far(choices[s][p], own[p]) for p in won) / len(won) if won else float("nan")
         for s in seeds
     ]
-    mean = lambda rows: (
+    mean: Callable[[list[list[float]]], list[float]] = lambda rows: (
         [sum(r[k] for r in rows) / len(rows) for k in range(3)] if rows else [float("nan")] * 3
     )
     return {
@@ -136,9 +146,9 @@ def compare(
     }
 
 
-def summary(result: dict, command: str) -> str:
+def summary(result: dict[str, Any], command: str) -> str:
     c = result["compare"]
-    f = lambda v: " / ".join(f"{x:.3f}" for x in v)
+    f: Callable[[list[float]], str] = lambda v: " / ".join(f"{x:.3f}" for x in v)
     apart = " / ".join(f"{x:g}" for x in result["apart"])
     return "\n".join(
         [
@@ -170,8 +180,8 @@ def _cmd(args: argparse.Namespace) -> int:
     cfg = st.load_study_config(config, args.set)
     s2 = cfg.resolved_stage2()
     if (
-        s2.perturbation_rule != g.PerturbationRule.rewarded_choices
-        or s2.perturbation_input != g.PerturbationInput.logged_goal
+        s2.perturbation_rule != g.experiment.PerturbationRule.rewarded_choices
+        or s2.perturbation_input != g.experiment.PerturbationInput.logged_goal
     ):
         raise st.StudyError(
             "study replay covers stage2.perturbation_rule=rewarded_choices with "
@@ -223,7 +233,7 @@ def _cmd(args: argparse.Namespace) -> int:
     return 0
 
 
-def add_parser(kinds: argparse._SubParsersAction) -> None:
+def add_parser(kinds: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     r = kinds.add_parser(
         "replay", help="replay a run's Stage 2 perturbation items offline, once per weight seed"
     )

@@ -22,7 +22,13 @@ import statistics
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Any, Callable, TypeVar
+
+if TYPE_CHECKING:  # for the types only: matplotlib is imported where figures are drawn
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+T = TypeVar("T")
 
 FIGURES = ("fig4a.png", "fig4b.png", "fig5a.png", "fig5b.png")
 
@@ -66,11 +72,11 @@ class Metric:
     kind: str  # "rate" (shown as %), "cm", "s", "count"
     paper_path: str | None = None  # where the paper's value is, under report["paper"]
 
-    def value(self, report: dict) -> float | None:
+    def value(self, report: dict[str, Any]) -> float | None:
         v = get(report, self.path)
         return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else None
 
-    def paper(self, report: dict) -> float | None:
+    def paper(self, report: dict[str, Any]) -> float | None:
         if self.paper_path is None:
             return None
         v = get(report.get("paper") or PAPER, self.paper_path)
@@ -149,7 +155,7 @@ def _fmt_mean_sd(values: Sequence[float], kind: str) -> str:
     return f"{scale * mean:,.{digits}f} ± {scale * sd:,.{digits}f}{unit}"
 
 
-def _paper_text(metric: Metric, report: dict) -> str:
+def _paper_text(metric: Metric, report: dict[str, Any]) -> str:
     v = metric.paper(report)
     if v is None and metric.path.startswith("stage2."):
         return "not reported (Fig. 5 only)"
@@ -161,7 +167,7 @@ def _paper_text(metric: Metric, report: dict) -> str:
 _SD_OF = {"stage1.eval.miss_distance_cm.mean": "stage1.eval.miss_distance_cm.sd"}
 
 
-def headline(report: dict) -> list[tuple[str, str, str]]:
+def headline(report: dict[str, Any]) -> list[tuple[str, str, str]]:
     """(label, this run, paper) for each headline number the report has; shared by report.md
     and the command's summary so both show the same figures the same way."""
     by_path = {m.path: m for m in METRICS}
@@ -176,10 +182,9 @@ def headline(report: dict) -> list[tuple[str, str, str]]:
         if sd is not None:
             label = m.label.rsplit(",", 1)[0] + ", mean ± SD"
             ours = _with_sd(v, sd.value(report), m.kind)
+            paper_mean = m.paper(report)
             paper = (
-                _with_sd(m.paper(report), sd.paper(report), m.kind)
-                if m.paper(report) is not None
-                else "—"
+                _with_sd(paper_mean, sd.paper(report), m.kind) if paper_mean is not None else "—"
             )
             rows.append((label, ours, paper))
         else:
@@ -192,7 +197,7 @@ def _with_sd(mean: float, sd: float | None, kind: str) -> str:
     return text if sd is None else text.replace(" cm", "") + f" ± {fmt(sd, kind)}"
 
 
-def identity(report: dict) -> str:
+def identity(report: dict[str, Any]) -> str:
     """ "bullet, seed 1, graspling 0.1.0, complete": which run a report is."""
     return (
         f"{report.get('backend', '?')}, seed {report.get('seed', '?')}, "
@@ -203,7 +208,7 @@ def identity(report: dict) -> str:
 # --- figures -------------------------------------------------------------------------------
 
 
-def skipped_figures(report: dict) -> dict[str, str]:
+def skipped_figures(report: dict[str, Any]) -> dict[str, str]:
     """The figures a report cannot give, each with why (e.g. a partial run without Stage 2)."""
     why: dict[str, str] = {}
     if not get(report, "stage1.eval.points"):
@@ -215,7 +220,7 @@ def skipped_figures(report: dict) -> dict[str, str]:
     return why
 
 
-def write_figures(report: dict, out_dir: str | Path) -> list[Path]:
+def write_figures(report: dict[str, Any], out_dir: str | Path) -> list[Path]:
     """Draw the paper's Fig. 4a, 4b, 5a and 5b from ``report`` into ``out_dir`` as PNGs.
 
     Returns the paths written, in figure order; a figure whose data the report lacks is left
@@ -225,7 +230,7 @@ def write_figures(report: dict, out_dir: str | Path) -> list[Path]:
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     skipped = skipped_figures(report)
-    drawers: dict[str, Callable[[dict], Any]] = {
+    drawers: dict[str, Callable[[dict[str, Any]], Figure]] = {
         "fig4a.png": _fig4a,
         "fig4b.png": _fig4b,
         "fig5a.png": _fig5a,
@@ -242,13 +247,13 @@ def write_figures(report: dict, out_dir: str | Path) -> list[Path]:
     return written
 
 
-def _new_figure(width: float, height: float):
+def _new_figure(width: float, height: float) -> Figure:
     from matplotlib.figure import Figure
 
     return Figure(figsize=(width, height), layout="constrained")
 
 
-def _motor(points: Iterable[dict], key: str = "motor") -> list[list[float]]:
+def _motor(points: Iterable[dict[str, Any]], key: str = "motor") -> list[list[float]]:
     """Each point's 3 motor coordinates (falls back to the goal when a point has no motor)."""
     return [list(p.get(key) or p.get("goal") or [math.nan] * 3) for p in points]
 
@@ -262,7 +267,9 @@ def _limits(values: Iterable[float]) -> tuple[float, float]:
     return lo - pad, hi + pad
 
 
-def _hit_miss(ax, points: list[dict], flag: str, x: int, y: int, hit: str, miss: str) -> None:
+def _hit_miss(
+    ax: Axes, points: list[dict[str, Any]], flag: str, x: int, y: int, hit: str, miss: str
+) -> None:
     """Large dots where ``flag`` is true, small where false, in the (x, y) motor plane."""
     m = _motor(points)
     for value, label, size, colour in ((True, hit, 70, "tab:blue"), (False, miss, 12, "tab:red")):
@@ -283,7 +290,7 @@ def _hit_miss(ax, points: list[dict], flag: str, x: int, y: int, hit: str, miss:
     ax.grid(alpha=0.3)
 
 
-def _fig4a(report: dict):
+def _fig4a(report: dict[str, Any]) -> Figure:
     points = get(report, "stage1.eval.points")
     rate = get(report, "stage1.eval.touch_success_rate")
     fig = _new_figure(11, 4.8)
@@ -301,7 +308,7 @@ def _fig4a(report: dict):
     return fig
 
 
-def _fig4b(report: dict):
+def _fig4b(report: dict[str, Any]) -> Figure:
     curve = get(report, "stage1.learning_curve")
     trials = [p["trial"] for p in curve]
     fig = _new_figure(7.5, 4.8)
@@ -343,9 +350,9 @@ def _fig4b(report: dict):
     return fig
 
 
-def _pitch_levels(points: list[dict]) -> list[tuple[float | None, list[dict]]]:
+def _pitch_levels(points: list[dict[str, Any]]) -> list[tuple[float | None, list[dict[str, Any]]]]:
     """Stage 2 points grouped by pitch level (one group, pitch None, for a dense grid)."""
-    groups: dict[float, list[dict]] = {}
+    groups: dict[float, list[dict[str, Any]]] = {}
     for p, m in zip(points, _motor(points)):
         groups.setdefault(round(m[PITCH], 4), []).append(p)
     if len(groups) > _MAX_PITCH_PANELS:
@@ -357,7 +364,7 @@ def _pitch_title(pitch: float | None) -> str:
     return "all pitch levels" if pitch is None else f"shoulder pitch {pitch:.2f} rad"
 
 
-def _fig5a(report: dict):
+def _fig5a(report: dict[str, Any]) -> Figure:
     points = get(report, "stage2.eval.points")
     levels = _pitch_levels(points)
     pert = [list(p.get("perturbation") or [0.0, 0.0, 0.0]) for p in points]
@@ -411,7 +418,7 @@ def _fig5a(report: dict):
     return fig
 
 
-def _fig5b(report: dict):
+def _fig5b(report: dict[str, Any]) -> Figure:
     ev = get(report, "stage2.eval")
     runs = [("with perturbation", ev["points"], ev.get("grasp_success_rate"))]
     without = get(ev, "without_perturbation.points")
@@ -457,7 +464,7 @@ def _table(header: Sequence[str], rows: Iterable[Sequence[Any]]) -> list[str]:
     return lines
 
 
-def _thin(rows: list, most: int = _MAX_CURVE_ROWS) -> list:
+def _thin(rows: list[T], most: int = _MAX_CURVE_ROWS) -> list[T]:
     """At most ``most`` evenly spaced rows, the first and last always kept."""
     if len(rows) <= most:
         return rows
@@ -465,7 +472,7 @@ def _thin(rows: list, most: int = _MAX_CURVE_ROWS) -> list:
     return [rows[round(i * step)] for i in range(most)]
 
 
-def goal_error(points: list[dict]) -> list[tuple[float, float]] | None:
+def goal_error(points: list[dict[str, Any]]) -> list[tuple[float, float]] | None:
     """(mean, SD) of goal − the target's own motor state (rad) per arm DOF over grid points that
     have both, or None. The SD is the population SD over the grid, not over seeds."""
     diffs = [
@@ -483,7 +490,7 @@ def goal_error(points: list[dict]) -> list[tuple[float, float]] | None:
     return out
 
 
-def goal_scale(points: list[dict]) -> list[float | None] | None:
+def goal_scale(points: list[dict[str, Any]]) -> list[float | None] | None:
     """Per arm DOF, the least-squares slope of the goal on the target's own motor state over
     points that have both (None for a DOF the points do not vary in), or None without 3 such
     points. 1: the goals span the targets' range; below 1 they are drawn towards its middle
@@ -505,7 +512,7 @@ def goal_scale(points: list[dict]) -> list[float | None] | None:
     return out
 
 
-def goal_error_section(s2: dict, s1: dict | None = None) -> list[str]:
+def goal_error_section(s2: dict[str, Any], s1: dict[str, Any] | None = None) -> list[str]:
     """How far the final reach network aims from each grid target's own motor state, and how
     much the goals are drawn towards the middle of the space (after Stage 1 too)."""
     err = goal_error(get(s2, "eval.points") or [])
@@ -536,7 +543,7 @@ def goal_error_section(s2: dict, s1: dict | None = None) -> list[str]:
     return L
 
 
-def target_text(report: dict) -> str:
+def target_text(report: dict[str, Any]) -> str:
     """The target that ran, from the report's config: "cylinder 4 cm across, 20 cm long,
     0.1 kg" or "mesh hex_prism.stl (scale 1.0, 500.0 kg/m^3)"."""
     t = ((report.get("config") or {}).get("stage1") or {}).get("target") or {}
@@ -552,7 +559,9 @@ def target_text(report: dict) -> str:
     )
 
 
-def write_markdown(report: dict, out_dir: str | Path, figures: Iterable[str | Path]) -> Path:
+def write_markdown(
+    report: dict[str, Any], out_dir: str | Path, figures: Iterable[str | Path]
+) -> Path:
     """Write ``out_dir/report.md``: the run, our numbers beside the paper's, the learning
     curves, timing, the figures (relative links) and how to rerun. Returns its path."""
     out = Path(out_dir)
@@ -696,12 +705,13 @@ def write_markdown(report: dict, out_dir: str | Path, figures: Iterable[str | Pa
 # --- several runs --------------------------------------------------------------------------
 
 
-def load(path: str | Path) -> dict:
+def load(path: str | Path) -> dict[str, Any]:
     """The report of a run folder (its report.json) or of a report.json file."""
     p = Path(path)
     if p.is_dir():
         p = p / "report.json"
-    return json.loads(p.read_text(encoding="utf-8"))
+    report: dict[str, Any] = json.loads(p.read_text(encoding="utf-8"))
+    return report
 
 
 def find_reports(paths: Iterable[str | Path]) -> list[Path]:
@@ -723,11 +733,11 @@ def find_reports(paths: Iterable[str | Path]) -> list[Path]:
     return found
 
 
-def compare(reports: list[dict]) -> str:
+def compare(reports: list[dict[str, Any]]) -> str:
     """A markdown table of the headline numbers over several runs: one column per backend with
     the mean ± sample SD over its runs (seeds), and the paper's values. A run lacking a number
     (e.g. a partial one) is left out of that cell, whose run count is then shown."""
-    by_backend: dict[str, list[dict]] = {}
+    by_backend: dict[str, list[dict[str, Any]]] = {}
     for r in reports:
         by_backend.setdefault(str(r.get("backend", "?")), []).append(r)
     names = sorted(by_backend)

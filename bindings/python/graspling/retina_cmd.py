@@ -14,18 +14,21 @@ import argparse
 import json
 import struct
 import zlib
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from . import _graspling as g
 from ._util import int_in, nonempty
 
 
-def write_png(path: str, rgb: np.ndarray) -> None:
+def write_png(path: str, rgb: npt.ArrayLike) -> None:
     """Writes an H x W x 3 uint8 array as an 8-bit RGB PNG (no dependency beyond zlib)."""
-    rgb = np.ascontiguousarray(rgb, dtype=np.uint8)
-    h, w, _ = rgb.shape
-    raw = b"".join(b"\x00" + rgb[i].tobytes() for i in range(h))  # filter type 0 per row
+    pixels = np.ascontiguousarray(rgb, dtype=np.uint8)
+    h, w, _ = pixels.shape
+    raw = b"".join(b"\x00" + pixels[i].tobytes() for i in range(h))  # filter type 0 per row
 
     def chunk(tag: bytes, data: bytes) -> bytes:
         return (
@@ -42,10 +45,11 @@ def write_png(path: str, rgb: np.ndarray) -> None:
         f.write(chunk(b"IEND", b""))
 
 
-def retina_image(frame: g.RetinaFrame, scale: int = 4) -> np.ndarray:
+def retina_image(frame: g.vision.RetinaFrame, scale: int = 4) -> npt.NDArray[np.uint8]:
     """The frame as an RGB array, `scale` x enlarged, target white, centroid a red cross."""
     img = np.asarray(frame.image)
-    rgb = np.full(img.shape + (3,), 40, dtype=np.uint8)
+    # (annotated: numpy's stubs type np.full of a shape of unknown length as 0-d)
+    rgb: npt.NDArray[np.uint8] = np.full(img.shape + (3,), 40, dtype=np.uint8)
     rgb[img > 0] = 255
     rgb = np.repeat(np.repeat(rgb, scale, axis=0), scale, axis=1)
     if frame.pixel_count > 0:
@@ -62,24 +66,28 @@ def retina_image(frame: g.RetinaFrame, scale: int = 4) -> np.ndarray:
 
 
 def look(
-    backend: str | None, position, mesh: str | None = None, scale: float = 1.0, steps: int = 10
-) -> tuple[g.RetinaFrame, g.Retina, dict]:
+    backend: str | None,
+    position: Sequence[float] | npt.NDArray[np.float64],
+    mesh: str | None = None,
+    scale: float = 1.0,
+    steps: int = 10,
+) -> tuple[g.vision.RetinaFrame, g.vision.Retina, dict[str, Any]]:
     """Presents the target at `position` (m) on `backend` and looks at it; returns the frame,
     the retina and a summary dict."""
-    backend = backend if backend is not None else g.default_backend()
-    world = g.create_world(backend)
-    target = g.Target.from_mesh(mesh, scale) if mesh else g.Target()
-    presenter = g.Presenter()
+    backend = backend if backend is not None else g.physics.default_backend()
+    world = g.physics.create_world(backend)
+    target = g.scene.Target.from_mesh(mesh, scale) if mesh else g.scene.Target()
+    presenter = g.scene.Presenter()
     body = presenter.present(
-        world, target, g.Pose(np.asarray(position, float), np.array([1.0, 0, 0, 0]))
+        world, target, g.physics.Pose(np.asarray(position, float), np.array([1.0, 0, 0, 0]))
     )
-    states = g.BodyStates()
+    states = g.physics.BodyStates()
     for _ in range(steps):
         world.read_body_states(states)
         presenter.apply(world, states)
         world.step()
     world.read_body_states(states)
-    retina = g.Retina()
+    retina = g.vision.Retina()
     frame = retina.look_at_body(target, states, body)
     loc = frame.location
     summary = {
@@ -118,7 +126,7 @@ def _cmd_retina(args: argparse.Namespace) -> int:
     return 0
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     """Registers ``graspling retina`` on the CLI's subparsers."""
     r = subparsers.add_parser(
         "retina", help="present a target and write the retina image with its centroid"
@@ -127,7 +135,7 @@ def add_parser(subparsers) -> None:
         "--backend",
         type=nonempty("a backend"),
         default=None,
-        help="physics backend (default: %s)" % g.default_backend(),
+        help="physics backend (default: %s)" % g.physics.default_backend(),
     )
     r.add_argument(
         "--target",

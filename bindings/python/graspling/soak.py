@@ -20,28 +20,29 @@ import json
 import sys
 import time
 from pathlib import Path
+from typing import Any, Callable
 
 from . import _graspling as g
 from . import study as st
 from ._util import atomic_write, folder_lock
 
 
-def _soak_config(job: dict) -> g.SoakConfig:
-    c = g.SoakConfig()
+def _soak_config(job: dict[str, Any]) -> g.experiment.SoakConfig:
+    c = g.experiment.SoakConfig()
     c.trials, c.seed, c.threads = job["trials"], job["seed"], job["threads"]
     c.fast_probability, c.stop_probability = job["fast"], job["stops"]
     c.wild_goal_probability, c.memory_interval = job["wild"], job["interval"]
     return c
 
 
-def _soak_job(job: dict) -> dict:
+def _soak_job(job: dict[str, Any]) -> dict[str, Any]:
     """One backend's soak, in its own process."""
-    cfg = g.ExperimentConfig.from_json(job["config"], "study")
+    cfg = g.experiment.ExperimentConfig.from_json(job["config"], "study")
     backend = job["backend"]
-    stage1 = g.Stage1(cfg.resolved_stage1(), backend)
+    stage1 = g.experiment.Stage1(cfg.resolved_stage1(), backend)
     t0 = time.perf_counter()
 
-    def progress(r: g.SoakResult) -> None:
+    def progress(r: g.experiment.SoakResult) -> None:
         mib = r.memory[-1][1]
         print(
             f"  {backend}: {r.trials} trials, {len(r.detected)} blow-ups detected, "
@@ -50,8 +51,8 @@ def _soak_job(job: dict) -> dict:
             flush=True,
         )
 
-    r = g.run_soak(stage1, cfg.resolved_stage2(), _soak_config(job), progress)
-    failure = lambda f: {
+    r = g.experiment.run_soak(stage1, cfg.resolved_stage2(), _soak_config(job), progress)
+    failure: Callable[[g.experiment.SoakFailure], dict[str, Any]] = lambda f: {
         "trial": f.trial,
         "trial_seed": f.trial_seed,
         "cause": f.cause,
@@ -83,7 +84,7 @@ def _soak_job(job: dict) -> dict:
     }
 
 
-def soak_summary(results: list[dict], command: str) -> str:
+def soak_summary(results: list[dict[str, Any]], command: str) -> str:
     outcomes = sorted({k for r in results for k in r["outcomes"]})
     lines = [
         "# Soak",
@@ -123,7 +124,7 @@ def _cmd_soak(args: argparse.Namespace) -> int:
     backends = st.parse_backends(args.backends)
     seeds = st.parse_seeds(args.seeds)
     ray = st.ray_options(args, 1)
-    probe = g.SoakConfig()
+    probe = g.experiment.SoakConfig()
     probe.trials, probe.threads, probe.memory_interval = args.trials, args.threads, args.interval
     probe.fast_probability, probe.stop_probability, probe.wild_goal_probability = (
         args.fast,
@@ -138,8 +139,11 @@ def _cmd_soak(args: argparse.Namespace) -> int:
     if args.rerun is not None:
         for backend in backends:
             probe.seed = seeds[0]
-            d = g.soak_trial(
-                g.Stage1(cfg.resolved_stage1(), backend), cfg.resolved_stage2(), probe, args.rerun
+            d = g.experiment.soak_trial(
+                g.experiment.Stage1(cfg.resolved_stage1(), backend),
+                cfg.resolved_stage2(),
+                probe,
+                args.rerun,
             )
             print(
                 json.dumps(
@@ -186,7 +190,10 @@ def _cmd_soak(args: argparse.Namespace) -> int:
     return 1 if any(r["undetected"] for r in results) else 0
 
 
-def add_parser(kinds: argparse._SubParsersAction, common) -> None:
+def add_parser(
+    kinds: argparse._SubParsersAction[argparse.ArgumentParser],
+    common: Callable[[argparse.ArgumentParser, str], None],
+) -> None:
     s = kinds.add_parser(
         "soak",
         help="many random grasp trials: blow-ups detected and undetected, memory",
@@ -194,7 +201,7 @@ def add_parser(kinds: argparse._SubParsersAction, common) -> None:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     common(s, "studies/soak")
-    d = g.SoakConfig()
+    d = g.experiment.SoakConfig()
     s.add_argument(
         "--trials", type=int, default=d.trials, help="per backend and seed (default: %(default)s)"
     )

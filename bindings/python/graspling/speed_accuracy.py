@@ -37,16 +37,19 @@ import math
 import sys
 import time
 from pathlib import Path
+from typing import Any, Callable, TypeVar
 
 from . import _graspling as g
 from . import study as st
 from ._util import atomic_write, folder_lock
 
 SCENES = ("swing", "reach", "grasp")
-GRASPED = g.GRASP_FAILURES[0]  # the outcome of a stable grasp ("grasped")
+GRASPED: str = g.experiment.GRASP_FAILURES[0]  # the outcome of a stable grasp ("grasped")
+
+T = TypeVar("T")
 
 
-def parse_list(text: str, kind: type, what: str) -> list:
+def parse_list(text: str, kind: Callable[[str], T], what: str) -> list[T]:
     try:
         v = [kind(x) for x in text.split(",") if x.strip()]
     except ValueError:
@@ -56,8 +59,8 @@ def parse_list(text: str, kind: type, what: str) -> list:
     return v
 
 
-def world_config(time_step: float, iterations: int) -> g.WorldConfig:
-    w = g.WorldConfig()
+def world_config(time_step: float, iterations: int) -> g.physics.WorldConfig:
+    w = g.physics.WorldConfig()
     w.time_step, w.solver_iterations = time_step, iterations
     return w
 
@@ -74,7 +77,7 @@ def setting_config(config_json: str, time_step: float, iterations: int) -> str:
     ).to_json()
 
 
-def trace_dict(t: g.SimTrace) -> dict:
+def trace_dict(t: g.experiment.SimTrace) -> dict[str, Any]:
     return {
         "time_step": t.time_step,
         "solver_iterations": t.solver_iterations,
@@ -93,31 +96,33 @@ def trace_dict(t: g.SimTrace) -> dict:
     }
 
 
-def trace_from(d: dict) -> g.SimTrace:
-    t = g.SimTrace()
+def trace_from(d: dict[str, Any]) -> g.experiment.SimTrace:
+    t = g.experiment.SimTrace()
     t.times, t.energy, t.kinetic = d["times"], d["energy"], d["kinetic"]
     t.states = [list(s) for s in d["states"]]
     return t
 
 
-def _setting_job(job: dict) -> dict:
+def _setting_job(job: dict[str, Any]) -> dict[str, Any]:
     """One (backend, setting): the three scenes and the grid trials, in its own process."""
     backend, dt, iters = job["backend"], job["time_step"], job["iterations"]
-    cfg = g.ExperimentConfig.from_json(job["config"], "study")
+    cfg = g.experiment.ExperimentConfig.from_json(job["config"], "study")
     world = world_config(dt, iters)
     t0 = time.perf_counter()
-    scene = g.GraspScenarioConfig()
+    scene = g.touch.GraspScenarioConfig()
     scenes = {
-        "swing": trace_dict(g.free_swing(backend, world)),
-        "reach": trace_dict(g.reach_trace(backend, world)),
-        "grasp": trace_dict(g.grasp_trace(backend, world, scene)),
+        "swing": trace_dict(g.experiment.free_swing(backend, world)),
+        "reach": trace_dict(g.experiment.reach_trace(backend, world)),
+        "grasp": trace_dict(g.experiment.grasp_trace(backend, world, scene)),
     }
-    cc = g.GraspCeilingConfig()
+    cc = g.experiment.GraspCeilingConfig()
     cc.points, cc.span, cc.center = job["points"], job["span"], job["center"]
     cc.stop_at_first, cc.threads = False, 1
-    stage1 = g.Stage1(cfg.resolved_stage1(), backend)
+    stage1 = g.experiment.Stage1(cfg.resolved_stage1(), backend)
     t1 = time.perf_counter()
-    rep = g.grasp_ceiling(stage1, cfg.resolved_stage2(), g.CeilingStart.own, cc)
+    rep = g.experiment.grasp_ceiling(
+        stage1, cfg.resolved_stage2(), g.experiment.CeilingStart.own, cc
+    )
     grid_wall = time.perf_counter() - t1
     outcomes = [o for p in rep.points for o in p.outcomes]
     steps = sum(t.reach.steps for p in rep.points for t in p.trials)
@@ -142,13 +147,13 @@ def _setting_job(job: dict) -> dict:
     }
 
 
-def compare(results: list[dict]) -> list[dict]:
+def compare(results: list[dict[str, Any]]) -> list[dict[str, Any]]:
     """Per backend and setting, the measures against that backend's reference run."""
     refs = {r["backend"]: r for r in results if r["reference"]}
     rows = []
     for r in results:
         ref = refs[r["backend"]]
-        row = {
+        row: dict[str, Any] = {
             "backend": r["backend"],
             "time_step": r["time_step"],
             "iterations": r["iterations"],
@@ -159,11 +164,11 @@ def compare(results: list[dict]) -> list[dict]:
             row[f"{scene}_wall_per_sim_s"] = s["wall_per_sim_s"]
             row[f"{scene}_ok"] = s["ok"]
             row[f"{scene}_consistency"] = (
-                g.consistency_error(trace_from(s), trace_from(rs))
+                g.experiment.consistency_error(trace_from(s), trace_from(rs))
                 if s["states"] and rs["states"]
                 else math.nan
             )
-        row["swing_energy_drift"] = g.energy_drift(trace_from(r["scenes"]["swing"]))
+        row["swing_energy_drift"] = g.experiment.energy_drift(trace_from(r["scenes"]["swing"]))
         row["grasp_outcome"] = r["scenes"]["grasp"]["outcome"]
         row["grasp_outcome_same"] = row["grasp_outcome"] == ref["scenes"]["grasp"]["outcome"]
         a, b = r["grid"]["outcomes"], ref["grid"]["outcomes"]
@@ -200,7 +205,7 @@ CSV_FIELDS = [
 ]
 
 
-def summary(rows: list[dict], command: str) -> str:
+def summary(rows: list[dict[str, Any]], command: str) -> str:
     lines = [
         "# Speed against accuracy",
         "",
@@ -218,12 +223,15 @@ def summary(rows: list[dict], command: str) -> str:
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
 
-    def num(v: float, fmt: str) -> str:
+    def num(v: float | None, fmt: str) -> str:
         return "—" if v is None or (isinstance(v, float) and math.isnan(v)) else format(v, fmt)
 
     for r in rows:
         ref = " (reference)" if r["reference"] else ""
-        bad = lambda s, r=r: "" if r[f"{s}_ok"] else " failed"
+
+        def bad(s: str, r: dict[str, Any] = r) -> str:
+            return "" if r[f"{s}_ok"] else " failed"
+
         lines.append(
             f"| {r['backend']} | {1e3 * r['time_step']:g}{ref} | {r['iterations']} | "
             f"{num(r['swing_wall_per_sim_s'], '.3f')}{bad('swing')} | {num(r['swing_consistency'], '.2e')} | "
@@ -237,7 +245,7 @@ def summary(rows: list[dict], command: str) -> str:
     return "\n".join(lines)
 
 
-def plot(rows: list[dict], path: Path) -> None:
+def plot(rows: list[dict[str, Any]], path: Path) -> None:
     """Three panels against wall time per simulated second: the reach's consistency, the free
     swing's energy drift, and the grid trials whose outcome differs from the reference's. One
     line per backend and iteration count, through the time steps."""
@@ -252,9 +260,9 @@ def plot(rows: list[dict], path: Path) -> None:
         ("swing_energy_drift", "swing_wall_per_sim_s", "free swing: energy drift", True),
         ("grid_differ", "grid_wall_per_sim_s", "grid trials with another outcome", False),
     ]
-    colours = {}
+    colours: dict[str, str] = {}
     for ax, (y, x, title, log) in zip(axes, panels):
-        groups: dict[tuple, list[dict]] = {}
+        groups: dict[tuple[str, int], list[dict[str, Any]]] = {}
         for r in rows:
             if not r["reference"]:
                 groups.setdefault((r["backend"], r["iterations"]), []).append(r)
@@ -288,7 +296,7 @@ def plot(rows: list[dict], path: Path) -> None:
     plt.close(fig)
 
 
-def write_csv(rows: list[dict], path: Path) -> None:
+def write_csv(rows: list[dict[str, Any]], path: Path) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=CSV_FIELDS, extrasaction="ignore")
@@ -315,10 +323,10 @@ def _cmd_speed_accuracy(args: argparse.Namespace) -> int:
     points = st.parse_triple(args.points, int, "--points")
     span = st.parse_triple(args.span, float, "--span")
     center = st.parse_triple(args.center, float, "--center")
-    cc = g.GraspCeilingConfig()
+    cc = g.experiment.GraspCeilingConfig()
     cc.points, cc.span, cc.center = points, span, center
     try:
-        g.ceiling_candidates(cc)
+        g.experiment.ceiling_candidates(cc)
         settings = [(ref_step, ref_iters, True)] + [
             (s, i, False) for s in steps for i in iterations
         ]
@@ -326,7 +334,7 @@ def _cmd_speed_accuracy(args: argparse.Namespace) -> int:
             (s, i): setting_config(cfg.to_json(), s, i) for s, i, _ in settings
         }  # validates each
         for s, i, _ in settings:
-            g.create_world(backends[0], world_config(s, i))
+            g.physics.create_world(backends[0], world_config(s, i))
     except g.ConfigError as e:
         raise st.StudyError(f"{e}") from None
     if any(s <= ref_step for s in steps):
@@ -369,7 +377,7 @@ def _cmd_speed_accuracy(args: argparse.Namespace) -> int:
     return 0
 
 
-def add_parser(kinds: argparse._SubParsersAction) -> None:
+def add_parser(kinds: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     s = kinds.add_parser(
         "speed-accuracy",
         help="wall time per simulated second against accuracy, per engine",

@@ -12,12 +12,15 @@ import argparse
 import json
 import sys
 import time
+from typing import Any
 
 from . import _graspling as g
 from ._util import nonempty
 
 
-def report_to_dict(rep: g.Stage1Report, config: g.Stage1Config, wall_s: float) -> dict:
+def report_to_dict(
+    rep: g.experiment.Stage1Report, config: g.experiment.Stage1Config, wall_s: float
+) -> dict[str, Any]:
     e = rep.final_evaluation
     return {
         "backend": rep.backend,
@@ -45,8 +48,8 @@ def report_to_dict(rep: g.Stage1Report, config: g.Stage1Config, wall_s: float) -
 
 
 def run(args: argparse.Namespace) -> int:
-    backend = args.backend if args.backend is not None else g.default_backend()
-    c = g.Stage1Config()
+    backend = args.backend if args.backend is not None else g.physics.default_backend()
+    c = g.experiment.Stage1Config()
     c.trials = args.trials
     c.seed = args.seed
     c.eval_targets = args.eval_targets
@@ -56,9 +59,9 @@ def run(args: argparse.Namespace) -> int:
     if args.timeout is not None:
         c.trial.timeout = args.timeout
     t0 = time.perf_counter()
-    stage = g.Stage1(c, backend)
+    stage = g.experiment.Stage1(c, backend)
 
-    def progress(i: int, r: g.TrialResult) -> None:
+    def progress(i: int, r: g.experiment.TrialResult) -> None:
         if not args.json and not args.quiet and (i + 1) % 25 == 0:
             print(
                 f"  trial {i + 1}/{c.trials}: {stage.rewarded_trials} touched so far",
@@ -101,7 +104,7 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def add_parser(sub) -> None:
+def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p = sub.add_parser(
         "stage1", help="Stage 1: learn to reach to touch, then evaluate on held-out targets"
     )
@@ -109,7 +112,7 @@ def add_parser(sub) -> None:
         "--backend",
         type=nonempty("a backend"),
         default=None,
-        help="physics backend (default: %s)" % g.default_backend(),
+        help="physics backend (default: %s)" % g.physics.default_backend(),
     )
     p.add_argument(
         "--trials", type=int, default=300, help="training trials (default: %(default)s, paper §5)"

@@ -36,13 +36,15 @@ import statistics
 import subprocess
 import sys
 import time
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable, TypeVar
 
 from . import _graspling as g
 from . import cluster
 from ._util import atomic_write, folder_lock, nonempty
+
+T = TypeVar("T")
 
 
 class StudyError(ValueError):
@@ -63,7 +65,7 @@ def _parse_value(text: str) -> Any:
 
 def apply_overrides(
     config_json: str, sets: Iterable[str], source: str = "--set"
-) -> g.ExperimentConfig:
+) -> g.experiment.ExperimentConfig:
     """The config of ``config_json`` with each ``PATH=VALUE`` of ``sets`` applied, validated
     strictly (ConfigError naming the path). The path must name an existing key."""
     tree = json.loads(config_json)
@@ -88,12 +90,12 @@ def apply_overrides(
                 node[key] = new
             else:
                 node = node[key]
-    return g.ExperimentConfig.from_json(json.dumps(tree), source)
+    return g.experiment.ExperimentConfig.from_json(json.dumps(tree), source)
 
 
-def load_study_config(config: str | None, sets: Iterable[str]) -> g.ExperimentConfig:
+def load_study_config(config: str | None, sets: Iterable[str]) -> g.experiment.ExperimentConfig:
     """The experiment config of ``--config`` (or the defaults) with ``--set`` overrides."""
-    base = g.ExperimentConfig.load(config) if config else g.ExperimentConfig()
+    base = g.experiment.ExperimentConfig.load(config) if config else g.experiment.ExperimentConfig()
     return apply_overrides(
         base.to_json(), list(sets), "--set" if not config else f"--set on {config}"
     )
@@ -125,7 +127,7 @@ def parse_seeds(text: str) -> list[int]:
 
 def parse_backends(text: str) -> list[str]:
     names = [b.strip() for b in text.split(",") if b.strip()]
-    have = g.available_backends()
+    have = g.physics.available_backends()
     for b in names:
         if b not in have:
             raise g.BackendError(f"unknown backend {b!r}; this build has: {', '.join(have)}")
@@ -134,7 +136,7 @@ def parse_backends(text: str) -> list[str]:
     return names
 
 
-def parse_triple(text: str, kind: type, what: str) -> list:
+def parse_triple(text: str, kind: Callable[[str], T], what: str) -> list[T]:
     try:
         v = [kind(x) for x in text.split(",")]
     except ValueError:
@@ -160,7 +162,9 @@ def cache_key(*parts: str) -> str:
     return h.hexdigest()[:16]
 
 
-def runs(cfg: g.ExperimentConfig, backends: list[str], seeds: list[int]):
+def runs(
+    cfg: g.experiment.ExperimentConfig, backends: list[str], seeds: list[int]
+) -> Iterator[tuple[str, int, str]]:
     """(backend, seed, the resolved config's JSON) for every run of a study."""
     for backend in backends:
         for seed in seeds:
@@ -182,7 +186,7 @@ def fmt_pct(values: list[float]) -> str:
 # ---- the grasp ceiling ----
 
 
-def run_report(run: Path) -> dict:
+def run_report(run: Path) -> dict[str, Any]:
     """A finished experiment run's report.json, checked to hold Stage 2's grid evaluation
     (``report["stage2"]["eval"]["points"]``, one per grid point, each with its ``goal``)."""
     if not run.is_dir():
@@ -191,7 +195,7 @@ def run_report(run: Path) -> dict:
         )
     path = run / "report.json"
     try:
-        report = json.loads(path.read_text())
+        report: dict[str, Any] = json.loads(path.read_text())
         points = report["stage2"]["eval"]["points"]
         if not points or any(len(p["goal"]) != 3 for p in points):
             raise KeyError("goal")
@@ -204,7 +208,9 @@ def run_report(run: Path) -> dict:
     return report
 
 
-def trained_stage1(cfg: g.ExperimentConfig, backend: str, cache_dir: Path) -> g.Stage1:
+def trained_stage1(
+    cfg: g.experiment.ExperimentConfig, backend: str, cache_dir: Path
+) -> g.experiment.Stage1:
     """Stage 1 of ``cfg`` trained on ``backend``: from the cache when this config and build
     trained it before, else trained now and cached."""
     s1cfg = cfg.resolved_stage1()
@@ -215,7 +221,7 @@ def trained_stage1(cfg: g.ExperimentConfig, backend: str, cache_dir: Path) -> g.
         build_key(),
     )
     path = cache_dir / f"stage1-{backend}-seed{cfg.seed}-{key}.bin"
-    stage = g.Stage1(s1cfg, backend)
+    stage = g.experiment.Stage1(s1cfg, backend)
     if path.exists():
         stage.restore(path.read_bytes(), str(path))
         return stage
@@ -225,7 +231,7 @@ def trained_stage1(cfg: g.ExperimentConfig, backend: str, cache_dir: Path) -> g.
     return stage
 
 
-def trial_summary(t: g.GraspTrialResult) -> dict:
+def trial_summary(t: g.experiment.GraspTrialResult) -> dict[str, Any]:
     """What a study keeps of one grasp trial: enough to tell how it went."""
     return {
         "perturbation": [round(float(x), 4) for x in t.perturbation],
@@ -248,11 +254,11 @@ def trial_summary(t: g.GraspTrialResult) -> dict:
     }
 
 
-def _ceiling_job(job: dict) -> dict:
+def _ceiling_job(job: dict[str, Any]) -> dict[str, Any]:
     """One (backend, seed, start) ceiling search, in its own process."""
-    cfg = g.ExperimentConfig.from_json(job["config"], "study")
+    cfg = g.experiment.ExperimentConfig.from_json(job["config"], "study")
     backend, start = job["backend"], job["start"]
-    cc = g.GraspCeilingConfig()
+    cc = g.experiment.GraspCeilingConfig()
     cc.points, cc.span, cc.stop_at_first, cc.threads = (
         job["points"],
         job["span"],
@@ -264,12 +270,14 @@ def _ceiling_job(job: dict) -> dict:
     stage1 = (
         trained_stage1(cfg, backend, Path(job["cache_dir"]))
         if start == "network"
-        else g.Stage1(cfg.resolved_stage1(), backend)
+        else g.experiment.Stage1(cfg.resolved_stage1(), backend)
     )
     if start == "run":  # the goals the run's final reach network gave at its grid
-        rep = g.grasp_ceiling(stage1, cfg.resolved_stage2(), job["goals"], cc)
+        rep = g.experiment.grasp_ceiling(stage1, cfg.resolved_stage2(), job["goals"], cc)
     else:
-        rep = g.grasp_ceiling(stage1, cfg.resolved_stage2(), getattr(g.CeilingStart, start), cc)
+        rep = g.experiment.grasp_ceiling(
+            stage1, cfg.resolved_stage2(), getattr(g.experiment.CeilingStart, start), cc
+        )
     points = [
         {
             "motor_state": [float(x) for x in p.where.motor_state[:3]],
@@ -325,13 +333,17 @@ class StudyRunError(RuntimeError):
 
 
 def _run_jobs(
-    jobs: list[dict], out: Path, fn, processes: int, ray: cluster.RayOptions | None = None
-) -> list[dict]:
+    jobs: list[dict[str, Any]],
+    out: Path,
+    fn: Callable[[dict[str, Any]], dict[str, Any]],
+    processes: int,
+    ray: cluster.RayOptions | None = None,
+) -> list[dict[str, Any]]:
     """Runs each job not already cached in ``out`` (``job["file"]``), ``processes`` at once
     (or as Ray tasks, ``ray``), writing each result as it finishes; returns every result in
     job order. A job that fails is reported by name once the others have finished, and runs
     again when the same study is run again; nothing finished is lost."""
-    results: dict[int, dict] = {}
+    results: dict[int, dict[str, Any]] = {}
     todo = []
     for i, job in enumerate(jobs):
         f = out / job["file"]
@@ -365,8 +377,8 @@ def _run_jobs(
     return [results[i] for i in range(len(jobs))]
 
 
-def ceiling_summary(results: list[dict], command: str) -> str:
-    causes = list(g.GRASP_FAILURES)
+def ceiling_summary(results: list[dict[str, Any]], command: str) -> str:
+    causes = list(g.experiment.GRASP_FAILURES)
     lines = [
         "# Grasp ceiling",
         "",
@@ -376,7 +388,7 @@ def ceiling_summary(results: list[dict], command: str) -> str:
         "unperturbed grasps | trials | " + " | ".join(causes) + " |",
         "|---|---|---|---|---|---|" + "---|" * len(causes),
     ]
-    groups: dict[tuple, list[dict]] = {}
+    groups: dict[tuple[str, str], list[dict[str, Any]]] = {}
     for r in results:
         groups.setdefault((r["backend"], r["start"]), []).append(r)
     for (backend, start), rs in groups.items():
@@ -419,7 +431,7 @@ def ceiling_summary(results: list[dict], command: str) -> str:
     return "\n".join(lines) + "\n"
 
 
-def perturbation_table(results: list[dict]) -> list[str]:
+def perturbation_table(results: list[dict[str, Any]]) -> list[str]:
     """With every candidate tried (``--all``): per backend and start, the grid points each
     perturbation grasped on its own, best first. The top row is the best single perturbation,
     what a network that learnt one value for the whole grid would reach."""
@@ -433,11 +445,11 @@ def perturbation_table(results: list[dict]) -> list[str]:
         "| backend | start | perturbation (yaw, pitch, elbow) rad | grid points grasped | rate |",
         "|---|---|---|---|---|",
     ]
-    groups: dict[tuple, list[dict]] = {}
+    groups: dict[tuple[str, str], list[dict[str, Any]]] = {}
     for r in full:
         groups.setdefault((r["backend"], r["start"]), []).append(r)
     for (backend, start), rs in groups.items():
-        counts: dict[tuple, int] = {}
+        counts: dict[tuple[float, ...], int] = {}
         n = 0
         for r in rs:
             n += len(r["points"])
@@ -465,7 +477,7 @@ def perturbation_table(results: list[dict]) -> list[str]:
     return lines
 
 
-def neighbour_choice(points: list[dict]) -> int:
+def neighbour_choice(points: list[dict[str, Any]]) -> int:
     """Grid points whose neighbours' best perturbation (see perturbation_table) grasps there."""
 
     def index(d: int) -> list[int]:
@@ -489,7 +501,7 @@ def neighbour_choice(points: list[dict]) -> int:
     return hits
 
 
-def write_ceiling_csv(results: list[dict], path: Path) -> None:
+def write_ceiling_csv(results: list[dict[str, Any]], path: Path) -> None:
     buf = io.StringIO(newline="")
     w = csv.writer(buf)
     w.writerow(
@@ -558,15 +570,15 @@ def _cmd_ceiling(args: argparse.Namespace) -> int:
         if args.run is not None:
             raise StudyError(f"--run: only with --from run (not --from {args.start})")
         cfg = load_study_config(args.config, args.set)
-        backends = parse_backends(args.backends or g.default_backend())
+        backends = parse_backends(args.backends or g.physics.default_backend())
         seeds = parse_seeds(args.seeds or "1") if args.start == "network" else [cfg.seed]
     points = parse_triple(args.points, int, "--points")
     span = parse_triple(args.span, float, "--span")
     center = parse_triple(args.center, float, "--center")
-    cc = g.GraspCeilingConfig()
+    cc = g.experiment.GraspCeilingConfig()
     cc.points, cc.span, cc.center = points, span, center  # validated here, before anything runs
     try:
-        g.ceiling_candidates(cc)
+        g.experiment.ceiling_candidates(cc)
     except g.ConfigError as e:
         field = str(e).split(":", 1)[0].rsplit(".", 1)[-1]  # "GraspCeilingConfig.span: ..."
         raise StudyError(f"--{field}: {e}") from None
@@ -581,22 +593,22 @@ def _cmd_ceiling(args: argparse.Namespace) -> int:
 
 
 def _ceiling_locked(
-    args,
-    cfg,
-    backends,
-    seeds,
-    points,
-    span,
-    center,
+    args: argparse.Namespace,
+    cfg: g.experiment.ExperimentConfig,
+    backends: list[str],
+    seeds: list[int],
+    points: list[int],
+    span: list[float],
+    center: list[float],
     out: Path,
     processes: int,
-    ray,
-    report: dict | None = None,
+    ray: cluster.RayOptions | None,
+    report: dict[str, Any] | None = None,
 ) -> int:
     build = build_key()
     jobs = []
     for backend, seed, text in runs(cfg, backends, seeds):
-        job = {
+        job: dict[str, Any] = {
             "config": text,
             "backend": backend,
             "start": args.start,
@@ -666,7 +678,7 @@ def _stop_with_parent() -> None:
             pass
 
 
-def _experiment_job(job: dict) -> dict:
+def _experiment_job(job: dict[str, Any]) -> dict[str, Any]:
     """One whole experiment run, in a child process (`graspling experiment --resume`), so an
     interrupted study continues each run from its checkpoint."""
     run_dir = Path(job["run_dir"])
@@ -711,7 +723,7 @@ def _experiment_job(job: dict) -> dict:
     }
 
 
-def headline(rep: dict) -> dict:
+def headline(rep: dict[str, Any]) -> dict[str, Any]:
     """The numbers a study compares, from a run's report.json (docs/experiment_report.md)."""
     s1 = rep.get("stage1", {})
     e1 = s1.get("eval", {})
@@ -732,7 +744,7 @@ def headline(rep: dict) -> dict:
     }
 
 
-def experiment_summary(results: list[dict], command: str) -> str:
+def experiment_summary(results: list[dict[str, Any]], command: str) -> str:
     cols = [
         ("stage1_touch_success", "Stage 1 touch success", True),
         ("stage1_miss_mean_cm", "misses' gap (cm)", False),
@@ -752,7 +764,7 @@ def experiment_summary(results: list[dict], command: str) -> str:
         "| backend | seeds | " + " | ".join(c[1] for c in cols) + " |",
         "|---|---|" + "---|" * len(cols),
     ]
-    groups: dict[str, list[dict]] = {}
+    groups: dict[str, list[dict[str, Any]]] = {}
     for r in results:
         groups.setdefault(r["backend"], []).append(r)
     for backend, rs in groups.items():
@@ -799,7 +811,14 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
         return _experiment_locked(args, cfg, backends, seeds, out, ray)
 
 
-def _experiment_locked(args, cfg, backends, seeds, out: Path, ray) -> int:
+def _experiment_locked(
+    args: argparse.Namespace,
+    cfg: g.experiment.ExperimentConfig,
+    backends: list[str],
+    seeds: list[int],
+    out: Path,
+    ray: cluster.RayOptions | None,
+) -> int:
     build = build_key()
     jobs = []
     for backend, seed, text in runs(cfg, backends, seeds):
@@ -842,8 +861,8 @@ def add_common_arguments(
     tail = "; with --from run: the run's" if from_run else ""
     q.add_argument(
         "--backends",
-        default=None if from_run else g.default_backend(),
-        help=f"comma-separated (default: {g.default_backend()}{tail})",
+        default=None if from_run else g.physics.default_backend(),
+        help=f"comma-separated (default: {g.physics.default_backend()}{tail})",
     )
     if seeds:
         q.add_argument(
@@ -872,7 +891,7 @@ def add_common_arguments(
     cluster.add_arguments(q)
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:
+def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p = sub.add_parser(
         "study",
         help="rerun part of the experiment over seeds and backends, with config overrides",

@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import json
 from pathlib import Path
+from typing import Any
 
 from . import _graspling as g
 from ._util import atomic_write, nonempty
@@ -18,11 +19,11 @@ LIGHT_DEPTH = 0.0003  # m below the rest surface: a touch that hardly deforms th
 FIRM_DEPTH = 0.003  # m: a firm press, about 1.5 N
 
 
-def press_pad(backend: str, light: float = LIGHT_DEPTH, firm: float = FIRM_DEPTH) -> dict:
+def press_pad(backend: str, light: float = LIGHT_DEPTH, firm: float = FIRM_DEPTH) -> dict[str, Any]:
     """Presses one pad to the two depths on `backend`; returns the readings."""
-    s = g.PressScenario(backend)
+    s = g.touch.PressScenario(backend)
     spec = s.pad_spec
-    out = {
+    out: dict[str, Any] = {
         "backend": backend,
         "rows": spec.rows,
         "columns": spec.columns,
@@ -36,7 +37,9 @@ def press_pad(backend: str, light: float = LIGHT_DEPTH, firm: float = FIRM_DEPTH
     return out
 
 
-def draw(result: dict, name: str, path: Path, force_max: float, deform_max: float) -> None:
+def draw(
+    result: dict[str, Any], name: str, path: Path, force_max: float, deform_max: float
+) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -86,7 +89,7 @@ def draw(result: dict, name: str, path: Path, force_max: float, deform_max: floa
     plt.close(fig)
 
 
-def run(backend: str, out_dir: str) -> dict:
+def run(backend: str, out_dir: str) -> dict[str, Any]:
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     result = press_pad(backend)
@@ -95,7 +98,7 @@ def run(backend: str, out_dir: str) -> dict:
     force_max = max(max(p["meissner_n"]) for p in presses) or 1.0
     deform_max = max(max(p["pacinian_m"]) for p in presses) or 1.0
     result["shading"] = {"force_max_n": force_max, "deformation_max_m": deform_max}
-    files = {}
+    files: dict[str, str] = {}
     for name in result["presses"]:
         path = out / f"touch_{name}.png"
         draw(result, name, path, force_max, deform_max)
@@ -106,7 +109,7 @@ def run(backend: str, out_dir: str) -> dict:
 
 
 def _cmd(args: argparse.Namespace) -> int:
-    backend = args.backend if args.backend is not None else g.default_backend()
+    backend = args.backend if args.backend is not None else g.physics.default_backend()
     r = run(backend, args.out)
     for name, p in r["presses"].items():
         print(
@@ -118,7 +121,7 @@ def _cmd(args: argparse.Namespace) -> int:
     return 0 if all(p["ok"] for p in r["presses"].values()) else 1
 
 
-def add_parser(sub) -> None:
+def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p = sub.add_parser(
         "touch-demo", help="press one pad lightly and firmly; PNGs + JSON (paper Fig. 2)"
     )
@@ -126,7 +129,7 @@ def add_parser(sub) -> None:
         "--backend",
         type=nonempty("a backend"),
         default=None,
-        help="physics backend (default: %s)" % g.default_backend(),
+        help="physics backend (default: %s)" % g.physics.default_backend(),
     )
     p.add_argument(
         "--out", type=nonempty("a folder"), default="touch-demo", help="output directory"

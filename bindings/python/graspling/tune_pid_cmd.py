@@ -5,19 +5,20 @@ from __future__ import annotations
 import argparse
 import json
 import time
+from typing import Any
 
 from . import _graspling as g
 from ._util import atomic_write, nonempty
 
 
-def gains_to_dict(config: g.ArmControllerConfig) -> dict:
+def gains_to_dict(config: g.control.ArmControllerConfig) -> dict[str, dict[str, float]]:
     return {
         name: {"kp": p.kp, "ki": p.ki, "kd": p.kd, "integral_limit": p.integral_limit}
-        for name, p in zip(g.DOF_NAMES, config.gains)
+        for name, p in zip(g.body.DOF_NAMES, config.gains)
     }
 
 
-def measure_to_dict(m: g.ReachMeasure) -> dict:
+def measure_to_dict(m: g.control.ReachMeasure) -> dict[str, float]:
     return {
         "value_s": m.value,
         "mean_settle_time_s": m.mean_settle_time,
@@ -30,8 +31,8 @@ def measure_to_dict(m: g.ReachMeasure) -> dict:
 
 
 def run(args: argparse.Namespace) -> int:
-    backend = args.backend if args.backend is not None else g.default_backend()
-    cfg = g.PidTuningConfig()
+    backend = args.backend if args.backend is not None else g.physics.default_backend()
+    cfg = g.control.PidTuningConfig()
     if args.goals < 1:
         raise g.ConfigError(f"--goals: must be >= 1, got {args.goals}")
     if args.evaluations < 12:
@@ -43,13 +44,13 @@ def run(args: argparse.Namespace) -> int:
     search = cfg.search
     search.max_evaluations = args.evaluations
     cfg.search = search
-    start = g.tuned_gains(backend) if args.from_tuned else g.ArmControllerConfig()
+    start = g.control.tuned_gains(backend) if args.from_tuned else g.control.ArmControllerConfig()
     t0 = time.perf_counter()
-    r = g.tune_pid(backend, g.ArmSpec(), start, cfg)
+    r = g.control.tune_pid(backend, g.body.ArmSpec(), start, cfg)
     wall = time.perf_counter() - t0
-    out = {
+    out: dict[str, Any] = {
         "backend": backend,
-        "backend_description": g.backend_description(backend),
+        "backend_description": g.physics.backend_description(backend),
         "measure": "mean over goals of settle time (s; the timeout if unsettled) + "
         f"{cfg.error_weight} s/rad x largest final joint error",
         "goals": cfg.goals,
@@ -78,14 +79,14 @@ def run(args: argparse.Namespace) -> int:
         f"  measure after:  {a.value:.4f} s (settle {a.mean_settle_time:.3f} s, error {a.mean_max_joint_error:.5f} rad, "
         f"settled {a.settled}/{a.goals})"
     )
-    for name, p in zip(g.DOF_NAMES, r.after.gains):
+    for name, p in zip(g.body.DOF_NAMES, r.after.gains):
         print(f"  {name:15s} kp {p.kp:10.5g}  ki {p.ki:10.5g}  kd {p.kd:10.5g}")
     if args.out:
         print(f"  gains written to {args.out}")
     return 0
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p = subparsers.add_parser(
         "tune-pid", help="optimise the PID gains for reach speed and accuracy"
     )

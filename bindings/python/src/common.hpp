@@ -9,7 +9,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
+#include <pybind11/typing.h>
 
+#include <atomic>
+#include <chrono>
+#include <future>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -20,6 +24,31 @@
 namespace py = pybind11;
 
 namespace graspling::python {
+
+/// Runs `work(cancel)` on its own thread with the GIL released, while this (the Python) thread
+/// checks for signals every 50 ms: on Ctrl-C it sets `cancel`, waits for `work` to return, and
+/// raises KeyboardInterrupt (the signal's Python exception). For long calls whose C++ side takes
+/// a cancel flag (a stage's evaluation).
+template <class Work>
+auto interruptible(Work&& work) {
+  std::atomic<bool> cancel{false};
+  auto done = std::async(std::launch::async, [&] { return work(&cancel); });
+  for (;;) {
+    {
+      py::gil_scoped_release release;
+      if (done.wait_for(std::chrono::milliseconds(50)) == std::future_status::ready) break;
+    }
+    if (PyErr_CheckSignals() != 0) {
+      cancel = true;
+      {
+        py::gil_scoped_release release;
+        done.wait();
+      }
+      throw py::error_already_set();
+    }
+  }
+  return done.get();
+}
 
 /// A config field's Python doc string from its schema entry: "(s, > 0) longest a reach ...".
 inline std::string field_doc(const schema::Meta& meta, const char* section_unit) {

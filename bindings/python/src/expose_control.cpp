@@ -19,25 +19,35 @@ void expose_control(py::module_& m) {
            }),
            py::arg("kp"), py::arg("ki"), py::arg("kd"),
            py::arg("integral_limit") = std::numeric_limits<double>::infinity(),
-           py::arg("max_output") = std::numeric_limits<double>::infinity())
-      .def_readwrite("kp", &PidGains::kp)
-      .def_readwrite("ki", &PidGains::ki)
-      .def_readwrite("kd", &PidGains::kd)
-      .def_readwrite("integral_limit", &PidGains::integral_limit)
-      .def_readwrite("max_output", &PidGains::max_output);
+           py::arg("max_output") = std::numeric_limits<double>::infinity(),
+           "kp N m/rad, ki N m/(rad s), kd N m s/rad, integral_limit rad s, max_output N m.")
+      .def_readwrite("kp", &PidGains::kp, "N m/rad: the proportional gain")
+      .def_readwrite("ki", &PidGains::ki, "N m/(rad s): the integral gain")
+      .def_readwrite("kd", &PidGains::kd, "N m s/rad: the derivative gain, on the measured rate")
+      .def_readwrite("integral_limit", &PidGains::integral_limit,
+                     "rad s: the largest |integral of the error| kept (anti-windup)")
+      .def_readwrite("max_output", &PidGains::max_output,
+                     "N m: the largest |torque|; the actuator's own limit applies on top");
 
-  py::class_<ArmControllerConfig>(m, "ArmControllerConfig", "PID gains per motor DOF.")
+  py::class_<ArmControllerConfig>(m, "ArmControllerConfig",
+                                  "PID gains per motor DOF (digit joints share the closure's).")
       .def(py::init<>())
-      .def_readwrite("gains", &ArmControllerConfig::gains);
+      .def_readwrite("gains", &ArmControllerConfig::gains,
+                     "5 PidGains: shoulder yaw, pitch, elbow, forearm twist, closure");
 
   py::class_<ArmController>(m, "ArmController",
                             "One PID per hinge, driving the arm to a goal motor state.")
       .def(py::init<const body::HandArm&, const ArmControllerConfig&>(), py::arg("arm"),
-           py::arg("config") = ArmControllerConfig{}, py::keep_alive<1, 2>())
-      .def("set_goal", &ArmController::set_goal, py::arg("goal"))
-      .def("set_goal_clamped", &ArmController::set_goal_clamped, py::arg("goal"))
-      .def_property_readonly("goal", &ArmController::goal)
-      .def("reset", &ArmController::reset)
+           py::arg("config") = ArmControllerConfig{}, py::keep_alive<1, 2>(),
+           "A controller of `arm` (kept alive by it); ConfigError for bad gains.")
+      .def("set_goal", &ArmController::set_goal, py::arg("goal"),
+           "Sets the goal motor state (rad; closure 0 .. 1; shape (5,)); ConfigError naming the "
+           "DOF when one is out of its range.")
+      .def("set_goal_clamped", &ArmController::set_goal_clamped, py::arg("goal"),
+           "Sets the goal motor state (shape (5,)), clamping each DOF into its range.")
+      .def_property_readonly("goal", &ArmController::goal,
+                             "the goal motor state: rad (closure 0 .. 1), shape (5,)")
+      .def("reset", &ArmController::reset, "Zeroes the integrators.")
       .def(
           "update",
           [](ArmController& c, const physics::JointStates& js, double dt, py::array torques) {
@@ -60,26 +70,42 @@ void expose_control(py::module_& m) {
           "not finite and > 0, a readout or torque array too short for the arm, or a "
           "non-finite joint state.");
 
-  py::class_<ReachOptions>(m, "ReachOptions")
+  py::class_<ReachOptions>(m, "ReachOptions",
+                           "When a reach ends: settled (every joint near its goal and slow for "
+                           "hold_time) or timed out.")
       .def(py::init<>())
-      .def_readwrite("timeout", &ReachOptions::timeout)
-      .def_readwrite("tolerance", &ReachOptions::tolerance)
-      .def_readwrite("velocity_tolerance", &ReachOptions::velocity_tolerance)
-      .def_readwrite("hold_time", &ReachOptions::hold_time);
+      .def_readwrite("timeout", &ReachOptions::timeout, "s of simulated time")
+      .def_readwrite("tolerance", &ReachOptions::tolerance,
+                     "rad: every arm joint and the mean digit joint this close to the goal...")
+      .def_readwrite("velocity_tolerance", &ReachOptions::velocity_tolerance,
+                     "rad/s: ...and slower than this...")
+      .def_readwrite("hold_time", &ReachOptions::hold_time,
+                     "s: ...for this long, to count as settled");
 
-  py::class_<ReachResult>(m, "ReachResult")
-      .def_readonly("goal", &ReachResult::goal)
-      .def_readonly("final_state", &ReachResult::final_state)
-      .def_readonly("final_error", &ReachResult::final_error)
-      .def_readonly("max_joint_error", &ReachResult::max_joint_error)
-      .def_readonly("settled", &ReachResult::settled)
-      .def_readonly("settle_time", &ReachResult::settle_time)
-      .def_readonly("overshoot", &ReachResult::overshoot)
-      .def_readonly("hand_position", &ReachResult::hand_position)
-      .def_readonly("hand_position_fk", &ReachResult::hand_position_fk)
-      .def_readonly("steps", &ReachResult::steps)
-      .def_readonly("duration", &ReachResult::duration)
-      .def_readonly("status", &ReachResult::status);
+  py::class_<ReachResult>(m, "ReachResult", "The outcome of one reach (run_reach).")
+      .def_readonly("goal", &ReachResult::goal,
+                    "the goal motor state: rad (closure 0 .. 1), shape (5,)")
+      .def_readonly("final_state", &ReachResult::final_state,
+                    "the measured motor state at the end, shape (5,)")
+      .def_readonly("final_error", &ReachResult::final_error, "goal - final_state, shape (5,)")
+      .def_readonly("max_joint_error", &ReachResult::max_joint_error,
+                    "rad: the largest |goal - angle| over every hinge of the arm at the end")
+      .def_readonly("settled", &ReachResult::settled,
+                    "whether the reach settled before the timeout")
+      .def_readonly("settle_time", &ReachResult::settle_time,
+                    "s from the start after which every joint stayed within tolerance; the full "
+                    "duration if it never settled")
+      .def_readonly("overshoot", &ReachResult::overshoot,
+                    "rad (>= 0): the largest excursion past the goal per motor DOF (closure: the "
+                    "mean of its joints), 5 values")
+      .def_readonly("hand_position", &ReachResult::hand_position,
+                    "m, world: the palm centre at the end, simulated, shape (3,)")
+      .def_readonly("hand_position_fk", &ReachResult::hand_position_fk,
+                    "m, world: the same from the core's forward kinematics, shape (3,)")
+      .def_readonly("steps", &ReachResult::steps, "count of physics steps")
+      .def_readonly("duration", &ReachResult::duration, "s simulated")
+      .def_readonly("status", &ReachResult::status,
+                    "the first non-ok step, if any (the reach stops there)");
 
   m.def("run_reach", &run_reach, py::arg("world"), py::arg("arm"), py::arg("controller"),
         py::arg("goal"), py::arg("options") = ReachOptions{},
@@ -88,40 +114,57 @@ void expose_control(py::module_& m) {
         "when the arm is not (or no longer wholly) in `world`, ConfigError when the controller "
         "drives another arm, ConcurrentUseError when another thread uses `world`.");
 
-  py::class_<NelderMeadOptions>(m, "NelderMeadOptions")
+  py::class_<NelderMeadOptions>(m, "NelderMeadOptions",
+                                "The budget and simplex of a Nelder-Mead search.")
       .def(py::init<>())
-      .def_readwrite("max_evaluations", &NelderMeadOptions::max_evaluations)
-      .def_readwrite("initial_step", &NelderMeadOptions::initial_step)
-      .def_readwrite("tolerance", &NelderMeadOptions::tolerance);
+      .def_readwrite("max_evaluations", &NelderMeadOptions::max_evaluations,
+                     "count of evaluations of the objective")
+      .def_readwrite("initial_step", &NelderMeadOptions::initial_step,
+                     "offset of the initial simplex's vertices, per coordinate (tune_pid's "
+                     "coordinates are the gains' log-scales)")
+      .def_readwrite(
+          "tolerance", &NelderMeadOptions::tolerance,
+          "stop when the simplex's values differ by less than this (the objective's unit)");
 
   py::class_<PidTuningConfig>(m, "PidTuningConfig", "How tune_pid scores and searches gains.")
       .def(py::init<>())
-      .def_readwrite("goals", &PidTuningConfig::goals)
-      .def_readwrite("seed", &PidTuningConfig::seed)
-      .def_readwrite("goal_margin", &PidTuningConfig::goal_margin)
-      .def_readwrite("error_weight", &PidTuningConfig::error_weight)
-      .def_readwrite("reach", &PidTuningConfig::reach)
-      .def_readwrite("search", &PidTuningConfig::search)
-      .def_readwrite("world", &PidTuningConfig::world);
+      .def_readwrite("goals", &PidTuningConfig::goals,
+                     "count of random goal motor states per evaluation of the measure")
+      .def_readwrite("seed", &PidTuningConfig::seed,
+                     "of the goal stream (the same goals for every evaluation)")
+      .def_readwrite("goal_margin", &PidTuningConfig::goal_margin,
+                     "rad (closure: fraction) kept inside each range for goals")
+      .def_readwrite("error_weight", &PidTuningConfig::error_weight,
+                     "s/rad: the measure's price of accuracy (100: a 0.01 rad final error costs as "
+                     "much as 1 s slower)")
+      .def_readwrite("reach", &PidTuningConfig::reach, "each reach's options")
+      .def_readwrite("search", &PidTuningConfig::search, "the search's budget and simplex size")
+      .def_readwrite("world", &PidTuningConfig::world, "the worlds the reaches run in");
 
   py::class_<ReachMeasure>(
       m, "ReachMeasure",
       "Mean of settle time + error_weight x final joint error over the goals (s).")
-      .def_readonly("value", &ReachMeasure::value)
-      .def_readonly("mean_settle_time", &ReachMeasure::mean_settle_time)
-      .def_readonly("mean_max_joint_error", &ReachMeasure::mean_max_joint_error)
-      .def_readonly("mean_overshoot", &ReachMeasure::mean_overshoot)
-      .def_readonly("settled", &ReachMeasure::settled)
-      .def_readonly("failed", &ReachMeasure::failed)
-      .def_readonly("goals", &ReachMeasure::goals);
+      .def_readonly("value", &ReachMeasure::value,
+                    "s: the mean over goals of settle time (the timeout if never) + error_weight x "
+                    "the largest final joint error; lower is better")
+      .def_readonly("mean_settle_time", &ReachMeasure::mean_settle_time, "s")
+      .def_readonly("mean_max_joint_error", &ReachMeasure::mean_max_joint_error, "rad")
+      .def_readonly("mean_overshoot", &ReachMeasure::mean_overshoot, "rad, over goals and DOFs")
+      .def_readonly("settled", &ReachMeasure::settled, "count of goals that settled")
+      .def_readonly("failed", &ReachMeasure::failed, "count of goals whose simulation failed")
+      .def_readonly("goals", &ReachMeasure::goals, "count of goals reached for");
 
-  py::class_<PidTuningResult>(m, "PidTuningResult")
-      .def_readonly("before", &PidTuningResult::before)
-      .def_readonly("after", &PidTuningResult::after)
-      .def_readonly("measure_before", &PidTuningResult::measure_before)
-      .def_readonly("measure_after", &PidTuningResult::measure_after)
-      .def_readonly("evaluations", &PidTuningResult::evaluations)
-      .def_readonly("best_by_evaluation", &PidTuningResult::best_by_evaluation);
+  py::class_<PidTuningResult>(m, "PidTuningResult", "What tune_pid found.")
+      .def_readonly("before", &PidTuningResult::before, "the starting gains")
+      .def_readonly("after", &PidTuningResult::after, "the best gains found")
+      .def_readonly("measure_before", &PidTuningResult::measure_before,
+                    "the measure of the starting gains")
+      .def_readonly("measure_after", &PidTuningResult::measure_after,
+                    "the measure of the best gains")
+      .def_readonly("evaluations", &PidTuningResult::evaluations,
+                    "count of evaluations of the measure")
+      .def_readonly("best_by_evaluation", &PidTuningResult::best_by_evaluation,
+                    "s: the best measure value after each evaluation");
 
   m.def(
       "reach_measure",

@@ -36,11 +36,9 @@ py::array_t<double> sample_positions(const std::vector<TargetSample>& s) {
 }  // namespace
 
 void expose_scene(py::module_& m) {
-  py::register_exception<MeshError>(m, "MeshError", m.attr("ConfigError").ptr());
-
-  py::enum_<TargetKind>(m, "TargetKind")
-      .value("cylinder", TargetKind::cylinder)
-      .value("mesh", TargetKind::mesh);
+  py::enum_<TargetKind>(m, "TargetKind", "What a target is.")
+      .value("cylinder", TargetKind::cylinder, "the cylinder of TargetSpec.cylinder")
+      .value("mesh", TargetKind::mesh, "the mesh file of TargetSpec.mesh");
 
   with_fields(
       py::class_<CylinderTargetSpec>(m, "CylinderTargetSpec",
@@ -55,30 +53,41 @@ void expose_scene(py::module_& m) {
   with_fields(py::class_<TargetSpec>(m, "TargetSpec",
                                      "A target's description; TargetSpec() is the cylinder."))
       .def(py::init<>())
-      .def_readwrite("restitution", &TargetSpec::restitution)
-      .def_readwrite("cylinder_segments", &TargetSpec::cylinder_segments)
-      .def_readwrite("name", &TargetSpec::name);
+      .def_readwrite("restitution", &TargetSpec::restitution, "0 (plastic) .. 1 (elastic)")
+      .def_readwrite("cylinder_segments", &TargetSpec::cylinder_segments,
+                     "count of facets around the cylinder in the surface the retina sees")
+      .def_readwrite("name", &TargetSpec::name, "the target body's name, for messages");
 
   py::class_<Target>(m, "Target", "A created target: collision shape, mass, surface (body frame).")
       .def(py::init([](const TargetSpec& s) { return Target::create(s); }),
-           py::arg("spec") = TargetSpec{})
+           py::arg("spec") = TargetSpec{},
+           "Validates the spec and builds the shape; a bad mesh file raises MeshError.")
       .def_static("cylinder", &Target::cylinder, py::arg("radius") = 0.03, py::arg("length") = 0.12,
-                  py::arg("mass") = 0.1)
+                  py::arg("mass") = 0.1,
+                  "The paper's cylinder with the given dimensions (m, m end to end, kg).")
       .def_static("from_mesh", &Target::from_mesh, py::arg("path"), py::arg("scale") = 1.0,
                   py::arg("density") = 500.0,
                   "A mesh target; raises MeshError naming the file and the problem.")
-      .def_property_readonly("spec", &Target::spec)
-      .def_property_readonly("mass", &Target::mass)
-      .def_property_readonly("volume", &Target::volume)
-      .def_property_readonly("inertia", &Target::inertia)
-      .def_property_readonly("bounding_radius", &Target::bounding_radius)
-      .def_property_readonly("capsule_half_length", &Target::capsule_half_length)
-      .def_property_readonly("capsule_radius", &Target::capsule_radius)
-      .def_property_readonly("file_origin", &Target::file_origin)
+      .def_property_readonly("spec", &Target::spec, "the description it was made from")
+      .def_property_readonly("mass", &Target::mass, "kg")
+      .def_property_readonly("volume", &Target::volume, "m^3 of the solid the mass came from")
+      .def_property_readonly("inertia", &Target::inertia,
+                             "kg m^2, body frame, about the centre of mass, shape (3, 3)")
+      .def_property_readonly("bounding_radius", &Target::bounding_radius,
+                             "m: the largest distance of a surface point from the body origin")
+      .def_property_readonly("capsule_half_length", &Target::capsule_half_length,
+                             "m: the largest |x| of a surface point (a capsule along the body x "
+                             "holds the surface)")
+      .def_property_readonly("capsule_radius", &Target::capsule_radius,
+                             "m: the largest distance of a surface point from the body x axis")
+      .def_property_readonly("file_origin", &Target::file_origin,
+                             "m, body frame: where the mesh file's origin lies, shape (3,); zero "
+                             "for the cylinder")
       .def_property_readonly(
           "surface", [](const Target& t) { return mesh_arrays(t.surface()); },
           "(vertices n x 3 m, triangles k x 3) in the body frame")
-      .def("body_desc", &Target::body_desc, py::arg("pose"));
+      .def("body_desc", &Target::body_desc, py::arg("pose"),
+           "A dynamic body of this target at `pose` (the body origin at the centre of mass).");
 
   m.def(
       "load_mesh",
@@ -89,79 +98,120 @@ void expose_scene(py::module_& m) {
   with_fields(py::class_<PresenterConfig>(m, "PresenterConfig",
                                           "How firmly the presenter holds: Hz, ratio, N, N m."))
       .def(py::init<>())
-      .def_readwrite("compensate_gravity", &PresenterConfig::compensate_gravity);
+      .def_readwrite("compensate_gravity", &PresenterConfig::compensate_gravity,
+                     "whether to carry the target's weight m g exactly");
 
   py::class_<Presenter>(m, "Presenter",
                         "Holds a target softly at a pose until released; call apply() before "
                         "every step.")
       .def(py::init([](const PresenterConfig& c) { return Presenter::create(c); }),
-           py::arg("config") = PresenterConfig{})
-      .def("present", &Presenter::present, py::arg("world"), py::arg("target"), py::arg("pose"))
-      .def("re_present", &Presenter::re_present, py::arg("world"), py::arg("pose"))
-      .def("release", &Presenter::release)
-      .def("apply", &Presenter::apply, py::arg("world"), py::arg("states"))
-      .def_property_readonly("held", &Presenter::held)
-      .def_property_readonly("body", &Presenter::body)
-      .def_property_readonly("hold_pose", &Presenter::hold_pose)
-      .def_property_readonly("config", &Presenter::config)
-      .def_property_readonly("last_force", &Presenter::last_force)
-      .def_property_readonly("last_torque", &Presenter::last_torque)
-      .def_property_readonly("saturated", &Presenter::saturated);
+           py::arg("config") = PresenterConfig{},
+           "Validates the config (ConfigError naming the field).")
+      .def("present", &Presenter::present, py::arg("world"), py::arg("target"), py::arg("pose"),
+           "Adds `target` to `world` at `pose` (at rest) and holds it there; returns its body.")
+      .def("re_present", &Presenter::re_present, py::arg("world"), py::arg("pose"),
+           "Moves the body already presented to a new pose (teleport, at rest) and holds it "
+           "there.")
+      .def("release", &Presenter::release,
+           "Stops holding: from the next step the target is free under gravity.")
+      .def("apply", &Presenter::apply, py::arg("world"), py::arg("states"),
+           "Applies this step's holding force and torque (once before every step while held; "
+           "nothing once released); `states` is the latest body readout.")
+      .def_property_readonly("held", &Presenter::held, "whether the target is held (not released)")
+      .def_property_readonly("body", &Presenter::body, "the presented body")
+      .def_property_readonly("hold_pose", &Presenter::hold_pose, "where the target is held")
+      .def_property_readonly("config", &Presenter::config, "how firmly it holds")
+      .def_property_readonly("last_force", &Presenter::last_force,
+                             "N, world: the last apply's corrective force (gravity compensation "
+                             "excluded), shape (3,)")
+      .def_property_readonly("last_torque", &Presenter::last_torque,
+                             "N m, world: the last apply's corrective torque, shape (3,)")
+      .def_property_readonly("saturated", &Presenter::saturated,
+                             "whether the last apply hit max_force or max_torque (the hand was "
+                             "pushing harder)");
 
-  py::enum_<TargetSet>(m, "TargetSet")
+  py::enum_<TargetSet>(m, "TargetSet",
+                       "Which set a stream draws for: training and test locations lie in "
+                       "alternate cells of space.")
       .value("training", TargetSet::training)
       .value("test", TargetSet::test);
 
   with_fields(py::class_<TargetSamplerConfig>(m, "TargetSamplerConfig",
                                               "The target sampler's description (m, rad)."))
       .def(py::init<>())
-      .def_readwrite("calibration_samples", &TargetSamplerConfig::calibration_samples);
+      .def_readwrite(
+          "calibration_samples", &TargetSamplerConfig::calibration_samples,
+          "count of motor states drawn once at creation to tune the distance distribution");
 
-  py::class_<TargetSample>(m, "TargetSample")
-      .def_readonly("position", &TargetSample::position)
-      .def_readonly("motor_state", &TargetSample::motor_state)
-      .def_readonly("distance", &TargetSample::distance)
+  py::class_<TargetSample>(m, "TargetSample",
+                           "One target location and the arm state that brings the touch point "
+                           "there.")
+      .def_readonly("position", &TargetSample::position, "m, world frame, shape (3,)")
+      .def_readonly(
+          "motor_state", &TargetSample::motor_state,
+          "rad (closure 0): the arm state that brings the touch point to position, shape (5,)")
+      .def_readonly("distance", &TargetSample::distance, "m, from the hand's start position")
       .def_property_readonly(
           "orientation", [](const TargetSample& t) { return quat_to_array(t.orientation); },
           "(w, x, y, z): present the target so, across the open hand")
-      .def_property_readonly("pose", [](const TargetSample& t) {
-        return physics::Pose{t.position, t.orientation};
-      });
+      .def_property_readonly(
+          "pose",
+          [](const TargetSample& t) {
+            return physics::Pose{t.position, t.orientation};
+          },
+          "position and orientation as one Pose: where to present the target");
 
   py::class_<TargetStream>(m, "TargetStream", "A seeded stream of training or test targets.")
-      .def_static("training", &TargetStream::training, py::arg("seed"))
-      .def_static("test", &TargetStream::test, py::arg("seed"))
-      .def_readonly("set", &TargetStream::set);
+      .def_static("training", &TargetStream::training, py::arg("seed"),
+                  "A training stream from `seed`.")
+      .def_static("test", &TargetStream::test, py::arg("seed"),
+                  "A test stream from `seed`, seeded apart from any training stream.")
+      .def_readonly("set", &TargetStream::set, "which set it draws for");
 
   py::class_<TargetSampler>(m, "TargetSampler",
                             "Random reachable target locations and a coverage grid, from the "
                             "arm's forward kinematics.")
-      .def(py::init([](std::shared_ptr<body::ArmModel> arm, const TargetSamplerConfig& c) {
-             if (!arm) arm = std::make_shared<body::ArmModel>(body::ArmModel::create({}));
-             return TargetSampler::create(arm, c);
+      .def(py::init([](std::optional<std::shared_ptr<body::ArmModel>> arm,
+                       const TargetSamplerConfig& c) {
+             if (!arm || !*arm) arm = std::make_shared<body::ArmModel>(body::ArmModel::create({}));
+             return TargetSampler::create(*arm, c);
            }),
-           py::arg("arm") = nullptr, py::arg("config") = TargetSamplerConfig{})
-      .def_property_readonly("config", &TargetSampler::config)
-      .def_property_readonly("hand_start", &TargetSampler::hand_start)
-      .def_property_readonly("tilt", &TargetSampler::tilt)
-      .def("touch_point", &TargetSampler::touch_point, py::arg("motor_state"))
-      .def("in_set", &TargetSampler::in_set, py::arg("position"), py::arg("set"))
+           py::arg("arm") = py::none(), py::arg("config") = TargetSamplerConfig{},
+           "arm: None for the default arm. Validates the config and tunes the distance "
+           "distribution to its mean (ConfigError naming the field).")
+      .def_property_readonly("config", &TargetSampler::config, "the sampler's description")
+      .def_property_readonly("hand_start", &TargetSampler::hand_start,
+                             "m, world: the palm centre at the arm's rest pose, shape (3,)")
+      .def_property_readonly("tilt", &TargetSampler::tilt,
+                             "1/m: the exponential tilt on distance that gives the configured "
+                             "mean")
+      .def("touch_point", &TargetSampler::touch_point, py::arg("motor_state"),
+           "World position (m, shape (3,)) of the touch point for a motor state (forward "
+           "kinematics).")
+      .def("in_set", &TargetSampler::in_set, py::arg("position"), py::arg("set"),
+           "Whether a location (m, world) belongs to a set's cells (outside the margins).")
       .def("draw", py::overload_cast<TargetStream&>(&TargetSampler::draw, py::const_),
-           py::arg("stream"))
+           py::arg("stream"), "The next target of the stream's set.")
       .def("draw_many", py::overload_cast<TargetStream&, int>(&TargetSampler::draw, py::const_),
-           py::arg("stream"), py::arg("n"))
+           py::arg("stream"), py::arg("n"), "`n` targets from the stream.")
       .def(
           "positions",
           [](const TargetSampler& s, TargetStream& st, int n) {
             return sample_positions(s.draw(st, n));
           },
           py::arg("stream"), py::arg("n"), "n target positions as an n x 3 array (m)")
-      .def("grid", &TargetSampler::grid, py::arg("counts") = std::array<int, 3>{7, 1, 7});
+      .def("grid", &TargetSampler::grid, py::arg("counts") = std::array<int, 3>{7, 1, 7},
+           "A regular grid in motor space over the sub-ranges, at cell centres: counts per DOF "
+           "(yaw, pitch, elbow); (7, 1, 7) is 49 points spread left-right and near-far.");
 
-  py::class_<TouchIkResult>(m, "TouchIkResult")
-      .def_readonly("motor_state", &TouchIkResult::motor_state)
-      .def_readonly("error", &TouchIkResult::error)
-      .def_readonly("iterations", &TouchIkResult::iterations);
+  py::class_<TouchIkResult>(
+      m, "TouchIkResult",
+      "An arm state that brings the touch point to a location (solve_touch_ik).")
+      .def_readonly("motor_state", &TouchIkResult::motor_state, "rad (closure 0), shape (5,)")
+      .def_readonly("error", &TouchIkResult::error,
+                    "m: the remaining distance of the touch point from the location")
+      .def_readonly("iterations", &TouchIkResult::iterations,
+                    "count of damped least-squares iterations from the best starting state");
   m.def(
       "solve_touch_ik",
       [](std::shared_ptr<body::ArmModel> arm, const Vec3& touch_point, const Vec3& location) {

@@ -332,7 +332,8 @@ Evaluation summarise(std::vector<TrialResult> results) {
   return e;
 }
 
-Evaluation Stage1::evaluate(const std::vector<scene::TargetSample>& targets, int threads) const {
+Evaluation Stage1::evaluate(const std::vector<scene::TargetSample>& targets, int threads,
+                            const std::atomic<bool>* cancel) const {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<TrialResult> results(targets.size());
   const learn::ReachNetwork& net = network_;
@@ -340,8 +341,9 @@ Evaluation Stage1::evaluate(const std::vector<scene::TargetSample>& targets, int
   // Every held-out trial is independent (its own world, no noise, nothing learnt), so they
   // can run in any order on any thread and give the same numbers.
   auto one = [&](std::size_t i) {
-    results[i] = experiment::run_trial(setup, targets[i],
-                                       [&](const Eigen::Vector3d& loc) { return net.goal(loc); });
+    if (cancel && cancel->load(std::memory_order_relaxed)) return;
+    results[i] = experiment::run_trial(
+        setup, targets[i], [&](const Eigen::Vector3d& loc) { return net.goal(loc); }, cancel);
   };
   detail::parallel_for(targets.size(), threads, one);
   Evaluation e = summarise(std::move(results));

@@ -405,7 +405,7 @@ GraspEvaluation summarise(std::vector<GraspTrialResult> results, bool perturbed)
 }
 
 GraspEvaluation Stage2::evaluate(const std::vector<scene::TargetSample>& targets, bool perturbed,
-                                 int threads) const {
+                                 int threads, const std::atomic<bool>* cancel) const {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<GraspTrialResult> results(targets.size());
   const learn::ReachNetwork& reach = reach_;
@@ -414,6 +414,7 @@ GraspEvaluation Stage2::evaluate(const std::vector<scene::TargetSample>& targets
   const GraspTrialConfig& gc = config_.trial;
   const bool own = config_.goal_source == GoalSource::own;
   detail::parallel_for(targets.size(), threads, [&](std::size_t i) {
+    if (cancel && cancel->load(std::memory_order_relaxed)) return;
     results[i] = run_grasp_trial(
         setup, gc, targets[i],
         [&](const Eigen::Vector3d& loc) -> Eigen::Vector3d {
@@ -423,7 +424,8 @@ GraspEvaluation Stage2::evaluate(const std::vector<scene::TargetSample>& targets
         [&](const Eigen::Vector3d& goal) -> Eigen::Vector3d {
           if (!perturbed) return Eigen::Vector3d::Zero();
           return perturb.best(goal).perturbation;
-        });
+        },
+        cancel);
   });
   GraspEvaluation e = summarise(std::move(results), perturbed);
   e.locations = targets;

@@ -52,7 +52,7 @@ struct GraspTrialConfig {
   /// for touching): by default Stage 1's (TrialConfig::default_presenter()). A 15 N cap
   /// doubled the grasps from fixed perturbations at the targets' own motor states (Bullet,
   /// 20 against 10 of 108) but, with the network's goals, doubled the torn pads and grasped
-  /// no more (docs/experiment.md).
+  /// no more (a probe of December 2026 whose log was not kept).
   scene::PresenterConfig presenter = TrialConfig::default_presenter();
   touch::GraspReflexConfig reflex;  ///< the hard-wired closing (paper §6)
   touch::GraspTestConfig test;      ///< release, lift, hold: stable when nothing slips
@@ -65,12 +65,13 @@ inline constexpr schema::Choice<ArmAtReflex> kArmAtReflexNames[] = {
 
 template <class V>
 void fields(V& v, schema::Tag<GraspTrialConfig>) {
-  v.field("removal_distance", &GraspTrialConfig::removal_distance,
-          {"m", schema::above(0), "the target counts as removed this far from its start"});
+  v.field(
+      "removal_distance", &GraspTrialConfig::removal_distance,
+      {"m", schema::above(0), "the perturbation goes when the hand point is this near the target"});
   v.field("removal_timeout", &GraspTrialConfig::removal_timeout,
-          {"s", schema::above(0), "the reach after the first touch is given up after this"});
+          {"s", schema::above(0), "...or at this time into the reach at the latest"});
   v.field("close_time", &GraspTrialConfig::close_time,
-          {"s", schema::above(0), "the trial ends this long after the reflex triggers"});
+          {"s", schema::above(0), "the grasp is tested this long after the reflex triggers"});
   v.choice("arm_at_reflex", &GraspTrialConfig::arm_at_reflex, kArmAtReflexNames,
            "what the arm does once the reflex triggers");
   v.section("presenter", &GraspTrialConfig::presenter, "the caregiver's hold of the target");

@@ -237,8 +237,11 @@ class Stage1 {
   int speculative_trials() const { return speculated_; }
   int discarded_trials() const { return wasted_; }
   /// Noise-free reaches to `targets` with the current network, each trial independent, on
-  /// `threads` threads (1 = in the caller's thread). Changes nothing.
-  Evaluation evaluate(const std::vector<scene::TargetSample>& targets, int threads) const;
+  /// `threads` threads (1 = in the caller's thread). Changes nothing. When `cancel` is given
+  /// and becomes true, the trials under way stop and the rest are skipped: a result to throw
+  /// away.
+  Evaluation evaluate(const std::vector<scene::TargetSample>& targets, int threads,
+                      const std::atomic<bool>* cancel = nullptr) const;
   /// After each run_batch call of train(): the first trial's index, the batch's results in
   /// trial order, and whether trials_done() is now at a learning-curve point (a multiple of
   /// curve_interval, or the last trial, with the curve on).

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -377,9 +378,9 @@ class Stage2 {
   int speculative_trials() const { return speculated_; }
   int discarded_trials() const { return wasted_; }
   /// Noise-free grasp trials at `targets` on `threads` threads, with the network's
-  /// perturbation or none. Changes nothing.
+  /// perturbation or none. Changes nothing. `cancel` as Stage1::evaluate's.
   GraspEvaluation evaluate(const std::vector<scene::TargetSample>& targets, bool perturbed,
-                           int threads) const;
+                           int threads, const std::atomic<bool>* cancel = nullptr) const;
 
   /// The learning state (networks, buffers, training-order stream, counters) as checksummed
   /// bytes, and back; restore() refuses bytes of another shape (FormatError naming `source`).

@@ -35,8 +35,9 @@ struct TrainingBufferConfig {
 
 template <class V>
 void fields(V& v, schema::Tag<TrainingBufferConfig>) {
-  v.field("capacity", &TrainingBufferConfig::capacity,
-          {"items", schema::between(1, 1e6), "most items kept (the lowest-reward is replaced)"});
+  v.field(
+      "capacity", &TrainingBufferConfig::capacity,
+      {"items", schema::between(1, 1e6), "most items kept (the oldest is dropped for a new one)"});
 }
 
 /// A ring buffer of the most recent TrainingItems, oldest first. Its content is state; its
