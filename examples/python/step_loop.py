@@ -1,7 +1,7 @@
 """Drive the hand/arm with your own step loop from Python: the states are NumPy views onto
 C++ memory, refreshed in place, and stepping releases the GIL.
 
-    python examples/step_loop.py [bullet|ode]
+    python3 examples/python/step_loop.py [bullet|ode]
 """
 
 import sys
@@ -9,13 +9,13 @@ import sys
 import graspling as g
 import numpy as np
 
-backend = sys.argv[1] if len(sys.argv) > 1 else g.default_backend()
-world = g.create_world(backend)
-arm = g.HandArm.build(world)
-controller = g.ArmController(arm)
+backend = sys.argv[1] if len(sys.argv) > 1 else g.physics.default_backend()
+world = g.physics.create_world(backend)
+arm = g.body.HandArm.build(world)
+controller = g.control.ArmController(arm)
 controller.set_goal([0.4, 0.6, 1.2, 0.3, 0.5])
 
-joints, bodies = g.JointStates(), g.BodyStates()
+joints, bodies = g.physics.JointStates(), g.physics.BodyStates()
 torques = np.zeros(world.joint_slot_count)
 path = []
 for step in range(3000):  # 3 s at 1 ms
