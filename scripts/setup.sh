@@ -32,7 +32,8 @@ fi
 
 PY=${PYTHON:-python3}
 PY_PACKAGES=(
-  "pybind11>=2.12" "scikit-build-core>=0.8" "numpy>=1.24" "matplotlib>=3.6"
+  # pybind11 pinned: the type stubs (scripts/gen_stubs.py) are its signatures, checked by a test.
+  "pybind11==3.1.0" "scikit-build-core>=0.8" "numpy>=1.24" "matplotlib>=3.6"
   "pytest>=7" "tqdm>=4.60" "hypothesis>=6.0"
   "ray>=2.9"  # graspling[cluster]: studies on a Ray cluster (tests/python/test_cluster.py)
   "gymnasium>=1.0"  # graspling.envs (a regular dependency of the package)
@@ -45,7 +46,8 @@ PY_PACKAGES=(
 )
 if ! "$PY" -c 'import pybind11, scikit_build_core, numpy, matplotlib, pytest, tqdm, hypothesis, ray, gymnasium, pybind11_stubgen' \
     2>/dev/null || [ "$("$PY" -m ruff --version 2>/dev/null)" != "ruff 0.17.8" ] \
-    || [ "$("$PY" -m mypy --version 2>/dev/null | cut -d' ' -f2)" != "2.5.0" ]; then
+    || [ "$("$PY" -m mypy --version 2>/dev/null | cut -d' ' -f2)" != "2.5.0" ] \
+    || [ "$("$PY" -c 'import pybind11; print(pybind11.__version__)' 2>/dev/null)" != "3.1.0" ]; then
   echo "setup: installing Python packages"
   "$PY" -m pip install -q --disable-pip-version-check "${PY_PACKAGES[@]}"
 else
