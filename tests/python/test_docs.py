@@ -41,15 +41,29 @@ def test_cli_md_is_the_generated_text():
     )
 
 
-# Files of other trees that a doc must not cite: the docs speak for this repository alone.
-OUTSIDE = ("ENGINE_NOTES", "../shared", "/work/shared", "CONVENTIONS.md", "DESIGN.md")
+# Every Markdown file a doc names, as a link or in its text: one of the repository's. A doc
+# that names a document users do not have fails here, whatever its name.
+REPO_MARKDOWN = {p.name for p in REPO.rglob("*.md") if "build" not in p.relative_to(REPO).parts}
+
+
+def _outside(path: Path) -> list[str]:
+    found = []
+    for name in re.findall(r"(?<![\w/.-])((?:\.{1,2}/|/)?[\w./-]*[\w-]\.md)\b", path.read_text()):
+        if name.startswith("/"):
+            found.append(name)  # an absolute path: some machine's file, not the repository's
+            continue
+        here = (path.parent / name).resolve()
+        if name.startswith("..") and not here.is_relative_to(REPO):
+            found.append(name)  # climbs out of the repository
+        elif not (here.exists() or (REPO / name).exists() or Path(name).name in REPO_MARKDOWN):
+            found.append(name)
+    return found
 
 
 @pytest.mark.parametrize("path", MARKDOWN, ids=_rel)
 def test_no_doc_cites_a_file_outside_the_repository(path):
-    text = path.read_text()
-    found = [s for s in OUTSIDE if s in text]
-    assert not found, f"{_rel(path)} cites {found}"
+    found = _outside(path)
+    assert not found, f"{_rel(path)} names Markdown files the repository does not have: {found}"
 
 
 def _targets(path: Path):
