@@ -43,7 +43,14 @@ def test_cli_md_is_the_generated_text():
 
 # Every Markdown file a doc names, as a link or in its text: one of the repository's. A doc
 # that names a document users do not have fails here, whatever its name.
-REPO_MARKDOWN = {p.name for p in REPO.rglob("*.md") if "build" not in p.relative_to(REPO).parts}
+# The repository's own (tracked) files, and the reports graspling writes into a run or study
+# folder (graspling experiment's report.md, graspling study's summary.md).
+REPO_MARKDOWN = {
+    Path(f).name
+    for f in subprocess.run(
+        ["git", "ls-files", "*.md"], cwd=REPO, capture_output=True, text=True, check=True
+    ).stdout.split()
+} | {"report.md", "summary.md"}
 
 
 def _outside(path: Path) -> list[str]:
@@ -55,7 +62,7 @@ def _outside(path: Path) -> list[str]:
         here = (path.parent / name).resolve()
         if name.startswith("..") and not here.is_relative_to(REPO):
             found.append(name)  # climbs out of the repository
-        elif not (here.exists() or (REPO / name).exists() or Path(name).name in REPO_MARKDOWN):
+        elif Path(name).name not in REPO_MARKDOWN:
             found.append(name)
     return found
 
