@@ -16,6 +16,7 @@ DEB_PACKAGES=(
   libbenchmark-dev
   nlohmann-json3-dev
   clang libclang-rt-14-dev llvm-14
+  chromium  # the viewer's browser test drives it headless (tests/python/test_viewer.py)
 )
 
 missing=()
@@ -37,6 +38,9 @@ PY_PACKAGES=(
   "pytest>=7" "tqdm>=4.60" "hypothesis>=6.0"
   "ray>=2.9"  # graspling[cluster]: studies on a Ray cluster (tests/python/test_cluster.py)
   "gymnasium>=1.0"  # graspling.envs (a regular dependency of the package)
+  # The viewer (graspling.viewer): the browser scene and GUI, drawing, MP4 encoding; and
+  # Playwright, which drives Debian's chromium in its test.
+  "viser>=1.0" "pillow>=9" "imageio-ffmpeg>=0.4" "playwright>=1.40"
   # The type stubs' generator and the type checker (tests/python/test_typing.py); pinned:
   # their output changes between releases.
   "pybind11-stubgen==3.0.0" "mypy==2.5.0"
@@ -44,7 +48,7 @@ PY_PACKAGES=(
   # releases.
   "ruff==0.17.8"
 )
-if ! "$PY" -c 'import pybind11, scikit_build_core, numpy, matplotlib, pytest, tqdm, hypothesis, ray, gymnasium, pybind11_stubgen' \
+if ! "$PY" -c 'import pybind11, scikit_build_core, numpy, matplotlib, pytest, tqdm, hypothesis, ray, gymnasium, pybind11_stubgen, viser, PIL, imageio_ffmpeg, playwright' \
     2>/dev/null || [ "$("$PY" -m ruff --version 2>/dev/null)" != "ruff 0.17.8" ] \
     || [ "$("$PY" -m mypy --version 2>/dev/null | cut -d' ' -f2)" != "2.5.0" ] \
     || [ "$("$PY" -c 'import pybind11; print(pybind11.__version__)' 2>/dev/null)" != "3.1.0" ]; then

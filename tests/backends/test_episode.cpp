@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
+#include <variant>
 #include <vector>
 
 #include "support/backends.hpp"
@@ -50,6 +52,7 @@ void check_same(const TrialResult& a, const TrialResult& b) {
   CHECK(a.final_hand == b.final_hand);
   CHECK(a.closest_distance == b.closest_distance);
   CHECK(a.retina_location == b.retina_location);
+  CHECK(a.final_state_hash == b.final_state_hash);
 }
 
 }  // namespace
@@ -129,6 +132,61 @@ TEST_CASE("a stepped Episode follows its goal and reads the frame", "[backend][e
     CHECK_THROWS_AS(e.step(), Error);
     CHECK_THROWS_AS(e.set_goal(goal), Error);
   }
+}
+
+TEST_CASE("a watched Episode sees every frame and gives the same trial", "[backend][experiment]") {
+  const std::string backend = GENERATE(from_range(backends_under_test()));
+  const Fixture f(backend);
+  const auto& where = f.targets[0];
+  const Eigen::Vector3d goal = where.motor_state.head<3>();
+  const GraspTrialConfig gc;
+  Episode plain(f.setup, where, &gc.presenter);
+  const GraspTrialResult a = plain.reach_to_grasp(gc, goal, Eigen::Vector3d::Zero());
+
+  Episode watched(f.setup, where, &gc.presenter);
+  const std::vector<Episode::Body> bodies = watched.bodies();
+  REQUIRE(bodies.size() == watched.world().body_count());
+  int pads = 0;
+  for (const Episode::Body& b : bodies) {
+    CHECK(watched.world().body_name(b.id) == b.name);
+    CHECK(b.slot == b.id.index);
+    if (b.name.find("_pad_") != std::string::npos) {
+      ++pads;
+      CHECK(std::holds_alternative<physics::Box>(b.shape));
+    }
+  }
+  CHECK(pads == int(watched.touch().readings().pads) * f.setup->config.pads.cubes());
+  std::vector<std::uint64_t> seen_at;
+  std::vector<double> palm_z;
+  watched.watch(
+      [&] {
+        seen_at.push_back(watched.steps());
+        palm_z.push_back(watched.body_states().position_of(bodies[0].slot).z());
+      },
+      10);
+  const GraspTrialResult b = watched.reach_to_grasp(gc, goal, Eigen::Vector3d::Zero());
+  check_same(a.reach, b.reach);
+  CHECK(std::string(outcome(a)) == outcome(b));
+  // Every 10th controlled step, the grasp test's too (steps() counts only once the trial ends,
+  // so the observer sees the world's step count through its frames).
+  CHECK(seen_at.size() == std::size_t(b.reach.steps / 10));
+  CHECK(a.reach.final_state_hash != 0);
+  CHECK_THROWS_AS(watched.watch([] {}, 0), ConfigError);
+}
+
+TEST_CASE("the sampler rebuilds a target from its motor state", "[experiment]") {
+  const auto arm = std::make_shared<const body::ArmModel>(body::ArmModel::create({}));
+  const auto sampler = scene::TargetSampler::create(arm);
+  auto stream = scene::TargetStream::training(3);
+  for (const scene::TargetSample& t : sampler.draw(stream, 5)) {
+    const scene::TargetSample again = sampler.sample_at(t.motor_state);
+    CHECK(again.position == t.position);
+    CHECK(again.orientation.coeffs() == t.orientation.coeffs());
+    CHECK(again.distance == t.distance);
+  }
+  body::MotorState bad = body::MotorState::Zero();
+  bad[0] = std::nan("");
+  CHECK_THROWS_AS(sampler.sample_at(bad), ConfigError);
 }
 
 TEST_CASE("an Episode needs a setup", "[experiment]") {

@@ -21,6 +21,7 @@ from . import (
 )
 from ._util import LockedError, nonempty
 from .reach import reach
+from .viewer import cli as viewer_cli
 
 DEFAULT_GOAL = [0.4, 0.6, 1.2, 0.3, 0.5]
 
@@ -99,6 +100,7 @@ def build_parser() -> argparse.ArgumentParser:
     experiment_cmd.add_compare_parser(sub)
     study.add_parser(sub)
     bench.add_parser(sub)
+    viewer_cli.add_parsers(sub)
     return p
 
 

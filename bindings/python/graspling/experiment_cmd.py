@@ -124,7 +124,12 @@ def write_outputs(report: dict[str, Any], out_dir: Path) -> tuple[list[Path], Pa
             file=sys.stderr,
         )
         figures = []
-    return figures, rep.write_markdown(report, out_dir, figures)
+    stills: list[tuple[str, str]] = []
+    if report.get("status") == "complete":
+        from .viewer.stills import write_stills
+
+        stills = write_stills(out_dir)
+    return figures, rep.write_markdown(report, out_dir, figures, stills)
 
 
 def print_summary(
@@ -152,7 +157,9 @@ def print_summary(
 def _replaced_outputs(out_dir: Path) -> list[Path]:
     """What this command wrote beside a run's data (figures, report.md): --force removes them
     with the run, so no figure of the replaced run is left beside the new one."""
-    return [out_dir / n for n in (*rep.FIGURES, "report.md")]
+    from .viewer.stills import STILLS
+
+    return [out_dir / n for n in (*rep.FIGURES, *(s[0] for s in STILLS), "report.md")]
 
 
 def run(args: argparse.Namespace) -> int:

@@ -560,7 +560,10 @@ def target_text(report: dict[str, Any]) -> str:
 
 
 def write_markdown(
-    report: dict[str, Any], out_dir: str | Path, figures: Iterable[str | Path]
+    report: dict[str, Any],
+    out_dir: str | Path,
+    figures: Iterable[str | Path],
+    stills: Sequence[tuple[str, str]] = (),
 ) -> Path:
     """Write ``out_dir/report.md``: the run, our numbers beside the paper's, the learning
     curves, timing, the figures (relative links) and how to rerun. Returns its path."""
@@ -683,6 +686,10 @@ def write_markdown(
             L += [f"![{_CAPTIONS[name]}]({name})", "", f"*{_CAPTIONS[name]}*", ""]
         else:
             L += [f"*{name}: not drawn — {skipped.get(name, 'matplotlib was not available')}.*", ""]
+    if stills:
+        L += ["## Trials seen", ""]
+        for name, caption in stills:
+            L += [f"![{caption}]({name})", "", f"*{caption}*", ""]
 
     L += [
         "## Files and rerun",

@@ -1,6 +1,9 @@
 // graspling.experiment in Python: the trial, the episode, Stage 1 (reach-to-touch), Stage 2
 // (reach-to-grasp), the experiment and its studies. Trials and evaluations release the GIL; a
 // progress callback takes it back for each call, and checks for Ctrl-C there.
+#include <functional>
+#include <optional>
+
 #include "common.hpp"
 
 #include "graspling/backends.hpp"
@@ -91,6 +94,10 @@ void expose_experiment(py::module_& m) {
                     "m, world: the hand point at the end, shape (3,)")
       .def_readonly("steps", &TrialResult::steps, "count of physics steps")
       .def_readonly("duration", &TrialResult::duration, "s simulated")
+      .def_readonly("final_state_hash", &TrialResult::final_state_hash,
+                    "physics state hash of the world at the trial's end (after a grasp "
+                    "trial's test); 0 when the target was unseen. A re-run on the same build "
+                    "gives the same number.")
       .def_readonly("status", &TrialResult::status, "the first failed step, when end is failed")
       .def_readonly("failed_step", &TrialResult::failed_step, "the failed step's index, or -1")
       .def_readonly("pads_intact", &TrialResult::pads_intact, "False when the pad lattice tore")
@@ -508,6 +515,17 @@ void expose_experiment(py::module_& m) {
           py::arg("bytes"), py::arg("source") = std::string("<bytes>"),
           "Puts back state_bytes(); FormatError naming `source` for damaged or foreign bytes.");
 
+  py::class_<Episode::Body>(m, "EpisodeBody",
+                            "One body of an Episode's world as built: what a viewer draws.")
+      .def_readonly("id", &Episode::Body::id, "its id in the episode's world")
+      .def_readonly("slot", &Episode::Body::slot, "its row in Episode.body_states")
+      .def_readonly("name", &Episode::Body::name, "the name it was built with")
+      .def_readonly("shape", &Episode::Body::shape, "its collision shape, in its body frame")
+      .def_readonly("motion", &Episode::Body::motion, "dynamic, kinematic or static")
+      .def("__repr__", [](const Episode::Body& b) {
+        return "EpisodeBody(" + std::to_string(b.slot) + ", '" + b.name + "')";
+      });
+
   py::class_<Episode>(
       m, "Episode",
       "One trial's world that the caller drives, built as a trial builds it (fresh world, hand "
@@ -569,7 +587,23 @@ void expose_experiment(py::module_& m) {
                              "m from where the target was presented")
       .def("test_grasp", &Episode::test_grasp, py::arg("config") = touch::GraspTestConfig{},
            py::call_guard<py::gil_scoped_release>(),
-           "The stable-grasp test from this frame (release, lift); the episode is over after.");
+           "The stable-grasp test from this frame (release, lift); the episode is over after.")
+      .def("bodies", &Episode::bodies,
+           "Every live body of the world (arm links, phalanges, pad cubes, target, presenter), "
+           "in slot order.")
+      .def_property_readonly("body_states", &Episode::body_states,
+                             py::return_value_policy::reference_internal,
+                             "this frame's body poses and velocities, one row per slot (a live "
+                             "view: copy to keep)")
+      .def(
+          "watch",
+          [](Episode& e, std::optional<std::function<void()>> observer, int every_steps) {
+            e.watch(observer ? std::move(*observer) : std::function<void()>{}, every_steps);
+          },
+          py::arg("observer"), py::arg("every_steps") = 1,
+          "Calls observer() after every `every_steps`-th physics step from now on, also inside "
+          "reach_to_touch, reach_to_grasp and test_grasp; None stops. It may read the episode "
+          "but not change it; an exception it raises ends the call that was stepping.");
 
   with_fields(py::class_<ExperimentConfig>(
                   m, "ExperimentConfig",

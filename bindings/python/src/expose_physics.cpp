@@ -431,6 +431,10 @@ void expose_physics(py::module_& m) {
                              "s of wall clock inside the backend's step so far")
       .def_property_readonly("time", &World::time, "s simulated: step_count time steps")
       .def("body_name", &World::body_name, "The name a body was built with.")
+      .def("body_shape", &World::body_shape, py::arg("body"),
+           "The collision shape a body was built with, in its body frame.")
+      .def("body_at", &World::body_at, py::arg("slot"),
+           "The body living in a slot (a row of BodyStates), or a null id for a dead slot.")
       .def(
           "state_hash", [](const World& w) { return state_hash(w); },
           "64-bit hash of every body's and joint's state, to the last bit.");

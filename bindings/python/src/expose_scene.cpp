@@ -188,6 +188,10 @@ void expose_scene(py::module_& m) {
       .def("touch_point", &TargetSampler::touch_point, py::arg("motor_state"),
            "World position (m, shape (3,)) of the touch point for a motor state (forward "
            "kinematics).")
+      .def("sample_at", &TargetSampler::sample_at, py::arg("motor_state"),
+           "The target the sampler presents for an arm state (rad, shape (5,); closure "
+           "ignored): at its touch point, lying across the open hand, as draw() and grid() "
+           "make them.")
       .def("in_set", &TargetSampler::in_set, py::arg("position"), py::arg("set"),
            "Whether a location (m, world) belongs to a set's cells (outside the margins).")
       .def("draw", py::overload_cast<TargetStream&>(&TargetSampler::draw, py::const_),

@@ -202,6 +202,9 @@ void expose_touch(py::module_& m) {
           "total_touch", [](const TouchSystem& t) { return t.readings().total_touch; },
           "N: the sum of part_touch (the Stage 1 touch of the whole hand)")
       .def_property_readonly("config", &TouchSystem::config, "the sensors' thresholds")
+      .def_property_readonly("contacts", &TouchSystem::contacts,
+                             "every contact point of the last step, as read with the readings "
+                             "(a copy)")
       .def("pad_touch", &TouchSystem::pad_touch, py::arg("pad"),
            "Touch (N) of pad `pad`: the sum of its links' Meissner force.")
       .def("is_thumb_pad", &TouchSystem::is_thumb_pad, py::arg("pad"),

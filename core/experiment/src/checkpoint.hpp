@@ -38,7 +38,8 @@ struct Record {
 };
 
 // 2: the Stage 2 training outcomes (for its learning curve) follow the trial rows.
-inline constexpr std::uint32_t kCheckpointVersion = 3;
+// 4: the trial rows carry motor_twist and state_hash (a replay's check).
+inline constexpr std::uint32_t kCheckpointVersion = 4;
 
 struct Checkpoint {
   std::string config_json;

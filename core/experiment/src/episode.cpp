@@ -25,7 +25,6 @@ struct Episode::Impl {
     begun.build_time = detail::seconds_since(t0);
     clock.charge(begun.cost.build, rig.world());
     seen = rig.begin(begun).has_value();
-    goal = rig.controller().goal();
   }
 
   // Refuses `what` unless the episode is still as it was built.
@@ -51,7 +50,6 @@ struct Episode::Impl {
   State state = State::fresh;
   bool failed = false;
   std::uint64_t steps = 0;
-  body::MotorState goal = body::MotorState::Zero();
 };
 
 Episode::Episode(std::shared_ptr<const TrialSetup> setup, const scene::TargetSample& where,
@@ -119,11 +117,11 @@ void Episode::set_goal(const body::MotorState& goal) {
   e.require_live("set_goal");
   if (!goal.allFinite()) throw ConfigError("Episode.set_goal", "the goal must be finite");
   e.rig.controller().set_goal_clamped(goal);
-  e.goal = e.rig.controller().goal();
 }
 
+// The controller's own goal: what the trial's ramps and the grasp test set, not only set_goal.
 const body::MotorState& Episode::goal() const {
-  return impl_->goal;
+  return impl_->rig.controller().goal();
 }
 
 physics::StepStatus Episode::step() {
@@ -206,6 +204,39 @@ touch::GraspTestResult Episode::test_grasp(const touch::GraspTestConfig& config)
 
 const physics::World& Episode::world() const {
   return impl_->rig.world();
+}
+
+std::vector<Episode::Body> Episode::bodies() const {
+  const physics::World& w = impl_->rig.world();
+  std::vector<Body> out;
+  out.reserve(w.body_count());
+  for (std::uint32_t slot = 0; slot < w.body_slot_count(); ++slot) {
+    const physics::BodyId id = w.body_at(slot);
+    if (id.is_null()) continue;
+    out.push_back({id, slot, w.body_name(id), w.body_shape(id), w.body_motion(id)});
+  }
+  return out;
+}
+
+const physics::BodyStates& Episode::body_states() const {
+  return impl_->rig.touch().body_states();
+}
+
+void Episode::watch(std::function<void()> observer, int every_steps) {
+  if (every_steps < 1)
+    throw ConfigError("Episode.watch.every_steps",
+                      "must be at least 1, got " + std::to_string(every_steps));
+  touch::TouchSystem& touch = impl_->rig.touch();
+  if (!observer) {
+    touch.set_step_hook({});
+    return;
+  }
+  touch.set_step_hook([f = std::move(observer), every_steps, n = 0]() mutable {
+    if (++n == every_steps) {
+      n = 0;
+      f();
+    }
+  });
 }
 
 }  // namespace graspling::experiment

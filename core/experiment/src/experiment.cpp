@@ -38,9 +38,10 @@ const char* version() {
 namespace {
 
 constexpr const char* kCsvHeader =
-    "stage,phase,index,target_x,target_y,target_z,motor_yaw,motor_pitch,motor_elbow,goal_yaw,"
-    "goal_pitch,goal_elbow,pert_yaw,pert_pitch,pert_elbow,end,touched,opposition,grasped,"
-    "best_reward,closest_cm,steps,wall_s,build_s,reach_s,close_s,test_s,engine_s\n";
+    "stage,phase,index,target_x,target_y,target_z,motor_yaw,motor_pitch,motor_elbow,motor_twist,"
+    "goal_yaw,goal_pitch,goal_elbow,pert_yaw,pert_pitch,pert_elbow,end,touched,opposition,"
+    "grasped,best_reward,closest_cm,steps,state_hash,wall_s,build_s,reach_s,close_s,test_s,"
+    "engine_s\n";
 
 // The files a run owns in its folder.
 const char* const kRunFiles[] = {"report.json", "trials.csv", "config.json", "checkpoint.bin"};
@@ -55,18 +56,25 @@ std::string num(double v) {
   return b;
 }
 
+// A state hash as trials.csv writes it: 16 hexadecimal digits.
+std::string hex_hash(std::uint64_t h) {
+  char b[20];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  return b;
+}
+
 void add_row(Record& rec, int stage, const char* phase, int index, const scene::TargetSample& where,
              const TrialResult& r, const Eigen::Vector3d& perturbation, const std::string& end,
              bool opposition, bool grasped) {
   std::ostringstream o;
   o << stage << ',' << phase << ',' << index;
   for (int k = 0; k < 3; ++k) o << ',' << num(where.position[k]);
-  for (int k = 0; k < 3; ++k) o << ',' << num(where.motor_state[k]);
+  for (int k = 0; k < 4; ++k) o << ',' << num(where.motor_state[k]);
   for (int k = 0; k < 3; ++k) o << ',' << num(r.goal[k]);
   for (int k = 0; k < 3; ++k) o << ',' << num(perturbation[k]);
   o << ',' << end << ',' << int(r.touched) << ',' << int(opposition) << ',' << int(grasped) << ','
     << num(r.best_reward) << ',' << num(100 * r.closest_distance) << ',' << r.steps << ','
-    << num(r.wall_time);
+    << hex_hash(r.final_state_hash) << ',' << num(r.wall_time);
   const TrialCost& c = r.cost;
   for (const PhaseCost* p : {&c.build, &c.reach, &c.close, &c.test}) o << ',' << num(p->wall);
   o << ',' << num(c.build.engine + c.reach.engine + c.close.engine + c.test.engine) << '\n';

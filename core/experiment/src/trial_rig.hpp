@@ -231,6 +231,7 @@ class TrialRig {
     r.duration = double(steps) * dt();
     r.final_hand = hand_point();
     r.final_joints = motor_state().head<3>();
+    r.final_state_hash = physics::state_hash(*world_);
     r.wall_time = seconds_since(t0);
   }
 

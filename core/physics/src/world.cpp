@@ -214,6 +214,7 @@ BodyId World::add_body(const BodyDesc& desc) {
   s.motion = desc.motion;
   s.mass = build.mass;
   s.name = desc.name;
+  s.shape = desc.shape;
   ++live_bodies_;
   return {slot, s.generation};
 }
@@ -318,6 +319,7 @@ void World::remove_body(BodyId id) {
   do_remove_body(slot);
   BodySlot& s = bodies_[slot];
   s.alive = false;
+  s.shape = Box{};  // a hull's points freed with the body
   ++s.generation;
   --live_bodies_;
   free_bodies_.push_back(slot);
@@ -458,6 +460,11 @@ JointId World::joint_at(std::uint32_t slot) const {
 const std::string& World::body_name(BodyId id) const {
   const Claim claim(*this, "body_name");
   return bodies_[check(id, "body_name")].name;
+}
+
+const Shape& World::body_shape(BodyId id) const {
+  const Claim claim(*this, "body_shape");
+  return bodies_[check(id, "body_shape")].shape;
 }
 
 double World::body_mass(BodyId id) const {

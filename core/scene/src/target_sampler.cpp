@@ -152,6 +152,13 @@ TargetSample TargetSampler::make_sample(const MotorState& q) const {
   return t;
 }
 
+TargetSample TargetSampler::sample_at(const MotorState& q) const {
+  if (!q.allFinite()) throw ConfigError("TargetSampler.sample_at.q", "must be finite");
+  MotorState m = q;
+  m[int(body::Dof::closure)] = 0.0;
+  return make_sample(m);
+}
+
 Vec3 TargetSampler::touch_point(const MotorState& q) const {
   return arm_->link_pose(q, arm_->palm()).transform_point(config_.touch_point);
 }

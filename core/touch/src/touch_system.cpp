@@ -135,6 +135,7 @@ StepStatus TouchSystem::step(World& world, body::FingerPads& pads) {
   pads.update(world, states_, contacts_);
   const StepStatus s = world.step();
   read(world);
+  if (step_hook_) step_hook_();
   return s;
 }
 

@@ -15,7 +15,7 @@ import numpy.typing
 import os
 import pathlib
 import typing
-__all__: list[str] = ['ArmAtReflex', 'CeilingPoint', 'CeilingReport', 'CeilingStart', 'CurvePoint', 'Episode', 'Evaluation', 'Experiment', 'ExperimentConfig', 'FreeSwingConfig', 'GRASP_FAILURES', 'GoalSource', 'GraspCeilingConfig', 'GraspEvaluation', 'GraspTrialConfig', 'GraspTrialResult', 'MAX_CONFIG_BYTES', 'NoiseClock', 'PerturbationInput', 'PerturbationRule', 'PhaseCost', 'Progress', 'ReachFrame', 'ReachLocation', 'ReachTarget', 'ReachTraceConfig', 'RunOptions', 'RunPhase', 'SimTrace', 'SoakConfig', 'SoakFailure', 'SoakResult', 'Stage1', 'Stage1Config', 'Stage1Report', 'Stage2', 'Stage2Config', 'StateCheckConfig', 'TrialConfig', 'TrialCost', 'TrialEnd', 'TrialResult', 'TrialSetup', 'ceiling_candidates', 'config_reference', 'consistency_error', 'default_solver_iterations', 'energy_drift', 'free_swing', 'grasp_ceiling', 'grasp_trace', 'reach_trace', 'run_experiment', 'run_soak', 'soak_trial']
+__all__: list[str] = ['ArmAtReflex', 'CeilingPoint', 'CeilingReport', 'CeilingStart', 'CurvePoint', 'Episode', 'EpisodeBody', 'Evaluation', 'Experiment', 'ExperimentConfig', 'FreeSwingConfig', 'GRASP_FAILURES', 'GoalSource', 'GraspCeilingConfig', 'GraspEvaluation', 'GraspTrialConfig', 'GraspTrialResult', 'MAX_CONFIG_BYTES', 'NoiseClock', 'PerturbationInput', 'PerturbationRule', 'PhaseCost', 'Progress', 'ReachFrame', 'ReachLocation', 'ReachTarget', 'ReachTraceConfig', 'RunOptions', 'RunPhase', 'SimTrace', 'SoakConfig', 'SoakFailure', 'SoakResult', 'Stage1', 'Stage1Config', 'Stage1Report', 'Stage2', 'Stage2Config', 'StateCheckConfig', 'TrialConfig', 'TrialCost', 'TrialEnd', 'TrialResult', 'TrialSetup', 'ceiling_candidates', 'config_reference', 'consistency_error', 'default_solver_iterations', 'energy_drift', 'free_swing', 'grasp_ceiling', 'grasp_trace', 'reach_trace', 'run_experiment', 'run_soak', 'soak_trial']
 class StateCheckConfig:
     """
     The check of a trial's final state (m, m, rad): a state that fails it ends the trial failed.
@@ -367,6 +367,11 @@ class TrialResult:
     def final_joints(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         rad (shoulder yaw, pitch, elbow), shape (3,): at the end
+        """
+    @property
+    def final_state_hash(self) -> int:
+        """
+        physics state hash of the world at the trial's end (after a grasp trial's test); 0 when the target was unseen. A re-run on the same build gives the same number.
         """
     @property
     def first_touch_time(self) -> float:
@@ -1835,6 +1840,37 @@ class Stage2:
         """
         count of training trials run
         """
+class EpisodeBody:
+    """
+    One body of an Episode's world as built: what a viewer draws.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def id(self) -> graspling._graspling.physics.BodyId:
+        """
+        its id in the episode's world
+        """
+    @property
+    def motion(self) -> graspling._graspling.physics.MotionType:
+        """
+        dynamic, kinematic or static
+        """
+    @property
+    def name(self) -> str:
+        """
+        the name it was built with
+        """
+    @property
+    def shape(self) -> graspling._graspling.physics.Box | graspling._graspling.physics.Sphere | graspling._graspling.physics.Capsule | graspling._graspling.physics.Cylinder | graspling._graspling.physics.ConvexHull:
+        """
+        its collision shape, in its body frame
+        """
+    @property
+    def slot(self) -> int:
+        """
+        its row in Episode.body_states
+        """
 class Episode:
     """
     One trial's world that the caller drives, built as a trial builds it (fresh world, hand at rest, target presented at `where`, the retina's look taken). Finish it as a trial (reach_to_touch, reach_to_grasp: the same numbers as Stage 1's and Stage 2's trials) or step it (set_goal, step, and read touch, motor_state, reward). Not thread-safe.
@@ -1842,6 +1878,10 @@ class Episode:
     def __init__(self, setup: TrialSetup, where: graspling._graspling.scene.TargetSample, presenter: graspling._graspling.scene.PresenterConfig | None = None) -> None:
         """
         presenter: how the target is held (None: the setup's trial config's; Stage 2's trials use GraspTrialConfig.presenter).
+        """
+    def bodies(self) -> list[EpisodeBody]:
+        """
+        Every live body of the world (arm links, phalanges, pad cubes, target, presenter), in slot order.
         """
     def reach_to_grasp(self, config: GraspTrialConfig, goal: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], perturbation: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> GraspTrialResult:
         """
@@ -1867,9 +1907,18 @@ class Episode:
         """
         The stable-grasp test from this frame (release, lift); the episode is over after.
         """
+    def watch(self, observer: collections.abc.Callable[[], None] | None, every_steps: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
+        """
+        Calls observer() after every `every_steps`-th physics step from now on, also inside reach_to_touch, reach_to_grasp and test_grasp; None stops. It may read the episode but not change it; an exception it raises ends the call that was stepping.
+        """
     def whole_hand_reward(self) -> float:
         """
         this frame's Stage 1 reward: the whole hand's touch, graded as a touch
+        """
+    @property
+    def body_states(self) -> graspling._graspling.physics.BodyStates:
+        """
+        this frame's body poses and velocities, one row per slot (a live view: copy to keep)
         """
     @property
     def failed(self) -> bool:

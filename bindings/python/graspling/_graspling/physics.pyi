@@ -853,9 +853,17 @@ class World:
         """
         Adds a force (N, world frame) at a point (m, world frame), shape (3,) each, for the next step only.
         """
+    def body_at(self, slot: typing.SupportsInt | typing.SupportsIndex) -> BodyId:
+        """
+        The body living in a slot (a row of BodyStates), or a null id for a dead slot.
+        """
     def body_name(self, arg0: BodyId) -> str:
         """
         The name a body was built with.
+        """
+    def body_shape(self, body: BodyId) -> Box | Sphere | Capsule | Cylinder | ConvexHull:
+        """
+        The collision shape a body was built with, in its body frame.
         """
     @typing.overload
     def is_valid(self, arg0: BodyId) -> bool:

@@ -545,6 +545,10 @@ class TargetSampler:
         """
         n target positions as an n x 3 array (m)
         """
+    def sample_at(self, motor_state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> TargetSample:
+        """
+        The target the sampler presents for an arm state (rad, shape (5,); closure ignored): at its touch point, lying across the open hand, as draw() and grid() make them.
+        """
     def touch_point(self, motor_state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
         World position (m, shape (3,)) of the touch point for a motor state (forward kinematics).

@@ -294,6 +294,11 @@ class TouchSystem:
         the sensors' thresholds
         """
     @property
+    def contacts(self) -> list[graspling._graspling.physics.Contact]:
+        """
+        every contact point of the last step, as read with the readings (a copy)
+        """
+    @property
     def intact(self) -> bool:
         """
         False when max_deviation exceeds TouchConfig.tear_deviation or a reading is not finite (a torn lattice)

@@ -3,7 +3,10 @@
 // platform as an agent sees it (what the Python package's Gymnasium environment is built on).
 
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "graspling/body/arm_model.hpp"
 #include "graspling/experiment/grasp_trial.hpp"
@@ -82,6 +85,27 @@ class Episode {
   /// GraspTestConfig). The episode is over after it.
   touch::GraspTestResult test_grasp(const touch::GraspTestConfig& config = {});
   const physics::World& world() const;
+
+  // --- watching (a viewer, a recorder) ---------------------------------------------------
+  /// One body of the episode's world as built: what a viewer draws.
+  struct Body {
+    physics::BodyId id;
+    std::uint32_t slot = 0;  ///< its row in body_states()
+    std::string name;
+    physics::Shape shape;  ///< in the body's frame
+    physics::MotionType motion = physics::MotionType::dynamic;
+  };
+  /// Every live body: the arm's links, the hand's phalanges, each pad cube, the target and
+  /// the presenter's bodies, in slot order.
+  std::vector<Body> bodies() const;
+  /// This frame's body poses and velocities, one row per body slot (as touch() read them).
+  const physics::BodyStates& body_states() const;
+  /// Calls `observer` after every `every_steps`-th physics step from now on, whether the
+  /// caller steps the episode or it runs as a trial (reach_to_touch, reach_to_grasp,
+  /// test_grasp), once that step's readings are fresh; an empty function stops watching. It
+  /// may read the episode but not change it; watching changes no result. ConfigError for
+  /// every_steps < 1.
+  void watch(std::function<void()> observer, int every_steps = 1);
 
  private:
   struct Impl;

@@ -244,6 +244,10 @@ struct TrialResult {
   physics::Vec3 final_hand = physics::Vec3::Zero();        ///< m, hand point at the end
   Eigen::Vector3d final_joints = Eigen::Vector3d::Zero();  ///< rad, yaw, pitch, elbow at the end
   std::uint64_t steps = 0;
+  /// physics::state_hash of the trial's world at its end (after the stable-grasp test of a
+  /// grasp trial): a re-run of the trial from its target, goal and perturbation on the same
+  /// build gives the same number. 0 when no trial ran (the target unseen).
+  std::uint64_t final_state_hash = 0;
   double duration = 0;         ///< s simulated
   physics::StepStatus status;  ///< the first failed step, when end == failed
   int failed_step = -1;        ///< its index, or -1

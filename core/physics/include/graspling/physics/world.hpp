@@ -120,6 +120,8 @@ class World {
   BodyId body_at(std::uint32_t slot) const;
   JointId joint_at(std::uint32_t slot) const;
   const std::string& body_name(BodyId id) const;
+  /// The collision shape a body was built with (in its body frame): what a viewer draws.
+  const Shape& body_shape(BodyId id) const;
   /// Number of step() calls so far, and the simulated time (s).
   std::uint64_t step_count() const { return steps_; }
   double time() const { return double(steps_) * config_.time_step; }
@@ -182,6 +184,7 @@ class World {
     MotionType motion = MotionType::dynamic;
     double mass = 0;
     std::string name;
+    Shape shape;
   };
   struct JointSlot {
     std::uint32_t generation = 0;

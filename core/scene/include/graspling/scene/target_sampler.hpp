@@ -114,6 +114,10 @@ class TargetSampler {
   /// at cell centres (a count of 1 takes the middle); e.g. {7, 1, 7} is 49 points spread
   /// left-right and near-far.
   std::vector<TargetSample> grid(std::array<int, 3> counts = {7, 1, 7}) const;
+  /// The target the sampler presents for the arm state `q` (rad; closure ignored): at its
+  /// touch point, lying across the open hand. What draw() and grid() give for that state, so
+  /// a logged trial's target is rebuilt from its motor state.
+  TargetSample sample_at(const body::MotorState& q) const;
 
  private:
   bool admissible(const Vec3& p) const;

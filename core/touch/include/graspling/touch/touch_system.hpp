@@ -6,7 +6,9 @@
 /// relative to the object it touches, m/s), and one touch value per hand part (each pad,
 /// the rest of each digit — its backs and sides — and the palm, N).
 
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "graspling/body/finger_pads.hpp"
@@ -87,6 +89,10 @@ class TouchSystem {
   void read(const physics::World& world);
   /// pads.update(...), world.step(), read(world): one step of a hand with pads.
   physics::StepStatus step(physics::World& world, body::FingerPads& pads);
+  /// Called at the end of every step() once the readings are fresh (none: empty): how a
+  /// viewer or a recorder sees each frame of a trial that runs inside the library. It must
+  /// not change the world; an exception it throws leaves step() after the readout.
+  void set_step_hook(std::function<void()> hook) { step_hook_ = std::move(hook); }
 
   const TouchReadings& readings() const { return readings_; }
   TouchReadings& mutable_readings() { return readings_; }
@@ -116,6 +122,7 @@ class TouchSystem {
   std::vector<int> slip_count_;
   physics::BodyStates states_;
   std::vector<physics::Contact> contacts_;
+  std::function<void()> step_hook_;
 };
 
 }  // namespace graspling::touch

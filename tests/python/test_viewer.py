@@ -1,0 +1,251 @@
+"""The viewer: a logged trial replayed to the same outcome and state hash on each backend, a
+trial drawn headless to PNG and GIF, the browser viewer steered through headless Chromium,
+and the bad input it refuses (docs/viewer.md)."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import socket
+import time
+from pathlib import Path
+
+import graspling as gr
+import numpy as np
+import pytest
+from graspling.cli import main
+from graspling.viewer import RunError, RunFolder
+from PIL import Image
+from test_experiment import experiment, snapshot, tiny_config, write_config
+
+g = gr._graspling
+_RUNS: dict[str, Path] = {}
+
+
+@pytest.fixture(scope="module")
+def run_root(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return tmp_path_factory.mktemp("viewer-runs")
+
+
+@pytest.fixture
+def run(backend: str, run_root: Path) -> Path:
+    """The tiny experiment on `backend`, run once for the module."""
+    if backend not in _RUNS:
+        out = run_root / backend
+        assert (
+            experiment(backend, write_config(run_root, tiny_config(), f"{backend}.json"), out) == 0
+        )
+        _RUNS[backend] = out
+    return _RUNS[backend]
+
+
+def test_every_logged_trial_replays_to_its_outcome_and_state_hash(run: Path) -> None:
+    folder = RunFolder(run)
+    assert len(folder.trials) > 20
+    kinds = {(t.stage, t.phase) for t in folder.trials}
+    assert {(1, "train"), (1, "eval"), (2, "train"), (2, "eval"), (2, "eval_noperturb")} <= kinds
+    before = snapshot(run)
+    for trial in folder.trials:
+        rep = folder.replay(trial, every_steps=200)
+        assert (rep.outcome, rep.state_hash, rep.steps) == (
+            trial.end,
+            trial.state_hash,
+            trial.steps,
+        ), trial.label
+        assert trial.end == "unseen" or trial.state_hash != 0
+        assert rep.frames[0].step == 0 and rep.frames[-1].step == rep.steps
+    assert snapshot(run) == before  # nothing written into the run folder
+
+
+def test_a_replay_shows_the_perturbation_and_its_removal(run: Path) -> None:
+    folder = RunFolder(run)
+    trial = next(
+        t
+        for t in folder.find(2, "train")
+        if t.end not in ("unseen", "failed") and np.any(t.perturbation)
+    )
+    rep = folder.replay(trial, every_steps=50)
+    assert rep.matches
+    assert np.allclose(np.asarray(rep.result.perturbation), trial.perturbation)
+    assert 0 < rep.removal_time <= rep.frames[-1].time
+    # The goal the PID drove to in the first frames was the perturbed one.
+    early = rep.frames[min(3, len(rep.frames) - 1)]
+    assert early.goal.shape == (5,) and np.all(np.isfinite(early.goal))
+
+
+def _image_checks(path: Path) -> np.ndarray:
+    img = np.asarray(Image.open(path).convert("RGB"))
+    assert img.shape[0] > 200 and img.shape[1] > 400
+    colours = len(np.unique(img.reshape(-1, 3), axis=0))
+    assert colours > 50, f"{path}: {colours} colours: blank or flat"
+    # The arm's skin tone covers a good part of the fixed camera's view.
+    skin = np.all(np.abs(img.astype(int) - [220, 178, 148]) < 60, axis=2) & (
+        img[..., 0] > img[..., 2] + 30
+    )
+    assert skin.mean() > 0.005, f"{path}: almost no arm in view ({skin.mean():.4f})"
+    return img
+
+
+def test_render_draws_a_logged_trial_to_png_and_gif(
+    run: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    folder = RunFolder(run)
+    row = next(t.row for t in folder.trials if t.stage == 2 and t.end not in ("unseen", "failed"))
+    png = tmp_path / "trial.png"
+    assert main(["render", "--run", str(run), "--trial", str(row), "--out", str(png)]) == 0
+    assert "the same as logged" in capsys.readouterr().out
+    _image_checks(png)
+    gif = tmp_path / "trial.gif"
+    assert (
+        main(
+            ["render", "--run", str(run), "--trial", str(row), "--out", str(gif), "--every", "200"]
+        )
+        == 0
+    )
+    with Image.open(gif) as im:
+        assert im.n_frames > 3
+
+
+def test_render_draws_a_fresh_trial(backend: str, tmp_path: Path) -> None:
+    out = tmp_path / "fresh.png"
+    assert (
+        main(
+            [
+                "render",
+                "--backend",
+                backend,
+                "--target",
+                "0.35",
+                "0.05",
+                "-0.05",
+                "--stage",
+                "1",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
+    _image_checks(out)
+
+
+def test_render_and_view_refuse_bad_runs(
+    run: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    before = snapshot(run)
+    folder = RunFolder(run)
+    n = len(folder.trials)
+    assert (
+        main(["render", "--run", str(run), "--trial", str(n), "--out", str(tmp_path / "x.png")])
+        == 2
+    )
+    assert f"logged {n} trials (numbers 0-{n - 1})" in capsys.readouterr().err
+    assert main(["render", "--run", str(run), "--trial", "0", "--out", str(run / "x.png")]) == 2
+    assert "never writes there" in capsys.readouterr().err
+    assert (
+        main(
+            [
+                "render",
+                "--run",
+                str(tmp_path / "none"),
+                "--trial",
+                "0",
+                "--out",
+                str(tmp_path / "x.png"),
+            ]
+        )
+        == 2
+    )
+    assert "not a folder" in capsys.readouterr().err
+    assert snapshot(run) == before
+    # A run of another version: refused by name, for render and for view.
+    other = tmp_path / "other"
+    shutil.copytree(run, other)
+    report = json.loads((other / "report.json").read_text())
+    report["graspling_version"] = "0.0.1"
+    (other / "report.json").write_text(json.dumps(report))
+    with pytest.raises(RunError, match="written by graspling 0.0.1"):
+        RunFolder(other)
+    assert main(["view", "--run", str(other), "--port", str(_free_port())]) == 2
+    assert "written by graspling 0.0.1" in capsys.readouterr().err
+    # trials.csv from before the per-trial state hashes.
+    old = tmp_path / "old"
+    shutil.copytree(run, old)
+    text = (old / "trials.csv").read_text().replace("state_hash", "hash_of_state", 1)
+    (old / "trials.csv").write_text(text)
+    with pytest.raises(RunError, match="no state_hash column"):
+        RunFolder(old)
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port: int = s.getsockname()[1]
+        return port
+
+
+def test_view_refuses_a_port_in_use(capsys: pytest.CaptureFixture[str]) -> None:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        s.listen()
+        port = s.getsockname()[1]
+        assert main(["view", "--port", str(port)]) == 2
+    err = capsys.readouterr().err
+    assert f"--port {port}" in err and "pick another" in err
+
+
+def test_the_browser_moves_the_elbow(backend: str, tmp_path: Path) -> None:
+    playwright = pytest.importorskip("playwright.sync_api")
+    from graspling.viewer.app import Viewer
+
+    viewer = Viewer(backend, port=_free_port())
+    try:
+        elbow0 = float(viewer.episode.goal[2])
+        angle0 = float(viewer.episode.motor_state[2])
+        with playwright.sync_playwright() as p:
+            browser = p.chromium.launch(
+                executable_path=shutil.which("chromium") or None,
+                headless=True,
+                args=["--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader"],
+            )
+            page = browser.new_page(viewport={"width": 1400, "height": 1000})
+            page.goto(f"http://127.0.0.1:{viewer.port}")
+            sliders = page.locator("[role=slider]")
+            sliders.first.wait_for(timeout=30000)
+            elbow = sliders.nth(2)  # yaw, pitch, elbow, twist, closure: the manual controller's
+            box = elbow.bounding_box()
+            assert box is not None
+            track = elbow.locator("xpath=..").bounding_box()
+            assert track is not None
+            page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+            page.mouse.down()
+            page.mouse.move(
+                track["x"] + 0.9 * track["width"], box["y"] + box["height"] / 2, steps=8
+            )
+            page.mouse.up()
+            deadline = time.monotonic() + 20
+            while (
+                abs(float(viewer.episode.goal[2]) - elbow0) < 0.05 and time.monotonic() < deadline
+            ):
+                time.sleep(0.1)
+            goal = float(viewer.episode.goal[2])
+            assert abs(goal - elbow0) >= 0.05, "the elbow's goal did not follow the slider"
+            page.get_by_text("paused").click()  # run the simulation
+            deadline = time.monotonic() + 30
+            while time.monotonic() < deadline:
+                if abs(float(viewer.episode.motor_state[2]) - angle0) > 0.05:
+                    break
+                time.sleep(0.2)
+            assert abs(float(viewer.episode.motor_state[2]) - angle0) > 0.05, (
+                "the elbow did not move"
+            )
+            assert np.sign(float(viewer.episode.motor_state[2]) - angle0) == np.sign(goal - elbow0)
+            shot = tmp_path / "viewer.png"
+            page.screenshot(path=str(shot))
+            browser.close()
+        img = np.asarray(Image.open(shot).convert("RGB")).astype(float)
+        assert img.std() > 5 and len(np.unique(img.reshape(-1, 3), axis=0)) > 100, (
+            "a blank screenshot"
+        )
+    finally:
+        viewer.close()
