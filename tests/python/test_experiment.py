@@ -311,14 +311,14 @@ def test_resume_from_an_older_checkpoint_format_is_refused_by_name(tiny, tmp_pat
     assert experiment(backend, tiny, out, "--stop-after", "1") == 0
     cp = out / "checkpoint.bin"
     body = bytearray(cp.read_bytes()[:-8])
-    assert body[:8] == b"GRSPEXP1" and struct.unpack("<I", body[8:12])[0] == 3
-    body[8:12] = struct.pack("<I", 2)  # the format before the grasp-ceiling phase
+    assert body[:8] == b"GRSPEXP1" and struct.unpack("<I", body[8:12])[0] == 4
+    body[8:12] = struct.pack("<I", 3)  # the format before trials.csv had state_hash
     cp.write_bytes(bytes(body) + struct.pack("<Q", _fnv1a64(bytes(body))))
     capsys.readouterr()
     before = snapshot(out)
     assert experiment(backend, tiny, out, "--resume") == 2
     err = capsys.readouterr().err
-    assert "checkpoint format 2" in err and "--force" in err
+    assert "checkpoint format 3" in err and "--force" in err
     assert snapshot(out) == before  # nothing rewritten
 
 

@@ -127,6 +127,12 @@ def test_render_draws_a_fresh_trial(backend: str, tmp_path: Path) -> None:
         == 0
     )
     _image_checks(out)
+    video = tmp_path / "fresh.mp4"
+    args = ["render", "--backend", backend, "--target", "0.35", "0.05", "-0.05", "--every", "100"]
+    assert main([*args, "--out", str(video)]) == 0
+    head = video.read_bytes()[:12]
+    assert head[4:8] == b"ftyp", "not an MP4 file"
+    assert main([*args, "--out", str(tmp_path / "fresh.avi")]) == 2
 
 
 def test_render_and_view_refuse_bad_runs(
@@ -220,7 +226,10 @@ def test_the_browser_moves_the_elbow(backend: str, tmp_path: Path) -> None:
             page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
             page.mouse.down()
             page.mouse.move(
-                track["x"] + 0.9 * track["width"], box["y"] + box["height"] / 2, steps=8
+                track["x"]
+                + (0.2 if box["x"] > track["x"] + track["width"] / 2 else 0.8) * track["width"],
+                box["y"] + box["height"] / 2,
+                steps=8,
             )
             page.mouse.up()
             deadline = time.monotonic() + 20
@@ -240,6 +249,24 @@ def test_the_browser_moves_the_elbow(backend: str, tmp_path: Path) -> None:
                 "the elbow did not move"
             )
             assert np.sign(float(viewer.episode.motor_state[2]) - angle0) == np.sign(goal - elbow0)
+            # The buttons: pause again, step 10 ms, reset.
+            page.get_by_text("paused").click()
+            deadline = time.monotonic() + 10
+            while not viewer.paused and time.monotonic() < deadline:
+                time.sleep(0.05)
+            assert viewer.paused
+            time.sleep(0.3)  # the loop's last step done
+            steps = int(viewer.episode.steps)
+            page.get_by_role("button", name="step 10 ms").click()
+            deadline = time.monotonic() + 10
+            while viewer.episode.steps == steps and time.monotonic() < deadline:
+                time.sleep(0.05)
+            assert viewer.episode.steps == steps + 10
+            page.get_by_role("button", name="reset").click()
+            deadline = time.monotonic() + 10
+            while viewer.episode.steps != 0 and time.monotonic() < deadline:
+                time.sleep(0.05)
+            assert viewer.episode.steps == 0
             shot = tmp_path / "viewer.png"
             page.screenshot(path=str(shot))
             browser.close()
@@ -247,5 +274,80 @@ def test_the_browser_moves_the_elbow(backend: str, tmp_path: Path) -> None:
         assert img.std() > 5 and len(np.unique(img.reshape(-1, 3), axis=0)) > 100, (
             "a blank screenshot"
         )
+    finally:
+        viewer.close()
+
+
+def test_the_viewer_controls(backend: str, run: Path) -> None:
+    """Every control of the GUI, through the methods its widgets call."""
+    from graspling.viewer.app import Viewer
+
+    folder = RunFolder(run)
+    before = snapshot(run)
+    viewer = Viewer(backend, run=folder, port=_free_port())
+    try:
+        assert viewer.paused and not viewer.episode.over
+        # A typed target: presented where the hand reaches it; one out of reach refused.
+        spot = np.asarray(viewer.sampler.grid()[0].position)
+        viewer.present_at(spot)
+        assert np.linalg.norm(np.asarray(viewer.episode.where.position) - spot) < 0.01
+        assert viewer.episode.steps == 0
+        viewer.present_at([3.0, 3.0, 3.0])
+        assert "cannot reach" in viewer.status_md.content
+        # A new target from the sampler.
+        first = np.asarray(viewer.where.position)
+        viewer.reset(viewer.sampler.draw(viewer.stream))
+        assert not np.allclose(np.asarray(viewer.where.position), first)
+        # Pause, step.
+        viewer.step(10)
+        assert viewer.episode.steps == 10 and viewer.frame.step == 10
+        # Trials with the run's networks.
+        viewer.run_trial(1)
+        assert viewer.status_md.content.startswith("Stage 1 trial:") and viewer.episode.over
+        viewer.run_trial(2)
+        assert viewer.status_md.content.startswith("Stage 2 trial:") and viewer.episode.over
+        # The stable-grasp test and the release, each on a fresh episode.
+        viewer.reset()
+        viewer.test_grasp()
+        assert viewer.status_md.content.startswith("stable-grasp test:") and viewer.episode.over
+        viewer.reset()
+        viewer.release()
+        assert viewer.status_md.content.startswith("released:") and viewer.episode.over
+        viewer.test_grasp()
+        assert "over" in viewer.status_md.content
+        # The touch channels.
+        for channel in ("meissner", "pacinian", "slip"):
+            viewer._set_channel(channel)
+            assert viewer.channel == channel
+        # A replay and its timeline.
+        row = next(
+            t.row for t in folder.trials if t.stage == 2 and t.end not in ("unseen", "failed")
+        )
+        rep = viewer.replay_trial(row)
+        assert rep.matches and "the same as logged" in viewer.status_md.content
+        assert viewer.timeline.max == len(rep.frames) - 1
+        viewer.timeline.value = 0
+        viewer._scrub()
+        assert viewer.frame is rep.frames[0]
+        with pytest.raises(RunError, match="logged"):
+            viewer.replay_trial(len(folder.trials))
+        # The backend, switched without restarting.
+        other = next((b for b in g.physics.available_backends() if b != backend), backend)
+        viewer.switch_backend(other)
+        assert viewer.backend == other and viewer.setup.backend == other
+        viewer.step(5)
+        assert viewer.episode.steps == 5
+    finally:
+        viewer.close()
+    assert snapshot(run) == before
+
+
+def test_trials_need_a_run(backend: str) -> None:
+    from graspling.viewer.app import Viewer
+
+    viewer = Viewer(backend, port=_free_port())
+    try:
+        viewer.run_trial(2)
+        assert "--run" in viewer.status_md.content and not viewer.episode.over
     finally:
         viewer.close()

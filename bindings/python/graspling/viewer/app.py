@@ -267,16 +267,29 @@ class Viewer:
                 batched_positions=np.zeros((len(pads), 3)),
                 batched_colors=_rgb(cube.colour),
             )
+        # The browser's first view: a three-quarter view of the arm and the target.
+        positions = np.asarray(self.episode.body_states.position)
+        slots = [p.slot for p in self.parts if p.kind in ("arm", "hand", "pad", "target")]
+        lo, hi = positions[slots].min(axis=0), positions[slots].max(axis=0)
+        centre = (lo + hi) / 2 + np.array([0.1, 0.0, 0.0])
+        self.server.initial_camera.look_at = tuple(centre)
+        self.server.initial_camera.position = tuple(centre + np.array([0.45, -0.85, 0.55]))
+        self.server.initial_camera.up = (0.0, 0.0, 1.0)
         spec = self.setup.retina.spec
         self.frustum = scene.add_camera_frustum(
             "/retina",
             fov=float(spec.horizontal_fov) * spec.height / spec.width,
             aspect=spec.width / spec.height,
-            scale=0.08,
+            scale=0.05,
+            color=(80, 80, 80),
             wxyz=tuple(np.asarray(spec.orientation, float)),
             position=tuple(np.asarray(spec.position, float)),
         )
-        scene.add_grid("/ground", width=1.5, height=1.5, position=(0.3, 0.0, 0.0))
+        # A reference grid (10 cm cells) 10 cm below the lowest body at rest.
+        ground = float(lo[2]) - 0.1
+        scene.add_grid(
+            "/ground", width=1.2, height=1.2, cell_size=0.1, position=(centre[0], 0.0, ground)
+        )
 
     def show(self, frame: Frame) -> None:
         """Puts a frame on the scene and the panels."""
@@ -300,9 +313,18 @@ class Viewer:
                 self.server.scene.add_line_segments(
                     "/contacts", seg.astype(np.float32), colors=(210, 30, 30), thickness=3.0
                 )
+                self.server.scene.add_point_cloud(
+                    "/contact_points",
+                    frame.contact_points.astype(np.float32),
+                    colors=(120, 0, 0),
+                    point_size=0.004,
+                )
             else:
                 self.server.scene.add_line_segments(
-                    "/contacts", np.zeros((1, 2, 3), np.float32), colors=(210, 30, 30)
+                    "/contacts", np.zeros((0, 2, 3), np.float32), colors=(210, 30, 30)
+                )
+                self.server.scene.add_point_cloud(
+                    "/contact_points", np.zeros((0, 3), np.float32), colors=(120, 0, 0)
                 )
             self.tactile.image = heatmap(frame, self.channel, self.setup.config.pads)
             self.parts_md.content = parts_table(frame, list(self.episode.touch.part_names))
@@ -310,9 +332,8 @@ class Viewer:
                 f"**reward** {frame.reward:.3f} ({frame.grade}) · t = {frame.time:.2f} s"
             )
             self.joints_md.content = joints_table(frame)
-            image, ok = retina_image(self.setup, frame, self.parts)
+            image, _ = retina_image(self.setup, frame, self.parts)
             self.retina.image = image
-            self.frustum.image = image if ok else None
 
     def status(self, text: str) -> None:
         self.status_md.content = text

@@ -18,9 +18,9 @@ MOTOR_NAMES = ("yaw", "pitch", "elbow", "twist", "closure")
 
 
 def _colour(x: npt.NDArray[np.float64]) -> npt.NDArray[np.uint8]:
-    """White (0) through orange to dark red (1 and above)."""
+    """Pale blue-grey (0) through orange to dark red (1 and above)."""
     t = np.clip(x, 0.0, 1.0)[..., None]
-    lo, mid, hi = np.array([255, 255, 255]), np.array([253, 141, 60]), np.array([128, 0, 38])
+    lo, mid, hi = np.array([236, 240, 246]), np.array([253, 141, 60]), np.array([128, 0, 38])
     rgb = np.where(t < 0.5, lo + (mid - lo) * (t / 0.5), mid + (hi - mid) * ((t - 0.5) / 0.5))
     out: npt.NDArray[np.uint8] = rgb.astype(np.uint8)
     return out
@@ -35,10 +35,11 @@ def heatmap(frame: Frame, channel: str, pads: g.touch.PadSpec) -> npt.NDArray[np
     if rows * cols != links:
         rows, cols = 1, links
     gap = 6
-    img = np.full((rows * CELL, n * (cols * CELL + gap) - gap, 3), 235, np.uint8)
+    img = np.full((rows * CELL, n * (cols * CELL + gap) - gap, 3), 255, np.uint8)
     for p in range(n):
         block = _colour(values[p].reshape(rows, cols) / FULL_SCALE[channel])
         block = np.repeat(np.repeat(block, CELL, axis=0), CELL, axis=1)
+        block[::CELL, :] = block[:, ::CELL] = 170  # the cell borders
         x = p * (cols * CELL + gap)
         img[:, x : x + cols * CELL] = block[::-1]  # tip up
     return img
