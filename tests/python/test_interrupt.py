@@ -47,5 +47,8 @@ def test_ctrl_c_stops_a_long_call(call):
     stopped_after = time.monotonic() - sent
     assert p.returncode != 0
     assert "KeyboardInterrupt" in err, err
-    # The trials under way stop at their next step: well under a trial's length.
-    assert stopped_after < 5.0, f"{call} took {stopped_after:.1f} s to stop"
+    # Evaluations stop at their trials' next step; Stage1.run finishes the trial under way
+    # (a few seconds, more on a loaded machine: 5.8 s was seen beside a browser test). Each
+    # call would have run for minutes, so 15 s still tells an interrupted call from one that
+    # ran to its end.
+    assert stopped_after < 15.0, f"{call} took {stopped_after:.1f} s to stop"

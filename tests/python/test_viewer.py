@@ -218,25 +218,35 @@ def test_the_browser_moves_the_elbow(backend: str, tmp_path: Path) -> None:
             page.goto(f"http://127.0.0.1:{viewer.port}")
             sliders = page.locator("[role=slider]")
             sliders.first.wait_for(timeout=30000)
+            page.get_by_text("Connected").wait_for(timeout=30000)
             elbow = sliders.nth(2)  # yaw, pitch, elbow, twist, closure: the manual controller's
-            box = elbow.bounding_box()
-            assert box is not None
-            track = elbow.locator("xpath=..").bounding_box()
-            assert track is not None
-            page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
-            page.mouse.down()
-            page.mouse.move(
-                track["x"]
-                + (0.2 if box["x"] > track["x"] + track["width"] / 2 else 0.8) * track["width"],
-                box["y"] + box["height"] / 2,
-                steps=8,
-            )
-            page.mouse.up()
-            deadline = time.monotonic() + 20
-            while (
-                abs(float(viewer.episode.goal[2]) - elbow0) < 0.05 and time.monotonic() < deadline
-            ):
-                time.sleep(0.1)
+
+            def goal_moved(seconds: float) -> bool:
+                deadline = time.monotonic() + seconds
+                while time.monotonic() < deadline:
+                    if abs(float(viewer.episode.goal[2]) - elbow0) >= 0.05:
+                        return True
+                    time.sleep(0.1)
+                return False
+
+            # Drag the elbow's thumb away from where it is (a drag the page was still laying
+            # out for is tried again); at last, the slider's own keys (Home: its minimum).
+            for _ in range(3):
+                box = elbow.bounding_box()
+                track = elbow.locator("xpath=..").bounding_box()
+                assert box is not None and track is not None
+                y = box["y"] + box["height"] / 2
+                side = 0.2 if box["x"] > track["x"] + track["width"] / 2 else 0.8
+                page.mouse.move(box["x"] + box["width"] / 2, y)
+                page.mouse.down()
+                page.mouse.move(track["x"] + side * track["width"], y, steps=8)
+                page.mouse.up()
+                if goal_moved(5):
+                    break
+            else:
+                elbow.focus()
+                page.keyboard.press("Home")
+                goal_moved(10)
             goal = float(viewer.episode.goal[2])
             assert abs(goal - elbow0) >= 0.05, "the elbow's goal did not follow the slider"
             page.get_by_text("paused").click()  # run the simulation
@@ -255,13 +265,14 @@ def test_the_browser_moves_the_elbow(backend: str, tmp_path: Path) -> None:
             while not viewer.paused and time.monotonic() < deadline:
                 time.sleep(0.05)
             assert viewer.paused
-            time.sleep(0.3)  # the loop's last step done
-            steps = int(viewer.episode.steps)
+            with viewer.lock:  # a batch of steps under way ends first
+                steps = int(viewer.episode.steps)
             page.get_by_role("button", name="step 10 ms").click()
             deadline = time.monotonic() + 10
             while viewer.episode.steps == steps and time.monotonic() < deadline:
                 time.sleep(0.05)
-            assert viewer.episode.steps == steps + 10
+            with viewer.lock:  # the button's ten steps run under the lock
+                assert viewer.episode.steps == steps + 10
             page.get_by_role("button", name="reset").click()
             deadline = time.monotonic() + 10
             while viewer.episode.steps != 0 and time.monotonic() < deadline:
@@ -306,6 +317,9 @@ def test_the_viewer_controls(backend: str, run: Path) -> None:
         assert viewer.status_md.content.startswith("Stage 1 trial:") and viewer.episode.over
         viewer.run_trial(2)
         assert viewer.status_md.content.startswith("Stage 2 trial:") and viewer.episode.over
+        # The sliders show the goal the trial left, not the one they were last dragged to.
+        goal = np.asarray(viewer.episode.goal)
+        assert all(abs(s.value - goal[k]) <= 0.005 for k, s in enumerate(viewer.sliders))
         # The stable-grasp test and the release, each on a fresh episode.
         viewer.reset()
         viewer.test_grasp()

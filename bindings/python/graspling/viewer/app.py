@@ -38,6 +38,9 @@ MOTOR_LABELS = (
 )
 # s of simulated time per GUI refresh while running (the sim runs as fast as it can between).
 REFRESH_SECONDS = 0.05
+# rad (closure: fraction): a slider is moved to the goal when they differ by more than this,
+# so a user's drag (which sets the goal itself) is never fought.
+SLIDER_SYNC = 0.005
 
 
 class ViewerError(RuntimeError):
@@ -115,9 +118,6 @@ class Viewer:
             self.episode = g.experiment.Episode(self.setup, self.where, self.grasp_config.presenter)
             self.parts = parts_of(self.episode)
             self._draw_bodies()
-            goal = np.array(self.episode.goal)
-            for k, s in enumerate(self.sliders):
-                s.value = float(goal[k])
             self.status(f"target at {np.round(np.asarray(self.where.position), 3).tolist()} m")
             self.show(capture(self.episode))
 
@@ -142,7 +142,9 @@ class Viewer:
                 time.sleep(0.05)
                 continue
             t0 = time.monotonic()
-            self.step(n)
+            with self.lock:  # paused is checked again under the lock: a pause holds at once
+                if not self.paused and not self.episode.over:
+                    self.step(n)
             time.sleep(max(0.0, REFRESH_SECONDS - (time.monotonic() - t0)))
 
     def close(self) -> None:
@@ -332,6 +334,7 @@ class Viewer:
                 f"**reward** {frame.reward:.3f} ({frame.grade}) · t = {frame.time:.2f} s"
             )
             self.joints_md.content = joints_table(frame)
+            self._sync_sliders(frame.goal)
             image, _ = retina_image(self.setup, frame, self.parts)
             self.retina.image = image
 
@@ -351,7 +354,7 @@ class Viewer:
                 if hi <= lo:
                     hi = lo + 1e-6
                 s = gui.add_slider(label, min=lo, max=hi, step=0.001, initial_value=lo)
-                s.on_update(lambda _: self.set_goal([x.value for x in self.sliders]))
+                s.on_update(self._slider_moved)
                 self.sliders.append(s)
             self.pause_box = gui.add_checkbox("paused", initial_value=True)
             self.pause_box.on_update(lambda _: setattr(self, "paused", self.pause_box.value))
@@ -398,6 +401,17 @@ class Viewer:
         with gui.add_folder("Retina and joints"):
             self.retina = gui.add_image(np.zeros((8, 8, 3), np.uint8), label="retina")
             self.joints_md = gui.add_markdown("")
+
+    def _slider_moved(self, event: Any) -> None:
+        # A user's move (a programmatic one, from show(), has no client): the goal follows.
+        if event.client is not None:
+            self.set_goal([x.value for x in self.sliders])
+
+    def _sync_sliders(self, goal: npt.NDArray[np.float64]) -> None:
+        """The sliders show the goal the PID drives to, also when a trial or a test moves it."""
+        for k, s in enumerate(self.sliders):
+            if abs(float(s.value) - float(goal[k])) > SLIDER_SYNC:
+                s.value = round(float(goal[k]), 3)
 
     def _set_channel(self, name: str) -> None:
         self.channel = name
