@@ -68,9 +68,8 @@ def test_a_replay_shows_the_perturbation_and_its_removal(run: Path) -> None:
     assert rep.matches
     assert np.allclose(np.asarray(rep.result.perturbation), trial.perturbation)
     assert 0 < rep.removal_time <= rep.frames[-1].time
-    # The goal the PID drove to in the first frames was the perturbed one.
-    early = rep.frames[min(3, len(rep.frames) - 1)]
-    assert early.goal.shape == (5,) and np.all(np.isfinite(early.goal))
+    # Each frame's body rows are the replay's parts.
+    assert rep.frames[-1].positions.shape[0] > max(p.slot for p in rep.parts)
 
 
 def _image_checks(path: Path) -> np.ndarray:

@@ -16,7 +16,6 @@ from __future__ import annotations
 import socket
 import threading
 import time
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -25,7 +24,7 @@ import numpy.typing as npt
 from .. import _graspling as g
 from .geometry import parts_of
 from .panels import heatmap, joints_table, parts_table, retina_image
-from .record import CHANNELS, Frame, capture
+from .record import CHANNELS, Frame, Recorder, capture
 from .render import FORCE_SCALE
 from .runs import Replay, RunError, RunFolder
 
@@ -36,6 +35,8 @@ MOTOR_LABELS = (
     "forearm twist (rad)",
     "finger closure",
 )
+# Physics steps between the frames shown while a trial or a test runs inside the library.
+LIVE_STEPS = 25
 # s of simulated time per GUI refresh while running (the sim runs as fast as it can between).
 REFRESH_SECONDS = 0.05
 # rad (closure: fraction): a slider is moved to the goal when they differ by more than this,
@@ -153,9 +154,6 @@ class Viewer:
         self.server.stop()
 
     # --- trials --------------------------------------------------------------------------
-    def _live(self, frame: Frame) -> None:
-        self.show(frame)
-
     def run_trial(self, stage: int) -> None:
         """One Stage 1 or Stage 2 trial at the current target with the run's networks, drawn as
         it runs."""
@@ -170,7 +168,7 @@ class Viewer:
                 self.status("the retina does not see this target")
                 return
             goal = np.asarray(reach.goal(e.retina_location))
-            with_watch = _Watch(e, self)
+            with_watch = Recorder(e, LIVE_STEPS, self.show)
             if stage == 2 and perturb is not None:
                 pert = np.asarray(perturb.best(goal).perturbation)
                 with with_watch:
@@ -185,16 +183,8 @@ class Viewer:
             self.show(capture(e))
 
     def test_grasp(self) -> None:
-        with self.lock:
-            if self.episode.over:
-                self.status("the episode is over: reset first")
-                return
-            with _Watch(self.episode, self):
-                r = self.episode.test_grasp(self.grasp_config.test)
-            self.status(
-                f"stable-grasp test: {'stable' if r.stable else 'not stable'} ({r.reason or 'held'})"
-            )
-            self.show(capture(self.episode))
+        """The paper's stable-grasp test from this frame: release, lift, hold."""
+        self.test_grasp_with(self.grasp_config.test, "stable-grasp test")
 
     def release(self) -> None:
         """Lets go of the target: a test with no lift, so the hand alone holds it."""
@@ -208,11 +198,10 @@ class Viewer:
             if self.episode.over:
                 self.status("the episode is over: reset first")
                 return
-            with _Watch(self.episode, self):
+            with Recorder(self.episode, LIVE_STEPS, self.show):
                 r = self.episode.test_grasp(cfg)
-            self.status(
-                f"{what}: the target {'stayed in the hand' if r.stable else 'fell (' + r.reason + ')'}"
-            )
+            held = "held: the target stayed in the hand" if r.stable else f"not held ({r.reason})"
+            self.status(f"{what}: {held}")
             self.show(capture(self.episode))
 
     def replay_trial(self, number: int) -> Replay:
@@ -225,7 +214,7 @@ class Viewer:
             rep = self.run.replay(trial, every_steps=20, backend=self.backend)
             self.replay = rep
             self.episode = self.run.episode(trial, self.backend)
-            self.parts = parts_of(self.episode)
+            self.parts = rep.parts
             self._draw_bodies()
             self.timeline.max = max(1, len(rep.frames) - 1)
             self.timeline.value = len(rep.frames) - 1
@@ -439,34 +428,14 @@ class Viewer:
     def switch_backend(self, backend: str) -> None:
         with self.lock:
             self.backend = backend
-            self._build_world_keep_target()
-            self.reset()
-
-    def _build_world_keep_target(self) -> None:
-        where = self.where
-        self._build_world()
-        self.where = where
+            where = self.where  # the same target on the other engine
+            self._build_world()
+            self.reset(where)
 
 
 def _rgb(colour: tuple[float, float, float]) -> tuple[int, int, int]:
     r, g_, b = (int(255 * c) for c in colour)
     return r, g_, b
-
-
-class _Watch:
-    """Shows an episode's frames live while a trial runs inside the library."""
-
-    def __init__(
-        self, episode: g.experiment.Episode, viewer: Viewer, every_steps: int = 25
-    ) -> None:
-        self.episode, self.viewer, self.every = episode, viewer, every_steps
-
-    def __enter__(self) -> _Watch:
-        self.episode.watch(lambda: self.viewer.show(capture(self.episode)), self.every)
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.episode.watch(None)
 
 
 def serve(viewer: Viewer) -> None:
@@ -479,7 +448,3 @@ def serve(viewer: Viewer) -> None:
         pass
     finally:
         viewer.close()
-
-
-def open_run(path: str | Path | None) -> RunFolder | None:
-    return None if path is None else RunFolder(path)

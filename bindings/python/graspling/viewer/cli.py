@@ -6,16 +6,13 @@ import argparse
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
 from .. import _graspling as g
 from .._util import int_in, nonempty
-from .geometry import Part, parts_of
-from .record import Recorder
 from .render import FORMATS, Camera, compose, default_camera, write
-from .runs import LoggedTrial, Replay, RunError, RunFolder
+from .runs import LoggedTrial, Replay, RunError, RunFolder, run_recorded
 
 
 def _config(path: str | None) -> g.experiment.ExperimentConfig:
@@ -59,9 +56,9 @@ def fresh_trial(
     goal: list[float] | None,
     perturbation: list[float],
     every_steps: int,
-) -> Replay:
-    """A new trial at `target` (m): the goal the one given, else the target's own motor state
-    (the arm state that brings the hand's touch point to it)."""
+) -> tuple[Replay, g.experiment.TrialSetup]:
+    """A new trial at `target` (m), and the setup it ran in: the goal the one given, else the
+    target's own motor state (the arm state that brings the hand's touch point to it)."""
     s1 = config.resolved_stage1()
     setup = g.experiment.Stage1(s1, backend).setup
     sampler = g.scene.TargetSampler(setup.arm, s1.sampler)
@@ -75,22 +72,11 @@ def fresh_trial(
     trial = LoggedTrial(
         -1, stage, "fresh", 0, np.asarray(where.position), motor, q, pert, "", 0, 0, 0.0
     )
-    with Recorder(episode, every_steps) as rec:
-        r: Any
-        if stage == 2:
-            gr = episode.reach_to_grasp(grasp, q, pert)
-            r, outcome, reach, removal = gr, gr.outcome, gr.reach, gr.removal_time
-        else:
-            tr = episode.reach_to_touch(q)
-            r, outcome, reach, removal = tr, tr.end.name, tr, -1.0
-    return Replay(
-        trial, outcome, int(reach.final_state_hash), int(reach.steps), rec.frames, r, float(removal)
-    )
+    return run_recorded(episode, trial, grasp, every_steps), setup
 
 
 def render_replay(
     rep: Replay,
-    parts: list[Part],
     retina: g.vision.Retina | None,
     out: Path,
     fps: float,
@@ -105,6 +91,7 @@ def render_replay(
             else int(np.argmin([abs(f.time - time) for f in frames]))
         )
         frames = [frames[k]]
+    parts = rep.parts
     camera = default_camera(rep.frames, parts)
     rcam = Camera.of_retina(retina, 320) if retina is not None else None
     t = rep.trial
@@ -136,7 +123,6 @@ def _cmd_render(args: argparse.Namespace) -> int:
             trial = run.trial(args.trial)
             backend = args.backend or run.backend
             rep = run.replay(trial, every_steps=args.every, backend=backend)
-            episode = run.episode(trial, backend)
             setup = run.stage1(backend).setup
         else:
             if args.target is None:
@@ -145,20 +131,14 @@ def _cmd_render(args: argparse.Namespace) -> int:
                 )
             config = _config(args.config)
             backend = args.backend or g.physics.default_backend()
-            rep = fresh_trial(
+            rep, setup = fresh_trial(
                 config, backend, args.target, args.stage, args.goal, args.perturbation, args.every
             )
-            s1 = g.experiment.Stage1(config.resolved_stage1(), backend)
-            setup = s1.setup
-            sampler = g.scene.TargetSampler(setup.arm, config.resolved_stage1().sampler)
-            where = sampler.sample_at(rep.trial.motor_state)
-            episode = g.experiment.Episode(setup, where)
     except RunError as e:
         print(f"graspling render: error: {e}", file=sys.stderr)
         return 2
-    parts = parts_of(episode)
     path = render_replay(
-        rep, parts, setup.retina if args.camera == "both" else None, out, args.fps, args.time
+        rep, setup.retina if args.camera == "both" else None, out, args.fps, args.time
     )
     same = ""
     if rep.trial.row >= 0:

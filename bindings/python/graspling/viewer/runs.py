@@ -23,6 +23,7 @@ import numpy as np
 import numpy.typing as npt
 
 from .. import _graspling as g
+from .geometry import Part, parts_of
 from .record import Frame, Recorder
 
 FloatArray = npt.NDArray[np.float64]
@@ -79,6 +80,7 @@ class Replay:
     state_hash: int
     steps: int
     frames: list[Frame] = field(default_factory=list)
+    parts: list[Part] = field(default_factory=list)  # the bodies the frames' rows are
     result: Any = None  # TrialResult (Stage 1) or GraspTrialResult (Stage 2)
     removal_time: float = -1.0  # s, when the perturbation was removed (-1: never)
 
@@ -86,6 +88,36 @@ class Replay:
     def matches(self) -> bool:
         """Same outcome and the same final state hash as the run logged."""
         return self.outcome == self.trial.end and self.state_hash == self.trial.state_hash
+
+
+def run_recorded(
+    episode: g.experiment.Episode,
+    trial: LoggedTrial,
+    grasp: g.experiment.GraspTrialConfig,
+    every_steps: int = 20,
+    on_frame: Callable[[Frame], None] | None = None,
+) -> Replay:
+    """Finishes a fresh episode as `trial`'s stage does (Stage 2: reach_to_grasp with `grasp`,
+    the trial's goal and perturbation; Stage 1: reach_to_touch to its goal), recording it."""
+    parts = parts_of(episode)
+    result: Any
+    with Recorder(episode, every_steps, on_frame) as rec:
+        if trial.stage == 2:
+            gr = episode.reach_to_grasp(grasp, trial.goal, trial.perturbation)
+            result, outcome, reach, removal = gr, gr.outcome, gr.reach, gr.removal_time
+        else:
+            tr = episode.reach_to_touch(trial.goal)
+            result, outcome, reach, removal = tr, tr.end.name, tr, -1.0
+    return Replay(
+        trial=trial,
+        outcome=outcome,
+        state_hash=int(reach.final_state_hash),
+        steps=int(reach.steps),
+        frames=rec.frames,
+        parts=parts,
+        result=result,
+        removal_time=float(removal),
+    )
 
 
 def _read_json(path: Path, what: str) -> Any:
@@ -237,31 +269,8 @@ class RunFolder:
         backend: str | None = None,
     ) -> Replay:
         """Re-simulates a logged trial from its inputs, recording a frame every `every_steps`."""
-        episode = self.episode(trial, backend)
-        with Recorder(episode, every_steps, on_frame) as rec:
-            result: Any
-            if trial.stage == 2:
-                grasp = episode.reach_to_grasp(
-                    self.config.resolved_stage2().trial, trial.goal, trial.perturbation
-                )
-                result, outcome, reach, removal = (
-                    grasp,
-                    grasp.outcome,
-                    grasp.reach,
-                    grasp.removal_time,
-                )
-            else:
-                touch = episode.reach_to_touch(trial.goal)
-                result, outcome, reach, removal = touch, touch.end.name, touch, -1.0
-        return Replay(
-            trial=trial,
-            outcome=outcome,
-            state_hash=int(reach.final_state_hash),
-            steps=int(reach.steps),
-            frames=rec.frames,
-            result=result,
-            removal_time=float(removal),
-        )
+        grasp = self.config.resolved_stage2().trial
+        return run_recorded(self.episode(trial, backend), trial, grasp, every_steps, on_frame)
 
     def networks(self, backend: str | None = None) -> tuple[Any, Any]:
         """The run's trained reach network and perturbation network (None before Stage 2), read

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .geometry import parts_of
 from .render import Camera, compose, default_camera
 from .runs import LoggedTrial, RunError, RunFolder
 
@@ -40,7 +39,7 @@ def write_stills(run_dir: str | Path) -> list[tuple[str, str]]:
         if trial is None:
             continue
         rep = run.replay(trial, every_steps=100)
-        parts = parts_of(run.episode(trial))
+        parts = rep.parts
         setup = run.stage1().setup
         image = compose(
             rep.frames[-1],
